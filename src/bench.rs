@@ -1,0 +1,87 @@
+//! Timing of the solver: one pose, and a 1341-pose β sweep (−89…45° in
+//! 0.1° steps). Used by `neckload bench` and `cargo bench`.
+
+use std::time::Instant;
+
+use crate::core::sweep::{self, SweepSpec};
+use crate::core::{Angle, InputError, Loads, Model, Pose, Solution};
+
+/// Median timings.
+#[derive(Debug, Clone, Copy)]
+pub struct BenchReport {
+    /// Median time to solve one pose (kinematics + every step), µs.
+    pub pose_median_us: f64,
+    /// Median time for the whole β sweep, ms.
+    pub sweep_median_ms: f64,
+    /// Poses in the sweep.
+    pub sweep_poses: usize,
+    /// How many timed repeats each median is over.
+    pub repeats: usize,
+}
+
+/// The sweep timed: β over the model's whole range in 0.1° steps.
+pub fn bench_sweep(model: &Model) -> SweepSpec {
+    let r = model.range(Angle::Beta);
+    SweepSpec {
+        angle: Angle::Beta,
+        from_deg: r.min_deg,
+        to_deg: r.max_deg,
+        step_deg: 0.1,
+    }
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(0.0)
+}
+
+/// Runs the benchmark. `repeats` timed rounds of each (at least 3).
+pub fn run(model: &Model, repeats: usize) -> Result<BenchReport, InputError> {
+    let repeats = repeats.max(3);
+    let loads = Loads::default_for(model);
+    // Poses spread over all three angles, solved in rounds of 100.
+    let poses: Vec<Pose> = (0..100)
+        .map(|i| {
+            let t = i as f64 / 99.0;
+            let (b, a, g) = (
+                model.range(Angle::Beta),
+                model.range(Angle::Alpha),
+                model.range(Angle::Gamma),
+            );
+            Pose::from_deg(
+                b.min_deg + t * (b.max_deg - b.min_deg),
+                (a.min_deg + ((t * 7.0) % 1.0) * (a.max_deg - a.min_deg)) * 0.5,
+                (g.min_deg + ((t * 13.0) % 1.0) * (g.max_deg - g.min_deg)) * 0.5,
+            )
+        })
+        .collect();
+    let mut sink = 0.0;
+    let mut per_pose = Vec::with_capacity(repeats);
+    for _ in 0..repeats + 1 {
+        let t0 = Instant::now();
+        for p in &poses {
+            let s = Solution::solve(model, *p, loads)?;
+            sink += s.muscle_n.first().copied().unwrap_or(0.0);
+        }
+        per_pose.push(t0.elapsed().as_secs_f64() * 1e6 / poses.len() as f64);
+    }
+    per_pose.remove(0); // warm-up
+    let spec = bench_sweep(model);
+    let mut per_sweep = Vec::with_capacity(repeats);
+    let mut n = 0;
+    for _ in 0..repeats + 1 {
+        let t0 = Instant::now();
+        let sols = sweep::run(model, Pose::NEUTRAL, loads, spec)?;
+        per_sweep.push(t0.elapsed().as_secs_f64() * 1e3);
+        n = sols.len();
+        sink += sols.last().map(|s| s.muscle_n[0]).unwrap_or(0.0);
+    }
+    per_sweep.remove(0);
+    std::hint::black_box(sink);
+    Ok(BenchReport {
+        pose_median_us: median(per_pose),
+        sweep_median_ms: median(per_sweep),
+        sweep_poses: n,
+        repeats,
+    })
+}

@@ -1,0 +1,302 @@
+//! The command line: `neckload solve | sweep | table1 | bench`.
+//!
+//! Errors are printed once, here, to stderr with exit code 2.
+
+use std::ffi::OsString;
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use glam::DVec3;
+
+use crate::core::report;
+use crate::core::sweep::{self, SweepSpec};
+use crate::core::{table1, Angle, Helmet, Loads, Model, Pose, Solution};
+
+/// Exit code for bad input (a wrong angle, a broken model file).
+pub const EXIT_BAD_INPUT: i32 = 2;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "neckload",
+    version,
+    about = "The forces in the human neck: the static cervical spine model of Snijders et al. (1991).",
+    long_about = "The forces in the human neck: the static cervical spine model of Snijders et al. (1991).\n\nAngles in degrees: β flexion (+) / extension (−), α lateral flexion (+ left), γ axial rotation (+ left). Forces in newtons, lengths in millimetres."
+)]
+pub struct Cli {
+    /// Use this model file instead of the built-in one (TOML, see assets/models/).
+    #[arg(long, global = true, value_name = "PATH")]
+    pub model: Option<PathBuf>,
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Solve one pose and print every muscle and joint force.
+    Solve {
+        #[command(flatten)]
+        pose: PoseArgs,
+        #[command(flatten)]
+        loads: LoadArgs,
+        /// Print the solution as JSON (schema in docs/json.md).
+        #[arg(long)]
+        json: bool,
+    },
+    /// Step one angle over an interval and write one CSV row per pose.
+    Sweep {
+        /// The angle to step.
+        #[arg(long, value_enum, default_value = "beta")]
+        angle: AngleArg,
+        /// First value, degrees (default: the start of the angle's range).
+        #[arg(long, allow_negative_numbers = true)]
+        from: Option<f64>,
+        /// Last value, degrees (default: the end of the angle's range).
+        #[arg(long, allow_negative_numbers = true)]
+        to: Option<f64>,
+        /// Step, degrees.
+        #[arg(long, default_value_t = 0.5)]
+        step: f64,
+        /// The angles held fixed (the swept one is ignored).
+        #[command(flatten)]
+        pose: PoseArgs,
+        #[command(flatten)]
+        loads: LoadArgs,
+        /// Write the CSV to this file instead of stdout.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+    },
+    /// Compare FK and FR with the paper's Table 1.
+    Table1,
+    /// Time one pose and a 1341-pose β sweep (build with --release).
+    Bench {
+        /// Timed repeats of each measurement.
+        #[arg(long, default_value_t = 21)]
+        repeats: usize,
+    },
+}
+
+#[derive(Args, Debug, Clone, Copy)]
+pub struct PoseArgs {
+    /// Flexion (+) / extension (−) β, degrees.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub beta: f64,
+    /// Lateral flexion α, degrees, + to the left.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub alpha: f64,
+    /// Axial rotation γ, degrees, + to the left.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub gamma: f64,
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct LoadArgs {
+    /// Weight of the head, N (default: the model's, 45 N).
+    #[arg(long, value_name = "N")]
+    pub head_weight: Option<f64>,
+    /// Acceleration along x (ventral), in G.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub gx: f64,
+    /// Acceleration along y (left), in G.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub gy: f64,
+    /// Acceleration along z (cranial), in G; 1 is gravity, a pilot's +Gz up to 9.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub gz: f64,
+    /// Helmet mass, kg.
+    #[arg(long, value_name = "KG")]
+    pub helmet_mass: Option<f64>,
+    /// Helmet centre of mass in head coordinates, mm, as X,Y,Z (default: TC).
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub helmet_com: Option<String>,
+}
+
+#[derive(ValueEnum, Debug, Clone, Copy)]
+pub enum AngleArg {
+    Beta,
+    Alpha,
+    Gamma,
+}
+
+impl From<AngleArg> for Angle {
+    fn from(a: AngleArg) -> Angle {
+        match a {
+            AngleArg::Beta => Angle::Beta,
+            AngleArg::Alpha => Angle::Alpha,
+            AngleArg::Gamma => Angle::Gamma,
+        }
+    }
+}
+
+impl PoseArgs {
+    fn pose(&self) -> Pose {
+        Pose::from_deg(self.beta, self.alpha, self.gamma)
+    }
+}
+
+impl LoadArgs {
+    fn loads(&self, model: &Model) -> Result<Loads, String> {
+        let helmet_com = match &self.helmet_com {
+            None => None,
+            Some(s) => Some(parse_vec3(s).ok_or_else(|| {
+                format!("--helmet-com '{s}' is not three numbers: write it as X,Y,Z in mm, e.g. 80,0,200")
+            })?),
+        };
+        let helmet = match (self.helmet_mass, helmet_com) {
+            (None, None) => None,
+            (None, Some(_)) => return Err("--helmet-com needs --helmet-mass".into()),
+            (Some(m), c) => Some(Helmet {
+                mass_kg: m,
+                com_head_mm: c.unwrap_or(model.points[model.head_load_point].neutral_mm),
+            }),
+        };
+        Ok(Loads {
+            head_weight_n: self.head_weight.unwrap_or(model.head_weight_n),
+            acceleration_g: DVec3::new(self.gx, self.gy, self.gz),
+            helmet,
+        })
+    }
+}
+
+fn parse_vec3(s: &str) -> Option<DVec3> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .ok()?;
+    match v.as_slice() {
+        [x, y, z] => Some(DVec3::new(*x, *y, *z)),
+        _ => None,
+    }
+}
+
+/// Runs the command line with `args` (the first is the program name),
+/// writing results to `out` and messages to `err`. Returns the exit code.
+pub fn run(
+    args: impl IntoIterator<Item = OsString>,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> i32 {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            let code = e.exit_code();
+            if code == 0 {
+                let _ = write!(out, "{}", e.render());
+            } else {
+                let _ = write!(err, "{}", e.render());
+            }
+            return if code == 0 { 0 } else { EXIT_BAD_INPUT };
+        }
+    };
+    match execute(&cli, out) {
+        Ok(()) => 0,
+        Err(msg) => {
+            let _ = writeln!(err, "neckload: {msg}");
+            EXIT_BAD_INPUT
+        }
+    }
+}
+
+/// Loads the model named on the command line, or the built-in one.
+pub fn load_model(path: Option<&std::path::Path>) -> Result<Model, String> {
+    match path {
+        Some(p) => Model::from_path(p).map_err(|e| {
+            format!("{e}\n  (fix the model file, or leave out --model to use the built-in model)")
+        }),
+        None => Model::builtin().map_err(|e| e.to_string()),
+    }
+}
+
+fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
+    let model = load_model(cli.model.as_deref())?;
+    let io = |e: std::io::Error| format!("cannot write the output: {e}");
+    match &cli.command {
+        None => {
+            let _ = writeln!(
+                out,
+                "neckload: give a command, e.g. `neckload solve --beta 30` or `neckload table1`; `neckload --help` lists them."
+            );
+            Ok(())
+        }
+        Some(Command::Solve { pose, loads, json }) => {
+            let loads = loads.loads(&model)?;
+            let sol = Solution::solve(&model, pose.pose(), loads).map_err(|e| e.to_string())?;
+            if *json {
+                let doc = report::to_json(&model, &sol);
+                let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
+                writeln!(out, "{text}").map_err(io)
+            } else {
+                write!(out, "{}", report::to_text(&model, &sol)).map_err(io)
+            }
+        }
+        Some(Command::Sweep {
+            angle,
+            from,
+            to,
+            step,
+            pose,
+            loads,
+            csv,
+        }) => {
+            let angle = Angle::from(*angle);
+            let r = model.range(angle);
+            let spec = SweepSpec {
+                angle,
+                from_deg: from.unwrap_or(r.min_deg),
+                to_deg: to.unwrap_or(r.max_deg),
+                step_deg: *step,
+            };
+            let loads = loads.loads(&model)?;
+            let sols = sweep::run(&model, pose.pose(), loads, spec).map_err(|e| e.to_string())?;
+            let mut text = report::csv_header(&model);
+            text.push('\n');
+            for s in &sols {
+                text.push_str(&report::csv_row(&model, s));
+                text.push('\n');
+            }
+            match csv {
+                Some(path) => {
+                    std::fs::write(path, text)
+                        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+                    let infeasible = sols.iter().filter(|s| !s.is_ok()).count();
+                    writeln!(
+                        out,
+                        "wrote {} poses ({} infeasible) to {}",
+                        sols.len(),
+                        infeasible,
+                        path.display()
+                    )
+                    .map_err(io)
+                }
+                None => write!(out, "{text}").map_err(io),
+            }
+        }
+        Some(Command::Table1) => {
+            let rows = table1::compare(&model).map_err(|e| e.to_string())?;
+            writeln!(
+                out,
+                "Table 1 of Snijders et al. (1991) against neckload ({}):\n",
+                model.name
+            )
+            .map_err(io)?;
+            write!(out, "{}", table1::format_markdown(&rows)).map_err(io)
+        }
+        Some(Command::Bench { repeats }) => {
+            if cfg!(debug_assertions) {
+                writeln!(
+                    out,
+                    "note: this is a debug build; time with `cargo run --release -- bench`"
+                )
+                .map_err(io)?;
+            }
+            let r = crate::bench::run(&model, *repeats).map_err(|e| e.to_string())?;
+            writeln!(
+                out,
+                "one pose (kinematics + 3 steps): median {:.2} µs\n{}-pose β sweep: median {:.3} ms\n(medians of {} repeats)",
+                r.pose_median_us, r.sweep_poses, r.sweep_median_ms, r.repeats
+            )
+            .map_err(io)
+        }
+    }
+}

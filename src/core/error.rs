@@ -1,0 +1,172 @@
+//! Error types of the physics core. Each is small, owns its message, and
+//! names the place that is wrong (a file and line, an angle and its range).
+
+use std::fmt;
+
+/// A model file that cannot be used: a TOML syntax error, a missing field,
+/// an unknown name or an inconsistent definition.
+///
+/// Display form: `FILE:LINE:COLUMN: MESSAGE` (line and column 1-based), so
+/// editors and terminals can jump to the place.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ModelError {
+    /// The file name as given by the caller (`<built-in>` for the embedded model).
+    pub file: String,
+    /// 1-based line, where the problem has a place in the file.
+    pub line: Option<usize>,
+    /// 1-based column, where the problem has a place in the file.
+    pub column: Option<usize>,
+    /// What is wrong, in words.
+    pub message: String,
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.line, self.column) {
+            (Some(l), Some(c)) => write!(f, "{}:{}:{}: {}", self.file, l, c, self.message),
+            (Some(l), None) => write!(f, "{}:{}: {}", self.file, l, self.message),
+            _ => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// Converts a byte offset into a 1-based (line, column) pair, counting
+/// columns in characters.
+pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let offset = offset.min(text.len());
+    let mut line = 1;
+    let mut line_start = 0;
+    for (i, b) in text.bytes().enumerate() {
+        if i >= offset {
+            break;
+        }
+        if b == b'\n' {
+            line += 1;
+            line_start = i + 1;
+        }
+    }
+    let col = text
+        .get(line_start..offset)
+        .map(|s| s.chars().count())
+        .unwrap_or(0)
+        + 1;
+    (line, col)
+}
+
+/// One of the three head angles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Angle {
+    /// β, flexion (+, face down) and extension (−) in the sagittal plane.
+    Beta,
+    /// α, lateral flexion, + to the left.
+    Alpha,
+    /// γ, axial rotation, + to the left.
+    Gamma,
+}
+
+impl Angle {
+    /// All three, in the order β, α, γ.
+    pub const ALL: [Angle; 3] = [Angle::Beta, Angle::Alpha, Angle::Gamma];
+
+    /// The name used in the model file and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Angle::Beta => "beta",
+            Angle::Alpha => "alpha",
+            Angle::Gamma => "gamma",
+        }
+    }
+
+    /// The Greek letter.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Angle::Beta => "β",
+            Angle::Alpha => "α",
+            Angle::Gamma => "γ",
+        }
+    }
+
+    /// Index into `[β, α, γ]`.
+    pub fn index(self) -> usize {
+        match self {
+            Angle::Beta => 0,
+            Angle::Alpha => 1,
+            Angle::Gamma => 2,
+        }
+    }
+
+    /// Parses `beta`, `alpha` or `gamma`.
+    pub fn parse(s: &str) -> Option<Angle> {
+        Angle::ALL.into_iter().find(|a| a.name() == s)
+    }
+}
+
+/// A pose or load the model cannot take.
+#[derive(Debug, Clone, PartialEq)]
+pub enum InputError {
+    /// An angle outside the model's range for it.
+    AngleOutOfRange {
+        angle: Angle,
+        value_deg: f64,
+        min_deg: f64,
+        max_deg: f64,
+    },
+    /// A number that is NaN or infinite.
+    NotFinite { what: &'static str },
+    /// A load outside what the model accepts.
+    LoadOutOfRange { what: &'static str, message: String },
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            InputError::AngleOutOfRange {
+                angle,
+                value_deg,
+                min_deg,
+                max_deg,
+            } => write!(
+                f,
+                "{} = {}° is outside the model's range for {} ({}): choose a value from {}° to {}°",
+                angle.symbol(),
+                value_deg,
+                angle.name(),
+                angle_meaning(*angle),
+                min_deg,
+                max_deg
+            ),
+            InputError::NotFinite { what } => {
+                write!(f, "{what} is not a finite number: give a plain number")
+            }
+            InputError::LoadOutOfRange { what, message } => write!(f, "{what}: {message}"),
+        }
+    }
+}
+
+fn angle_meaning(a: Angle) -> &'static str {
+    match a {
+        Angle::Beta => "flexion +, extension −",
+        Angle::Alpha => "lateral flexion, + to the left",
+        Angle::Gamma => "axial rotation, + to the left",
+    }
+}
+
+impl std::error::Error for InputError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_col_counts_from_one() {
+        let t = "ab\ncdé\nf";
+        assert_eq!(line_col(t, 0), (1, 1));
+        assert_eq!(line_col(t, 3), (2, 1));
+        assert_eq!(line_col(t, 7), (2, 4));
+        assert_eq!(line_col(t, 9), (3, 1));
+        assert_eq!(line_col(t, 999), (3, 2));
+    }
+}

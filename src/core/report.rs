@@ -1,0 +1,457 @@
+//! Reports of a solution: the versioned JSON of `docs/json.md`, a readable
+//! text table, and CSV rows for sweeps.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use serde::Serialize;
+
+use super::error::Angle;
+use super::model::{Model, Unknown};
+use super::statics::{ForceKind, Solution, Status};
+
+/// Version of the JSON schema (docs/json.md).
+pub const JSON_SCHEMA: u32 = 1;
+
+#[derive(Serialize)]
+pub struct SolutionJson<'m> {
+    pub schema: u32,
+    pub model: &'m str,
+    /// `ok` or `infeasible`.
+    pub status: &'static str,
+    /// Why the pose is infeasible; absent when ok.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
+    pub pose: PoseJson,
+    pub loads: LoadsJson,
+    pub joint_coordinates: Vec<CoordinateJson<'m>>,
+    pub head_net_rotation_deg: f64,
+    pub steps: Vec<StepJson<'m>>,
+    pub forces: Vec<ForceSummaryJson<'m>>,
+    pub bodies: Vec<BodyJson<'m>>,
+    pub points: BTreeMap<&'m str, [f64; 3]>,
+}
+
+#[derive(Serialize)]
+pub struct PoseJson {
+    pub beta_deg: f64,
+    pub alpha_deg: f64,
+    pub gamma_deg: f64,
+}
+
+#[derive(Serialize)]
+pub struct LoadsJson {
+    pub head_weight_n: f64,
+    pub acceleration_g: [f64; 3],
+    pub helmet: Option<HelmetJson>,
+}
+
+#[derive(Serialize)]
+pub struct HelmetJson {
+    pub mass_kg: f64,
+    pub com_head_mm: [f64; 3],
+}
+
+#[derive(Serialize)]
+pub struct CoordinateJson<'m> {
+    pub name: &'m str,
+    pub label: &'m str,
+    pub value: f64,
+    pub unit: &'static str,
+}
+
+#[derive(Serialize)]
+pub struct StepJson<'m> {
+    pub name: &'m str,
+    pub label: &'m str,
+    pub bodies: Vec<&'m str>,
+    pub reaction: &'m str,
+    /// `ok`, `infeasible` or `not_solved` (after an infeasible step).
+    pub status: &'static str,
+    pub chosen: Option<Vec<&'m str>>,
+    pub feasible_subsets: Option<usize>,
+    pub subsets_tried: usize,
+}
+
+#[derive(Serialize)]
+pub struct ForceSummaryJson<'m> {
+    pub name: &'m str,
+    pub kind: ForceKind,
+    /// Magnitude (N); signed for a contact (FT: + loads the ligament);
+    /// `null` if its step was not solved.
+    pub value_n: Option<f64>,
+}
+
+#[derive(Serialize)]
+pub struct BodyJson<'m> {
+    pub name: &'m str,
+    pub label: &'m str,
+    pub bodies: Vec<&'m str>,
+    pub forces: Vec<ForceJson<'m>>,
+    pub residual_force_n: [f64; 3],
+    pub residual_moment_nmm: [f64; 3],
+}
+
+#[derive(Serialize)]
+pub struct ForceJson<'m> {
+    pub name: &'m str,
+    pub kind: ForceKind,
+    pub vector_n: [f64; 3],
+    pub point_mm: [f64; 3],
+    pub magnitude_n: f64,
+    /// Signed value: as magnitude_n, but for a contact + along its own
+    /// direction on its own body.
+    pub value_n: f64,
+}
+
+/// A one-line reason for an infeasible pose.
+pub fn status_message(model: &Model, sol: &Solution) -> Option<String> {
+    match sol.status {
+        Status::Ok => None,
+        Status::Infeasible { step } => {
+            let s = &model.steps[step];
+            Some(format!(
+                "no tension-only equilibrium for the {} ({}): no combination of three of {} balances it with muscles that only pull",
+                s.label,
+                s.name,
+                s.unknowns.iter().map(|u| model.unknown_name(*u)).collect::<Vec<_>>().join(", ")
+            ))
+        }
+    }
+}
+
+/// The solution as the JSON document of docs/json.md.
+pub fn to_json<'m>(model: &'m Model, sol: &Solution) -> SolutionJson<'m> {
+    let pose = sol.kin.pose;
+    let failed = match sol.status {
+        Status::Ok => usize::MAX,
+        Status::Infeasible { step } => step,
+    };
+    let steps = model
+        .steps
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let r = sol.steps[i];
+            StepJson {
+                name: &s.name,
+                label: &s.label,
+                bodies: s
+                    .bodies
+                    .iter()
+                    .map(|b| model.bodies[*b].name.as_str())
+                    .collect(),
+                reaction: &s.reaction.name,
+                status: if r.is_some() {
+                    "ok"
+                } else if i == failed {
+                    "infeasible"
+                } else {
+                    "not_solved"
+                },
+                chosen: r.map(|r| r.chosen.iter().map(|u| model.unknown_name(*u)).collect()),
+                feasible_subsets: r.map(|r| r.feasible_subsets),
+                subsets_tried: s.subsets.len(),
+            }
+        })
+        .collect();
+    let solved = |u: Unknown| {
+        model
+            .steps
+            .iter()
+            .position(|s| s.unknowns.contains(&u))
+            .is_some_and(|si| sol.steps[si].is_some())
+    };
+    let mut forces: Vec<ForceSummaryJson> = Vec::new();
+    for (i, m) in model.muscles.iter().enumerate() {
+        forces.push(ForceSummaryJson {
+            name: &m.name,
+            kind: ForceKind::Muscle,
+            value_n: solved(Unknown::Muscle(i)).then_some(sol.muscle_n[i]),
+        });
+    }
+    for (i, c) in model.contacts.iter().enumerate() {
+        forces.push(ForceSummaryJson {
+            name: &c.name,
+            kind: ForceKind::Contact,
+            value_n: solved(Unknown::Contact(i)).then_some(sol.contact_n[i]),
+        });
+    }
+    for (i, s) in model.steps.iter().enumerate() {
+        forces.push(ForceSummaryJson {
+            name: &s.reaction.name,
+            kind: ForceKind::Reaction,
+            value_n: sol.steps[i].map(|r| r.reaction_n.length()),
+        });
+    }
+    let bodies = model
+        .steps
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| sol.steps[*i].is_some())
+        .map(|(i, s)| {
+            let (rf, rm) = sol.residual(model, i);
+            BodyJson {
+                name: &s.name,
+                label: &s.label,
+                bodies: s
+                    .bodies
+                    .iter()
+                    .map(|b| model.bodies[*b].name.as_str())
+                    .collect(),
+                forces: sol
+                    .forces_on_step(model, i)
+                    .into_iter()
+                    .map(|f| ForceJson {
+                        name: f.name,
+                        kind: f.kind,
+                        vector_n: f.vector_n.to_array(),
+                        point_mm: f.point_mm.to_array(),
+                        magnitude_n: f.vector_n.length(),
+                        value_n: f.value_n,
+                    })
+                    .collect(),
+                residual_force_n: rf.to_array(),
+                residual_moment_nmm: rm.to_array(),
+            }
+        })
+        .collect();
+    SolutionJson {
+        schema: JSON_SCHEMA,
+        model: &model.name,
+        status: if sol.is_ok() { "ok" } else { "infeasible" },
+        message: status_message(model, sol),
+        pose: PoseJson {
+            beta_deg: pose.deg(Angle::Beta),
+            alpha_deg: pose.deg(Angle::Alpha),
+            gamma_deg: pose.deg(Angle::Gamma),
+        },
+        loads: LoadsJson {
+            head_weight_n: sol.loads.head_weight_n,
+            acceleration_g: sol.loads.acceleration_g.to_array(),
+            helmet: sol.loads.helmet.map(|h| HelmetJson {
+                mass_kg: h.mass_kg,
+                com_head_mm: h.com_head_mm.to_array(),
+            }),
+        },
+        joint_coordinates: model
+            .couplings
+            .iter()
+            .zip(&sol.kin.coordinates)
+            .map(|(c, v)| CoordinateJson {
+                name: &c.name,
+                label: &c.label,
+                value: *v,
+                unit: c.unit.name(),
+            })
+            .collect(),
+        head_net_rotation_deg: model
+            .points
+            .get(model.head_load_point)
+            .map(|p| sol.kin.net_rotation_rad(p.body).to_degrees())
+            .unwrap_or(0.0),
+        steps,
+        forces,
+        bodies,
+        points: model
+            .points
+            .iter()
+            .zip(&sol.kin.points_mm)
+            .map(|(p, x)| (p.name.as_str(), x.to_array()))
+            .collect(),
+    }
+}
+
+/// Rounds values that print as −0.0 to 0.0.
+fn clean(v: f64, decimals: i32) -> f64 {
+    let unit = 0.5 * 10f64.powi(-decimals);
+    if v.abs() < unit {
+        0.0
+    } else {
+        v
+    }
+}
+
+/// The solution as a readable text table.
+pub fn to_text(model: &Model, sol: &Solution) -> String {
+    let p = sol.kin.pose;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "neckload — {}\npose: β = {:.2}°, α = {:.2}°, γ = {:.2}°   loads: head {:.1} N, G = ({:.2}, {:.2}, {:.2}){}",
+        model.name,
+        p.deg(Angle::Beta),
+        p.deg(Angle::Alpha),
+        p.deg(Angle::Gamma),
+        sol.loads.head_weight_n,
+        sol.loads.acceleration_g.x,
+        sol.loads.acceleration_g.y,
+        sol.loads.acceleration_g.z,
+        sol.loads
+            .helmet
+            .map(|h| format!(", helmet {:.2} kg at ({:.1}, {:.1}, {:.1}) mm", h.mass_kg, h.com_head_mm.x, h.com_head_mm.y, h.com_head_mm.z))
+            .unwrap_or_default()
+    );
+    if let Some(m) = status_message(model, sol) {
+        let _ = writeln!(s, "STATUS: INFEASIBLE — {m}");
+    } else {
+        let _ = writeln!(s, "status: ok");
+    }
+    let _ = writeln!(s, "\njoint coordinates:");
+    for (c, v) in model.couplings.iter().zip(&sol.kin.coordinates) {
+        let _ = writeln!(
+            s,
+            "  {:<10} {:>9.3} {:<3}  {}",
+            c.name,
+            clean(*v, 3),
+            c.unit.name(),
+            c.label
+        );
+    }
+    let w = sol.loads.head_weight_n;
+    for (i, step) in model.steps.iter().enumerate() {
+        let _ = writeln!(s, "\n{} ({}):", step.label, step.name);
+        let Some(r) = sol.steps[i] else {
+            let _ = writeln!(s, "  not solved");
+            continue;
+        };
+        let chosen: Vec<&str> = r.chosen.iter().map(|u| model.unknown_name(*u)).collect();
+        let _ = writeln!(
+            s,
+            "  chosen: {}  ({} of {} subsets feasible)",
+            chosen.join(", "),
+            r.feasible_subsets,
+            step.subsets.len()
+        );
+        for u in &step.unknowns {
+            let (name, label, v) = match *u {
+                Unknown::Muscle(m) => (
+                    &model.muscles[m].name,
+                    &model.muscles[m].label,
+                    sol.muscle_n[m],
+                ),
+                Unknown::Contact(c) => (
+                    &model.contacts[c].name,
+                    &model.contacts[c].label,
+                    sol.contact_n[c],
+                ),
+            };
+            let _ = writeln!(
+                s,
+                "  {:<6} {:>9.2} N {:>7}  {}",
+                name,
+                clean(v, 2),
+                times_head(v, w),
+                label
+            );
+        }
+        let rn = r.reaction_n;
+        let _ = writeln!(
+            s,
+            "  {:<6} {:>9.2} N {:>7}  {} = ({:.2}, {:.2}, {:.2}) N",
+            step.reaction.name,
+            rn.length(),
+            times_head(rn.length(), w),
+            step.reaction.label,
+            clean(rn.x, 2),
+            clean(rn.y, 2),
+            clean(rn.z, 2)
+        );
+    }
+    s
+}
+
+fn times_head(v: f64, w: f64) -> String {
+    if w > 0.0 {
+        format!("{:.2}×W", clean(v / w, 2))
+    } else {
+        String::new()
+    }
+}
+
+/// CSV header for sweep rows.
+pub fn csv_header(model: &Model) -> String {
+    let mut cols: Vec<String> = vec![
+        "beta_deg".into(),
+        "alpha_deg".into(),
+        "gamma_deg".into(),
+        "status".into(),
+    ];
+    cols.extend(model.muscles.iter().map(|m| format!("{}_n", m.name)));
+    cols.extend(model.contacts.iter().map(|c| format!("{}_n", c.name)));
+    for s in &model.steps {
+        let r = &s.reaction.name;
+        cols.extend([
+            format!("{r}_n"),
+            format!("{r}_x_n"),
+            format!("{r}_y_n"),
+            format!("{r}_z_n"),
+        ]);
+    }
+    cols.extend(model.steps.iter().map(|s| format!("chosen_{}", s.name)));
+    cols.join(",")
+}
+
+/// One CSV row; cells of unsolved steps are empty.
+pub fn csv_row(model: &Model, sol: &Solution) -> String {
+    let p = sol.kin.pose;
+    let mut cells: Vec<String> = vec![
+        fmt_num(p.deg(Angle::Beta)),
+        fmt_num(p.deg(Angle::Alpha)),
+        fmt_num(p.deg(Angle::Gamma)),
+        if sol.is_ok() {
+            "ok".into()
+        } else {
+            "infeasible".into()
+        },
+    ];
+    let solved_step = |u: Unknown| {
+        model
+            .steps
+            .iter()
+            .position(|s| s.unknowns.contains(&u))
+            .is_some_and(|si| sol.steps[si].is_some())
+    };
+    for (i, _) in model.muscles.iter().enumerate() {
+        cells.push(if solved_step(Unknown::Muscle(i)) {
+            fmt_num(sol.muscle_n[i])
+        } else {
+            String::new()
+        });
+    }
+    for (i, _) in model.contacts.iter().enumerate() {
+        cells.push(if solved_step(Unknown::Contact(i)) {
+            fmt_num(sol.contact_n[i])
+        } else {
+            String::new()
+        });
+    }
+    for r in &sol.steps {
+        match r {
+            Some(r) => cells.extend([
+                fmt_num(r.reaction_n.length()),
+                fmt_num(r.reaction_n.x),
+                fmt_num(r.reaction_n.y),
+                fmt_num(r.reaction_n.z),
+            ]),
+            None => cells.extend(std::iter::repeat_n(String::new(), 4)),
+        }
+    }
+    for r in &sol.steps {
+        cells.push(
+            r.map(|r| {
+                r.chosen
+                    .iter()
+                    .map(|u| model.unknown_name(*u))
+                    .collect::<Vec<_>>()
+                    .join("+")
+            })
+            .unwrap_or_default(),
+        );
+    }
+    cells.join(",")
+}
+
+fn fmt_num(v: f64) -> String {
+    format!("{}", clean(v, 9))
+}

@@ -1,0 +1,8 @@
+//! neckload: the forces in the human neck, after Snijders et al. (1991).
+//!
+//! [`core`] is the physics (model data, kinematics, statics); [`cli`] the
+//! command line. See ARCHITECTURE.md for the data flow.
+
+pub mod bench;
+pub mod cli;
+pub mod core;

@@ -1,0 +1,9 @@
+//! The `neckload` binary: the command line (and, with the `app` feature, the
+//! interactive application).
+
+fn main() {
+    let mut out = std::io::stdout().lock();
+    let mut err = std::io::stderr().lock();
+    let code = neckload::cli::run(std::env::args_os(), &mut out, &mut err);
+    std::process::exit(code);
+}
