@@ -92,7 +92,7 @@ pub struct PoseArgs {
 #[derive(Args, Debug, Clone)]
 pub struct LoadArgs {
     /// Weight of the head, N (default: the model's, 45 N).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub head_weight: Option<f64>,
     /// Acceleration along x (ventral), in G.
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
@@ -104,7 +104,7 @@ pub struct LoadArgs {
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub gz: f64,
     /// Helmet mass, kg.
-    #[arg(long, value_name = "KG")]
+    #[arg(long, value_name = "KG", allow_negative_numbers = true)]
     pub helmet_mass: Option<f64>,
     /// Helmet centre of mass in head coordinates, mm, as X,Y,Z (default: TC).
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]

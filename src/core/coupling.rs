@@ -58,31 +58,32 @@ pub struct Coupling {
 impl Coupling {
     /// Checks that the segments are contiguous, continuous and cover `range`.
     ///
-    /// Returns: a message saying what is wrong.
-    pub fn check(&self, range: AngleRange) -> Result<(), String> {
+    /// Returns: the index of the segment at fault (if one is) and a message
+    /// saying what is wrong.
+    pub fn check(&self, range: AngleRange) -> Result<(), (Option<usize>, String)> {
         let (Some(first), Some(last)) = (self.segments.first(), self.segments.last()) else {
-            return Err("has no segments".into());
+            return Err((None, "has no segments".into()));
         };
-        for w in self.segments.windows(2) {
+        for (i, w) in self.segments.windows(2).enumerate() {
             if (w[0].to - w[1].from).abs() > CONTINUITY_TOL {
-                return Err(format!(
+                return Err((Some(i + 1), format!(
                     "segments must be contiguous: one ends at {} and the next starts at {}",
                     w[0].to, w[1].from
-                ));
+                )));
             }
             let (a, b) = (w[0].eval(w[0].to), w[1].eval(w[1].from));
             if (a - b).abs() > CONTINUITY_TOL * (1.0 + a.abs()) {
-                return Err(format!(
+                return Err((Some(i + 1), format!(
                     "the law jumps at {} = {}: {} on the left, {} on the right",
                     self.driver.name(),
                     w[0].to,
                     a,
                     b
-                ));
+                )));
             }
         }
         if first.from > range.min_deg + CONTINUITY_TOL || last.to < range.max_deg - CONTINUITY_TOL {
-            return Err(format!(
+            return Err((None, format!(
                 "covers {} = {} … {} but the range of {} is {} … {}",
                 self.driver.name(),
                 first.from,
@@ -90,7 +91,7 @@ impl Coupling {
                 self.driver.name(),
                 range.min_deg,
                 range.max_deg
-            ));
+            )));
         }
         Ok(())
     }
@@ -178,12 +179,12 @@ mod tests {
         assert!(lambda().check(r).is_ok());
         let mut c = lambda();
         c.segments[2].from = 9.0;
-        assert!(c.check(r).unwrap_err().contains("contiguous"));
+        assert!(c.check(r).unwrap_err().1.contains("contiguous"));
         let mut c = lambda();
         c.segments[2].value = 9.0;
-        assert!(c.check(r).unwrap_err().contains("jumps"));
+        assert!(c.check(r).unwrap_err().1.contains("jumps"));
         let mut c = lambda();
         c.segments[2].to = 40.0;
-        assert!(c.check(r).unwrap_err().contains("covers"));
+        assert!(c.check(r).unwrap_err().1.contains("covers"));
     }
 }

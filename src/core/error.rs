@@ -132,7 +132,7 @@ impl fmt::Display for InputError {
                 f,
                 "{} = {}° is outside the model's range for {} ({}): choose a value from {}° to {}°",
                 angle.symbol(),
-                value_deg,
+                (value_deg * 1e9).round() / 1e9,
                 angle.name(),
                 angle_meaning(*angle),
                 min_deg,

@@ -435,7 +435,7 @@ struct RawCoupling {
     driver: String,
     unit: String,
     source: String,
-    segments: Vec<RawSegment>,
+    segments: Vec<Spanned<RawSegment>>,
 }
 
 #[derive(Deserialize)]
@@ -676,6 +676,8 @@ impl Builder<'_> {
             };
             let mut segments = Vec::with_capacity(c.segments.len());
             for s in &c.segments {
+                let span = s.span();
+                let s = s.get_ref();
                 self.finite(
                     &span,
                     &format!("{ctx}: segment numbers"),
@@ -711,7 +713,10 @@ impl Builder<'_> {
             };
             coupling
                 .check(ranges[driver.index()])
-                .map_err(|m| self.err(&span, format!("{ctx}: {m}")))?;
+                .map_err(|(seg, m)| {
+                    let at = seg.and_then(|i| c.segments.get(i)).map_or(span.clone(), |s| s.span());
+                    self.err(&at, format!("{ctx}: {m}"))
+                })?;
             couplings.push(coupling);
             coupling_spans.push(span);
         }

@@ -1,0 +1,68 @@
+//! Shared test helpers: a seeded random generator and the tolerances.
+#![allow(dead_code)]
+
+use neckload::core::{Angle, Helmet, Loads, Model, Pose};
+
+/// Equilibrium tolerance for forces, N (the 1e-6).
+pub const FORCE_TOL_N: f64 = 1e-6;
+/// Equilibrium tolerance for moments, N·mm (the 1e-6).
+pub const MOMENT_TOL_NMM: f64 = 1e-6;
+
+/// SplitMix64: small, seeded, reproducible.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Rng {
+        Rng(seed)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n.max(1) as u64) as usize
+    }
+    /// A pose anywhere in the model's ranges, ends included now and then.
+    pub fn pose(&mut self, model: &Model) -> Pose {
+        let mut deg = [0.0; 3];
+        for a in Angle::ALL {
+            let r = model.range(a);
+            deg[a.index()] = match self.below(10) {
+                0 => r.min_deg,
+                1 => r.max_deg,
+                2 => 0.0,
+                _ => self.range(r.min_deg, r.max_deg),
+            };
+        }
+        Pose::from_deg(deg[0], deg[1], deg[2])
+    }
+    /// Plausible loads: head weight, acceleration up to 9 G in any direction
+    /// (mostly +z), sometimes a helmet.
+    pub fn loads(&mut self) -> Loads {
+        let gz = self.range(-1.0, 9.0);
+        let acc = glam::DVec3::new(self.range(-3.0, 3.0), self.range(-3.0, 3.0), gz);
+        let helmet = (self.below(2) == 0).then(|| Helmet {
+            mass_kg: self.range(0.0, 2.5),
+            com_head_mm: glam::DVec3::new(self.range(40.0, 120.0), self.range(-20.0, 20.0), self.range(150.0, 230.0)),
+        });
+        Loads {
+            head_weight_n: self.range(30.0, 60.0),
+            acceleration_g: acc,
+            helmet,
+        }
+    }
+}
+
+pub fn model() -> Model {
+    Model::builtin().expect("the built-in model loads")
+}
