@@ -3,7 +3,10 @@
 use std::process::Command;
 
 fn neckload(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_neckload")).args(args).output().expect("the binary runs");
+    let out = Command::new(env!("CARGO_BIN_EXE_neckload"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -15,14 +18,35 @@ fn neckload(args: &[&str]) -> (i32, String, String) {
 fn solve_prints_a_readable_table() {
     let (code, out, err) = neckload(&["solve", "--beta", "30", "--alpha", "0", "--gamma", "10"]);
     assert_eq!(code, 0, "{err}");
-    for w in ["β = 30.00°", "γ = 10.00°", "status: ok", "FTRL", "FN", "FK", "FR", "FT", "chosen:"] {
+    for w in [
+        "β = 30.00°",
+        "γ = 10.00°",
+        "status: ok",
+        "FTRL",
+        "FN",
+        "FK",
+        "FR",
+        "FT",
+        "chosen:",
+    ] {
         assert!(out.contains(w), "missing {w} in\n{out}");
     }
 }
 
 #[test]
 fn solve_json_follows_the_schema_and_balances() {
-    let (code, out, err) = neckload(&["solve", "--beta", "-40", "--gz", "3", "--helmet-mass", "1.5", "--helmet-com", "90,0,200", "--json"]);
+    let (code, out, err) = neckload(&[
+        "solve",
+        "--beta",
+        "-40",
+        "--gz",
+        "3",
+        "--helmet-mass",
+        "1.5",
+        "--helmet-com",
+        "90,0,200",
+        "--json",
+    ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("valid JSON");
     assert_eq!(v["schema"], 1);
@@ -33,13 +57,24 @@ fn solve_json_follows_the_schema_and_balances() {
     let bodies = v["bodies"].as_array().expect("bodies");
     let names: Vec<&str> = bodies.iter().filter_map(|b| b["name"].as_str()).collect();
     assert_eq!(names, ["C0", "C1", "C2-C7"]);
-    let c0: Vec<&str> = bodies[0]["forces"].as_array().expect("forces").iter().filter_map(|f| f["name"].as_str()).collect();
+    let c0: Vec<&str> = bodies[0]["forces"]
+        .as_array()
+        .expect("forces")
+        .iter()
+        .filter_map(|f| f["name"].as_str())
+        .collect();
     for n in ["W", "helmet", "FTRL", "FTRR", "FSCML", "FSCMR", "FRC", "FN"] {
         assert!(c0.contains(&n), "C0 lacks {n}: {c0:?}");
     }
     for b in bodies {
         for k in ["residual_force_n", "residual_moment_nmm"] {
-            let r: f64 = b[k].as_array().expect("residual").iter().map(|x| x.as_f64().expect("num").powi(2)).sum::<f64>().sqrt();
+            let r: f64 = b[k]
+                .as_array()
+                .expect("residual")
+                .iter()
+                .map(|x| x.as_f64().expect("num").powi(2))
+                .sum::<f64>()
+                .sqrt();
             assert!(r < 1e-6, "{k} {r}");
         }
     }
@@ -76,13 +111,20 @@ fn a_broken_model_file_exits_2_naming_file_and_line() {
     let dir = std::env::temp_dir().join(format!("neckload-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let path = dir.join("broken.toml");
-    let text = neckload::core::model::BUILTIN_MODEL_TOML.replacen(r#"points = ["PO", "ATRL"]"#, r#"points = ["PO", "NOPE"]"#, 1);
+    let text = neckload::core::model::BUILTIN_MODEL_TOML.replacen(
+        r#"points = ["PO", "ATRL"]"#,
+        r#"points = ["PO", "NOPE"]"#,
+        1,
+    );
     std::fs::write(&path, text).expect("write");
     let p = path.to_string_lossy().into_owned();
     let (code, out, err) = neckload(&["--model", &p, "solve"]);
     assert_eq!(code, 2);
     assert!(out.is_empty());
-    assert!(err.contains(&format!("{p}:")) && err.contains("unknown point 'NOPE'"), "{err}");
+    assert!(
+        err.contains(&format!("{p}:")) && err.contains("unknown point 'NOPE'"),
+        "{err}"
+    );
     assert!(err.contains("leave out --model"), "{err}");
     // A valid copy works the same as the built-in model.
     std::fs::write(&path, neckload::core::model::BUILTIN_MODEL_TOML).expect("write");
@@ -102,20 +144,26 @@ fn sweep_writes_one_row_per_pose() {
     std::fs::create_dir_all(&dir).expect("temp dir");
     let csv = dir.join("beta.csv");
     let c = csv.to_string_lossy().into_owned();
-    let (code, out, err) = neckload(&["sweep", "--angle", "beta", "--from", "-89", "--to", "45", "--step", "0.5", "--csv", &c]);
+    let (code, out, err) = neckload(&[
+        "sweep", "--angle", "beta", "--from", "-89", "--to", "45", "--step", "0.5", "--csv", &c,
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("wrote 269 poses"), "{out}");
     let text = std::fs::read_to_string(&csv).expect("csv written");
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 270);
     assert!(lines[0].starts_with("beta_deg,alpha_deg,gamma_deg,status,FTRL_n"));
-    assert!(lines[0].contains("FN_n") && lines[0].contains("FR_z_n") && lines[0].contains("chosen_C0"));
+    assert!(
+        lines[0].contains("FN_n") && lines[0].contains("FR_z_n") && lines[0].contains("chosen_C0")
+    );
     let cols = lines[0].split(',').count();
     assert!(lines.iter().all(|l| l.split(',').count() == cols));
     assert!(lines[1].starts_with("-89,0,0,ok"), "{}", lines[1]);
     assert!(lines[269].starts_with("45,0,0,ok"), "{}", lines[269]);
     // To stdout without --csv; a bad sweep is an error.
-    let (code, out, _) = neckload(&["sweep", "--angle", "gamma", "--from", "0", "--to", "10", "--step", "5"]);
+    let (code, out, _) = neckload(&[
+        "sweep", "--angle", "gamma", "--from", "0", "--to", "10", "--step", "5",
+    ]);
     assert_eq!(code, 0);
     assert_eq!(out.lines().count(), 4);
     let (code, _, err) = neckload(&["sweep", "--angle", "alpha", "--from", "0", "--to", "80"]);

@@ -6,7 +6,10 @@ use neckload::core::{Model, ModelError};
 
 /// Replaces the first occurrence of `from` (which must exist) and loads.
 fn load_edited(from: &str, to: &str) -> Result<Model, ModelError> {
-    assert!(BUILTIN_MODEL_TOML.contains(from), "test edit not found: {from}");
+    assert!(
+        BUILTIN_MODEL_TOML.contains(from),
+        "test edit not found: {from}"
+    );
     let text = BUILTIN_MODEL_TOML.replacen(from, to, 1);
     Model::from_toml(&text, "edited.toml")
 }
@@ -25,7 +28,10 @@ fn expect_err(r: Result<Model, ModelError>, line: usize, words: &[&str]) -> Mode
         assert!(e.message.contains(w), "message should mention '{w}': {e}");
     }
     let shown = e.to_string();
-    assert!(shown.starts_with(&format!("edited.toml:{line}:")), "{shown}");
+    assert!(
+        shown.starts_with(&format!("edited.toml:{line}:")),
+        "{shown}"
+    );
     e
 }
 
@@ -48,7 +54,10 @@ fn unknown_point_in_a_muscle() {
     let l = line_of(r#"points = ["PO", "ATRL"]"#);
     let r = load_edited(r#"points = ["PO", "ATRL"]"#, r#"points = ["PO", "ATRX"]"#);
     let e = r.expect_err("rejected");
-    assert!(e.message.contains("unknown point 'ATRX'") && e.message.contains("FTRL"), "{e}");
+    assert!(
+        e.message.contains("unknown point 'ATRX'") && e.message.contains("FTRL"),
+        "{e}"
+    );
     // Reported at the muscle's table, a few lines above the points line.
     let line = e.line.expect("has a line");
     assert!(line <= l && l - line <= 4, "line {line} vs {l}: {e}");
@@ -57,21 +66,38 @@ fn unknown_point_in_a_muscle() {
 #[test]
 fn point_on_a_missing_body() {
     let l = line_of(r#"{ name = "TC", body = "C0""#);
-    expect_err(load_edited(r#"{ name = "TC", body = "C0""#, r#"{ name = "TC", body = "C9""#), l, &["TC", "unknown body 'C9'"]);
+    expect_err(
+        load_edited(
+            r#"{ name = "TC", body = "C0""#,
+            r#"{ name = "TC", body = "C9""#,
+        ),
+        l,
+        &["TC", "unknown body 'C9'"],
+    );
 }
 
 #[test]
 fn muscle_on_a_missing_body_via_its_point() {
     // A muscle whose point sits on a body that does not exist fails where the point is defined.
     let l = line_of(r#"{ name = "SL", body = "C0""#);
-    expect_err(load_edited(r#"{ name = "SL", body = "C0""#, r#"{ name = "SL", body = "skull""#), l, &["unknown body 'skull'"]);
+    expect_err(
+        load_edited(
+            r#"{ name = "SL", body = "C0""#,
+            r#"{ name = "SL", body = "skull""#,
+        ),
+        l,
+        &["unknown body 'skull'"],
+    );
 }
 
 #[test]
 fn muscle_with_both_points_on_one_body() {
     let r = load_edited(r#"points = ["PB", "C1V"]"#, r#"points = ["PB", "TC"]"#);
     let e = r.expect_err("rejected");
-    assert!(e.message.contains("FRC") && e.message.contains("span two bodies"), "{e}");
+    assert!(
+        e.message.contains("FRC") && e.message.contains("span two bodies"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -79,7 +105,10 @@ fn coupling_table_that_does_not_cover_its_range() {
     let needle = "{ from = 8.0, to = 45.0, at = 8.0, value = 8.0, slope = [-16.0, 37.0] }";
     let l = line_of("[[coupling]]\ncoordinate = \"lambda\"");
     let e = expect_err(
-        load_edited(needle, "{ from = 8.0, to = 40.0, at = 8.0, value = 8.0, slope = [-16.0, 37.0] }"),
+        load_edited(
+            needle,
+            "{ from = 8.0, to = 40.0, at = 8.0, value = 8.0, slope = [-16.0, 37.0] }",
+        ),
         l,
         &["lambda", "covers", "45"],
     );
@@ -90,15 +119,30 @@ fn coupling_table_that_does_not_cover_its_range() {
 fn coupling_table_with_a_jump() {
     let needle = "{ from = 8.0, to = 45.0, at = 8.0, value = 8.0, slope = [-16.0, 37.0] }";
     let l = line_of(needle);
-    expect_err(load_edited(needle, "{ from = 8.0, to = 45.0, at = 8.0, value = 9.0, slope = [-16.0, 37.0] }"), l, &["jumps", "beta = 8"]);
+    expect_err(
+        load_edited(
+            needle,
+            "{ from = 8.0, to = 45.0, at = 8.0, value = 9.0, slope = [-16.0, 37.0] }",
+        ),
+        l,
+        &["jumps", "beta = 8"],
+    );
 }
 
 #[test]
 fn non_finite_numbers_are_rejected() {
     let l = line_of(r#"{ name = "PO""#);
-    expect_err(load_edited("xyz_mm = [-48.0, 0.0, 167.0]", "xyz_mm = [nan, 0.0, 167.0]"), l, &["PO", "finite"]);
+    expect_err(
+        load_edited("xyz_mm = [-48.0, 0.0, 167.0]", "xyz_mm = [nan, 0.0, 167.0]"),
+        l,
+        &["PO", "finite"],
+    );
     let l = line_of("head_weight_n = ");
-    expect_err(load_edited("value = 45.0", "value = inf"), l, &["head_weight_n", "finite"]);
+    expect_err(
+        load_edited("value = 45.0", "value = inf"),
+        l,
+        &["head_weight_n", "finite"],
+    );
 }
 
 #[test]
@@ -114,7 +158,8 @@ fn missing_and_unknown_fields() {
         .expect_err("rejected");
     assert!(e.message.contains("xyz_mm"), "{e}");
     assert_eq!(e.line, Some(l), "{e}");
-    let e = load_edited(r#"side = "left""#, "side = \"left\"\ncolour = \"red\"").expect_err("rejected");
+    let e =
+        load_edited(r#"side = "left""#, "side = \"left\"\ncolour = \"red\"").expect_err("rejected");
     assert!(e.message.contains("colour"), "{e}");
 }
 
@@ -136,13 +181,24 @@ fn duplicate_names_and_bad_references() {
 
 #[test]
 fn a_muscle_solved_in_no_step_is_an_error() {
-    let e = load_edited(r#"unknowns = ["FTRL", "FTRR", "FSCML", "FSCMR", "FRC"]"#, r#"unknowns = ["FTRL", "FTRR", "FSCML", "FSCMR"]"#).expect_err("rejected");
-    assert!(e.message.contains("FRC") && e.message.contains("no [[step]]"), "{e}");
+    let e = load_edited(
+        r#"unknowns = ["FTRL", "FTRR", "FSCML", "FSCMR", "FRC"]"#,
+        r#"unknowns = ["FTRL", "FTRR", "FSCML", "FSCMR"]"#,
+    )
+    .expect_err("rejected");
+    assert!(
+        e.message.contains("FRC") && e.message.contains("no [[step]]"),
+        "{e}"
+    );
 }
 
 #[test]
 fn a_file_that_cannot_be_read_says_so() {
-    let e = Model::from_path(std::path::Path::new("/nonexistent/model.toml")).expect_err("rejected");
+    let e =
+        Model::from_path(std::path::Path::new("/nonexistent/model.toml")).expect_err("rejected");
     assert!(e.message.contains("cannot read"), "{e}");
-    assert!(e.to_string().starts_with("/nonexistent/model.toml: "), "{e}");
+    assert!(
+        e.to_string().starts_with("/nonexistent/model.toml: "),
+        "{e}"
+    );
 }

@@ -10,9 +10,17 @@ use neckload::core::table1::{self, Table1Row};
 use neckload::core::{Angle, Loads, Model, Pose, Solution};
 
 fn sweep(m: &Model, angle: Angle, from: f64, to: f64, step: f64) -> Vec<Solution> {
-    let spec = SweepSpec { angle, from_deg: from, to_deg: to, step_deg: step };
+    let spec = SweepSpec {
+        angle,
+        from_deg: from,
+        to_deg: to,
+        step_deg: step,
+    };
     let sols = sweep::run(m, Pose::NEUTRAL, Loads::default_for(m), spec).expect("valid sweep");
-    assert!(sols.iter().all(Solution::is_ok), "every single-angle pose solves");
+    assert!(
+        sols.iter().all(Solution::is_ok),
+        "every single-angle pose solves"
+    );
     sols
 }
 
@@ -25,7 +33,10 @@ fn reaction(m: &Model, s: &Solution, name: &str) -> f64 {
 }
 
 fn argmin(sols: &[Solution], angle: Angle, f: impl Fn(&Solution) -> f64) -> f64 {
-    let best = sols.iter().min_by(|a, b| f(a).total_cmp(&f(b))).expect("non-empty");
+    let best = sols
+        .iter()
+        .min_by(|a, b| f(a).total_cmp(&f(b)))
+        .expect("non-empty");
     best.kin.pose.deg(angle)
 }
 
@@ -36,7 +47,12 @@ fn table1_fr_within_20_percent_each_and_10_on_average_fk_20_on_average() {
     println!("{}", table1::format_markdown(&rows));
     for r in &rows {
         let d = r.fr_rel_diff().expect("solved");
-        assert!(d.abs() < 0.20, "{}: FR off by {:.1} %", r.case.label, d * 100.0);
+        assert!(
+            d.abs() < 0.20,
+            "{}: FR off by {:.1} %",
+            r.case.label,
+            d * 100.0
+        );
     }
     let fr = table1::mean_abs(&rows, Table1Row::fr_rel_diff);
     let fk = table1::mean_abs(&rows, Table1Row::fk_rel_diff);
@@ -62,7 +78,12 @@ fn no_muscle_force_on_the_atlas_in_neutral_or_anywhere_in_flexion_extension() {
     let atlas = ["FSC1L", "FSC1R", "FLC1L", "FLC1R"];
     for s in sweep(&m, Angle::Beta, -89.0, 45.0, 0.5) {
         for n in atlas {
-            assert!(muscle(&m, &s, n).abs() < 1e-9, "{n} = {} at β = {}", muscle(&m, &s, n), s.kin.pose.deg(Angle::Beta));
+            assert!(
+                muscle(&m, &s, n).abs() < 1e-9,
+                "{n} = {} at β = {}",
+                muscle(&m, &s, n),
+                s.kin.pose.deg(Angle::Beta)
+            );
         }
         // "The forces FK and FT are sufficient to equilibrate the load FN."
         assert!(s.contact_by_name(&m, "FT").is_some());
@@ -74,7 +95,10 @@ fn trapezius_sum_is_26_n_in_neutral() {
     let m = model();
     let s = Solution::solve(&m, Pose::NEUTRAL, Loads::default_for(&m)).expect("valid");
     let sum = muscle(&m, &s, "FTRL") + muscle(&m, &s, "FTRR");
-    assert!((sum - 26.0).abs() < 0.5, "FTRL + FTRR = {sum} (paper 26 N, §4)");
+    assert!(
+        (sum - 26.0).abs() < 0.5,
+        "FTRL + FTRR = {sum} (paper 26 N, §4)"
+    );
 }
 
 #[test]
@@ -90,10 +114,20 @@ fn fr_is_smallest_near_30_degrees_of_extension() {
 fn ft_is_smallest_in_moderate_flexion() {
     let m = model();
     let sols = sweep(&m, Angle::Beta, -89.0, 45.0, 0.5);
-    let at = argmin(&sols, Angle::Beta, |s| s.contact_by_name(&m, "FT").unwrap_or(0.0).abs());
-    assert!((5.0..=25.0).contains(&at), "|FT| smallest at β = {at} (paper: moderate flexion)");
+    let at = argmin(&sols, Angle::Beta, |s| {
+        s.contact_by_name(&m, "FT").unwrap_or(0.0).abs()
+    });
+    assert!(
+        (5.0..=25.0).contains(&at),
+        "|FT| smallest at β = {at} (paper: moderate flexion)"
+    );
     // And FT grows in flexion beyond it and in extension.
-    let ft = |b: f64| sols.iter().find(|s| (s.kin.pose.deg(Angle::Beta) - b).abs() < 1e-6).map(|s| s.contact_by_name(&m, "FT").unwrap_or(0.0).abs()).expect("pose");
+    let ft = |b: f64| {
+        sols.iter()
+            .find(|s| (s.kin.pose.deg(Angle::Beta) - b).abs() < 1e-6)
+            .map(|s| s.contact_by_name(&m, "FT").unwrap_or(0.0).abs())
+            .expect("pose")
+    };
     assert!(ft(45.0) > ft(at) + 5.0 && ft(-40.0) > ft(at) + 5.0);
 }
 
@@ -101,10 +135,22 @@ fn ft_is_smallest_in_moderate_flexion() {
 fn right_sternocleidomastoid_enters_from_about_30_degrees_of_rotation_and_forces_then_rise() {
     let m = model();
     let sols = sweep(&m, Angle::Gamma, 0.0, 98.0, 0.5);
-    let onset = sols.iter().find(|s| muscle(&m, s, "FSCMR") > 1e-6).map(|s| s.kin.pose.deg(Angle::Gamma)).expect("FSCMR enters");
-    assert!((25.0..=35.0).contains(&onset), "FSCMR enters at γ = {onset}");
+    let onset = sols
+        .iter()
+        .find(|s| muscle(&m, s, "FSCMR") > 1e-6)
+        .map(|s| s.kin.pose.deg(Angle::Gamma))
+        .expect("FSCMR enters");
+    assert!(
+        (25.0..=35.0).contains(&onset),
+        "FSCMR enters at γ = {onset}"
+    );
     // Forces then rise fast: FN from 25° to 45° rises far more than from 0° to 25°.
-    let fn_at = |g: f64| sols.iter().find(|s| (s.kin.pose.deg(Angle::Gamma) - g).abs() < 1e-6).map(|s| reaction(&m, s, "FN")).expect("pose");
+    let fn_at = |g: f64| {
+        sols.iter()
+            .find(|s| (s.kin.pose.deg(Angle::Gamma) - g).abs() < 1e-6)
+            .map(|s| reaction(&m, s, "FN"))
+            .expect("pose")
+    };
     assert!(fn_at(45.0) - fn_at(25.0) > 5.0 * (fn_at(25.0) - fn_at(0.0)).abs());
 }
 
@@ -118,7 +164,11 @@ fn below_35_degrees_of_rotation_the_trapezii_trade_force_with_a_nearly_constant_
         assert!(muscle(&m, b, "FTRR") > muscle(&m, a, "FTRR"), "FTRR rises");
         assert!(muscle(&m, b, "FTRL") < muscle(&m, a, "FTRL"), "FTRL falls");
         let sum = muscle(&m, b, "FTRL") + muscle(&m, b, "FTRR");
-        assert!((sum - sum0).abs() < 0.1 * sum0, "sum {sum} vs {sum0} at γ = {}", b.kin.pose.deg(Angle::Gamma));
+        assert!(
+            (sum - sum0).abs() < 0.1 * sum0,
+            "sum {sum} vs {sum0} at γ = {}",
+            b.kin.pose.deg(Angle::Gamma)
+        );
     }
 }
 
@@ -126,7 +176,11 @@ fn below_35_degrees_of_rotation_the_trapezii_trade_force_with_a_nearly_constant_
 fn rectus_capitis_is_never_needed_in_axial_rotation() {
     let m = model();
     for s in sweep(&m, Angle::Gamma, -98.0, 98.0, 0.5) {
-        assert!(muscle(&m, &s, "FRC").abs() < 1e-9, "FRC at γ = {}", s.kin.pose.deg(Angle::Gamma));
+        assert!(
+            muscle(&m, &s, "FRC").abs() < 1e-9,
+            "FRC at γ = {}",
+            s.kin.pose.deg(Angle::Gamma)
+        );
     }
 }
 
@@ -134,12 +188,18 @@ fn rectus_capitis_is_never_needed_in_axial_rotation() {
 fn rectus_capitis_is_needed_beyond_about_17_degrees_of_lateral_flexion() {
     let m = model();
     let sols = sweep(&m, Angle::Alpha, 0.0, 55.0, 0.25);
-    let onset = sols.iter().find(|s| muscle(&m, s, "FRC") > 1e-6).map(|s| s.kin.pose.deg(Angle::Alpha)).expect("FRC enters");
+    let onset = sols
+        .iter()
+        .find(|s| muscle(&m, s, "FRC") > 1e-6)
+        .map(|s| s.kin.pose.deg(Angle::Alpha))
+        .expect("FRC enters");
     // Paper §3: "more than 16°".
     assert!((14.0..=20.0).contains(&onset), "FRC enters at α = {onset}");
     // And it is symmetric: the same to the right.
-    let r = Solution::solve(&m, Pose::from_deg(0.0, -30.0, 0.0), Loads::default_for(&m)).expect("valid");
-    let l = Solution::solve(&m, Pose::from_deg(0.0, 30.0, 0.0), Loads::default_for(&m)).expect("valid");
+    let r = Solution::solve(&m, Pose::from_deg(0.0, -30.0, 0.0), Loads::default_for(&m))
+        .expect("valid");
+    let l =
+        Solution::solve(&m, Pose::from_deg(0.0, 30.0, 0.0), Loads::default_for(&m)).expect("valid");
     assert!((muscle(&m, &r, "FRC") - muscle(&m, &l, "FRC")).abs() < 1e-9);
     assert!((muscle(&m, &r, "FSCML") - muscle(&m, &l, "FSCMR")).abs() < 1e-9);
 }
@@ -148,15 +208,20 @@ fn rectus_capitis_is_needed_beyond_about_17_degrees_of_lateral_flexion() {
 fn lateral_flexion_forces_rise_rapidly() {
     let m = model();
     let f = |a: f64| {
-        let s = Solution::solve(&m, Pose::from_deg(0.0, a, 0.0), Loads::default_for(&m)).expect("valid");
-        (reaction(&m, &s, "FN"), reaction(&m, &s, "FK"), reaction(&m, &s, "FR"))
+        let s = Solution::solve(&m, Pose::from_deg(0.0, a, 0.0), Loads::default_for(&m))
+            .expect("valid");
+        (
+            reaction(&m, &s, "FN"),
+            reaction(&m, &s, "FK"),
+            reaction(&m, &s, "FR"),
+        )
     };
     let (n0, k0, r0) = f(0.0);
     let (n50, k50, r50) = f(50.0);
     assert!(n50 > 3.0 * n0 && k50 > 3.0 * k0 && r50 > 2.5 * r0);
 }
 
-/// The known deviations of docs/paper.md, pinned so that a change shows.
+/// The known deviations of docs/model.md, pinned so that a change shows.
 #[test]
 fn known_deviations_stay_as_documented() {
     let m = model();
@@ -165,7 +230,8 @@ fn known_deviations_stay_as_documented() {
     let at = argmin(&sols, Angle::Beta, |s| reaction(&m, s, "FN"));
     assert!((-72.0..=-66.0).contains(&at), "FN smallest at β = {at}");
     // Trapezius in extreme flexion ≈ 27–29 N, not 36 N (§4).
-    let s = Solution::solve(&m, Pose::from_deg(45.0, 0.0, 0.0), Loads::default_for(&m)).expect("valid");
+    let s =
+        Solution::solve(&m, Pose::from_deg(45.0, 0.0, 0.0), Loads::default_for(&m)).expect("valid");
     let t = muscle(&m, &s, "FTRL") + muscle(&m, &s, "FTRR");
     assert!((26.0..30.0).contains(&t), "trapezius at β = 45°: {t}");
 }

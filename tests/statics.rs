@@ -22,12 +22,22 @@ fn every_solved_body_is_in_equilibrium_at_random_poses_and_loads() {
                 continue;
             }
             let (f, mo) = s.residual(&m, si);
-            assert!(f.length() < FORCE_TOL_N, "step {si} force residual {f} at {pose:?} {loads:?}");
-            assert!(mo.length() < MOMENT_TOL_NMM, "step {si} moment residual {mo} at {pose:?} {loads:?}");
+            assert!(
+                f.length() < FORCE_TOL_N,
+                "step {si} force residual {f} at {pose:?} {loads:?}"
+            );
+            assert!(
+                mo.length() < MOMENT_TOL_NMM,
+                "step {si} moment residual {mo} at {pose:?} {loads:?}"
+            );
         }
         // Muscles only pull; nothing is NaN.
         for (i, v) in s.muscle_n.iter().enumerate() {
-            assert!(v.is_finite() && *v >= -1e-6, "muscle {} = {v}", m.muscles[i].name);
+            assert!(
+                v.is_finite() && *v >= -1e-6,
+                "muscle {} = {v}",
+                m.muscles[i].name
+            );
         }
         assert!(s.contact_n.iter().all(|v| v.is_finite()));
         if s.is_ok() {
@@ -51,14 +61,24 @@ fn equilibrium_recomputed_from_the_json_alone() {
             for force in body["forces"].as_array().expect("forces") {
                 let vec = |k: &str| {
                     let a = force[k].as_array().expect("array");
-                    DVec3::new(a[0].as_f64().expect("x"), a[1].as_f64().expect("y"), a[2].as_f64().expect("z"))
+                    DVec3::new(
+                        a[0].as_f64().expect("x"),
+                        a[1].as_f64().expect("y"),
+                        a[2].as_f64().expect("z"),
+                    )
                 };
                 let (fv, p) = (vec("vector_n"), vec("point_mm"));
                 f += fv;
                 mo += p.cross(fv);
-                assert!((fv.length() - force["magnitude_n"].as_f64().expect("magnitude")).abs() < 1e-9);
+                assert!(
+                    (fv.length() - force["magnitude_n"].as_f64().expect("magnitude")).abs() < 1e-9
+                );
             }
-            assert!(f.length() < FORCE_TOL_N && mo.length() < MOMENT_TOL_NMM, "{}: {f} {mo}", body["name"]);
+            assert!(
+                f.length() < FORCE_TOL_N && mo.length() < MOMENT_TOL_NMM,
+                "{}: {f} {mo}",
+                body["name"]
+            );
         }
     }
 }
@@ -66,7 +86,8 @@ fn equilibrium_recomputed_from_the_json_alone() {
 #[test]
 fn each_muscle_pulls_its_two_bodies_towards_each_other() {
     let m = model();
-    let s = Solution::solve(&m, Pose::from_deg(20.0, 30.0, 40.0), Loads::default_for(&m)).expect("valid");
+    let s = Solution::solve(&m, Pose::from_deg(20.0, 30.0, 40.0), Loads::default_for(&m))
+        .expect("valid");
     assert!(s.is_ok());
     for (mi, muscle) in m.muscles.iter().enumerate() {
         let mut found = Vec::new();
@@ -77,16 +98,30 @@ fn each_muscle_pulls_its_two_bodies_towards_each_other() {
                 }
             }
         }
-        let ends: Vec<usize> = muscle.points.iter().filter(|p| m.points[**p].body != 0).copied().collect();
+        let ends: Vec<usize> = muscle
+            .points
+            .iter()
+            .filter(|p| m.points[**p].body != 0)
+            .copied()
+            .collect();
         assert_eq!(found.len(), ends.len(), "{}", muscle.name);
         for (v, p) in &found {
             assert!((v.length() - s.muscle_n[mi]).abs() < 1e-9);
             // Pull: towards the other attachment.
-            let other = muscle.points.iter().map(|q| s.kin.points_mm[*q]).find(|q| q.distance(*p) > 1e-9).expect("other end");
+            let other = muscle
+                .points
+                .iter()
+                .map(|q| s.kin.points_mm[*q])
+                .find(|q| q.distance(*p) > 1e-9)
+                .expect("other end");
             assert!(v.dot(other - *p) >= -1e-9, "{} pushes", muscle.name);
         }
         if found.len() == 2 {
-            assert!((found[0].0 + found[1].0).length() < 1e-9, "{}: action ≠ −reaction", muscle.name);
+            assert!(
+                (found[0].0 + found[1].0).length() < 1e-9,
+                "{}: action ≠ −reaction",
+                muscle.name
+            );
         }
     }
 }
@@ -102,8 +137,17 @@ fn scaling_every_load_scales_every_force() {
         let a = Solution::solve(&m, pose, loads).expect("valid");
         let b = Solution::solve(&m, pose, loads.scaled(k)).expect("valid");
         assert_eq!(a.status, b.status);
-        let scale = a.muscle_n.iter().chain(&a.contact_n).fold(1.0f64, |x, v| x.max(v.abs()));
-        for (x, y) in a.muscle_n.iter().zip(&b.muscle_n).chain(a.contact_n.iter().zip(&b.contact_n)) {
+        let scale = a
+            .muscle_n
+            .iter()
+            .chain(&a.contact_n)
+            .fold(1.0f64, |x, v| x.max(v.abs()));
+        for (x, y) in a
+            .muscle_n
+            .iter()
+            .zip(&b.muscle_n)
+            .chain(a.contact_n.iter().zip(&b.contact_n))
+        {
             assert!((x * k - y).abs() < 1e-9 * scale * k, "{x}·{k} ≠ {y}");
         }
         for (x, y) in a.steps.iter().zip(&b.steps) {
@@ -124,7 +168,10 @@ fn a_pose_without_tension_only_equilibrium_is_reported_not_nan() {
     let m = model();
     // Pulled upwards (−1 G) in full axial rotation: the lower neck has no
     // tension-only balance.
-    let loads = Loads { acceleration_g: DVec3::new(0.0, 0.0, -1.0), ..Loads::default_for(&m) };
+    let loads = Loads {
+        acceleration_g: DVec3::new(0.0, 0.0, -1.0),
+        ..Loads::default_for(&m)
+    };
     let s = Solution::solve(&m, Pose::from_deg(0.0, 0.0, 98.0), loads).expect("valid input");
     assert_eq!(s.status, Status::Infeasible { step: 2 });
     assert!(s.steps[0].is_some() && s.steps[1].is_some() && s.steps[2].is_none());
@@ -134,7 +181,13 @@ fn a_pose_without_tension_only_equilibrium_is_reported_not_nan() {
     assert_eq!(json["status"], "infeasible");
     assert_eq!(json["steps"][2]["status"], "infeasible");
     assert!(json["steps"][2]["chosen"].is_null());
-    let fr = json["forces"].as_array().expect("forces").iter().find(|f| f["name"] == "FR").expect("FR").clone();
+    let fr = json["forces"]
+        .as_array()
+        .expect("forces")
+        .iter()
+        .find(|f| f["name"] == "FR")
+        .expect("FR")
+        .clone();
     assert!(fr["value_n"].is_null());
     // The text report says so plainly.
     assert!(report::to_text(&m, &s).contains("INFEASIBLE"));
@@ -149,11 +202,18 @@ fn a_pose_without_tension_only_equilibrium_is_reported_not_nan() {
 #[test]
 fn zero_load_gives_zero_forces() {
     let m = model();
-    let loads = Loads { head_weight_n: 0.0, ..Loads::default_for(&m) };
+    let loads = Loads {
+        head_weight_n: 0.0,
+        ..Loads::default_for(&m)
+    };
     let s = Solution::solve(&m, Pose::from_deg(10.0, 10.0, 10.0), loads).expect("valid");
     assert!(s.is_ok());
     assert!(s.muscle_n.iter().all(|v| *v == 0.0));
-    assert!(s.steps.iter().flatten().all(|r| r.reaction_n.length() == 0.0));
+    assert!(s
+        .steps
+        .iter()
+        .flatten()
+        .all(|r| r.reaction_n.length() == 0.0));
 }
 
 #[test]
@@ -161,12 +221,54 @@ fn bad_loads_are_errors_with_a_message() {
     let m = model();
     let base = Loads::default_for(&m);
     let cases = [
-        (Loads { head_weight_n: -1.0, ..base }, "head weight"),
-        (Loads { head_weight_n: f64::NAN, ..base }, "not a finite"),
-        (Loads { acceleration_g: DVec3::new(0.0, 0.0, 21.0), ..base }, "20 G"),
-        (Loads { acceleration_g: DVec3::new(f64::INFINITY, 0.0, 1.0), ..base }, "not a finite"),
-        (Loads { helmet: Some(neckload::core::Helmet { mass_kg: -2.0, com_head_mm: DVec3::ZERO }), ..base }, "helmet mass"),
-        (Loads { helmet: Some(neckload::core::Helmet { mass_kg: 1.0, com_head_mm: DVec3::new(f64::NAN, 0.0, 0.0) }), ..base }, "helmet centre"),
+        (
+            Loads {
+                head_weight_n: -1.0,
+                ..base
+            },
+            "head weight",
+        ),
+        (
+            Loads {
+                head_weight_n: f64::NAN,
+                ..base
+            },
+            "not a finite",
+        ),
+        (
+            Loads {
+                acceleration_g: DVec3::new(0.0, 0.0, 21.0),
+                ..base
+            },
+            "20 G",
+        ),
+        (
+            Loads {
+                acceleration_g: DVec3::new(f64::INFINITY, 0.0, 1.0),
+                ..base
+            },
+            "not a finite",
+        ),
+        (
+            Loads {
+                helmet: Some(neckload::core::Helmet {
+                    mass_kg: -2.0,
+                    com_head_mm: DVec3::ZERO,
+                }),
+                ..base
+            },
+            "helmet mass",
+        ),
+        (
+            Loads {
+                helmet: Some(neckload::core::Helmet {
+                    mass_kg: 1.0,
+                    com_head_mm: DVec3::new(f64::NAN, 0.0, 0.0),
+                }),
+                ..base
+            },
+            "helmet centre",
+        ),
     ];
     for (l, words) in cases {
         let e = Solution::solve(&m, Pose::NEUTRAL, l).expect_err("rejected");
@@ -179,13 +281,37 @@ fn a_helmet_forward_of_tc_raises_the_dorsal_muscle_forces() {
     let m = model();
     let base = Loads::default_for(&m);
     let plain = Solution::solve(&m, Pose::NEUTRAL, base).expect("valid");
-    let helmet = Loads { helmet: Some(neckload::core::Helmet { mass_kg: 1.5, com_head_mm: DVec3::new(90.0, 0.0, 200.0) }), ..base };
+    let helmet = Loads {
+        helmet: Some(neckload::core::Helmet {
+            mass_kg: 1.5,
+            com_head_mm: DVec3::new(90.0, 0.0, 200.0),
+        }),
+        ..base
+    };
     let with = Solution::solve(&m, Pose::NEUTRAL, helmet).expect("valid");
-    let trap = |s: &Solution| s.muscle_by_name(&m, "FTRL").unwrap_or(0.0) + s.muscle_by_name(&m, "FTRR").unwrap_or(0.0);
-    assert!(trap(&with) > trap(&plain) * 1.2, "{} vs {}", trap(&with), trap(&plain));
+    let trap = |s: &Solution| {
+        s.muscle_by_name(&m, "FTRL").unwrap_or(0.0) + s.muscle_by_name(&m, "FTRR").unwrap_or(0.0)
+    };
+    assert!(
+        trap(&with) > trap(&plain) * 1.2,
+        "{} vs {}",
+        trap(&with),
+        trap(&plain)
+    );
     // Gz = 9 multiplies everything by 9 (homogeneity).
-    let g9 = Solution::solve(&m, Pose::NEUTRAL, Loads { acceleration_g: DVec3::new(0.0, 0.0, 9.0), ..base }).expect("valid");
+    let g9 = Solution::solve(
+        &m,
+        Pose::NEUTRAL,
+        Loads {
+            acceleration_g: DVec3::new(0.0, 0.0, 9.0),
+            ..base
+        },
+    )
+    .expect("valid");
     assert!((trap(&g9) - 9.0 * trap(&plain)).abs() < 1e-9);
     // Contacts are chosen from the free-sign set.
-    assert!(matches!(plain.steps[1].map(|s| s.chosen[0]), Some(Unknown::Contact(0))));
+    assert!(matches!(
+        plain.steps[1].map(|s| s.chosen[0]),
+        Some(Unknown::Contact(0))
+    ));
 }

@@ -8,6 +8,11 @@ use super::model::AngleRange;
 /// two segments' values may differ there (the laws are continuous).
 const CONTINUITY_TOL: f64 = 1e-9;
 
+/// The largest joint angle a coupling may reach, degrees.
+pub const MAX_ABS_DEG: f64 = 360.0;
+/// The largest length a coupling may reach, mm.
+pub const MAX_ABS_MM: f64 = 10_000.0;
+
 /// The unit of a coupled coordinate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CouplingUnit {
@@ -66,32 +71,62 @@ impl Coupling {
         };
         for (i, w) in self.segments.windows(2).enumerate() {
             if (w[0].to - w[1].from).abs() > CONTINUITY_TOL {
-                return Err((Some(i + 1), format!(
-                    "segments must be contiguous: one ends at {} and the next starts at {}",
-                    w[0].to, w[1].from
-                )));
+                return Err((
+                    Some(i + 1),
+                    format!(
+                        "segments must be contiguous: one ends at {} and the next starts at {}",
+                        w[0].to, w[1].from
+                    ),
+                ));
             }
             let (a, b) = (w[0].eval(w[0].to), w[1].eval(w[1].from));
             if (a - b).abs() > CONTINUITY_TOL * (1.0 + a.abs()) {
-                return Err((Some(i + 1), format!(
-                    "the law jumps at {} = {}: {} on the left, {} on the right",
-                    self.driver.name(),
-                    w[0].to,
-                    a,
-                    b
-                )));
+                return Err((
+                    Some(i + 1),
+                    format!(
+                        "the law jumps at {} = {}: {} on the left, {} on the right",
+                        self.driver.name(),
+                        w[0].to,
+                        a,
+                        b
+                    ),
+                ));
+            }
+        }
+        let limit = match self.unit {
+            CouplingUnit::Degrees => MAX_ABS_DEG,
+            CouplingUnit::Millimetres => MAX_ABS_MM,
+        };
+        for (i, s) in self.segments.iter().enumerate() {
+            for v in [s.eval(s.from), s.eval(s.to)] {
+                if !v.is_finite() || v.abs() > limit {
+                    return Err((
+                        Some(i),
+                        format!(
+                            "reaches {v} {} between {} = {} and {}: keep |value| ≤ {limit} {}",
+                            self.unit.name(),
+                            self.driver.name(),
+                            s.from,
+                            s.to,
+                            self.unit.name()
+                        ),
+                    ));
+                }
             }
         }
         if first.from > range.min_deg + CONTINUITY_TOL || last.to < range.max_deg - CONTINUITY_TOL {
-            return Err((None, format!(
-                "covers {} = {} … {} but the range of {} is {} … {}",
-                self.driver.name(),
-                first.from,
-                last.to,
-                self.driver.name(),
-                range.min_deg,
-                range.max_deg
-            )));
+            return Err((
+                None,
+                format!(
+                    "covers {} = {} … {} but the range of {} is {} … {}",
+                    self.driver.name(),
+                    first.from,
+                    last.to,
+                    self.driver.name(),
+                    range.min_deg,
+                    range.max_deg
+                ),
+            ));
         }
         Ok(())
     }
@@ -179,12 +214,12 @@ mod tests {
         assert!(lambda().check(r).is_ok());
         let mut c = lambda();
         c.segments[2].from = 9.0;
-        assert!(c.check(r).unwrap_err().1.contains("contiguous"));
+        assert!(c.check(r).expect_err("rejected").1.contains("contiguous"));
         let mut c = lambda();
         c.segments[2].value = 9.0;
-        assert!(c.check(r).unwrap_err().1.contains("jumps"));
+        assert!(c.check(r).expect_err("rejected").1.contains("jumps"));
         let mut c = lambda();
         c.segments[2].to = 40.0;
-        assert!(c.check(r).unwrap_err().1.contains("covers"));
+        assert!(c.check(r).expect_err("rejected").1.contains("covers"));
     }
 }

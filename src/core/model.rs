@@ -711,12 +711,12 @@ impl Builder<'_> {
                 segments,
                 source: c.source.clone(),
             };
-            coupling
-                .check(ranges[driver.index()])
-                .map_err(|(seg, m)| {
-                    let at = seg.and_then(|i| c.segments.get(i)).map_or(span.clone(), |s| s.span());
-                    self.err(&at, format!("{ctx}: {m}"))
-                })?;
+            coupling.check(ranges[driver.index()]).map_err(|(seg, m)| {
+                let at = seg
+                    .and_then(|i| c.segments.get(i))
+                    .map_or(span.clone(), |s| s.span());
+                self.err(&at, format!("{ctx}: {m}"))
+            })?;
             couplings.push(coupling);
             coupling_spans.push(span);
         }
@@ -763,32 +763,33 @@ impl Builder<'_> {
                                 }
                             }
                         };
-                        let raw_axis =
-                            match (&r.direction, &r.toward, &r.bisector) {
-                                (Some(d), None, None) => dir(&RawDir::Vector(*d))?,
-                                (None, Some(t), None) => dir(&RawDir::Point(t.clone()))?,
-                                (None, None, Some([a, b2])) => {
-                                    let a = unit_or(dir(a)?, || {
-                                        self.err(
-                                            &span,
-                                            format!("{ctx}: bisector direction has zero length"),
-                                        )
-                                    })?;
-                                    let b2 = unit_or(dir(b2)?, || {
-                                        self.err(
-                                            &span,
-                                            format!("{ctx}: bisector direction has zero length"),
-                                        )
-                                    })?;
-                                    a + b2
-                                }
-                                _ => return Err(self.err(
+                        let raw_axis = match (&r.direction, &r.toward, &r.bisector) {
+                            (Some(d), None, None) => dir(&RawDir::Vector(*d))?,
+                            (None, Some(t), None) => dir(&RawDir::Point(t.clone()))?,
+                            (None, None, Some([a, b2])) => {
+                                let a = unit_or(dir(a)?, || {
+                                    self.err(
+                                        &span,
+                                        format!("{ctx}: bisector direction has zero length"),
+                                    )
+                                })?;
+                                let b2 = unit_or(dir(b2)?, || {
+                                    self.err(
+                                        &span,
+                                        format!("{ctx}: bisector direction has zero length"),
+                                    )
+                                })?;
+                                a + b2
+                            }
+                            _ => {
+                                return Err(self.err(
                                     &span,
                                     format!(
                                         "{ctx}: give exactly one of direction, toward or bisector"
                                     ),
-                                )),
-                            };
+                                ))
+                            }
+                        };
                         let axis = unit_or(raw_axis, || {
                             self.err(&span, format!("{ctx}: the rotation axis has zero length"))
                         })?;
@@ -805,6 +806,11 @@ impl Builder<'_> {
                             ));
                         }
                         self.finite(&span, &format!("{ctx}: reference_mm"), &[t.reference_mm])?;
+                        if t.reference_mm.abs() > super::coupling::MAX_ABS_MM {
+                            return Err(
+                                self.err(&span, format!("{ctx}: reference_mm is more than 10 m"))
+                            );
+                        }
                         let from = points[point(&span, &t.from, &ctx)?].neutral_mm;
                         let toward = points[point(&span, &t.toward, &ctx)?].neutral_mm;
                         let direction = unit_or(toward - from, || {

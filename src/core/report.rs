@@ -205,8 +205,8 @@ pub fn to_json<'m>(model: &'m Model, sol: &Solution) -> SolutionJson<'m> {
                     .map(|f| ForceJson {
                         name: f.name,
                         kind: f.kind,
-                        vector_n: f.vector_n.to_array(),
-                        point_mm: f.point_mm.to_array(),
+                        vector_n: no_negative_zero(f.vector_n.to_array()),
+                        point_mm: no_negative_zero(f.point_mm.to_array()),
                         magnitude_n: f.vector_n.length(),
                         value_n: f.value_n,
                     })
@@ -222,9 +222,9 @@ pub fn to_json<'m>(model: &'m Model, sol: &Solution) -> SolutionJson<'m> {
         status: if sol.is_ok() { "ok" } else { "infeasible" },
         message: status_message(model, sol),
         pose: PoseJson {
-            beta_deg: pose.deg(Angle::Beta),
-            alpha_deg: pose.deg(Angle::Alpha),
-            gamma_deg: pose.deg(Angle::Gamma),
+            beta_deg: round_deg(pose.deg(Angle::Beta)),
+            alpha_deg: round_deg(pose.deg(Angle::Alpha)),
+            gamma_deg: round_deg(pose.deg(Angle::Gamma)),
         },
         loads: LoadsJson {
             head_weight_n: sol.loads.head_weight_n,
@@ -260,6 +260,22 @@ pub fn to_json<'m>(model: &'m Model, sol: &Solution) -> SolutionJson<'m> {
             .map(|(p, x)| (p.name.as_str(), x.to_array()))
             .collect(),
     }
+}
+
+/// An angle in degrees rounded to 1e-9° (removes the noise of the
+/// degrees → radians → degrees round trip: 30, not 29.999999999999996).
+pub fn round_deg(v: f64) -> f64 {
+    let r = (v * 1e9).round() / 1e9;
+    if r == 0.0 {
+        0.0
+    } else {
+        r
+    }
+}
+
+/// −0.0 → 0.0 (a zero muscle along a negative direction), so the JSON reads plainly.
+fn no_negative_zero(v: [f64; 3]) -> [f64; 3] {
+    v.map(|x| x + 0.0)
 }
 
 /// Rounds values that print as −0.0 to 0.0.
@@ -396,9 +412,9 @@ pub fn csv_header(model: &Model) -> String {
 pub fn csv_row(model: &Model, sol: &Solution) -> String {
     let p = sol.kin.pose;
     let mut cells: Vec<String> = vec![
-        fmt_num(p.deg(Angle::Beta)),
-        fmt_num(p.deg(Angle::Alpha)),
-        fmt_num(p.deg(Angle::Gamma)),
+        fmt_num(round_deg(p.deg(Angle::Beta))),
+        fmt_num(round_deg(p.deg(Angle::Alpha))),
+        fmt_num(round_deg(p.deg(Angle::Gamma))),
         if sol.is_ok() {
             "ok".into()
         } else {

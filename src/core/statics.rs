@@ -279,7 +279,9 @@ impl Solution {
             let mat = DMat3::from_cols(moms[a], moms[b], moms[c]);
             let det = mat.determinant();
             let col_scale = moms[a].length() * moms[b].length() * moms[c].length();
-            if !(det.abs() > SINGULAR_REL * col_scale) {
+            // NaN-safe: a NaN determinant is skipped too.
+            let regular = det.abs() > SINGULAR_REL * col_scale;
+            if !regular {
                 continue;
             }
             let rhs = -mg;

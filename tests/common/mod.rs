@@ -53,7 +53,11 @@ impl Rng {
         let acc = glam::DVec3::new(self.range(-3.0, 3.0), self.range(-3.0, 3.0), gz);
         let helmet = (self.below(2) == 0).then(|| Helmet {
             mass_kg: self.range(0.0, 2.5),
-            com_head_mm: glam::DVec3::new(self.range(40.0, 120.0), self.range(-20.0, 20.0), self.range(150.0, 230.0)),
+            com_head_mm: glam::DVec3::new(
+                self.range(40.0, 120.0),
+                self.range(-20.0, 20.0),
+                self.range(150.0, 230.0),
+            ),
         });
         Loads {
             head_weight_n: self.range(30.0, 60.0),

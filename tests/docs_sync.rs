@@ -1,0 +1,56 @@
+//! The documents say what the code does: the Table 1 comparison in
+//! docs/model.md is the one `neckload table1` prints now.
+
+use neckload::core::{table1, Model};
+
+fn read(rel: &str) -> String {
+    std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(rel))
+        .expect("document exists")
+}
+
+#[test]
+fn model_md_holds_the_current_table1() {
+    let m = Model::builtin().expect("model");
+    let rows = table1::compare(&m).expect("valid");
+    let table = table1::format_markdown(&rows);
+    let doc = read("docs/model.md");
+    assert!(
+        doc.contains(table.trim()),
+        "docs/model.md is out of date; paste the output of `neckload table1`:\n{table}"
+    );
+}
+
+#[test]
+fn json_md_names_every_top_level_field() {
+    let m = Model::builtin().expect("model");
+    let s = neckload::core::Solution::solve(
+        &m,
+        neckload::core::Pose::NEUTRAL,
+        neckload::core::Loads::default_for(&m),
+    )
+    .expect("solves");
+    let v = serde_json::to_value(neckload::core::report::to_json(&m, &s)).expect("json");
+    let doc = read("docs/json.md");
+    for k in v.as_object().expect("object").keys() {
+        assert!(
+            doc.contains(&format!("`{k}`")),
+            "docs/json.md does not document `{k}`"
+        );
+    }
+    for k in v["bodies"][0]["forces"][0]
+        .as_object()
+        .expect("force")
+        .keys()
+    {
+        assert!(
+            doc.contains(&format!("`{k}`")),
+            "docs/json.md does not document force field `{k}`"
+        );
+    }
+    for k in v["steps"][0].as_object().expect("step").keys() {
+        assert!(
+            doc.contains(&format!("`{k}`")),
+            "docs/json.md does not document step field `{k}`"
+        );
+    }
+}
