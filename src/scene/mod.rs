@@ -1,0 +1,349 @@
+//! The scene: what the 3D view shows for one solution, as plain data — bone
+//! instances with their placements, muscle tubes, force arrows, markers —
+//! and the orbit camera. No GPU here; the renderer draws a [`Scene`].
+
+pub mod anatomy;
+pub mod mesher;
+pub mod sdf;
+
+use glam::{DVec3, Mat3, Mat4, Quat, Vec2, Vec3};
+
+use crate::core::model::{Model, Unknown};
+use crate::core::Solution;
+use anatomy::Bone;
+
+/// Linear RGBA.
+pub type Rgba = [f32; 4];
+
+/// Bone colour (ivory), linear RGB.
+pub const BONE_RGBA: Rgba = [0.78, 0.72, 0.58, 1.0];
+/// An inactive muscle.
+pub const INACTIVE_RGBA: Rgba = [0.28, 0.29, 0.31, 1.0];
+/// Colours of the joint reactions and FT.
+pub const FN_RGBA: Rgba = [0.10, 0.35, 1.0, 1.0];
+pub const FK_RGBA: Rgba = [0.0, 0.75, 0.85, 1.0];
+pub const FR_RGBA: Rgba = [0.60, 0.20, 0.95, 1.0];
+pub const FT_RGBA: Rgba = [0.10, 0.80, 0.20, 1.0];
+/// Fixed thorax attachment points.
+pub const ANCHOR_RGBA: Rgba = [0.95, 0.95, 0.95, 1.0];
+
+/// Arrow length per newton, mm/N.
+pub const ARROW_MM_PER_N: f32 = 0.45;
+/// Longest arrow drawn, mm (longer forces are capped; the bars give values).
+pub const ARROW_MAX_MM: f32 = 170.0;
+
+/// One placed copy of a mesh.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshInstance {
+    /// Index into the bone list (see [`anatomy::build_bones`]).
+    pub mesh: usize,
+    pub world_from_mesh: Mat4,
+    pub color: Rgba,
+}
+
+/// A cylinder between two points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tube {
+    pub a_mm: Vec3,
+    pub b_mm: Vec3,
+    pub radius_mm: f32,
+    pub color: Rgba,
+}
+
+/// An arrow from tail to tip.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Arrow {
+    pub tail_mm: Vec3,
+    pub tip_mm: Vec3,
+    pub radius_mm: f32,
+    pub color: Rgba,
+}
+
+/// A small sphere.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Marker {
+    pub centre_mm: Vec3,
+    pub radius_mm: f32,
+    pub color: Rgba,
+}
+
+/// What is drawn in one frame.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Scene {
+    pub bones: Vec<MeshInstance>,
+    /// Translucent surfaces (wrap surfaces), drawn after the opaque ones.
+    pub translucent: Vec<MeshInstance>,
+    pub tubes: Vec<Tube>,
+    /// Drawn on top of everything, so forces inside bones stay visible.
+    pub arrows: Vec<Arrow>,
+    pub markers: Vec<Marker>,
+    /// Markers drawn on top (joint centres).
+    pub overlay_markers: Vec<Marker>,
+}
+
+/// Something under the mouse.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Pick {
+    Bone(usize),
+    Muscle(usize),
+}
+
+/// Options of the scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SceneStyle {
+    pub show_forces: bool,
+    pub show_muscles: bool,
+    pub highlight: Option<Pick>,
+}
+
+impl Default for SceneStyle {
+    fn default() -> Self {
+        SceneStyle {
+            show_forces: true,
+            show_muscles: true,
+            highlight: None,
+        }
+    }
+}
+
+/// A muscle's tube radius for a force.
+pub fn muscle_radius_mm(force_n: f64) -> f32 {
+    if force_n <= 1e-6 {
+        1.0
+    } else {
+        (1.6 + 1.1 * (force_n as f32 / 10.0).sqrt()).min(6.5)
+    }
+}
+
+/// A muscle's colour for a force, relative to the head weight: orange for
+/// small, red for large, grey for inactive.
+pub fn muscle_rgba(force_n: f64, head_weight_n: f64) -> Rgba {
+    if force_n <= 1e-6 {
+        return INACTIVE_RGBA;
+    }
+    let t = (force_n / head_weight_n.max(1.0)).clamp(0.0, 2.0) as f32 / 2.0;
+    let lerp = |a: f32, b: f32| a + (b - a) * t;
+    [lerp(1.0, 0.75), lerp(0.55, 0.02), lerp(0.10, 0.02), 1.0]
+}
+
+fn brighten(c: Rgba) -> Rgba {
+    [c[0] * 0.5 + 0.5, c[1] * 0.5 + 0.5, c[2] * 0.5 + 0.45, c[3]]
+}
+
+fn mat4(a: &glam::DAffine3) -> Mat4 {
+    Mat4::from(a.as_affine3a())
+}
+
+/// Whether muscle `i`'s step was solved.
+pub fn muscle_solved(model: &Model, sol: &Solution, i: usize) -> bool {
+    model
+        .steps
+        .iter()
+        .position(|s| s.unknowns.contains(&Unknown::Muscle(i)))
+        .is_some_and(|si| sol.steps[si].is_some())
+}
+
+/// Builds the scene of a solution.
+pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneStyle) -> Scene {
+    let mut scene = Scene::default();
+    for (i, b) in bones.iter().enumerate() {
+        let color = if style.highlight == Some(Pick::Bone(i)) { brighten(BONE_RGBA) } else { BONE_RGBA };
+        scene.bones.push(MeshInstance {
+            mesh: i,
+            world_from_mesh: mat4(&sol.kin.world_from_body[b.body]),
+            color,
+        });
+    }
+    let w = sol.loads.head_weight_n;
+    if style.show_muscles {
+        for (i, m) in model.muscles.iter().enumerate() {
+            let f = if muscle_solved(model, sol, i) { sol.muscle_n[i] } else { 0.0 };
+            let mut color = muscle_rgba(f, w);
+            if style.highlight == Some(Pick::Muscle(i)) {
+                color = brighten(color);
+            }
+            scene.tubes.push(Tube {
+                a_mm: sol.kin.points_mm[m.points[0]].as_vec3(),
+                b_mm: sol.kin.points_mm[m.points[1]].as_vec3(),
+                radius_mm: muscle_radius_mm(f),
+                color,
+            });
+        }
+    }
+    // Fixed thorax attachment points.
+    for (i, p) in model.points.iter().enumerate() {
+        if p.body == 0 && model.muscles.iter().any(|m| m.points.contains(&i)) {
+            scene.markers.push(Marker { centre_mm: sol.kin.points_mm[i].as_vec3(), radius_mm: 2.6, color: ANCHOR_RGBA });
+        }
+    }
+    if style.show_forces {
+        let colors = [FN_RGBA, FK_RGBA, FR_RGBA];
+        for (si, step) in model.steps.iter().enumerate() {
+            if let Some(r) = sol.steps[si] {
+                let at = sol.kin.points_mm[step.reaction.point];
+                let c = colors.get(si).copied().unwrap_or(FR_RGBA);
+                push_arrow(&mut scene, at, r.reaction_n, c);
+                scene.overlay_markers.push(Marker { centre_mm: at.as_vec3(), radius_mm: 2.4, color: c });
+            }
+        }
+        for (ci, c) in model.contacts.iter().enumerate() {
+            let solved = model
+                .steps
+                .iter()
+                .position(|s| s.unknowns.contains(&Unknown::Contact(ci)))
+                .is_some_and(|si| sol.steps[si].is_some());
+            if solved {
+                let along = sol.kin.points_mm[c.along[1]] - sol.kin.points_mm[c.along[0]];
+                let axis = sol.kin.world_from_body[c.axis_body].transform_vector3(c.axis);
+                let dir = along.cross(axis).try_normalize().unwrap_or(DVec3::ZERO);
+                push_arrow(&mut scene, sol.kin.points_mm[c.point], dir * sol.contact_n[ci], FT_RGBA);
+            }
+        }
+    }
+    scene
+}
+
+/// An arrow whose tip is at the point of application: the force pushes on
+/// that point (as in the paper's Fig. 6, from the caudal on the cranial
+/// structure).
+fn push_arrow(scene: &mut Scene, at: DVec3, force_n: DVec3, color: Rgba) {
+    let f = force_n.as_vec3();
+    let len = (f.length() * ARROW_MM_PER_N).min(ARROW_MAX_MM);
+    let Some(dir) = f.try_normalize() else {
+        return;
+    };
+    if len < 1.0 {
+        return;
+    }
+    let tip = at.as_vec3();
+    scene.arrows.push(Arrow { tail_mm: tip - dir * len, tip_mm: tip, radius_mm: 2.2, color });
+}
+
+/// The placement of a unit cylinder (z from 0 to 1, radius 1) as the tube
+/// from `a` to `b` with radius `r`.
+pub fn tube_matrix(a: Vec3, b: Vec3, r: f32) -> Mat4 {
+    let d = b - a;
+    let len = d.length();
+    let rot = match d.try_normalize() {
+        Some(dir) => Quat::from_rotation_arc(Vec3::Z, dir),
+        None => Quat::IDENTITY,
+    };
+    Mat4::from_scale_rotation_translation(Vec3::new(r, r, len.max(1e-3)), rot, a)
+}
+
+/// The standard views.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum View {
+    /// Oblique from the front left, the default.
+    Oblique,
+    /// From the right side, ventral to the right (the paper's Fig. 1).
+    Lateral,
+    /// From the front.
+    Frontal,
+    /// From behind.
+    Dorsal,
+}
+
+impl View {
+    pub const ALL: [View; 4] = [View::Oblique, View::Lateral, View::Frontal, View::Dorsal];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            View::Oblique => "oblique",
+            View::Lateral => "lateral",
+            View::Frontal => "frontal",
+            View::Dorsal => "dorsal",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<View> {
+        View::ALL.into_iter().find(|v| v.name() == s)
+    }
+}
+
+/// An orbit camera around a target point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Camera {
+    pub target_mm: Vec3,
+    /// Azimuth of the eye about +z from +x.
+    pub yaw_rad: f32,
+    /// Elevation of the eye above the x–y plane.
+    pub pitch_rad: f32,
+    pub distance_mm: f32,
+    pub fov_y_rad: f32,
+}
+
+impl Camera {
+    /// The camera of a standard view.
+    pub fn preset(view: View) -> Camera {
+        let (yaw_deg, pitch_deg): (f32, f32) = match view {
+            View::Oblique => (-55.0, 14.0),
+            View::Lateral => (-90.0, 0.0),
+            View::Frontal => (0.0, 4.0),
+            View::Dorsal => (180.0, 4.0),
+        };
+        Camera {
+            target_mm: Vec3::new(25.0, 0.0, 105.0),
+            yaw_rad: yaw_deg.to_radians(),
+            pitch_rad: pitch_deg.to_radians(),
+            distance_mm: 820.0,
+            fov_y_rad: 30f32.to_radians(),
+        }
+    }
+
+    /// Eye position.
+    pub fn eye_mm(&self) -> Vec3 {
+        let (sy, cy) = self.yaw_rad.sin_cos();
+        let (sp, cp) = self.pitch_rad.sin_cos();
+        self.target_mm + Vec3::new(cp * cy, cp * sy, sp) * self.distance_mm
+    }
+
+    pub fn view_from_world(&self) -> Mat4 {
+        glam::camera::rh::view::look_at_mat4(self.eye_mm(), self.target_mm, Vec3::Z)
+    }
+
+    /// Projection × view, depth 0…1 (wgpu).
+    pub fn clip_from_world(&self, aspect: f32) -> Mat4 {
+        let near = (self.distance_mm * 0.1).max(1.0);
+        let far = self.distance_mm * 4.0 + 1000.0;
+        glam::camera::rh::proj::directx::perspective(self.fov_y_rad, aspect.max(0.05), near, far) * self.view_from_world()
+    }
+
+    /// Drags the orbit: `delta` in pixels of a view `height_px` tall.
+    pub fn orbit(&mut self, delta: Vec2, height_px: f32) {
+        let k = std::f32::consts::PI / height_px.max(1.0);
+        self.yaw_rad -= delta.x * k;
+        self.pitch_rad = (self.pitch_rad + delta.y * k).clamp(-1.45, 1.45);
+    }
+
+    /// Moves the target in the view plane by `delta` pixels.
+    pub fn pan(&mut self, delta: Vec2, height_px: f32) {
+        let view = self.view_from_world();
+        let right = Vec3::new(view.x_axis.x, view.y_axis.x, view.z_axis.x);
+        let up = Vec3::new(view.x_axis.y, view.y_axis.y, view.z_axis.y);
+        let mm_per_px = 2.0 * self.distance_mm * (self.fov_y_rad * 0.5).tan() / height_px.max(1.0);
+        self.target_mm += (-right * delta.x + up * delta.y) * mm_per_px;
+    }
+
+    /// Zooms by a factor (> 1 moves closer).
+    pub fn zoom(&mut self, factor: f32) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance_mm = (self.distance_mm / factor).clamp(150.0, 3000.0);
+        }
+    }
+
+    /// The ray through a point of the view given in normalised device
+    /// coordinates (x right, y up, −1…1): origin and unit direction.
+    pub fn ray(&self, ndc: Vec2, aspect: f32) -> (Vec3, Vec3) {
+        let inv = self.clip_from_world(aspect).inverse();
+        let near = inv.project_point3(Vec3::new(ndc.x, ndc.y, 0.0));
+        let far = inv.project_point3(Vec3::new(ndc.x, ndc.y, 1.0));
+        let dir = (far - near).try_normalize().unwrap_or(Vec3::NEG_Z);
+        (near, dir)
+    }
+}
+
+/// The rotation part of a mesh placement.
+pub fn rotation_of(m: &Mat4) -> Mat3 {
+    Mat3::from_mat4(*m)
+}
