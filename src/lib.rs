@@ -6,4 +6,6 @@
 pub mod bench;
 pub mod cli;
 pub mod core;
+#[cfg(feature = "app")]
+pub mod render;
 pub mod scene;
