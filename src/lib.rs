@@ -9,3 +9,7 @@ pub mod core;
 #[cfg(feature = "app")]
 pub mod render;
 pub mod scene;
+#[cfg(feature = "app")]
+pub mod app;
+#[cfg(all(feature = "app", target_arch = "wasm32"))]
+pub mod web;

@@ -1,9 +1,47 @@
-//! The `neckload` binary: the command line (and, with the `app` feature, the
-//! interactive application).
+//! The `neckload` binary. With no arguments it opens the interactive
+//! window (feature `app`); with a command (`solve`, `sweep`, `table1`,
+//! `render`, `bench`) it runs the command line. On the web (wasm32) the page
+//! starts the app through `neckload::web`.
 
+#[cfg(not(target_arch = "wasm32"))]
 fn main() {
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    #[cfg(feature = "app")]
+    if args.len() == 1 {
+        std::process::exit(run_window());
+    }
     let mut out = std::io::stdout().lock();
     let mut err = std::io::stderr().lock();
-    let code = neckload::cli::run(std::env::args_os(), &mut out, &mut err);
+    let code = neckload::cli::run(args, &mut out, &mut err);
     std::process::exit(code);
+}
+
+#[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+fn run_window() -> i32 {
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("neckload — forces in the human neck")
+            .with_inner_size([1280.0, 760.0])
+            .with_min_inner_size([900.0, 560.0]),
+        renderer: eframe::Renderer::Wgpu,
+        ..Default::default()
+    };
+    let result = eframe::run_native(
+        "neckload",
+        options,
+        Box::new(|cc| Ok(Box::new(neckload::app::NeckloadApp::new(cc)?) as Box<dyn eframe::App>)),
+    );
+    match result {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("neckload: cannot open the window: {e}\n  (the command line works without one: `neckload --help`)");
+            1
+        }
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    neckload::web::start();
 }

@@ -185,8 +185,8 @@ pub fn build_bones(model: &Model) -> Vec<Bone> {
     {
         let (b, po, sl, sr, tc, a, pb) = (p("B"), p("PO"), p("SL"), p("SR"), p("TC"), p("A"), p("PB"));
         let mut sh = Shape::default();
-        let cranium = Vec3::new(po.x + 88.0, 0.0, tc.z + 58.0);
-        sh.add(Prim::ellipsoid(cranium, Vec3::new(94.0, 72.0, 80.0)), 0.0);
+        let cranium = Vec3::new(po.x + 88.0, 0.0, tc.z + 53.0);
+        sh.add(Prim::ellipsoid(cranium, Vec3::new(94.0, 74.0, 75.0)), 0.0);
         sh.add(Prim::ellipsoid(Vec3::new(po.x + 20.0, 0.0, po.z + 14.0), Vec3::new(26.0, 48.0, 30.0)), 12.0);
         sh.add(Prim::ellipsoid(po, Vec3::new(5.0, 9.0, 5.0)), 4.0);
         // Skull base from the occiput over the condyles to the clivus.
@@ -199,23 +199,36 @@ pub fn build_bones(model: &Model) -> Vec<Bone> {
             // Zygomatic arch.
             sh.add(Prim::capsule(Vec3::new(tc.x - 10.0, 58.0 * side, tc.z + 16.0), Vec3::new(tc.x + 32.0, 52.0 * side, tc.z + 18.0), 4.0), 5.0);
         }
-        // Face: maxilla and cheek bones, orbits cut.
-        let face = Vec3::new(tc.x + 50.0, 0.0, tc.z + 18.0);
-        sh.add(Prim::ellipsoid(face, Vec3::new(32.0, 44.0, 42.0)), 14.0);
-        sh.add(Prim::ellipsoid(face + Vec3::new(18.0, 0.0, -18.0), Vec3::new(20.0, 26.0, 16.0)), 8.0);
-        sh.add(Prim::Capsule { a: face + Vec3::new(24.0, 0.0, 8.0), b: face + Vec3::new(34.0, 0.0, -6.0), ra: 6.0, rb: 4.0 }, 4.0);
+        // Face: brow, cheek bones, maxilla; orbits and nasal opening cut.
+        let face = Vec3::new(tc.x + 48.0, 0.0, tc.z + 22.0);
+        sh.add(Prim::ellipsoid(face, Vec3::new(30.0, 46.0, 40.0)), 14.0);
+        sh.add(Prim::capsule(face + Vec3::new(26.0, 30.0, 30.0), face + Vec3::new(26.0, -30.0, 30.0), 6.0), 6.0);
+        let maxilla = Vec3::new(tc.x + 52.0, 0.0, tc.z - 18.0);
+        sh.add(Prim::ellipsoid(maxilla, Vec3::new(24.0, 31.0, 20.0)), 12.0);
+        sh.add(Prim::Capsule { a: face + Vec3::new(26.0, 0.0, 10.0), b: face + Vec3::new(34.0, 0.0, -14.0), ra: 5.0, rb: 6.5 }, 4.0);
         for side in [1.0f32, -1.0] {
-            sh.cut(Prim::ellipsoid(face + Vec3::new(26.0, 21.0 * side, 22.0), Vec3::new(14.0, 13.0, 12.0)), 4.0);
+            sh.cut(Prim::ellipsoid(face + Vec3::new(28.0, 20.0 * side, 16.0), Vec3::new(13.0, 13.0, 12.0)), 4.0);
+            sh.add(Prim::ellipsoid(face + Vec3::new(16.0, 40.0 * side, -4.0), Vec3::new(14.0, 9.0, 11.0)), 8.0);
         }
-        // Mandible: rami from below the ears, body to the chin.
+        sh.cut(Prim::ellipsoid(face + Vec3::new(34.0, 0.0, -12.0), Vec3::new(6.0, 7.0, 10.0)), 2.0);
+        // Mandible: rami from below the ears, a deep body to the chin, and
+        // the teeth rows between it and the maxilla.
+        let arch = |side: f32, x: f32, y: f32, z: f32| Vec3::new(tc.x + x, y * side, tc.z + z);
         for side in [1.0f32, -1.0] {
-            let condyle = Vec3::new(tc.x - 16.0, 50.0 * side, tc.z + 2.0);
-            let angle = Vec3::new(tc.x - 22.0, 46.0 * side, tc.z - 48.0);
-            let front = Vec3::new(tc.x + 40.0, 24.0 * side, tc.z - 64.0);
-            sh.add(Prim::Capsule { a: condyle, b: angle, ra: 4.5, rb: 5.5 }, 4.0);
-            sh.add(Prim::Capsule { a: angle, b: front, ra: 5.5, rb: 6.0 }, 5.0);
-            sh.add(Prim::capsule(front, Vec3::new(tc.x + 50.0, 0.0, tc.z - 66.0), 6.5), 5.0);
+            let condyle = arch(side, -16.0, 50.0, 0.0);
+            let angle = arch(side, -20.0, 47.0, -48.0);
+            let molar = arch(side, 22.0, 38.0, -50.0);
+            let front = arch(side, 50.0, 18.0, -56.0);
+            sh.add(Prim::Capsule { a: condyle, b: angle, ra: 5.0, rb: 7.0 }, 5.0);
+            sh.add(Prim::Capsule { a: arch(side, -10.0, 49.0, -8.0), b: arch(side, 4.0, 44.0, -40.0), ra: 3.5, rb: 6.0 }, 6.0);
+            sh.add(Prim::Capsule { a: angle, b: molar, ra: 7.0, rb: 8.5 }, 6.0);
+            sh.add(Prim::Capsule { a: molar, b: front, ra: 8.5, rb: 8.5 }, 6.0);
+            sh.add(Prim::capsule(front, arch(side, 56.0, 0.0, -58.0), 8.5), 6.0);
+            // Teeth.
+            sh.add(Prim::capsule(arch(side, 12.0, 34.0, -34.0), arch(side, 48.0, 16.0, -38.0), 5.0), 4.0);
+            sh.add(Prim::capsule(arch(side, 48.0, 16.0, -38.0), arch(side, 54.0, 0.0, -39.0), 5.0), 4.0);
         }
+        sh.add(Prim::ellipsoid(arch(1.0, 58.0, 0.0, -66.0), Vec3::new(7.0, 12.0, 7.0)), 6.0);
         push("skull", "skull C0 (cranium and mandible)", c0b, sh, SKULL_CELL_MM);
     }
 
@@ -264,11 +277,12 @@ pub fn build_bones(model: &Model) -> Vec<Bone> {
         let mut sc = Shape::default();
         for side in [1.0f32, -1.0] {
             let s = |q: Vec3| Vec3::new(q.x, q.y * side, q.z);
-            // Blade, spine of the scapula from ATRL to the acromion.
-            sc.add(Prim::Ellipsoid { centre: s(Vec3::new(atrl.x - 4.0, 95.0, -60.0)), radii: Vec3::new(5.0, 45.0, 62.0), rot: Mat3::from_rotation_z(-0.35 * side) }, 0.0);
+            // The spine of the scapula from ATRL to the acromion, and the top of
+            // the blade below it.
+            sc.add(Prim::Ellipsoid { centre: s(Vec3::new(atrl.x - 12.0, 92.0, -28.0)), radii: Vec3::new(4.0, 34.0, 24.0), rot: Mat3::from_rotation_z(-0.45 * side) }, 0.0);
             sc.add(Prim::Capsule { a: s(Vec3::new(atrl.x, atrl.y.abs() + 3.0, atrl.z - 3.0)), b: s(Vec3::new(atrl.x + 22.0, 160.0, 10.0)), ra: 4.0, rb: 7.0 }, 6.0);
         }
-        push("scapulae", "scapulae", thorax, sc, BONE_CELL_MM);
+        push("scapulae", "scapulae (spine and upper blade)", thorax, sc, BONE_CELL_MM);
     }
     bones
 }

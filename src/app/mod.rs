@@ -1,0 +1,526 @@
+//! The interactive application (eframe + egui + wgpu): posture and load
+//! panels, the 3D view, live force bars. One code path for the native window
+//! and the browser.
+//!
+//! Per frame: read the panels' inputs → re-solve only if an input changed →
+//! rebuild the scene only if the solution, the camera, the hover or the view
+//! size changed → draw. egui repaints only on input, so an idle window costs
+//! nothing.
+
+pub mod hash;
+pub mod pick;
+pub mod view3d;
+
+use egui::{Color32, RichText};
+
+use crate::core::model::Unknown;
+use crate::core::report;
+use crate::core::{Angle, Helmet, Loads, Model, Pose, Solution};
+use crate::scene::anatomy::{build_bones, Bone};
+use crate::scene::{muscle_solved, Camera, Pick, SceneStyle, View};
+
+/// A named posture.
+pub struct Preset {
+    pub label: &'static str,
+    pub beta_deg: f64,
+    pub alpha_deg: f64,
+    pub gamma_deg: f64,
+}
+
+/// The posture presets of the posture panel (the first five are everyday
+/// poses; the rest are Table 1's).
+pub const PRESETS: [Preset; 11] = [
+    Preset { label: "neutral", beta_deg: 0.0, alpha_deg: 0.0, gamma_deg: 0.0 },
+    Preset { label: "reading a phone (β 40°)", beta_deg: 40.0, alpha_deg: 0.0, gamma_deg: 0.0 },
+    Preset { label: "looking up (β −40°)", beta_deg: -40.0, alpha_deg: 0.0, gamma_deg: 0.0 },
+    Preset { label: "shoulder check (γ 75°)", beta_deg: 0.0, alpha_deg: 0.0, gamma_deg: 75.0 },
+    Preset { label: "ear to shoulder (α 50°)", beta_deg: 0.0, alpha_deg: 50.0, gamma_deg: 0.0 },
+    Preset { label: "Table 1: α 25°", beta_deg: 0.0, alpha_deg: 25.0, gamma_deg: 0.0 },
+    Preset { label: "Table 1: β −80°", beta_deg: -80.0, alpha_deg: 0.0, gamma_deg: 0.0 },
+    Preset { label: "Table 1: γ 25°", beta_deg: 0.0, alpha_deg: 0.0, gamma_deg: 25.0 },
+    Preset { label: "Table 1: γ 50°", beta_deg: 0.0, alpha_deg: 0.0, gamma_deg: 50.0 },
+    Preset { label: "Table 1: β 40°", beta_deg: 40.0, alpha_deg: 0.0, gamma_deg: 0.0 },
+    Preset { label: "Table 1: α 50°", beta_deg: 0.0, alpha_deg: 50.0, gamma_deg: 0.0 },
+];
+
+/// What the user has set: the pose (degrees, as shown) and the loads.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    pub angles_deg: [f64; 3],
+    pub head_weight_n: f64,
+    pub g: [f64; 3],
+    pub helmet_on: bool,
+    pub helmet_mass_kg: f64,
+    pub helmet_com_mm: [f64; 3],
+}
+
+impl Inputs {
+    pub fn defaults(model: &Model) -> Inputs {
+        let tc = model.points[model.head_load_point].neutral_mm;
+        Inputs {
+            angles_deg: [0.0; 3],
+            head_weight_n: model.head_weight_n,
+            g: model.acceleration_g.to_array(),
+            helmet_on: false,
+            helmet_mass_kg: 1.5,
+            helmet_com_mm: [tc.x + 15.0, tc.y, tc.z + 45.0],
+        }
+    }
+
+    pub fn pose(&self) -> Pose {
+        Pose::from_deg(self.angles_deg[0], self.angles_deg[1], self.angles_deg[2])
+    }
+
+    pub fn loads(&self) -> Loads {
+        Loads {
+            head_weight_n: self.head_weight_n,
+            acceleration_g: glam::DVec3::from_array(self.g),
+            helmet: self.helmet_on.then(|| Helmet { mass_kg: self.helmet_mass_kg, com_head_mm: glam::DVec3::from_array(self.helmet_com_mm) }),
+        }
+    }
+}
+
+/// The neckload application.
+pub struct NeckloadApp {
+    pub model: Model,
+    bones: Vec<Bone>,
+    pub inputs: Inputs,
+    solved_for: Option<Inputs>,
+    /// The current solution, or the input error that prevented one.
+    pub solution: Result<Solution, String>,
+    /// How many times the model was solved (a test checks idle frames do not solve).
+    pub solve_count: u64,
+    pub camera: Camera,
+    pub style: SceneStyle,
+    view: view3d::View3d,
+    /// A message shown at the top of the window (bad link, screenshot saved, …).
+    pub notice: Option<String>,
+    hover_text: Option<String>,
+    #[cfg(target_arch = "wasm32")]
+    pub(crate) web: crate::web::WebState,
+}
+
+impl NeckloadApp {
+    /// Creates the app: loads the built-in model, meshes the bones, and sets
+    /// up the 3D view on the wgpu device if there is one.
+    ///
+    /// Returns: the model error if the embedded model is broken (a test rules
+    /// that out).
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Result<NeckloadApp, crate::core::ModelError> {
+        Ok(Self::with_model(cc, Model::builtin()?))
+    }
+
+    /// Creates the app for a given model.
+    pub fn with_model(cc: &eframe::CreationContext<'_>, model: Model) -> NeckloadApp {
+        style(&cc.egui_ctx);
+        let bones = build_bones(&model);
+        let view = view3d::View3d::new(cc.wgpu_render_state.as_ref(), &bones);
+        let inputs = Inputs::defaults(&model);
+        let solution = Solution::solve(&model, inputs.pose(), inputs.loads()).map_err(|e| e.to_string());
+        #[allow(unused_mut)]
+        let mut app = NeckloadApp {
+            model,
+            bones,
+            inputs,
+            solved_for: Some(inputs),
+            solution,
+            solve_count: 1,
+            camera: Camera::preset(View::Oblique),
+            style: SceneStyle::default(),
+            view,
+            notice: None,
+            hover_text: None,
+            #[cfg(target_arch = "wasm32")]
+            web: crate::web::WebState::default(),
+        };
+        #[cfg(target_arch = "wasm32")]
+        crate::web::on_start(&mut app, &cc.egui_ctx);
+        app
+    }
+
+    /// Sets the pose (degrees), clamped to the model's ranges; non-finite
+    /// values are ignored with a notice.
+    pub fn set_pose_deg(&mut self, beta: f64, alpha: f64, gamma: f64) {
+        let mut notes = Vec::new();
+        for (a, v) in Angle::ALL.into_iter().zip([beta, alpha, gamma]) {
+            if !v.is_finite() {
+                notes.push(format!("{} = {v} is not a number: kept {:.1}°", a.symbol(), self.inputs.angles_deg[a.index()]));
+                continue;
+            }
+            let r = self.model.range(a);
+            let c = v.clamp(r.min_deg, r.max_deg);
+            if c != v {
+                notes.push(format!("{} = {v}° is outside {}° … {}°: set to {c}°", a.symbol(), r.min_deg, r.max_deg));
+            }
+            self.inputs.angles_deg[a.index()] = c;
+        }
+        if !notes.is_empty() {
+            self.notice = Some(notes.join("; "));
+        }
+    }
+
+    /// How many times the 3D view was rendered.
+    pub fn renders(&self) -> u64 {
+        self.view.renders
+    }
+
+    /// Re-solves if the inputs changed since the last solve.
+    pub fn update_solution(&mut self) {
+        if self.solved_for == Some(self.inputs) {
+            return;
+        }
+        self.solution = Solution::solve(&self.model, self.inputs.pose(), self.inputs.loads()).map_err(|e| e.to_string());
+        self.solved_for = Some(self.inputs);
+        self.solve_count += 1;
+        self.view.mark_dirty();
+    }
+
+    /// The current solution as the JSON of `neckload solve --json`.
+    pub fn solution_json(&self) -> String {
+        match &self.solution {
+            Ok(s) => serde_json::to_string_pretty(&report::to_json(&self.model, s)).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}")),
+            Err(e) => serde_json::json!({ "schema": report::JSON_SCHEMA, "status": "error", "message": e }).to_string(),
+        }
+    }
+
+    /// The whole UI, drawn into `ui`.
+    pub fn draw(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
+        self.top_bar(ui);
+        self.update_solution();
+        egui::Panel::left("posture").resizable(false).exact_size(300.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                self.posture_panel(ui);
+                ui.separator();
+                self.load_panel(ui);
+                // Solve here, after the inputs and before anything shows
+                // results, so that every number is of this frame's inputs.
+                self.update_solution();
+                ui.separator();
+                self.coupling_table(ui);
+            });
+        });
+        egui::Panel::right("forces").resizable(false).exact_size(360.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.forces_panel(ui));
+        });
+        egui::Panel::bottom("status").show(ui, |ui| {
+            let text = self.hover_text.clone().unwrap_or_else(|| "Drag to orbit · right-drag or Shift-drag to pan · scroll or pinch to zoom · hover a bone or muscle to name it".into());
+            ui.label(RichText::new(text).small());
+        });
+        egui::CentralPanel::default().show(ui, |ui| {
+            let hover = self.view.show(ui, render_state, &self.model, &self.bones, self.solution.as_ref().ok(), &mut self.camera, self.style);
+            self.hover_text = hover.map(|p| self.describe_pick(p));
+        });
+    }
+
+    fn top_bar(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::top("top").show(ui, |ui| {
+            ui.horizontal_wrapped(|ui| {
+                ui.heading(RichText::new("neckload").strong());
+                ui.label("forces in the human neck — the static model of Snijders et al. (1991)");
+                ui.separator();
+                for v in View::ALL {
+                    if ui.button(v.name()).on_hover_text(view_hint(v)).clicked() {
+                        self.camera = Camera::preset(v);
+                        self.view.mark_dirty();
+                    }
+                }
+                if ui.button("reset view").clicked() {
+                    self.camera = Camera::preset(View::Oblique);
+                    self.view.mark_dirty();
+                }
+                ui.separator();
+                let before = self.style;
+                ui.checkbox(&mut self.style.show_muscles, "muscles");
+                ui.checkbox(&mut self.style.show_forces, "joint forces");
+                if before != self.style {
+                    self.view.mark_dirty();
+                }
+                ui.separator();
+                if ui.button("screenshot").on_hover_text("save the 3D view as a PNG").clicked() {
+                    self.view.request_screenshot();
+                }
+            });
+            if let Some(msg) = self.view.take_message() {
+                self.notice = Some(msg);
+            }
+            if let Some(n) = self.notice.clone() {
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new(format!("Note: {n}")).color(Color32::from_rgb(255, 210, 120)));
+                    if ui.small_button("dismiss").clicked() {
+                        self.notice = None;
+                    }
+                });
+            }
+        });
+    }
+
+    fn posture_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Posture");
+        let names = ["β flexion (+) / extension (−)", "α lateral flexion (+ left)", "γ axial rotation (+ left)"];
+        for a in Angle::ALL {
+            let r = self.model.range(a);
+            let label = ui.label(names[a.index()]);
+            ui.horizontal(|ui| {
+                let v = &mut self.inputs.angles_deg[a.index()];
+                ui.spacing_mut().slider_width = 190.0;
+                ui.add(egui::Slider::new(v, r.min_deg..=r.max_deg).suffix("°").max_decimals(1).step_by(0.5).drag_value_speed(0.25).text(a.symbol()))
+                    .labelled_by(label.id);
+            });
+        }
+        ui.horizontal(|ui| {
+            if ui.button("reset posture").clicked() {
+                self.inputs.angles_deg = [0.0; 3];
+            }
+        });
+        ui.label(RichText::new("Presets").strong());
+        ui.horizontal_wrapped(|ui| {
+            for p in &PRESETS {
+                if ui.small_button(p.label).clicked() {
+                    self.inputs.angles_deg = [p.beta_deg, p.alpha_deg, p.gamma_deg];
+                }
+            }
+        });
+    }
+
+    fn coupling_table(&mut self, ui: &mut egui::Ui) {
+        ui.label(RichText::new("How the coupling laws share the motion").strong());
+        if let Ok(sol) = &self.solution {
+            egui::Grid::new("coupling").striped(true).num_columns(2).show(ui, |ui| {
+                for (c, v) in self.model.couplings.iter().zip(&sol.kin.coordinates) {
+                    ui.label(&c.label);
+                    let unit = if c.unit == crate::core::coupling::CouplingUnit::Degrees { "°" } else { " mm" };
+                    ui.label(format!("{:.1}{unit}", report::round_deg(*v)));
+                    ui.end_row();
+                }
+                if let Some(head) = self.model.body_id("C0") {
+                    ui.label("net head rotation");
+                    ui.label(format!("{:.1}°", sol.kin.net_rotation_rad(head).to_degrees()));
+                    ui.end_row();
+                }
+            });
+        }
+    }
+
+    fn load_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Load");
+        egui::Grid::new("loads").num_columns(2).show(ui, |ui| {
+            ui.label("head weight");
+            ui.add(egui::DragValue::new(&mut self.inputs.head_weight_n).range(0.0..=500.0).speed(0.5).suffix(" N"));
+            ui.end_row();
+            ui.label("acceleration, G");
+            ui.horizontal(|ui| {
+                for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+                    ui.add(egui::DragValue::new(&mut self.inputs.g[i]).range(-20.0..=20.0).speed(0.05).prefix(format!("{axis} ")));
+                }
+            });
+            ui.end_row();
+        });
+        ui.horizontal_wrapped(|ui| {
+            for gz in [1.0, 3.0, 5.0, 9.0] {
+                if ui.small_button(format!("+{gz} Gz")).on_hover_text("pilot under vertical acceleration").clicked() {
+                    self.inputs.g = [0.0, 0.0, gz];
+                }
+            }
+        });
+        ui.checkbox(&mut self.inputs.helmet_on, "helmet");
+        ui.add_enabled_ui(self.inputs.helmet_on, |ui| {
+            egui::Grid::new("helmet").num_columns(2).show(ui, |ui| {
+                ui.label("mass");
+                ui.add(egui::DragValue::new(&mut self.inputs.helmet_mass_kg).range(0.0..=20.0).speed(0.05).suffix(" kg"));
+                ui.end_row();
+                ui.label("centre of mass, mm");
+                ui.horizontal(|ui| {
+                    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+                        ui.add(egui::DragValue::new(&mut self.inputs.helmet_com_mm[i]).range(-500.0..=500.0).speed(0.5).prefix(format!("{axis} ")));
+                    }
+                });
+                ui.end_row();
+            });
+        });
+        if ui.button("reset loads").clicked() {
+            let d = Inputs::defaults(&self.model);
+            self.inputs = Inputs { angles_deg: self.inputs.angles_deg, ..d };
+        }
+    }
+
+    fn forces_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Forces");
+        let sol = match &self.solution {
+            Ok(s) => s,
+            Err(e) => {
+                warning(ui, &format!("cannot solve: {e}"));
+                return;
+            }
+        };
+        let model = &self.model;
+        let w = sol.loads.head_weight_n;
+        match report::status_message(model, sol) {
+            Some(m) => warning(ui, &format!("Warning: {m}. Bars of the unsolved bodies are greyed.")),
+            None => {
+                ui.label(RichText::new("every body in equilibrium with muscles that only pull").color(Color32::from_rgb(120, 220, 140)));
+            }
+        }
+        // A common scale: the largest force drawn, at least twice the head weight.
+        let mut scale = (2.0 * w).max(1.0);
+        for (i, f) in sol.muscle_n.iter().enumerate() {
+            if muscle_solved(model, sol, i) {
+                scale = scale.max(*f);
+            }
+        }
+        for r in sol.steps.iter().flatten() {
+            scale = scale.max(r.reaction_n.length());
+        }
+        ui.label(RichText::new(format!("bars to a common scale of {scale:.0} N; W = head weight {w:.0} N")).small());
+        for (si, step) in model.steps.iter().enumerate() {
+            let solved = sol.steps[si].is_some();
+            ui.add_space(6.0);
+            let chosen = sol.steps[si].map(|r| r.chosen.iter().map(|u| model.unknown_name(*u).to_string()).collect::<Vec<_>>().join(", "));
+            ui.label(RichText::new(format!("{} ({})", step.label, step.name)).strong());
+            ui.label(RichText::new(match &chosen {
+                Some(c) => format!("optimiser chose {c}"),
+                None => "not solved".into(),
+            })
+            .small());
+            // Muscles, left and right side by side.
+            let mut pairs: Vec<(String, Option<usize>, Option<usize>, Option<usize>)> = Vec::new();
+            for u in &step.unknowns {
+                if let Unknown::Muscle(i) = u {
+                    let m = &model.muscles[*i];
+                    let base = base_label(&m.label);
+                    match m.side {
+                        crate::core::model::Side::Left => match pairs.iter_mut().find(|p| p.0 == base) {
+                            Some(p) => p.1 = Some(*i),
+                            None => pairs.push((base, Some(*i), None, None)),
+                        },
+                        crate::core::model::Side::Right => match pairs.iter_mut().find(|p| p.0 == base) {
+                            Some(p) => p.2 = Some(*i),
+                            None => pairs.push((base, None, Some(*i), None)),
+                        },
+                        crate::core::model::Side::Middle => pairs.push((base, None, None, Some(*i))),
+                    }
+                }
+            }
+            let full = ui.available_width().min(340.0);
+            for (label, l, r, mid) in &pairs {
+                ui.label(RichText::new(label).small());
+                ui.horizontal(|ui| {
+                    ui.spacing_mut().item_spacing.x = 4.0;
+                    match mid {
+                        Some(i) => force_bar(ui, &model.muscles[*i].name, sol.muscle_n[*i], w, scale, solved, muscle_color(sol.muscle_n[*i], w), full),
+                        None => {
+                            for i in [l, r].into_iter().flatten() {
+                                force_bar(ui, &model.muscles[*i].name, sol.muscle_n[*i], w, scale, solved, muscle_color(sol.muscle_n[*i], w), (full - 4.0) / 2.0);
+                            }
+                        }
+                    }
+                });
+            }
+        }
+        ui.add_space(8.0);
+        ui.label(RichText::new("Joint reactions and the ligament").strong());
+        let full = ui.available_width().min(340.0);
+        {
+            let colors = [Color32::from_rgb(70, 130, 255), Color32::from_rgb(40, 200, 220), Color32::from_rgb(170, 90, 250)];
+            for (si, step) in model.steps.iter().enumerate() {
+                ui.label(RichText::new(&step.reaction.label).small());
+                let v = sol.steps[si].map(|r| r.reaction_n.length()).unwrap_or(0.0);
+                force_bar(ui, &step.reaction.name, v, w, scale, sol.steps[si].is_some(), colors.get(si).copied().unwrap_or(Color32::GRAY), full);
+            }
+            for (ci, c) in model.contacts.iter().enumerate() {
+                let solved = model.steps.iter().position(|s| s.unknowns.contains(&Unknown::Contact(ci))).is_some_and(|si| sol.steps[si].is_some());
+                let v = sol.contact_n[ci];
+                let sense = if v >= 0.0 { "loads the ligament" } else { "dens presses the arch" };
+                ui.label(RichText::new(format!("{} ({sense})", c.label)).small());
+                force_bar(ui, &c.name, v.abs(), w, scale, solved, Color32::from_rgb(60, 200, 80), full);
+            }
+        }
+    }
+
+    fn describe_pick(&self, p: Pick) -> String {
+        match p {
+            Pick::Bone(i) => self.bones.get(i).map(|b| format!("{} — {}", b.name, b.label)).unwrap_or_default(),
+            Pick::Muscle(i) => {
+                let m = &self.model.muscles[i];
+                let f = match &self.solution {
+                    Ok(s) if muscle_solved(&self.model, s, i) => format!("{:.1} N", s.muscle_n[i]),
+                    _ => "not solved".into(),
+                };
+                format!("{} — {} — {f}", m.name, m.label)
+            }
+        }
+    }
+}
+
+impl eframe::App for NeckloadApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        #[cfg(target_arch = "wasm32")]
+        crate::web::before_frame(self, ui.ctx());
+        let rs = frame.wgpu_render_state().cloned();
+        self.draw(ui, rs.as_ref());
+        #[cfg(target_arch = "wasm32")]
+        crate::web::after_frame(self, ui.ctx());
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+}
+
+fn view_hint(v: View) -> &'static str {
+    match v {
+        View::Oblique => "from the front left",
+        View::Lateral => "from the right side, face to the right (the paper's Fig. 1)",
+        View::Frontal => "from the front",
+        View::Dorsal => "from behind",
+    }
+}
+
+/// "m. trapezius left" → "m. trapezius".
+fn base_label(label: &str) -> String {
+    label.replace(" left", "").replace(" right", "")
+}
+
+fn muscle_color(f: f64, w: f64) -> Color32 {
+    let c = crate::scene::muscle_rgba(f.max(1e-3), w);
+    Color32::from_rgb((c[0] * 255.0) as u8, (c[1] * 255.0) as u8, (c[2] * 255.0) as u8)
+}
+
+fn warning(ui: &mut egui::Ui, text: &str) {
+    egui::Frame::new().fill(Color32::from_rgb(110, 30, 30)).inner_margin(6.0).corner_radius(4.0).show(ui, |ui| {
+        ui.label(RichText::new(text).color(Color32::WHITE).strong());
+    });
+}
+
+/// A horizontal bar: name, a bar to `scale`, and the value in N and in
+/// multiples of the head weight. Greyed when its step was not solved.
+#[allow(clippy::too_many_arguments)]
+fn force_bar(ui: &mut egui::Ui, name: &str, value_n: f64, w: f64, scale: f64, solved: bool, color: Color32, width: f32) {
+    let (rect, resp) = ui.allocate_exact_size(egui::vec2(width, 18.0), egui::Sense::hover());
+    let p = ui.painter();
+    p.rect_filled(rect, 2.0, Color32::from_gray(38));
+    let v = if solved && value_n.is_finite() { value_n.max(0.0) } else { 0.0 };
+    let frac = (v / scale.max(1e-9)).clamp(0.0, 1.0) as f32;
+    let bar = egui::Rect::from_min_size(rect.min, egui::vec2(rect.width() * frac, rect.height()));
+    let fill = if !solved {
+        Color32::from_gray(70)
+    } else if v < 1e-6 {
+        Color32::from_gray(60)
+    } else {
+        color
+    };
+    p.rect_filled(bar, 2.0, fill);
+    let text = if !solved {
+        format!("{name}  —")
+    } else if w > 0.0 {
+        format!("{name} {v:.1} N · {:.2} W", v / w)
+    } else {
+        format!("{name} {v:.1} N")
+    };
+    p.text(rect.left_center() + egui::vec2(4.0, 0.0), egui::Align2::LEFT_CENTER, text, egui::FontId::proportional(11.5), if solved { Color32::WHITE } else { Color32::from_gray(150) });
+    resp.on_hover_text(if solved { format!("{name}: {v:.2} N") } else { format!("{name}: not solved in this pose") });
+}
+
+fn style(ctx: &egui::Context) {
+    ctx.set_visuals(egui::Visuals::dark());
+}

@@ -1,0 +1,218 @@
+//! The 3D view inside egui: the renderer paints into a texture of the
+//! view's size, which egui shows as an image. Orbit, pan, zoom and hover
+//! picking act on that image; the screenshot button reads the same texture
+//! back.
+
+use egui::{Sense, Vec2};
+
+use super::pick::Picker;
+use crate::core::{Model, Solution};
+use crate::render::offscreen::{self, Image};
+use crate::render::{Renderer, COLOR_FORMAT};
+use crate::scene::anatomy::Bone;
+use crate::scene::{build_scene, Camera, Pick, Scene, SceneStyle};
+
+struct Target {
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    id: egui::TextureId,
+    size: [u32; 2],
+}
+
+/// A pending screenshot: the frame is copied to a buffer, which maps
+/// asynchronously (the browser cannot block).
+struct Pending {
+    buffer: wgpu::Buffer,
+    row: u32,
+    size: [u32; 2],
+    ready: std::sync::Arc<std::sync::atomic::AtomicU8>,
+}
+
+/// The 3D view's GPU state and interaction.
+pub struct View3d {
+    renderer: Option<Renderer>,
+    picker: Picker,
+    target: Option<Target>,
+    scene: Scene,
+    dirty: bool,
+    hover: Option<Pick>,
+    last_camera: Option<Camera>,
+    screenshot_wanted: bool,
+    pending: Option<Pending>,
+    message: Option<String>,
+    /// Frames rendered (for tests: idle frames render nothing).
+    pub renders: u64,
+}
+
+impl View3d {
+    pub fn new(rs: Option<&egui_wgpu::RenderState>, bones: &[Bone]) -> View3d {
+        let renderer = rs.map(|rs| Renderer::new(&rs.device, COLOR_FORMAT, offscreen::sample_count(&rs.adapter), bones));
+        View3d {
+            renderer,
+            picker: Picker::new(bones),
+            target: None,
+            scene: Scene::default(),
+            dirty: true,
+            hover: None,
+            last_camera: None,
+            screenshot_wanted: false,
+            pending: None,
+            message: None,
+            renders: 0,
+        }
+    }
+
+    pub fn mark_dirty(&mut self) {
+        self.dirty = true;
+    }
+
+    pub fn request_screenshot(&mut self) {
+        self.screenshot_wanted = true;
+    }
+
+    pub fn take_message(&mut self) -> Option<String> {
+        self.message.take()
+    }
+
+    /// Shows the view in the remaining space; returns what is under the mouse.
+    #[allow(clippy::too_many_arguments)]
+    pub fn show(&mut self, ui: &mut egui::Ui, rs: Option<&egui_wgpu::RenderState>, model: &Model, bones: &[Bone], sol: Option<&Solution>, camera: &mut Camera, style: SceneStyle) -> Option<Pick> {
+        let size = ui.available_size().max(Vec2::splat(16.0));
+        let (rect, resp) = ui.allocate_exact_size(size, Sense::click_and_drag());
+        // Interaction.
+        let h = rect.height();
+        if resp.dragged_by(egui::PointerButton::Primary) && !ui.input(|i| i.modifiers.shift) {
+            let d = resp.drag_delta();
+            camera.orbit(glam::Vec2::new(d.x, d.y), h);
+        } else if resp.dragged_by(egui::PointerButton::Secondary) || resp.dragged_by(egui::PointerButton::Middle) || (resp.dragged() && ui.input(|i| i.modifiers.shift)) {
+            let d = resp.drag_delta();
+            camera.pan(glam::Vec2::new(d.x, d.y), h);
+        }
+        if resp.hovered() {
+            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            if scroll != 0.0 {
+                camera.zoom((scroll * 0.0025).exp());
+            }
+            if zoom != 1.0 {
+                camera.zoom(zoom);
+            }
+        }
+        if resp.double_clicked() {
+            *camera = Camera::preset(crate::scene::View::Oblique);
+        }
+        // Hover picking against the scene last drawn.
+        let aspect = rect.width() / rect.height().max(1.0);
+        let hover = resp.hover_pos().and_then(|p| {
+            let ndc = glam::Vec2::new((p.x - rect.left()) / rect.width() * 2.0 - 1.0, 1.0 - (p.y - rect.top()) / rect.height() * 2.0);
+            let (o, d) = camera.ray(ndc, aspect);
+            self.picker.pick(&self.scene, o, d).map(|(p, _)| p)
+        });
+        if hover != self.hover {
+            self.hover = hover;
+            self.dirty = true;
+        }
+        if self.last_camera != Some(*camera) {
+            self.last_camera = Some(*camera);
+            self.dirty = true;
+        }
+
+        let ppp = ui.ctx().pixels_per_point();
+        let px = [(rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32];
+        let (Some(rs), Some(renderer), Some(sol)) = (rs, self.renderer.as_mut(), sol) else {
+            ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(20));
+            let text = if sol.is_none() { "no solution to show" } else { "3D view unavailable: no GPU renderer (the forces panel still works)" };
+            ui.painter().text(rect.center(), egui::Align2::CENTER_CENTER, text, egui::FontId::proportional(16.0), egui::Color32::LIGHT_GRAY);
+            return hover;
+        };
+        // (Re)create the target texture for the size.
+        if self.target.as_ref().map(|t| t.size) != Some(px) {
+            let texture = offscreen::target_texture(&rs.device, px[0], px[1]);
+            let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+            let mut egui_renderer = rs.renderer.write();
+            let id = match &self.target {
+                Some(t) => {
+                    egui_renderer.update_egui_texture_from_wgpu_texture(&rs.device, &view, wgpu::FilterMode::Linear, t.id);
+                    t.id
+                }
+                None => egui_renderer.register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear),
+            };
+            self.target = Some(Target { texture, view, id, size: px });
+            self.dirty = true;
+        }
+        let Some(target) = &self.target else {
+            return hover;
+        };
+        if self.dirty {
+            self.scene = build_scene(model, bones, sol, SceneStyle { highlight: self.hover, ..style });
+            renderer.prepare(&rs.device, &rs.queue, &self.scene, camera, px);
+            let mut enc = rs.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("neckload view") });
+            renderer.paint(&mut enc, &target.view);
+            rs.queue.submit(std::iter::once(enc.finish()));
+            self.dirty = false;
+            self.renders += 1;
+        }
+        ui.painter().image(target.id, rect, egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)), egui::Color32::WHITE);
+        self.screenshot(ui.ctx(), rs, sol);
+        hover
+    }
+
+    /// Starts a screenshot when asked, and finishes it once the copy is mapped.
+    fn screenshot(&mut self, ctx: &egui::Context, rs: &egui_wgpu::RenderState, sol: &Solution) {
+        use std::sync::atomic::Ordering;
+        if self.screenshot_wanted && self.pending.is_none() {
+            self.screenshot_wanted = false;
+            if let Some(t) = &self.target {
+                let mut enc = rs.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("neckload screenshot") });
+                let (buffer, row) = offscreen::begin_readback(&rs.device, &mut enc, &t.texture);
+                rs.queue.submit(std::iter::once(enc.finish()));
+                let ready = std::sync::Arc::new(std::sync::atomic::AtomicU8::new(0));
+                let flag = ready.clone();
+                buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| flag.store(if r.is_ok() { 1 } else { 2 }, Ordering::SeqCst));
+                self.pending = Some(Pending { buffer, row, size: t.size, ready });
+            }
+        }
+        let Some(p) = &self.pending else {
+            return;
+        };
+        let _ = rs.device.poll(wgpu::PollType::Poll);
+        match p.ready.load(Ordering::SeqCst) {
+            0 => ctx.request_repaint(),
+            1 => {
+                let result = offscreen::finish_readback(&p.buffer, p.row, p.size[0], p.size[1]).and_then(|img| save(&img, sol));
+                self.message = Some(match result {
+                    Ok(m) => m,
+                    Err(e) => format!("screenshot failed: {e}"),
+                });
+                self.pending = None;
+            }
+            _ => {
+                self.message = Some("screenshot failed: the GPU could not map the frame".into());
+                self.pending = None;
+            }
+        }
+    }
+}
+
+/// The screenshot's file name: pose in it, e.g. `neckload-b30-a0-g10.png`.
+pub fn screenshot_name(sol: &Solution) -> String {
+    use crate::core::Angle;
+    let r = |a| crate::core::report::round_deg(sol.kin.pose.deg(a));
+    format!("neckload-b{}-a{}-g{}.png", r(Angle::Beta), r(Angle::Alpha), r(Angle::Gamma))
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn save(img: &Image, sol: &Solution) -> Result<String, String> {
+    let png = offscreen::encode_png(img)?;
+    let name = screenshot_name(sol);
+    std::fs::write(&name, png).map_err(|e| format!("cannot write {name}: {e}"))?;
+    let full = std::fs::canonicalize(&name).map(|p| p.display().to_string()).unwrap_or(name);
+    Ok(format!("screenshot saved to {full}"))
+}
+
+#[cfg(target_arch = "wasm32")]
+fn save(img: &Image, sol: &Solution) -> Result<String, String> {
+    let png = offscreen::encode_png(img)?;
+    let name = screenshot_name(sol);
+    crate::web::download(&name, &png, "image/png")?;
+    Ok(format!("screenshot downloaded as {name}"))
+}

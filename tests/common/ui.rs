@@ -1,0 +1,29 @@
+//! Helpers for the UI tests: one place owns the snapshot tolerances.
+#![allow(dead_code)]
+
+use egui_kittest::{Harness, SnapshotOptions};
+use neckload::app::NeckloadApp;
+
+/// Screen size of the UI snapshots (the budget's 1280×720).
+pub const UI_SIZE: [f32; 2] = [1280.0, 720.0];
+
+/// The snapshot tolerances, for every snapshot test: per-pixel colour
+/// difference threshold and how many pixels may exceed it (anti-aliasing of
+/// the software rasteriser may differ by a few pixels between runs).
+pub fn snapshot_options() -> SnapshotOptions {
+    SnapshotOptions::new().threshold(1.5).max_failed_pixels(400)
+}
+
+/// The whole app, rendered with wgpu (on the Vulkan software rasteriser in CI).
+pub fn app_harness() -> Harness<'static, NeckloadApp> {
+    Harness::builder()
+        .with_size(egui::vec2(UI_SIZE[0], UI_SIZE[1]))
+        .wgpu()
+        .build_eframe(|cc| NeckloadApp::new(cc).expect("the built-in model loads"))
+}
+
+/// Sets the pose and lets the UI settle.
+pub fn set_pose(h: &mut Harness<'static, NeckloadApp>, beta: f64, alpha: f64, gamma: f64) {
+    h.state_mut().set_pose_deg(beta, alpha, gamma);
+    h.run();
+}

@@ -1,0 +1,57 @@
+//! The renderer on its own: WGSL validated by naga; the 3D view is not
+//! blank and follows β (off-screen, on the Vulkan software rasteriser in CI).
+
+use neckload::core::{Loads, Model, Pose, Solution};
+use neckload::render::offscreen::{self, Gpu};
+use neckload::render::{Renderer, COLOR_FORMAT, SHADER_WGSL};
+use neckload::scene::anatomy::build_bones;
+use neckload::scene::{build_scene, Camera, SceneStyle, View};
+
+#[test]
+fn wgsl_is_valid() {
+    let module = naga::front::wgsl::parse_str(SHADER_WGSL).expect("WGSL parses");
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .expect("WGSL validates");
+}
+
+#[test]
+fn the_3d_view_is_not_blank_and_changing_beta_changes_it() {
+    let gpu = Gpu::headless().expect("a GPU adapter (CI installs mesa-vulkan-drivers)");
+    println!("adapter: {}", gpu.describe());
+    let m = Model::builtin().expect("model");
+    let bones = build_bones(&m);
+    let mut r = Renderer::new(
+        &gpu.device,
+        COLOR_FORMAT,
+        offscreen::sample_count(&gpu.adapter),
+        &bones,
+    );
+    let cam = Camera::preset(View::Lateral);
+    let mut shot = |beta: f64| {
+        let s = Solution::solve(&m, Pose::from_deg(beta, 0.0, 0.0), Loads::default_for(&m))
+            .expect("solves");
+        let scene = build_scene(&m, &bones, &s, SceneStyle::default());
+        offscreen::render_image(&gpu, &mut r, &scene, &cam, 320, 240).expect("renders")
+    };
+    let a = shot(0.0);
+    let b = shot(40.0);
+    let total = (a.width * a.height) as usize;
+    let drawn = a.non_background_pixels(8);
+    assert!(drawn > total / 10, "only {drawn} of {total} pixels drawn");
+    assert!(
+        drawn < total * 9 / 10,
+        "the picture is filled: {drawn} of {total}"
+    );
+    let changed = a.differing_pixels(&b, 16);
+    assert!(
+        changed > total / 50,
+        "β = 40° changed only {changed} pixels"
+    );
+    // The same pose twice gives the same picture.
+    let c = shot(0.0);
+    assert!(a.differing_pixels(&c, 2) < 20);
+}

@@ -1,0 +1,86 @@
+//! The full UI, rendered off-screen through wgpu: snapshots at three poses,
+//! the 3D view is not blank and follows β, bad input is shown, idle frames do
+//! not re-solve.
+
+#[path = "common/ui.rs"]
+mod ui_common;
+
+use ui_common::{app_harness, set_pose, snapshot_options};
+
+#[test]
+fn snapshot_neutral() {
+    let mut h = app_harness();
+    h.run();
+    h.snapshot_options("ui_neutral", &snapshot_options());
+}
+
+#[test]
+fn snapshot_reading_a_phone() {
+    let mut h = app_harness();
+    set_pose(&mut h, 40.0, 0.0, 0.0);
+    h.snapshot_options("ui_beta40", &snapshot_options());
+}
+
+#[test]
+fn snapshot_shoulder_check_with_lateral_flexion() {
+    let mut h = app_harness();
+    set_pose(&mut h, 10.0, 20.0, 60.0);
+    h.snapshot_options("ui_combined", &snapshot_options());
+}
+
+#[test]
+fn idle_frames_neither_solve_nor_render() {
+    let mut h = app_harness();
+    h.run();
+    let (solves, renders) = (h.state().solve_count, h.state().renders());
+    for _ in 0..5 {
+        h.step();
+    }
+    assert_eq!(
+        h.state().solve_count,
+        solves,
+        "no re-solve without a change"
+    );
+    assert_eq!(
+        h.state().renders(),
+        renders,
+        "no re-render without a change"
+    );
+    set_pose(&mut h, 20.0, 0.0, 0.0);
+    assert_eq!(
+        h.state().solve_count,
+        solves + 1,
+        "one solve for one change"
+    );
+    assert!(h.state().renders() > renders);
+}
+
+#[test]
+fn an_infeasible_pose_shows_a_warning_and_no_numbers() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = app_harness();
+    h.state_mut().inputs.g = [0.0, 0.0, -1.0];
+    set_pose(&mut h, 0.0, 0.0, 98.0);
+    assert!(
+        h.query_by_label_contains("no tension-only equilibrium")
+            .is_some(),
+        "warning shown"
+    );
+    assert!(h.query_by_label_contains("not solved").is_some());
+    h.snapshot_options("ui_infeasible", &snapshot_options());
+}
+
+#[test]
+fn bad_pose_values_are_clamped_or_ignored_with_a_notice() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = app_harness();
+    set_pose(&mut h, f64::NAN, 80.0, 0.0);
+    let st = h.state();
+    assert_eq!(st.inputs.angles_deg, [0.0, 55.0, 0.0]);
+    assert!(
+        st.notice.as_deref().is_some_and(|n| n.contains("outside")),
+        "{:?}",
+        st.notice
+    );
+    assert!(h.query_by_label_contains("Note:").is_some());
+}
