@@ -3,7 +3,9 @@
 //! [`core`] is the physics (model data, kinematics, statics); [`cli`] the
 //! command line. See ARCHITECTURE.md for the data flow.
 
+#[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod core;
 #[cfg(feature = "app")]

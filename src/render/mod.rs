@@ -52,7 +52,6 @@ struct Globals {
 
 #[derive(Debug, Clone)]
 struct GpuMesh {
-    base_vertex: i32,
     indices: Range<u32>,
 }
 
@@ -193,12 +192,13 @@ impl Renderer {
         let mut verts: Vec<Vertex> = Vec::new();
         let mut idx: Vec<u32> = Vec::new();
         let mut meshes = Vec::new();
+        // Indices are made global here: WebGL2 has no base vertex.
         let mut add = |m: &Mesh| {
-            let base = verts.len() as i32;
+            let base = verts.len() as u32;
             let start = idx.len() as u32;
             verts.extend(m.positions.iter().zip(&m.normals).map(|(p, n)| Vertex { position: *p, normal: *n }));
-            idx.extend_from_slice(&m.indices);
-            meshes.push(GpuMesh { base_vertex: base, indices: start..idx.len() as u32 });
+            idx.extend(m.indices.iter().map(|i| i + base));
+            meshes.push(GpuMesh { indices: start..idx.len() as u32 });
             meshes.len() - 1
         };
         for b in bones {
@@ -404,7 +404,7 @@ impl Renderer {
                 pass.set_pipeline(if *layer == Layer::Translucent { &self.translucent } else { &self.opaque });
                 for d in self.draws.iter().filter(|d| d.layer == *layer) {
                     if let Some(m) = self.meshes.get(d.mesh) {
-                        pass.draw_indexed(m.indices.clone(), m.base_vertex, d.instances.clone());
+                        pass.draw_indexed(m.indices.clone(), 0, d.instances.clone());
                     }
                 }
             }

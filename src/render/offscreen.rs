@@ -2,7 +2,10 @@
 //! [`Renderer`] into a texture, read back as RGBA bytes and written as PNG.
 //! Used by `neckload render`, the screenshot button and the tests.
 
-use super::{Renderer, COLOR_FORMAT};
+use super::COLOR_FORMAT;
+#[cfg(not(target_arch = "wasm32"))]
+use super::Renderer;
+#[cfg(not(target_arch = "wasm32"))]
 use crate::scene::{Camera, Scene};
 
 /// A device and queue without a window.

@@ -1,0 +1,227 @@
+//! The browser entry point (wasm32): starts the app on the page's canvas,
+//! keeps the pose in the URL hash both ways, exposes a small JS API
+//! (`window.neckload.setPose(β, α, γ)`, `window.neckload.solution()`), and
+//! downloads screenshots.
+
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
+
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+use crate::app::hash::{parse_hash, to_hash};
+use crate::app::NeckloadApp;
+
+/// The id of the page's canvas (index.html).
+pub const CANVAS_ID: &str = "neckload_canvas";
+
+/// The browser-side state of the app.
+#[derive(Default)]
+pub struct WebState {
+    last_hash: String,
+    hash_changed: Rc<Cell<bool>>,
+    first_frame_done: bool,
+    _listener: Option<Closure<dyn FnMut()>>,
+}
+
+thread_local! {
+    static CONTEXT: RefCell<Option<egui::Context>> = const { RefCell::new(None) };
+}
+
+fn window() -> Option<web_sys::Window> {
+    web_sys::window()
+}
+
+fn location_hash() -> String {
+    window().and_then(|w| w.location().hash().ok()).unwrap_or_default()
+}
+
+/// Shows a message in place of the app (no WebGPU/WebGL, a failed start).
+fn show_error(message: &str) {
+    let Some(doc) = window().and_then(|w| w.document()) else {
+        return;
+    };
+    if let Some(el) = doc.get_element_by_id("loading") {
+        el.set_inner_html(&format!("<p class=\"error\">{message}</p>"));
+        el.set_class_name("error");
+    }
+    if let Some(c) = doc.get_element_by_id(CANVAS_ID) {
+        let _ = c.set_attribute("style", "display:none");
+    }
+}
+
+/// Applies the hash to the app; returns the notices about ignored parts.
+fn apply_hash(app: &mut NeckloadApp, hash: &str) {
+    let (st, notices) = parse_hash(&app.model, hash);
+    for (i, v) in st.angles_deg.iter().enumerate() {
+        if let Some(v) = v {
+            app.inputs.angles_deg[i] = *v;
+        }
+    }
+    for (i, v) in st.g.iter().enumerate() {
+        if let Some(v) = v {
+            app.inputs.g[i] = *v;
+        }
+    }
+    if let Some(w) = st.head_weight_n {
+        app.inputs.head_weight_n = w;
+    }
+    if let Some(m) = st.helmet_mass_kg {
+        app.inputs.helmet_on = m > 0.0;
+        app.inputs.helmet_mass_kg = m;
+    }
+    if !notices.is_empty() {
+        app.notice = Some(notices.join("; "));
+    }
+}
+
+/// Called once when the app is created.
+pub fn on_start(app: &mut NeckloadApp, ctx: &egui::Context) {
+    CONTEXT.with(|c| *c.borrow_mut() = Some(ctx.clone()));
+    apply_hash(app, &location_hash());
+    let flag = app.web.hash_changed.clone();
+    let ctx2 = ctx.clone();
+    let listener = Closure::<dyn FnMut()>::new(move || {
+        flag.set(true);
+        ctx2.request_repaint();
+    });
+    if let Some(w) = window() {
+        let _ = w.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref());
+    }
+    app.web._listener = Some(listener);
+}
+
+/// Before each frame: a link opened in this tab (hash changed) sets the pose.
+pub fn before_frame(app: &mut NeckloadApp, _ctx: &egui::Context) {
+    if app.web.hash_changed.replace(false) {
+        let h = location_hash();
+        if h != app.web.last_hash {
+            apply_hash(app, &h);
+        }
+    }
+}
+
+/// After each frame: the hash follows the sliders; the first frame removes
+/// the loading text.
+pub fn after_frame(app: &mut NeckloadApp, _ctx: &egui::Context) {
+    let i = &app.inputs;
+    let h = to_hash(i.angles_deg, i.head_weight_n, app.model.head_weight_n, i.g, i.helmet_on.then_some(i.helmet_mass_kg));
+    if h != app.web.last_hash {
+        if let Some(hist) = window().and_then(|w| w.history().ok()) {
+            let _ = hist.replace_state_with_url(&JsValue::NULL, "", Some(&h));
+        }
+        app.web.last_hash = h;
+    }
+    if !app.web.first_frame_done {
+        app.web.first_frame_done = true;
+        if let Some(doc) = window().and_then(|w| w.document()) {
+            if let Some(el) = doc.get_element_by_id("loading") {
+                el.remove();
+            }
+            if let Some(body) = doc.body() {
+                let _ = body.set_attribute("data-neckload-ready", "1");
+            }
+            if let Some(w) = window() {
+                let now = w.performance().map(|p| p.now()).unwrap_or(0.0);
+                let _ = js_sys::Reflect::set(&w, &JsValue::from_str("neckloadFirstFrameMs"), &JsValue::from_f64(now));
+            }
+        }
+    }
+}
+
+/// Offers `bytes` as a file download.
+pub fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), String> {
+    let err = |e: JsValue| format!("{e:?}");
+    let doc = window().and_then(|w| w.document()).ok_or("no document")?;
+    let array = js_sys::Uint8Array::from(bytes);
+    let parts = js_sys::Array::of1(&array);
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts).map_err(err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
+    let a: web_sys::HtmlAnchorElement = doc.create_element("a").map_err(err)?.dyn_into().map_err(|_| "not an anchor")?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
+}
+
+/// The page's handle on the app: `window.neckload`.
+#[wasm_bindgen]
+pub struct WebHandle {
+    runner: eframe::WebRunner,
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// Sets the pose in degrees (clamped to the model's ranges); returns
+    /// false if the app is not running yet.
+    #[wasm_bindgen(js_name = setPose)]
+    pub fn set_pose(&self, beta: f64, alpha: f64, gamma: f64) -> bool {
+        let Some(mut app) = self.runner.app_mut::<NeckloadApp>() else {
+            return false;
+        };
+        app.set_pose_deg(beta, alpha, gamma);
+        app.update_solution();
+        CONTEXT.with(|c| {
+            if let Some(ctx) = c.borrow().as_ref() {
+                ctx.request_repaint();
+            }
+        });
+        true
+    }
+
+    /// The current solution, the same JSON as `neckload solve --json`, as a
+    /// JS object (`null` before the app runs).
+    pub fn solution(&self) -> JsValue {
+        let text = self.solution_json();
+        if text.is_empty() {
+            return JsValue::NULL;
+        }
+        js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
+    }
+
+    /// The current solution as JSON text.
+    #[wasm_bindgen(js_name = solutionJson)]
+    pub fn solution_json(&self) -> String {
+        self.runner.app_mut::<NeckloadApp>().map(|a| a.solution_json()).unwrap_or_default()
+    }
+
+    /// Whether the app has drawn its first frame.
+    pub fn ready(&self) -> bool {
+        self.runner.app_mut::<NeckloadApp>().is_some_and(|a| a.web.first_frame_done)
+    }
+}
+
+/// Starts the app on the page (called by `main` on wasm32).
+pub fn start() {
+    eframe::WebLogger::init(log::LevelFilter::Warn).ok();
+    let handle = WebHandle { runner: eframe::WebRunner::new() };
+    wasm_bindgen_futures::spawn_local(async move {
+        let Some(doc) = window().and_then(|w| w.document()) else {
+            return;
+        };
+        let Some(canvas) = doc.get_element_by_id(CANVAS_ID).and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok()) else {
+            show_error("neckload: the page has no canvas with id neckload_canvas.");
+            return;
+        };
+        let started = handle
+            .runner
+            .start(canvas, eframe::WebOptions::default(), Box::new(|cc| Ok(Box::new(NeckloadApp::new(cc)?) as Box<dyn eframe::App>)))
+            .await;
+        match started {
+            Ok(()) => {
+                if let Some(w) = window() {
+                    let _ = js_sys::Reflect::set(&w, &JsValue::from_str("neckload"), &JsValue::from(handle));
+                }
+            }
+            Err(e) => {
+                let text = e.as_string().unwrap_or_else(|| format!("{e:?}"));
+                show_error(&format!(
+                    "neckload could not start its 3D view: {text}. It needs a browser with WebGPU or WebGL2 (a current Chrome, Firefox, Safari or Edge); check that hardware acceleration is not switched off."
+                ));
+            }
+        }
+    });
+}

@@ -1,0 +1,181 @@
+// The browser test: serves dist/ on 127.0.0.1, loads it in headless Chromium
+// (Debian's /usr/bin/chromium, driven by playwright-core), and checks that
+//  - the first frame comes (and how fast), the canvas is not blank;
+//  - a #beta=… link sets the pose and changes the picture;
+//  - window.neckload.solution() equals the native `neckload solve --json`;
+//  - window.neckload.setPose() works, a bad hash is ignored with a notice;
+//  - a browser without WebGL/WebGPU gets a readable message, not a blank page.
+// Usage: node browser-test.mjs [DIST_DIR] [NECKLOAD_BIN]
+// Prints "N passed, N failed" last; exits 1 on any failure.
+
+import { chromium } from "playwright-core";
+import { spawn, execFileSync } from "node:child_process";
+import { createServer } from "node:http";
+import { readFileSync, existsSync, statSync, readdirSync } from "node:fs";
+import { join, extname } from "node:path";
+import { gzipSync } from "node:zlib";
+
+const dist = process.argv[2] || "dist";
+const bin = process.argv[3] || "target/debug/neckload";
+const chromiumPath = process.env.CHROMIUM || "/usr/bin/chromium";
+const FIRST_FRAME_BUDGET_MS = 3000;
+
+let passed = 0;
+let failed = 0;
+const check = (ok, what, detail = "") => {
+  if (ok) {
+    passed++;
+    console.log(`ok   ${what}${detail ? " — " + detail : ""}`);
+  } else {
+    failed++;
+    console.log(`FAIL ${what}${detail ? " — " + detail : ""}`);
+  }
+};
+
+// A small static server on loopback.
+const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css", ".svg": "image/svg+xml", ".json": "application/json" };
+const server = createServer((req, res) => {
+  const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
+  let file = join(dist, path === "/" ? "index.html" : path);
+  if (!existsSync(file) || statSync(file).isDirectory()) {
+    res.writeHead(404);
+    res.end("not found");
+    return;
+  }
+  res.writeHead(200, { "Content-Type": types[extname(file)] || "application/octet-stream" });
+  res.end(readFileSync(file));
+});
+await new Promise((r) => server.listen(0, "127.0.0.1", r));
+const base = `http://127.0.0.1:${server.address().port}/`;
+
+const wasm = readdirSync(dist).find((f) => f.endsWith(".wasm"));
+const wasmBytes = readFileSync(join(dist, wasm));
+const wasmMb = wasmBytes.length / 1e6;
+const gzMb = gzipSync(wasmBytes, { level: 9 }).length / 1e6;
+check(wasmMb < 6.0, "wasm under 6 MB", `${wasmMb.toFixed(2)} MB`);
+check(gzMb < 2.5, "wasm under 2.5 MB gzipped", `${gzMb.toFixed(2)} MB`);
+
+const flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
+
+async function launch(extra = []) {
+  return chromium.launch({ executablePath: chromiumPath, headless: true, args: [...flags, ...extra] });
+}
+
+// Pixels of a screenshot that differ from its top-left pixel, decoded in the page.
+async function analyse(page, png) {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = "data:image/png;base64," + b64;
+    await img.decode();
+    const c = document.createElement("canvas");
+    c.width = img.width;
+    c.height = img.height;
+    const g = c.getContext("2d");
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let drawn = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 24) drawn++;
+      if (i % 64 === 0) colours.add((d[i] >> 4) * 256 + (d[i + 1] >> 4) * 16 + (d[i + 2] >> 4));
+    }
+    return { drawn, total: d.length / 4, colours: colours.size, data: Array.from(d.filter((_, i) => i % 97 === 0)) };
+  }, png.toString("base64"));
+}
+
+function differ(a, b) {
+  let n = 0;
+  for (let i = 0; i < Math.min(a.data.length, b.data.length); i++) if (Math.abs(a.data[i] - b.data[i]) > 16) n++;
+  return n / a.data.length;
+}
+
+// Compares two JSON values: equal structure, numbers to a relative 1e-9.
+function sameJson(a, b, path = "$") {
+  if (typeof a === "number" && typeof b === "number") {
+    const tol = 1e-9 * Math.max(1, Math.abs(a), Math.abs(b));
+    return Math.abs(a - b) <= tol ? null : `${path}: ${a} vs ${b}`;
+  }
+  if (Array.isArray(a) !== Array.isArray(b) || typeof a !== typeof b) return `${path}: type`;
+  if (a === null || b === null || typeof a !== "object") return a === b ? null : `${path}: ${a} vs ${b}`;
+  const ka = Object.keys(a).sort();
+  const kb = Object.keys(b).sort();
+  if (ka.join() !== kb.join()) return `${path}: keys ${ka} vs ${kb}`;
+  for (const k of ka) {
+    const r = sameJson(a[k], b[k], `${path}.${k}`);
+    if (r) return r;
+  }
+  return null;
+}
+
+const browser = await launch();
+try {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(String(e)));
+  const t0 = Date.now();
+  await page.goto(base, { waitUntil: "load" });
+  await page.waitForFunction(() => document.body.dataset.neckloadReady === "1", null, { timeout: 60000 });
+  const firstFrameMs = await page.evaluate(() => window.neckloadFirstFrameMs || performance.now());
+  const wall = Date.now() - t0;
+  check(firstFrameMs < FIRST_FRAME_BUDGET_MS, "first frame within 3 s of page load", `${firstFrameMs.toFixed(0)} ms after navigation start (${wall} ms wall)`);
+  check((await page.$("#loading")) === null, "the loading text is gone after the first frame");
+  await page.waitForTimeout(500);
+  const a = await analyse(page, await page.screenshot());
+  check(a.drawn > a.total * 0.3 && a.colours > 50, "the canvas is not blank", `${a.drawn} of ${a.total} pixels drawn, ${a.colours} colours`);
+  check(await page.evaluate(() => location.hash.startsWith("#beta=0&alpha=0&gamma=0")), "the hash follows the pose", await page.evaluate(() => location.hash));
+
+  // A link with a pose.
+  await page.evaluate(() => { location.hash = "#beta=30&alpha=0&gamma=10"; });
+  await page.waitForFunction(() => window.neckload && window.neckload.solution() && window.neckload.solution().pose.beta_deg === 30, null, { timeout: 10000 });
+  await page.waitForTimeout(500);
+  const b = await analyse(page, await page.screenshot());
+  const d = differ(a, b);
+  check(d > 0.02, "opening #beta=30 changes the picture", `${(d * 100).toFixed(1)} % of sampled pixels changed`);
+
+  // The JS API against the native command line.
+  const web = await page.evaluate(() => window.neckload.solution());
+  const native = JSON.parse(execFileSync(bin, ["solve", "--beta", "30", "--alpha", "0", "--gamma", "10", "--json"]).toString());
+  const diff = sameJson(web, native);
+  check(diff === null, "window.neckload.solution() equals `neckload solve --json`", diff || "identical to 1e-9");
+
+  const set = await page.evaluate(() => window.neckload.setPose(-40, 5, -20));
+  await page.waitForTimeout(300);
+  const pose = await page.evaluate(() => window.neckload.solution().pose);
+  check(set === true && pose.beta_deg === -40 && pose.alpha_deg === 5 && pose.gamma_deg === -20, "window.neckload.setPose sets the pose", JSON.stringify(pose));
+  await page.waitForFunction(() => location.hash.startsWith("#beta=-40&alpha=5&gamma=-20"), null, { timeout: 5000 }).then(
+    () => check(true, "setPose updates the hash"),
+    async () => check(false, "setPose updates the hash", await page.evaluate(() => location.hash)),
+  );
+
+  // A bad link: ignored, the app keeps running.
+  await page.evaluate(() => { location.hash = "#beta=abc&alpha=999"; });
+  await page.waitForTimeout(500);
+  const after = await page.evaluate(() => window.neckload.solution());
+  check(after.status === "ok" && after.pose.beta_deg === -40 && errors.length === 0, "a bad hash is ignored without a crash", errors.join("; "));
+
+  // Screenshot button: a PNG download.
+  const dl = page.waitForEvent("download", { timeout: 10000 }).catch(() => null);
+  const box = await page.evaluate(() => null);
+  void box;
+  await page.mouse.click(1066, 12);
+  const download = await dl;
+  check(download !== null && /^neckload-b.*\.png$/.test(download.suggestedFilename()), "the screenshot button downloads a PNG", download ? download.suggestedFilename() : "no download");
+} finally {
+  await browser.close();
+}
+
+// A browser with neither WebGL nor WebGPU.
+const bare = await launch(["--disable-3d-apis", "--disable-webgl"]);
+try {
+  const page = await bare.newPage();
+  await page.goto(base, { waitUntil: "load" });
+  await page.waitForTimeout(1500);
+  const text = await page.evaluate(() => document.body.innerText);
+  check(/WebGPU or WebGL2/.test(text), "without WebGL/WebGPU the page says what is needed", text.trim().slice(0, 120));
+} finally {
+  await bare.close();
+}
+
+server.close();
+console.log(`\n${passed} passed, ${failed} failed`);
+process.exit(failed === 0 ? 0 : 1);
