@@ -301,13 +301,23 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
             .map_err(io)?;
             write!(out, "{}", table1::format_markdown(&rows)).map_err(io)
         }
-        Some(Command::Render { pose, loads, out: path, width, height, view }) => {
+        Some(Command::Render {
+            pose,
+            loads,
+            out: path,
+            width,
+            height,
+            view,
+        }) => {
             let loads = loads.loads(&model)?;
             let sol = Solution::solve(&model, pose.pose(), loads).map_err(|e| e.to_string())?;
-            let view = crate::scene::View::parse(view)
-                .ok_or_else(|| format!("--view '{view}' is not a view: use oblique, lateral, frontal or dorsal"))?;
+            let view = crate::scene::View::parse(view).ok_or_else(|| {
+                format!("--view '{view}' is not a view: use oblique, lateral, frontal or dorsal")
+            })?;
             if !(16..=8192).contains(width) || !(16..=8192).contains(height) {
-                return Err(format!("--width and --height must be 16 to 8192 pixels (got {width}×{height})"));
+                return Err(format!(
+                    "--width and --height must be 16 to 8192 pixels (got {width}×{height})"
+                ));
             }
             render_png(&model, &sol, view, *width, *height, path)?;
             writeln!(out, "wrote {}×{} px to {}", width, height, path.display()).map_err(io)
@@ -332,18 +342,44 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
 }
 
 #[cfg(feature = "app")]
-fn render_png(model: &Model, sol: &Solution, view: crate::scene::View, width: u32, height: u32, path: &std::path::Path) -> Result<(), String> {
+fn render_png(
+    model: &Model,
+    sol: &Solution,
+    view: crate::scene::View,
+    width: u32,
+    height: u32,
+    path: &std::path::Path,
+) -> Result<(), String> {
     use crate::render::offscreen::{self, Gpu};
     let gpu = Gpu::headless()?;
     let bones = crate::scene::anatomy::build_bones(model);
-    let mut renderer = crate::render::Renderer::new(&gpu.device, crate::render::COLOR_FORMAT, offscreen::sample_count(&gpu.adapter), &bones);
+    let mut renderer = crate::render::Renderer::new(
+        &gpu.device,
+        crate::render::COLOR_FORMAT,
+        offscreen::sample_count(&gpu.adapter),
+        &bones,
+    );
     let scene = crate::scene::build_scene(model, &bones, sol, crate::scene::SceneStyle::default());
-    let img = offscreen::render_image(&gpu, &mut renderer, &scene, &crate::scene::Camera::preset(view), width, height)?;
+    let img = offscreen::render_image(
+        &gpu,
+        &mut renderer,
+        &scene,
+        &crate::scene::Camera::preset(view),
+        width,
+        height,
+    )?;
     let png = offscreen::encode_png(&img)?;
     std::fs::write(path, png).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 #[cfg(not(feature = "app"))]
-fn render_png(_: &Model, _: &Solution, _: crate::scene::View, _: u32, _: u32, _: &std::path::Path) -> Result<(), String> {
+fn render_png(
+    _: &Model,
+    _: &Solution,
+    _: crate::scene::View,
+    _: u32,
+    _: u32,
+    _: &std::path::Path,
+) -> Result<(), String> {
     Err("this neckload was built without the `app` feature, so it cannot render: build with default features".into())
 }

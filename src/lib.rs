@@ -3,6 +3,8 @@
 //! [`core`] is the physics (model data, kinematics, statics); [`cli`] the
 //! command line. See ARCHITECTURE.md for the data flow.
 
+#[cfg(feature = "app")]
+pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
 #[cfg(not(target_arch = "wasm32"))]
@@ -11,7 +13,5 @@ pub mod core;
 #[cfg(feature = "app")]
 pub mod render;
 pub mod scene;
-#[cfg(feature = "app")]
-pub mod app;
 #[cfg(all(feature = "app", target_arch = "wasm32"))]
 pub mod web;

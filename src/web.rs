@@ -33,7 +33,9 @@ fn window() -> Option<web_sys::Window> {
 }
 
 fn location_hash() -> String {
-    window().and_then(|w| w.location().hash().ok()).unwrap_or_default()
+    window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default()
 }
 
 /// Shows a message in place of the app (no WebGPU/WebGL, a failed start).
@@ -105,7 +107,13 @@ pub fn before_frame(app: &mut NeckloadApp, _ctx: &egui::Context) {
 /// the loading text.
 pub fn after_frame(app: &mut NeckloadApp, _ctx: &egui::Context) {
     let i = &app.inputs;
-    let h = to_hash(i.angles_deg, i.head_weight_n, app.model.head_weight_n, i.g, i.helmet_on.then_some(i.helmet_mass_kg));
+    let h = to_hash(
+        i.angles_deg,
+        i.head_weight_n,
+        app.model.head_weight_n,
+        i.g,
+        i.helmet_on.then_some(i.helmet_mass_kg),
+    );
     if h != app.web.last_hash {
         if let Some(hist) = window().and_then(|w| w.history().ok()) {
             let _ = hist.replace_state_with_url(&JsValue::NULL, "", Some(&h));
@@ -123,7 +131,11 @@ pub fn after_frame(app: &mut NeckloadApp, _ctx: &egui::Context) {
             }
             if let Some(w) = window() {
                 let now = w.performance().map(|p| p.now()).unwrap_or(0.0);
-                let _ = js_sys::Reflect::set(&w, &JsValue::from_str("neckloadFirstFrameMs"), &JsValue::from_f64(now));
+                let _ = js_sys::Reflect::set(
+                    &w,
+                    &JsValue::from_str("neckloadFirstFrameMs"),
+                    &JsValue::from_f64(now),
+                );
             }
         }
     }
@@ -139,7 +151,11 @@ pub fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), String> {
     opts.set_type(mime);
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts).map_err(err)?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
-    let a: web_sys::HtmlAnchorElement = doc.create_element("a").map_err(err)?.dyn_into().map_err(|_| "not an anchor")?;
+    let a: web_sys::HtmlAnchorElement = doc
+        .create_element("a")
+        .map_err(err)?
+        .dyn_into()
+        .map_err(|_| "not an anchor")?;
     a.set_href(&url);
     a.set_download(name);
     a.click();
@@ -185,41 +201,60 @@ impl WebHandle {
     /// The current solution as JSON text.
     #[wasm_bindgen(js_name = solutionJson)]
     pub fn solution_json(&self) -> String {
-        self.runner.app_mut::<NeckloadApp>().map(|a| a.solution_json()).unwrap_or_default()
+        self.runner
+            .app_mut::<NeckloadApp>()
+            .map(|a| a.solution_json())
+            .unwrap_or_default()
     }
 
     /// Whether the app has drawn its first frame.
     pub fn ready(&self) -> bool {
-        self.runner.app_mut::<NeckloadApp>().is_some_and(|a| a.web.first_frame_done)
+        self.runner
+            .app_mut::<NeckloadApp>()
+            .is_some_and(|a| a.web.first_frame_done)
     }
 }
 
 /// Starts the app on the page (called by `main` on wasm32).
 pub fn start() {
     eframe::WebLogger::init(log::LevelFilter::Warn).ok();
-    let handle = WebHandle { runner: eframe::WebRunner::new() };
+    let handle = WebHandle {
+        runner: eframe::WebRunner::new(),
+    };
     wasm_bindgen_futures::spawn_local(async move {
         let Some(doc) = window().and_then(|w| w.document()) else {
             return;
         };
-        let Some(canvas) = doc.get_element_by_id(CANVAS_ID).and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok()) else {
+        let Some(canvas) = doc
+            .get_element_by_id(CANVAS_ID)
+            .and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
             show_error("neckload: the page has no canvas with id neckload_canvas.");
             return;
         };
         let started = handle
             .runner
-            .start(canvas, eframe::WebOptions::default(), Box::new(|cc| Ok(Box::new(NeckloadApp::new(cc)?) as Box<dyn eframe::App>)))
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| Ok(Box::new(NeckloadApp::new(cc)?) as Box<dyn eframe::App>)),
+            )
             .await;
         match started {
             Ok(()) => {
                 if let Some(w) = window() {
-                    let _ = js_sys::Reflect::set(&w, &JsValue::from_str("neckload"), &JsValue::from(handle));
+                    let _ = js_sys::Reflect::set(
+                        &w,
+                        &JsValue::from_str("neckload"),
+                        &JsValue::from(handle),
+                    );
                 }
             }
             Err(e) => {
                 let text = e.as_string().unwrap_or_else(|| format!("{e:?}"));
                 show_error(&format!(
-                    "neckload could not start its 3D view: {text}. It needs a browser with WebGPU or WebGL2 (a current Chrome, Firefox, Safari or Edge); check that hardware acceleration is not switched off."
+                    "neckload needs WebGPU or WebGL2 to draw the neck, and could not start either in this browser. Use a current Chrome, Firefox, Safari or Edge, and check that hardware acceleration is switched on.<br><small>Details: {}</small>",
+                    text.replace('<', "&lt;")
                 ));
             }
         }

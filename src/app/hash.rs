@@ -28,13 +28,20 @@ pub fn parse_hash(model: &Model, hash: &str) -> (HashState, Vec<String>) {
         let (key, value) = part.split_once('=').unwrap_or((part, ""));
         let num = value.trim().parse::<f64>().ok().filter(|v| v.is_finite());
         let Some(v) = num else {
-            notices.push(format!("ignored '{part}' in the link: '{value}' is not a number"));
+            notices.push(format!(
+                "ignored '{part}' in the link: '{value}' is not a number"
+            ));
             continue;
         };
         if let Some(a) = Angle::parse(key) {
             let r = model.range(a);
             if v < r.min_deg || v > r.max_deg {
-                notices.push(format!("ignored {key}={value} in the link: {} must be {}° … {}°", a.symbol(), r.min_deg, r.max_deg));
+                notices.push(format!(
+                    "ignored {key}={value} in the link: {} must be {}° … {}°",
+                    a.symbol(),
+                    r.min_deg,
+                    r.max_deg
+                ));
             } else {
                 st.angles_deg[a.index()] = Some(v);
             }
@@ -57,7 +64,9 @@ pub fn parse_hash(model: &Model, hash: &str) -> (HashState, Vec<String>) {
                 notices.push(format!("ignored helmet={value} in the link: 0 … 20 kg"));
             }
         } else {
-            notices.push(format!("ignored '{key}' in the link: not a neckload setting"));
+            notices.push(format!(
+                "ignored '{key}' in the link: not a neckload setting"
+            ));
         }
     }
     (st, notices)
@@ -75,8 +84,19 @@ fn fmt(v: f64) -> String {
 
 /// Writes the hash for a pose (degrees) and loads: angles always; loads only
 /// where they differ from the defaults (45 N, 1 G along z, no helmet).
-pub fn to_hash(angles_deg: [f64; 3], head_weight_n: f64, default_head_n: f64, g: [f64; 3], helmet_mass_kg: Option<f64>) -> String {
-    let mut s = format!("#beta={}&alpha={}&gamma={}", fmt(angles_deg[0]), fmt(angles_deg[1]), fmt(angles_deg[2]));
+pub fn to_hash(
+    angles_deg: [f64; 3],
+    head_weight_n: f64,
+    default_head_n: f64,
+    g: [f64; 3],
+    helmet_mass_kg: Option<f64>,
+) -> String {
+    let mut s = format!(
+        "#beta={}&alpha={}&gamma={}",
+        fmt(angles_deg[0]),
+        fmt(angles_deg[1]),
+        fmt(angles_deg[2])
+    );
     if (head_weight_n - default_head_n).abs() > 1e-9 {
         s.push_str(&format!("&head={}", fmt(head_weight_n)));
     }

@@ -30,17 +30,72 @@ pub struct Preset {
 /// The posture presets of the posture panel (the first five are everyday
 /// poses; the rest are Table 1's).
 pub const PRESETS: [Preset; 11] = [
-    Preset { label: "neutral", beta_deg: 0.0, alpha_deg: 0.0, gamma_deg: 0.0 },
-    Preset { label: "reading a phone (β 40°)", beta_deg: 40.0, alpha_deg: 0.0, gamma_deg: 0.0 },
-    Preset { label: "looking up (β −40°)", beta_deg: -40.0, alpha_deg: 0.0, gamma_deg: 0.0 },
-    Preset { label: "shoulder check (γ 75°)", beta_deg: 0.0, alpha_deg: 0.0, gamma_deg: 75.0 },
-    Preset { label: "ear to shoulder (α 50°)", beta_deg: 0.0, alpha_deg: 50.0, gamma_deg: 0.0 },
-    Preset { label: "Table 1: α 25°", beta_deg: 0.0, alpha_deg: 25.0, gamma_deg: 0.0 },
-    Preset { label: "Table 1: β −80°", beta_deg: -80.0, alpha_deg: 0.0, gamma_deg: 0.0 },
-    Preset { label: "Table 1: γ 25°", beta_deg: 0.0, alpha_deg: 0.0, gamma_deg: 25.0 },
-    Preset { label: "Table 1: γ 50°", beta_deg: 0.0, alpha_deg: 0.0, gamma_deg: 50.0 },
-    Preset { label: "Table 1: β 40°", beta_deg: 40.0, alpha_deg: 0.0, gamma_deg: 0.0 },
-    Preset { label: "Table 1: α 50°", beta_deg: 0.0, alpha_deg: 50.0, gamma_deg: 0.0 },
+    Preset {
+        label: "neutral",
+        beta_deg: 0.0,
+        alpha_deg: 0.0,
+        gamma_deg: 0.0,
+    },
+    Preset {
+        label: "reading a phone (β 40°)",
+        beta_deg: 40.0,
+        alpha_deg: 0.0,
+        gamma_deg: 0.0,
+    },
+    Preset {
+        label: "looking up (β −40°)",
+        beta_deg: -40.0,
+        alpha_deg: 0.0,
+        gamma_deg: 0.0,
+    },
+    Preset {
+        label: "shoulder check (γ 75°)",
+        beta_deg: 0.0,
+        alpha_deg: 0.0,
+        gamma_deg: 75.0,
+    },
+    Preset {
+        label: "ear to shoulder (α 50°)",
+        beta_deg: 0.0,
+        alpha_deg: 50.0,
+        gamma_deg: 0.0,
+    },
+    Preset {
+        label: "Table 1: α 25°",
+        beta_deg: 0.0,
+        alpha_deg: 25.0,
+        gamma_deg: 0.0,
+    },
+    Preset {
+        label: "Table 1: β −80°",
+        beta_deg: -80.0,
+        alpha_deg: 0.0,
+        gamma_deg: 0.0,
+    },
+    Preset {
+        label: "Table 1: γ 25°",
+        beta_deg: 0.0,
+        alpha_deg: 0.0,
+        gamma_deg: 25.0,
+    },
+    Preset {
+        label: "Table 1: γ 50°",
+        beta_deg: 0.0,
+        alpha_deg: 0.0,
+        gamma_deg: 50.0,
+    },
+    Preset {
+        label: "Table 1: β 40°",
+        beta_deg: 40.0,
+        alpha_deg: 0.0,
+        gamma_deg: 0.0,
+    },
+    Preset {
+        label: "Table 1: α 50°",
+        beta_deg: 0.0,
+        alpha_deg: 50.0,
+        gamma_deg: 0.0,
+    },
 ];
 
 /// What the user has set: the pose (degrees, as shown) and the loads.
@@ -75,7 +130,10 @@ impl Inputs {
         Loads {
             head_weight_n: self.head_weight_n,
             acceleration_g: glam::DVec3::from_array(self.g),
-            helmet: self.helmet_on.then(|| Helmet { mass_kg: self.helmet_mass_kg, com_head_mm: glam::DVec3::from_array(self.helmet_com_mm) }),
+            helmet: self.helmet_on.then(|| Helmet {
+                mass_kg: self.helmet_mass_kg,
+                com_head_mm: glam::DVec3::from_array(self.helmet_com_mm),
+            }),
         }
     }
 }
@@ -116,7 +174,8 @@ impl NeckloadApp {
         let bones = build_bones(&model);
         let view = view3d::View3d::new(cc.wgpu_render_state.as_ref(), &bones);
         let inputs = Inputs::defaults(&model);
-        let solution = Solution::solve(&model, inputs.pose(), inputs.loads()).map_err(|e| e.to_string());
+        let solution =
+            Solution::solve(&model, inputs.pose(), inputs.loads()).map_err(|e| e.to_string());
         #[allow(unused_mut)]
         let mut app = NeckloadApp {
             model,
@@ -144,13 +203,22 @@ impl NeckloadApp {
         let mut notes = Vec::new();
         for (a, v) in Angle::ALL.into_iter().zip([beta, alpha, gamma]) {
             if !v.is_finite() {
-                notes.push(format!("{} = {v} is not a number: kept {:.1}°", a.symbol(), self.inputs.angles_deg[a.index()]));
+                notes.push(format!(
+                    "{} = {v} is not a number: kept {:.1}°",
+                    a.symbol(),
+                    self.inputs.angles_deg[a.index()]
+                ));
                 continue;
             }
             let r = self.model.range(a);
             let c = v.clamp(r.min_deg, r.max_deg);
             if c != v {
-                notes.push(format!("{} = {v}° is outside {}° … {}°: set to {c}°", a.symbol(), r.min_deg, r.max_deg));
+                notes.push(format!(
+                    "{} = {v}° is outside {}° … {}°: set to {c}°",
+                    a.symbol(),
+                    r.min_deg,
+                    r.max_deg
+                ));
             }
             self.inputs.angles_deg[a.index()] = c;
         }
@@ -169,7 +237,8 @@ impl NeckloadApp {
         if self.solved_for == Some(self.inputs) {
             return;
         }
-        self.solution = Solution::solve(&self.model, self.inputs.pose(), self.inputs.loads()).map_err(|e| e.to_string());
+        self.solution = Solution::solve(&self.model, self.inputs.pose(), self.inputs.loads())
+            .map_err(|e| e.to_string());
         self.solved_for = Some(self.inputs);
         self.solve_count += 1;
         self.view.mark_dirty();
@@ -187,27 +256,41 @@ impl NeckloadApp {
     pub fn draw(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
         self.top_bar(ui);
         self.update_solution();
-        egui::Panel::left("posture").resizable(false).exact_size(300.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                self.posture_panel(ui);
-                ui.separator();
-                self.load_panel(ui);
-                // Solve here, after the inputs and before anything shows
-                // results, so that every number is of this frame's inputs.
-                self.update_solution();
-                ui.separator();
-                self.coupling_table(ui);
+        egui::Panel::left("posture")
+            .resizable(false)
+            .exact_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    self.posture_panel(ui);
+                    ui.separator();
+                    self.load_panel(ui);
+                    // Solve here, after the inputs and before anything shows
+                    // results, so that every number is of this frame's inputs.
+                    self.update_solution();
+                    ui.separator();
+                    self.coupling_table(ui);
+                });
             });
-        });
-        egui::Panel::right("forces").resizable(false).exact_size(360.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.forces_panel(ui));
-        });
+        egui::Panel::right("forces")
+            .resizable(false)
+            .exact_size(360.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.forces_panel(ui));
+            });
         egui::Panel::bottom("status").show(ui, |ui| {
             let text = self.hover_text.clone().unwrap_or_else(|| "Drag to orbit · right-drag or Shift-drag to pan · scroll or pinch to zoom · hover a bone or muscle to name it".into());
             ui.label(RichText::new(text).small());
         });
         egui::CentralPanel::default().show(ui, |ui| {
-            let hover = self.view.show(ui, render_state, &self.model, &self.bones, self.solution.as_ref().ok(), &mut self.camera, self.style);
+            let hover = self.view.show(
+                ui,
+                render_state,
+                &self.model,
+                &self.bones,
+                self.solution.as_ref().ok(),
+                &mut self.camera,
+                self.style,
+            );
             self.hover_text = hover.map(|p| self.describe_pick(p));
         });
     }
@@ -236,7 +319,11 @@ impl NeckloadApp {
                     self.view.mark_dirty();
                 }
                 ui.separator();
-                if ui.button("screenshot").on_hover_text("save the 3D view as a PNG").clicked() {
+                if ui
+                    .button("screenshot")
+                    .on_hover_text("save the 3D view as a PNG")
+                    .clicked()
+                {
                     self.view.request_screenshot();
                 }
             });
@@ -245,7 +332,9 @@ impl NeckloadApp {
             }
             if let Some(n) = self.notice.clone() {
                 ui.horizontal(|ui| {
-                    ui.label(RichText::new(format!("Note: {n}")).color(Color32::from_rgb(255, 210, 120)));
+                    ui.label(
+                        RichText::new(format!("Note: {n}")).color(Color32::from_rgb(255, 210, 120)),
+                    );
                     if ui.small_button("dismiss").clicked() {
                         self.notice = None;
                     }
@@ -256,15 +345,26 @@ impl NeckloadApp {
 
     fn posture_panel(&mut self, ui: &mut egui::Ui) {
         ui.heading("Posture");
-        let names = ["β flexion (+) / extension (−)", "α lateral flexion (+ left)", "γ axial rotation (+ left)"];
+        let names = [
+            "β flexion (+) / extension (−)",
+            "α lateral flexion (+ left)",
+            "γ axial rotation (+ left)",
+        ];
         for a in Angle::ALL {
             let r = self.model.range(a);
             let label = ui.label(names[a.index()]);
             ui.horizontal(|ui| {
                 let v = &mut self.inputs.angles_deg[a.index()];
                 ui.spacing_mut().slider_width = 190.0;
-                ui.add(egui::Slider::new(v, r.min_deg..=r.max_deg).suffix("°").max_decimals(1).step_by(0.5).drag_value_speed(0.25).text(a.symbol()))
-                    .labelled_by(label.id);
+                ui.add(
+                    egui::Slider::new(v, r.min_deg..=r.max_deg)
+                        .suffix("°")
+                        .max_decimals(1)
+                        .step_by(0.5)
+                        .drag_value_speed(0.25)
+                        .text(a.symbol()),
+                )
+                .labelled_by(label.id);
             });
         }
         ui.horizontal(|ui| {
@@ -285,19 +385,29 @@ impl NeckloadApp {
     fn coupling_table(&mut self, ui: &mut egui::Ui) {
         ui.label(RichText::new("How the coupling laws share the motion").strong());
         if let Ok(sol) = &self.solution {
-            egui::Grid::new("coupling").striped(true).num_columns(2).show(ui, |ui| {
-                for (c, v) in self.model.couplings.iter().zip(&sol.kin.coordinates) {
-                    ui.label(&c.label);
-                    let unit = if c.unit == crate::core::coupling::CouplingUnit::Degrees { "°" } else { " mm" };
-                    ui.label(format!("{:.1}{unit}", report::round_deg(*v)));
-                    ui.end_row();
-                }
-                if let Some(head) = self.model.body_id("C0") {
-                    ui.label("net head rotation");
-                    ui.label(format!("{:.1}°", sol.kin.net_rotation_rad(head).to_degrees()));
-                    ui.end_row();
-                }
-            });
+            egui::Grid::new("coupling")
+                .striped(true)
+                .num_columns(2)
+                .show(ui, |ui| {
+                    for (c, v) in self.model.couplings.iter().zip(&sol.kin.coordinates) {
+                        ui.label(&c.label);
+                        let unit = if c.unit == crate::core::coupling::CouplingUnit::Degrees {
+                            "°"
+                        } else {
+                            " mm"
+                        };
+                        ui.label(format!("{:.1}{unit}", report::round_deg(*v)));
+                        ui.end_row();
+                    }
+                    if let Some(head) = self.model.body_id("C0") {
+                        ui.label("net head rotation");
+                        ui.label(format!(
+                            "{:.1}°",
+                            sol.kin.net_rotation_rad(head).to_degrees()
+                        ));
+                        ui.end_row();
+                    }
+                });
         }
     }
 
@@ -305,19 +415,24 @@ impl NeckloadApp {
         ui.heading("Load");
         egui::Grid::new("loads").num_columns(2).show(ui, |ui| {
             ui.label("head weight");
-            ui.add(egui::DragValue::new(&mut self.inputs.head_weight_n).range(0.0..=500.0).speed(0.5).suffix(" N"));
+            ui.add(
+                egui::DragValue::new(&mut self.inputs.head_weight_n)
+                    .range(0.0..=500.0)
+                    .speed(0.5)
+                    .suffix(" N"),
+            );
             ui.end_row();
             ui.label("acceleration, G");
-            ui.horizontal(|ui| {
-                for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-                    ui.add(egui::DragValue::new(&mut self.inputs.g[i]).range(-20.0..=20.0).speed(0.05).prefix(format!("{axis} ")));
-                }
-            });
+            xyz_drag(ui, &mut self.inputs.g, 20.0, 0.05);
             ui.end_row();
         });
         ui.horizontal_wrapped(|ui| {
             for gz in [1.0, 3.0, 5.0, 9.0] {
-                if ui.small_button(format!("+{gz} Gz")).on_hover_text("pilot under vertical acceleration").clicked() {
+                if ui
+                    .small_button(format!("+{gz} Gz"))
+                    .on_hover_text("pilot under vertical acceleration")
+                    .clicked()
+                {
                     self.inputs.g = [0.0, 0.0, gz];
                 }
             }
@@ -326,20 +441,24 @@ impl NeckloadApp {
         ui.add_enabled_ui(self.inputs.helmet_on, |ui| {
             egui::Grid::new("helmet").num_columns(2).show(ui, |ui| {
                 ui.label("mass");
-                ui.add(egui::DragValue::new(&mut self.inputs.helmet_mass_kg).range(0.0..=20.0).speed(0.05).suffix(" kg"));
+                ui.add(
+                    egui::DragValue::new(&mut self.inputs.helmet_mass_kg)
+                        .range(0.0..=20.0)
+                        .speed(0.05)
+                        .suffix(" kg"),
+                );
                 ui.end_row();
                 ui.label("centre of mass, mm");
-                ui.horizontal(|ui| {
-                    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-                        ui.add(egui::DragValue::new(&mut self.inputs.helmet_com_mm[i]).range(-500.0..=500.0).speed(0.5).prefix(format!("{axis} ")));
-                    }
-                });
+                xyz_drag(ui, &mut self.inputs.helmet_com_mm, 500.0, 0.5);
                 ui.end_row();
             });
         });
         if ui.button("reset loads").clicked() {
             let d = Inputs::defaults(&self.model);
-            self.inputs = Inputs { angles_deg: self.inputs.angles_deg, ..d };
+            self.inputs = Inputs {
+                angles_deg: self.inputs.angles_deg,
+                ..d
+            };
         }
     }
 
@@ -355,9 +474,15 @@ impl NeckloadApp {
         let model = &self.model;
         let w = sol.loads.head_weight_n;
         match report::status_message(model, sol) {
-            Some(m) => warning(ui, &format!("Warning: {m}. Bars of the unsolved bodies are greyed.")),
+            Some(m) => warning(
+                ui,
+                &format!("Warning: {m}. Bars of the unsolved bodies are greyed."),
+            ),
             None => {
-                ui.label(RichText::new("every body in equilibrium with muscles that only pull").color(Color32::from_rgb(120, 220, 140)));
+                ui.label(
+                    RichText::new("every body in equilibrium with muscles that only pull")
+                        .color(Color32::from_rgb(120, 220, 140)),
+                );
             }
         }
         // A common scale: the largest force drawn, at least twice the head weight.
@@ -370,48 +495,60 @@ impl NeckloadApp {
         for r in sol.steps.iter().flatten() {
             scale = scale.max(r.reaction_n.length());
         }
-        ui.label(RichText::new(format!("bars to a common scale of {scale:.0} N; W = head weight {w:.0} N")).small());
+        ui.label(
+            RichText::new(format!(
+                "bars to a common scale of {scale:.0} N; W = head weight {w:.0} N"
+            ))
+            .small(),
+        );
         for (si, step) in model.steps.iter().enumerate() {
             let solved = sol.steps[si].is_some();
             ui.add_space(6.0);
-            let chosen = sol.steps[si].map(|r| r.chosen.iter().map(|u| model.unknown_name(*u).to_string()).collect::<Vec<_>>().join(", "));
+            let chosen = sol.steps[si].map(|r| {
+                r.chosen
+                    .iter()
+                    .map(|u| model.unknown_name(*u).to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            });
             ui.label(RichText::new(format!("{} ({})", step.label, step.name)).strong());
-            ui.label(RichText::new(match &chosen {
-                Some(c) => format!("optimiser chose {c}"),
-                None => "not solved".into(),
-            })
-            .small());
-            // Muscles, left and right side by side.
-            let mut pairs: Vec<(String, Option<usize>, Option<usize>, Option<usize>)> = Vec::new();
+            ui.label(
+                RichText::new(match &chosen {
+                    Some(c) => format!("optimiser chose {c}"),
+                    None => "not solved".into(),
+                })
+                .small(),
+            );
+            // Muscles, left and right side by side: one row per muscle name.
+            let mut rows: Vec<(String, Vec<usize>)> = Vec::new();
             for u in &step.unknowns {
-                if let Unknown::Muscle(i) = u {
-                    let m = &model.muscles[*i];
-                    let base = base_label(&m.label);
-                    match m.side {
-                        crate::core::model::Side::Left => match pairs.iter_mut().find(|p| p.0 == base) {
-                            Some(p) => p.1 = Some(*i),
-                            None => pairs.push((base, Some(*i), None, None)),
-                        },
-                        crate::core::model::Side::Right => match pairs.iter_mut().find(|p| p.0 == base) {
-                            Some(p) => p.2 = Some(*i),
-                            None => pairs.push((base, None, Some(*i), None)),
-                        },
-                        crate::core::model::Side::Middle => pairs.push((base, None, None, Some(*i))),
+                if let Unknown::Muscle(i) = *u {
+                    let base = base_label(&model.muscles[i].label);
+                    match rows.iter_mut().find(|r| r.0 == base) {
+                        Some(r) => r.1.push(i),
+                        None => rows.push((base, vec![i])),
                     }
                 }
             }
             let full = ui.available_width().min(340.0);
-            for (label, l, r, mid) in &pairs {
-                ui.label(RichText::new(label).small());
+            for (label, muscles) in &mut rows {
+                muscles.sort_by_key(|i| model.muscles[*i].side != crate::core::model::Side::Left);
+                ui.label(RichText::new(label.as_str()).small());
+                let width = (full - 4.0 * (muscles.len() as f32 - 1.0)) / muscles.len() as f32;
                 ui.horizontal(|ui| {
                     ui.spacing_mut().item_spacing.x = 4.0;
-                    match mid {
-                        Some(i) => force_bar(ui, &model.muscles[*i].name, sol.muscle_n[*i], w, scale, solved, muscle_color(sol.muscle_n[*i], w), full),
-                        None => {
-                            for i in [l, r].into_iter().flatten() {
-                                force_bar(ui, &model.muscles[*i].name, sol.muscle_n[*i], w, scale, solved, muscle_color(sol.muscle_n[*i], w), (full - 4.0) / 2.0);
-                            }
-                        }
+                    for &i in muscles.iter() {
+                        let f = sol.muscle_n[i];
+                        force_bar(
+                            ui,
+                            &model.muscles[i].name,
+                            f,
+                            w,
+                            scale,
+                            solved,
+                            muscle_color(f, w),
+                            width,
+                        );
                     }
                 });
             }
@@ -420,25 +557,55 @@ impl NeckloadApp {
         ui.label(RichText::new("Joint reactions and the ligament").strong());
         let full = ui.available_width().min(340.0);
         {
-            let colors = [Color32::from_rgb(70, 130, 255), Color32::from_rgb(40, 200, 220), Color32::from_rgb(170, 90, 250)];
+            let colors = [
+                Color32::from_rgb(70, 130, 255),
+                Color32::from_rgb(40, 200, 220),
+                Color32::from_rgb(170, 90, 250),
+            ];
             for (si, step) in model.steps.iter().enumerate() {
                 ui.label(RichText::new(&step.reaction.label).small());
                 let v = sol.steps[si].map(|r| r.reaction_n.length()).unwrap_or(0.0);
-                force_bar(ui, &step.reaction.name, v, w, scale, sol.steps[si].is_some(), colors.get(si).copied().unwrap_or(Color32::GRAY), full);
+                force_bar(
+                    ui,
+                    &step.reaction.name,
+                    v,
+                    w,
+                    scale,
+                    sol.steps[si].is_some(),
+                    colors.get(si).copied().unwrap_or(Color32::GRAY),
+                    full,
+                );
             }
             for (ci, c) in model.contacts.iter().enumerate() {
-                let solved = model.steps.iter().position(|s| s.unknowns.contains(&Unknown::Contact(ci))).is_some_and(|si| sol.steps[si].is_some());
+                let solved = sol.solved(model, Unknown::Contact(ci));
                 let v = sol.contact_n[ci];
-                let sense = if v >= 0.0 { "loads the ligament" } else { "dens presses the arch" };
+                let sense = if v >= 0.0 {
+                    "loads the ligament"
+                } else {
+                    "dens presses the arch"
+                };
                 ui.label(RichText::new(format!("{} ({sense})", c.label)).small());
-                force_bar(ui, &c.name, v.abs(), w, scale, solved, Color32::from_rgb(60, 200, 80), full);
+                force_bar(
+                    ui,
+                    &c.name,
+                    v.abs(),
+                    w,
+                    scale,
+                    solved,
+                    Color32::from_rgb(60, 200, 80),
+                    full,
+                );
             }
         }
     }
 
     fn describe_pick(&self, p: Pick) -> String {
         match p {
-            Pick::Bone(i) => self.bones.get(i).map(|b| format!("{} — {}", b.name, b.label)).unwrap_or_default(),
+            Pick::Bone(i) => self
+                .bones
+                .get(i)
+                .map(|b| format!("{} — {}", b.name, b.label))
+                .unwrap_or_default(),
             Pick::Muscle(i) => {
                 let m = &self.model.muscles[i];
                 let f = match &self.solution {
@@ -467,6 +634,20 @@ impl eframe::App for NeckloadApp {
     }
 }
 
+/// Three drag values for x, y, z within ±`limit`.
+fn xyz_drag(ui: &mut egui::Ui, v: &mut [f64; 3], limit: f64, speed: f64) {
+    ui.horizontal(|ui| {
+        for (c, axis) in v.iter_mut().zip(["x", "y", "z"]) {
+            ui.add(
+                egui::DragValue::new(c)
+                    .range(-limit..=limit)
+                    .speed(speed)
+                    .prefix(format!("{axis} ")),
+            );
+        }
+    });
+}
+
 fn view_hint(v: View) -> &'static str {
     match v {
         View::Oblique => "from the front left",
@@ -483,23 +664,44 @@ fn base_label(label: &str) -> String {
 
 fn muscle_color(f: f64, w: f64) -> Color32 {
     let c = crate::scene::muscle_rgba(f.max(1e-3), w);
-    Color32::from_rgb((c[0] * 255.0) as u8, (c[1] * 255.0) as u8, (c[2] * 255.0) as u8)
+    Color32::from_rgb(
+        (c[0] * 255.0) as u8,
+        (c[1] * 255.0) as u8,
+        (c[2] * 255.0) as u8,
+    )
 }
 
 fn warning(ui: &mut egui::Ui, text: &str) {
-    egui::Frame::new().fill(Color32::from_rgb(110, 30, 30)).inner_margin(6.0).corner_radius(4.0).show(ui, |ui| {
-        ui.label(RichText::new(text).color(Color32::WHITE).strong());
-    });
+    egui::Frame::new()
+        .fill(Color32::from_rgb(110, 30, 30))
+        .inner_margin(6.0)
+        .corner_radius(4.0)
+        .show(ui, |ui| {
+            ui.label(RichText::new(text).color(Color32::WHITE).strong());
+        });
 }
 
 /// A horizontal bar: name, a bar to `scale`, and the value in N and in
 /// multiples of the head weight. Greyed when its step was not solved.
 #[allow(clippy::too_many_arguments)]
-fn force_bar(ui: &mut egui::Ui, name: &str, value_n: f64, w: f64, scale: f64, solved: bool, color: Color32, width: f32) {
+fn force_bar(
+    ui: &mut egui::Ui,
+    name: &str,
+    value_n: f64,
+    w: f64,
+    scale: f64,
+    solved: bool,
+    color: Color32,
+    width: f32,
+) {
     let (rect, resp) = ui.allocate_exact_size(egui::vec2(width, 18.0), egui::Sense::hover());
     let p = ui.painter();
     p.rect_filled(rect, 2.0, Color32::from_gray(38));
-    let v = if solved && value_n.is_finite() { value_n.max(0.0) } else { 0.0 };
+    let v = if solved && value_n.is_finite() {
+        value_n.max(0.0)
+    } else {
+        0.0
+    };
     let frac = (v / scale.max(1e-9)).clamp(0.0, 1.0) as f32;
     let bar = egui::Rect::from_min_size(rect.min, egui::vec2(rect.width() * frac, rect.height()));
     let fill = if !solved {
@@ -517,8 +719,22 @@ fn force_bar(ui: &mut egui::Ui, name: &str, value_n: f64, w: f64, scale: f64, so
     } else {
         format!("{name} {v:.1} N")
     };
-    p.text(rect.left_center() + egui::vec2(4.0, 0.0), egui::Align2::LEFT_CENTER, text, egui::FontId::proportional(11.5), if solved { Color32::WHITE } else { Color32::from_gray(150) });
-    resp.on_hover_text(if solved { format!("{name}: {v:.2} N") } else { format!("{name}: not solved in this pose") });
+    p.text(
+        rect.left_center() + egui::vec2(4.0, 0.0),
+        egui::Align2::LEFT_CENTER,
+        text,
+        egui::FontId::proportional(11.5),
+        if solved {
+            Color32::WHITE
+        } else {
+            Color32::from_gray(150)
+        },
+    );
+    resp.on_hover_text(if solved {
+        format!("{name}: {v:.2} N")
+    } else {
+        format!("{name}: not solved in this pose")
+    });
 }
 
 fn style(ctx: &egui::Context) {

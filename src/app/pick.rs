@@ -21,8 +21,18 @@ impl Picker {
         let meshes = bones
             .iter()
             .map(|b| {
-                let v: Vec<Vec3> = b.mesh.positions.iter().map(|p| Vec3::from_array(*p)).collect();
-                let i: Vec<[u32; 3]> = b.mesh.indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect();
+                let v: Vec<Vec3> = b
+                    .mesh
+                    .positions
+                    .iter()
+                    .map(|p| Vec3::from_array(*p))
+                    .collect();
+                let i: Vec<[u32; 3]> = b
+                    .mesh
+                    .indices
+                    .chunks_exact(3)
+                    .map(|t| [t[0], t[1], t[2]])
+                    .collect();
                 TriMesh::new(v, i).ok()
             })
             .collect();

@@ -46,7 +46,14 @@ pub struct View3d {
 
 impl View3d {
     pub fn new(rs: Option<&egui_wgpu::RenderState>, bones: &[Bone]) -> View3d {
-        let renderer = rs.map(|rs| Renderer::new(&rs.device, COLOR_FORMAT, offscreen::sample_count(&rs.adapter), bones));
+        let renderer = rs.map(|rs| {
+            Renderer::new(
+                &rs.device,
+                COLOR_FORMAT,
+                offscreen::sample_count(&rs.adapter),
+                bones,
+            )
+        });
         View3d {
             renderer,
             picker: Picker::new(bones),
@@ -76,7 +83,16 @@ impl View3d {
 
     /// Shows the view in the remaining space; returns what is under the mouse.
     #[allow(clippy::too_many_arguments)]
-    pub fn show(&mut self, ui: &mut egui::Ui, rs: Option<&egui_wgpu::RenderState>, model: &Model, bones: &[Bone], sol: Option<&Solution>, camera: &mut Camera, style: SceneStyle) -> Option<Pick> {
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        rs: Option<&egui_wgpu::RenderState>,
+        model: &Model,
+        bones: &[Bone],
+        sol: Option<&Solution>,
+        camera: &mut Camera,
+        style: SceneStyle,
+    ) -> Option<Pick> {
         let size = ui.available_size().max(Vec2::splat(16.0));
         let (rect, resp) = ui.allocate_exact_size(size, Sense::click_and_drag());
         // Interaction.
@@ -84,7 +100,10 @@ impl View3d {
         if resp.dragged_by(egui::PointerButton::Primary) && !ui.input(|i| i.modifiers.shift) {
             let d = resp.drag_delta();
             camera.orbit(glam::Vec2::new(d.x, d.y), h);
-        } else if resp.dragged_by(egui::PointerButton::Secondary) || resp.dragged_by(egui::PointerButton::Middle) || (resp.dragged() && ui.input(|i| i.modifiers.shift)) {
+        } else if resp.dragged_by(egui::PointerButton::Secondary)
+            || resp.dragged_by(egui::PointerButton::Middle)
+            || (resp.dragged() && ui.input(|i| i.modifiers.shift))
+        {
             let d = resp.drag_delta();
             camera.pan(glam::Vec2::new(d.x, d.y), h);
         }
@@ -103,7 +122,10 @@ impl View3d {
         // Hover picking against the scene last drawn.
         let aspect = rect.width() / rect.height().max(1.0);
         let hover = resp.hover_pos().and_then(|p| {
-            let ndc = glam::Vec2::new((p.x - rect.left()) / rect.width() * 2.0 - 1.0, 1.0 - (p.y - rect.top()) / rect.height() * 2.0);
+            let ndc = glam::Vec2::new(
+                (p.x - rect.left()) / rect.width() * 2.0 - 1.0,
+                1.0 - (p.y - rect.top()) / rect.height() * 2.0,
+            );
             let (o, d) = camera.ray(ndc, aspect);
             self.picker.pick(&self.scene, o, d).map(|(p, _)| p)
         });
@@ -116,12 +138,40 @@ impl View3d {
             self.dirty = true;
         }
 
+        // The scene is plain data: rebuilt on any change, with or without a GPU.
+        let scene_dirty = self.dirty;
+        if let (true, Some(sol)) = (scene_dirty, sol) {
+            self.scene = build_scene(
+                model,
+                bones,
+                sol,
+                SceneStyle {
+                    highlight: self.hover,
+                    ..style
+                },
+            );
+        }
         let ppp = ui.ctx().pixels_per_point();
-        let px = [(rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32];
+        let px = [
+            (rect.width() * ppp).round().max(1.0) as u32,
+            (rect.height() * ppp).round().max(1.0) as u32,
+        ];
         let (Some(rs), Some(renderer), Some(sol)) = (rs, self.renderer.as_mut(), sol) else {
-            ui.painter().rect_filled(rect, 0.0, egui::Color32::from_gray(20));
-            let text = if sol.is_none() { "no solution to show" } else { "3D view unavailable: no GPU renderer (the forces panel still works)" };
-            ui.painter().text(rect.center(), egui::Align2::CENTER_CENTER, text, egui::FontId::proportional(16.0), egui::Color32::LIGHT_GRAY);
+            ui.painter()
+                .rect_filled(rect, 0.0, egui::Color32::from_gray(20));
+            let text = if sol.is_none() {
+                "no solution to show"
+            } else {
+                "3D view unavailable: no GPU renderer (the forces panel still works)"
+            };
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                text,
+                egui::FontId::proportional(16.0),
+                egui::Color32::LIGHT_GRAY,
+            );
+            self.dirty = false;
             return hover;
         };
         // (Re)create the target texture for the size.
@@ -131,27 +181,49 @@ impl View3d {
             let mut egui_renderer = rs.renderer.write();
             let id = match &self.target {
                 Some(t) => {
-                    egui_renderer.update_egui_texture_from_wgpu_texture(&rs.device, &view, wgpu::FilterMode::Linear, t.id);
+                    egui_renderer.update_egui_texture_from_wgpu_texture(
+                        &rs.device,
+                        &view,
+                        wgpu::FilterMode::Linear,
+                        t.id,
+                    );
                     t.id
                 }
-                None => egui_renderer.register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear),
+                None => egui_renderer.register_native_texture(
+                    &rs.device,
+                    &view,
+                    wgpu::FilterMode::Linear,
+                ),
             };
-            self.target = Some(Target { texture, view, id, size: px });
+            self.target = Some(Target {
+                texture,
+                view,
+                id,
+                size: px,
+            });
             self.dirty = true;
         }
         let Some(target) = &self.target else {
             return hover;
         };
         if self.dirty {
-            self.scene = build_scene(model, bones, sol, SceneStyle { highlight: self.hover, ..style });
             renderer.prepare(&rs.device, &rs.queue, &self.scene, camera, px);
-            let mut enc = rs.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("neckload view") });
+            let mut enc = rs
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("neckload view"),
+                });
             renderer.paint(&mut enc, &target.view);
             rs.queue.submit(std::iter::once(enc.finish()));
             self.dirty = false;
             self.renders += 1;
         }
-        ui.painter().image(target.id, rect, egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)), egui::Color32::WHITE);
+        ui.painter().image(
+            target.id,
+            rect,
+            egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+            egui::Color32::WHITE,
+        );
         self.screenshot(ui.ctx(), rs, sol);
         hover
     }
@@ -162,13 +234,24 @@ impl View3d {
         if self.screenshot_wanted && self.pending.is_none() {
             self.screenshot_wanted = false;
             if let Some(t) = &self.target {
-                let mut enc = rs.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("neckload screenshot") });
+                let mut enc = rs
+                    .device
+                    .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                        label: Some("neckload screenshot"),
+                    });
                 let (buffer, row) = offscreen::begin_readback(&rs.device, &mut enc, &t.texture);
                 rs.queue.submit(std::iter::once(enc.finish()));
                 let ready = std::sync::Arc::new(std::sync::atomic::AtomicU8::new(0));
                 let flag = ready.clone();
-                buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| flag.store(if r.is_ok() { 1 } else { 2 }, Ordering::SeqCst));
-                self.pending = Some(Pending { buffer, row, size: t.size, ready });
+                buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+                    flag.store(if r.is_ok() { 1 } else { 2 }, Ordering::SeqCst)
+                });
+                self.pending = Some(Pending {
+                    buffer,
+                    row,
+                    size: t.size,
+                    ready,
+                });
             }
         }
         let Some(p) = &self.pending else {
@@ -178,7 +261,8 @@ impl View3d {
         match p.ready.load(Ordering::SeqCst) {
             0 => ctx.request_repaint(),
             1 => {
-                let result = offscreen::finish_readback(&p.buffer, p.row, p.size[0], p.size[1]).and_then(|img| save(&img, sol));
+                let result = offscreen::finish_readback(&p.buffer, p.row, p.size[0], p.size[1])
+                    .and_then(|img| save(&img, sol));
                 self.message = Some(match result {
                     Ok(m) => m,
                     Err(e) => format!("screenshot failed: {e}"),
@@ -197,7 +281,12 @@ impl View3d {
 pub fn screenshot_name(sol: &Solution) -> String {
     use crate::core::Angle;
     let r = |a| crate::core::report::round_deg(sol.kin.pose.deg(a));
-    format!("neckload-b{}-a{}-g{}.png", r(Angle::Beta), r(Angle::Alpha), r(Angle::Gamma))
+    format!(
+        "neckload-b{}-a{}-g{}.png",
+        r(Angle::Beta),
+        r(Angle::Alpha),
+        r(Angle::Gamma)
+    )
 }
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -205,7 +294,9 @@ fn save(img: &Image, sol: &Solution) -> Result<String, String> {
     let png = offscreen::encode_png(img)?;
     let name = screenshot_name(sol);
     std::fs::write(&name, png).map_err(|e| format!("cannot write {name}: {e}"))?;
-    let full = std::fs::canonicalize(&name).map(|p| p.display().to_string()).unwrap_or(name);
+    let full = std::fs::canonicalize(&name)
+        .map(|p| p.display().to_string())
+        .unwrap_or(name);
     Ok(format!("screenshot saved to {full}"))
 }
 

@@ -104,6 +104,13 @@ pub struct ForceJson<'m> {
     pub value_n: f64,
 }
 
+fn body_names<'m>(model: &'m Model, s: &crate::core::model::Step) -> Vec<&'m str> {
+    s.bodies
+        .iter()
+        .map(|b| model.bodies[*b].name.as_str())
+        .collect()
+}
+
 /// A one-line reason for an infeasible pose.
 pub fn status_message(model: &Model, sol: &Solution) -> Option<String> {
     match sol.status {
@@ -136,11 +143,7 @@ pub fn to_json<'m>(model: &'m Model, sol: &Solution) -> SolutionJson<'m> {
             StepJson {
                 name: &s.name,
                 label: &s.label,
-                bodies: s
-                    .bodies
-                    .iter()
-                    .map(|b| model.bodies[*b].name.as_str())
-                    .collect(),
+                bodies: body_names(model, s),
                 reaction: &s.reaction.name,
                 status: if r.is_some() {
                     "ok"
@@ -155,13 +158,7 @@ pub fn to_json<'m>(model: &'m Model, sol: &Solution) -> SolutionJson<'m> {
             }
         })
         .collect();
-    let solved = |u: Unknown| {
-        model
-            .steps
-            .iter()
-            .position(|s| s.unknowns.contains(&u))
-            .is_some_and(|si| sol.steps[si].is_some())
-    };
+    let solved = |u: Unknown| sol.solved(model, u);
     let mut forces: Vec<ForceSummaryJson> = Vec::new();
     for (i, m) in model.muscles.iter().enumerate() {
         forces.push(ForceSummaryJson {
@@ -194,11 +191,7 @@ pub fn to_json<'m>(model: &'m Model, sol: &Solution) -> SolutionJson<'m> {
             BodyJson {
                 name: &s.name,
                 label: &s.label,
-                bodies: s
-                    .bodies
-                    .iter()
-                    .map(|b| model.bodies[*b].name.as_str())
-                    .collect(),
+                bodies: body_names(model, s),
                 forces: sol
                     .forces_on_step(model, i)
                     .into_iter()
@@ -421,13 +414,7 @@ pub fn csv_row(model: &Model, sol: &Solution) -> String {
             "infeasible".into()
         },
     ];
-    let solved_step = |u: Unknown| {
-        model
-            .steps
-            .iter()
-            .position(|s| s.unknowns.contains(&u))
-            .is_some_and(|si| sol.steps[si].is_some())
-    };
+    let solved_step = |u: Unknown| sol.solved(model, u);
     for (i, _) in model.muscles.iter().enumerate() {
         cells.push(if solved_step(Unknown::Muscle(i)) {
             fmt_num(sol.muscle_n[i])

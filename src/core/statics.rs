@@ -490,6 +490,24 @@ impl Solution {
         (f, m)
     }
 
+    /// Whether the step that solves unknown `u` was solved (false after an
+    /// infeasible step, and for unknowns no step lists).
+    pub fn solved(&self, model: &Model, u: Unknown) -> bool {
+        model
+            .steps
+            .iter()
+            .position(|s| s.unknowns.contains(&u))
+            .is_some_and(|si| self.steps[si].is_some())
+    }
+
+    /// Contact `ci`'s unit direction on its own body in this pose.
+    pub fn contact_direction(&self, model: &Model, ci: usize) -> DVec3 {
+        model
+            .contacts
+            .get(ci)
+            .map_or(DVec3::ZERO, |c| contact_direction(&self.kin, c))
+    }
+
     /// Whether every step is solved.
     pub fn is_ok(&self) -> bool {
         self.status == Status::Ok

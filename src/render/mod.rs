@@ -26,7 +26,12 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 /// Colour format the renderer draws into by default (what egui samples).
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// Background, linear RGB.
-pub const BACKGROUND: wgpu::Color = wgpu::Color { r: 0.030, g: 0.036, b: 0.048, a: 1.0 };
+pub const BACKGROUND: wgpu::Color = wgpu::Color {
+    r: 0.030,
+    g: 0.036,
+    b: 0.048,
+    a: 1.0,
+};
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
@@ -105,7 +110,12 @@ impl Renderer {
     ///
     /// `format` is the colour format of the views it will paint into;
     /// `sample_count` 1 or 4 (MSAA).
-    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, sample_count: u32, bones: &[Bone]) -> Renderer {
+    pub fn new(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        sample_count: u32,
+        bones: &[Bone],
+    ) -> Renderer {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("neckload shader"),
             source: wgpu::ShaderSource::Wgsl(SHADER_WGSL.into()),
@@ -128,7 +138,10 @@ impl Renderer {
             bind_group_layouts: &[Some(&bind_layout)],
             immediate_size: 0,
         });
-        let pipeline = |label: &str, blend: Option<wgpu::BlendState>, depth_write: bool, cull: Option<wgpu::Face>| {
+        let pipeline = |label: &str,
+                        blend: Option<wgpu::BlendState>,
+                        depth_write: bool,
+                        cull: Option<wgpu::Face>| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&layout),
@@ -174,7 +187,12 @@ impl Renderer {
             })
         };
         let opaque = pipeline("neckload opaque", None, true, Some(wgpu::Face::Back));
-        let translucent = pipeline("neckload translucent", Some(wgpu::BlendState::ALPHA_BLENDING), false, None);
+        let translucent = pipeline(
+            "neckload translucent",
+            Some(wgpu::BlendState::ALPHA_BLENDING),
+            false,
+            None,
+        );
 
         let globals = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("neckload globals"),
@@ -185,7 +203,10 @@ impl Renderer {
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("neckload globals"),
             layout: &bind_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: globals.as_entire_binding() }],
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals.as_entire_binding(),
+            }],
         });
 
         // All meshes in one vertex and one index buffer.
@@ -196,15 +217,24 @@ impl Renderer {
         let mut add = |m: &Mesh| {
             let base = verts.len() as u32;
             let start = idx.len() as u32;
-            verts.extend(m.positions.iter().zip(&m.normals).map(|(p, n)| Vertex { position: *p, normal: *n }));
+            verts.extend(m.positions.iter().zip(&m.normals).map(|(p, n)| Vertex {
+                position: *p,
+                normal: *n,
+            }));
             idx.extend(m.indices.iter().map(|i| i + base));
-            meshes.push(GpuMesh { indices: start..idx.len() as u32 });
+            meshes.push(GpuMesh {
+                indices: start..idx.len() as u32,
+            });
             meshes.len() - 1
         };
         for b in bones {
             add(&b.mesh);
         }
-        let units = Units { cylinder: add(&unit_cylinder(20)), cone: add(&unit_cone(20)), sphere: add(&unit_sphere(18, 12)) };
+        let units = Units {
+            cylinder: add(&unit_cylinder(20)),
+            cone: add(&unit_cone(20)),
+            sphere: add(&unit_sphere(18, 12)),
+        };
         let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("neckload vertices"),
             contents: bytemuck::cast_slice(&verts),
@@ -251,7 +281,14 @@ impl Renderer {
 
     /// Uploads the frame's data: camera, instances; (re)creates the depth and
     /// MSAA targets for `size` (pixels) when it changed.
-    pub fn prepare(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, scene: &Scene, camera: &Camera, size: [u32; 2]) {
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        camera: &Camera,
+        size: [u32; 2],
+    ) {
         let size = [size[0].max(1), size[1].max(1)];
         if self.targets.as_ref().map(|t| t.size) != Some(size) {
             self.targets = Some(self.create_targets(device, size));
@@ -259,7 +296,9 @@ impl Renderer {
         let aspect = size[0] as f32 / size[1] as f32;
         let eye = camera.eye_mm();
         let to_eye = (eye - camera.target_mm).try_normalize().unwrap_or(Vec3::Z);
-        let light = (to_eye + Vec3::Z * 0.6 + to_eye.cross(Vec3::Z) * 0.35).try_normalize().unwrap_or(Vec3::Z);
+        let light = (to_eye + Vec3::Z * 0.6 + to_eye.cross(Vec3::Z) * 0.35)
+            .try_normalize()
+            .unwrap_or(Vec3::Z);
         let g = Globals {
             clip_from_world: camera.clip_from_world(aspect).to_cols_array_2d(),
             eye: eye.extend(1.0).to_array(),
@@ -269,36 +308,68 @@ impl Renderer {
 
         let mut inst: Vec<Instance> = Vec::new();
         self.draws.clear();
-        let group = |layer: Layer, mesh: usize, items: &mut dyn Iterator<Item = Instance>, inst: &mut Vec<Instance>, draws: &mut Vec<Draw>| {
+        let group = |layer: Layer,
+                     mesh: usize,
+                     items: &mut dyn Iterator<Item = Instance>,
+                     inst: &mut Vec<Instance>,
+                     draws: &mut Vec<Draw>| {
             let start = inst.len() as u32;
             inst.extend(items);
             if inst.len() as u32 > start {
-                draws.push(Draw { layer, mesh, instances: start..inst.len() as u32 });
+                draws.push(Draw {
+                    layer,
+                    mesh,
+                    instances: start..inst.len() as u32,
+                });
             }
         };
         let mut draws = Vec::new();
         for b in &scene.bones {
             if b.mesh < self.units.cylinder {
-                group(Layer::Opaque, b.mesh, &mut std::iter::once(Instance { m: b.world_from_mesh.to_cols_array_2d(), color: b.color }), &mut inst, &mut draws);
+                group(
+                    Layer::Opaque,
+                    b.mesh,
+                    &mut std::iter::once(Instance {
+                        m: b.world_from_mesh.to_cols_array_2d(),
+                        color: b.color,
+                    }),
+                    &mut inst,
+                    &mut draws,
+                );
             }
         }
         group(
             Layer::Opaque,
             self.units.cylinder,
-            &mut scene.tubes.iter().map(|t| Instance { m: tube_matrix(t.a_mm, t.b_mm, t.radius_mm).to_cols_array_2d(), color: t.color }),
+            &mut scene.tubes.iter().map(|t| Instance {
+                m: tube_matrix(t.a_mm, t.b_mm, t.radius_mm).to_cols_array_2d(),
+                color: t.color,
+            }),
             &mut inst,
             &mut draws,
         );
         group(
             Layer::Opaque,
             self.units.sphere,
-            &mut scene.markers.iter().map(|m| Instance { m: sphere_matrix(m.centre_mm, m.radius_mm), color: m.color }),
+            &mut scene.markers.iter().map(|m| Instance {
+                m: sphere_matrix(m.centre_mm, m.radius_mm),
+                color: m.color,
+            }),
             &mut inst,
             &mut draws,
         );
         for t in &scene.translucent {
             if t.mesh < self.units.cylinder {
-                group(Layer::Translucent, t.mesh, &mut std::iter::once(Instance { m: t.world_from_mesh.to_cols_array_2d(), color: t.color }), &mut inst, &mut draws);
+                group(
+                    Layer::Translucent,
+                    t.mesh,
+                    &mut std::iter::once(Instance {
+                        m: t.world_from_mesh.to_cols_array_2d(),
+                        color: t.color,
+                    }),
+                    &mut inst,
+                    &mut draws,
+                );
             }
         }
         // Arrows: shaft and head.
@@ -311,7 +382,11 @@ impl Renderer {
             self.units.cylinder,
             &mut scene.arrows.iter().map(|a| {
                 let dir = (a.tip_mm - a.tail_mm).try_normalize().unwrap_or(Vec3::Z);
-                Instance { m: tube_matrix(a.tail_mm, a.tip_mm - dir * head(a), a.radius_mm).to_cols_array_2d(), color: a.color }
+                Instance {
+                    m: tube_matrix(a.tail_mm, a.tip_mm - dir * head(a), a.radius_mm)
+                        .to_cols_array_2d(),
+                    color: a.color,
+                }
             }),
             &mut inst,
             &mut draws,
@@ -322,7 +397,11 @@ impl Renderer {
             &mut scene.arrows.iter().map(|a| {
                 let dir = (a.tip_mm - a.tail_mm).try_normalize().unwrap_or(Vec3::Z);
                 let h = head(a);
-                Instance { m: tube_matrix(a.tip_mm - dir * h, a.tip_mm, a.radius_mm * 2.6).to_cols_array_2d(), color: a.color }
+                Instance {
+                    m: tube_matrix(a.tip_mm - dir * h, a.tip_mm, a.radius_mm * 2.6)
+                        .to_cols_array_2d(),
+                    color: a.color,
+                }
             }),
             &mut inst,
             &mut draws,
@@ -330,7 +409,10 @@ impl Renderer {
         group(
             Layer::Overlay,
             self.units.sphere,
-            &mut scene.overlay_markers.iter().map(|m| Instance { m: sphere_matrix(m.centre_mm, m.radius_mm), color: m.color }),
+            &mut scene.overlay_markers.iter().map(|m| Instance {
+                m: sphere_matrix(m.centre_mm, m.radius_mm),
+                color: m.color,
+            }),
             &mut inst,
             &mut draws,
         );
@@ -345,7 +427,11 @@ impl Renderer {
     }
 
     fn create_targets(&self, device: &wgpu::Device, size: [u32; 2]) -> Targets {
-        let extent = wgpu::Extent3d { width: size[0], height: size[1], depth_or_array_layers: 1 };
+        let extent = wgpu::Extent3d {
+            width: size[0],
+            height: size[1],
+            depth_or_array_layers: 1,
+        };
         let tex = |label: &str, format: wgpu::TextureFormat| {
             device
                 .create_texture(&wgpu::TextureDescriptor {
@@ -377,7 +463,14 @@ impl Renderer {
             Some(m) => (m, Some(target)),
             None => (target, None),
         };
-        let passes = [(wgpu::LoadOp::Clear(BACKGROUND), &[Layer::Opaque, Layer::Translucent][..], false), (wgpu::LoadOp::Load, &[Layer::Overlay][..], true)];
+        let passes = [
+            (
+                wgpu::LoadOp::Clear(BACKGROUND),
+                &[Layer::Opaque, Layer::Translucent][..],
+                false,
+            ),
+            (wgpu::LoadOp::Load, &[Layer::Overlay][..], true),
+        ];
         for (load, layers, last) in passes {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("neckload 3D"),
@@ -385,11 +478,17 @@ impl Renderer {
                     view,
                     depth_slice: None,
                     resolve_target: if last { resolve } else { None },
-                    ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
+                    ops: wgpu::Operations {
+                        load,
+                        store: wgpu::StoreOp::Store,
+                    },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &t.depth,
-                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
                     stencil_ops: None,
                 }),
                 timestamp_writes: None,
@@ -401,7 +500,11 @@ impl Renderer {
             pass.set_vertex_buffer(1, self.instances.slice(..));
             pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
             for layer in layers {
-                pass.set_pipeline(if *layer == Layer::Translucent { &self.translucent } else { &self.opaque });
+                pass.set_pipeline(if *layer == Layer::Translucent {
+                    &self.translucent
+                } else {
+                    &self.opaque
+                });
                 for d in self.draws.iter().filter(|d| d.layer == *layer) {
                     if let Some(m) = self.meshes.get(d.mesh) {
                         pass.draw_indexed(m.indices.clone(), 0, d.instances.clone());
@@ -413,7 +516,8 @@ impl Renderer {
 }
 
 fn sphere_matrix(c: Vec3, r: f32) -> [[f32; 4]; 4] {
-    Mat4::from_scale_rotation_translation(Vec3::splat(r), glam::Quat::IDENTITY, c).to_cols_array_2d()
+    Mat4::from_scale_rotation_translation(Vec3::splat(r), glam::Quat::IDENTITY, c)
+        .to_cols_array_2d()
 }
 
 /// A closed cylinder of radius 1 from z = 0 to z = 1.
@@ -477,7 +581,8 @@ pub fn unit_cone(n: usize) -> Mesh {
         m.normals.push([0.0, 0.0, -1.0]);
     }
     for i in 0..n as u32 {
-        m.indices.extend_from_slice(&[centre, centre + 2 + i, centre + 1 + i]);
+        m.indices
+            .extend_from_slice(&[centre, centre + 2 + i, centre + 1 + i]);
     }
     m
 }
@@ -497,7 +602,12 @@ pub fn unit_sphere(seg: usize, rings: usize) -> Mesh {
     let w = seg as u32 + 1;
     for r in 0..rings as u32 {
         for s in 0..seg as u32 {
-            let (a, b, c, d) = (r * w + s, r * w + s + 1, (r + 1) * w + s, (r + 1) * w + s + 1);
+            let (a, b, c, d) = (
+                r * w + s,
+                r * w + s + 1,
+                (r + 1) * w + s,
+                (r + 1) * w + s + 1,
+            );
             m.indices.extend_from_slice(&[a, c, b, b, c, d]);
         }
     }

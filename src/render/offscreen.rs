@@ -2,9 +2,9 @@
 //! [`Renderer`] into a texture, read back as RGBA bytes and written as PNG.
 //! Used by `neckload render`, the screenshot button and the tests.
 
-use super::COLOR_FORMAT;
 #[cfg(not(target_arch = "wasm32"))]
 use super::Renderer;
+use super::COLOR_FORMAT;
 #[cfg(not(target_arch = "wasm32"))]
 use crate::scene::{Camera, Scene};
 
@@ -28,7 +28,10 @@ impl Image {
     /// some channel: 0 for a blank image.
     pub fn non_background_pixels(&self, tol: u8) -> usize {
         let bg = &self.rgba[..4.min(self.rgba.len())];
-        self.rgba.chunks_exact(4).filter(|p| p.iter().zip(bg).any(|(a, b)| a.abs_diff(*b) > tol)).count()
+        self.rgba
+            .chunks_exact(4)
+            .filter(|p| p.iter().zip(bg).any(|(a, b)| a.abs_diff(*b) > tol))
+            .count()
     }
 
     /// How many pixels differ between two images of one size.
@@ -49,7 +52,10 @@ impl Gpu {
     /// Returns: a message that says what to install if there is none.
     pub fn headless() -> Result<Gpu, String> {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-        desc.backends = wgpu::Backends::VULKAN | wgpu::Backends::GL | wgpu::Backends::METAL | wgpu::Backends::DX12;
+        desc.backends = wgpu::Backends::VULKAN
+            | wgpu::Backends::GL
+            | wgpu::Backends::METAL
+            | wgpu::Backends::DX12;
         let instance = wgpu::Instance::new(desc);
         let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
             power_preference: wgpu::PowerPreference::HighPerformance,
@@ -63,11 +69,16 @@ impl Gpu {
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("neckload headless"),
             required_features: wgpu::Features::empty(),
-            required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+            required_limits:
+                wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
             ..Default::default()
         }))
         .map_err(|e| format!("cannot open the GPU device: {e}"))?;
-        Ok(Gpu { adapter, device, queue })
+        Ok(Gpu {
+            adapter,
+            device,
+            queue,
+        })
     }
 
     /// A short description of the adapter, e.g. `llvmpipe (LLVM 15…) (Vulkan)`.
@@ -80,7 +91,12 @@ impl Gpu {
 /// MSAA sample count to use with `adapter` for the colour format.
 pub fn sample_count(adapter: &wgpu::Adapter) -> u32 {
     let f = adapter.get_texture_format_features(COLOR_FORMAT);
-    if f.flags.sample_count_supported(4) && adapter.get_texture_format_features(super::DEPTH_FORMAT).flags.sample_count_supported(4) {
+    if f.flags.sample_count_supported(4)
+        && adapter
+            .get_texture_format_features(super::DEPTH_FORMAT)
+            .flags
+            .sample_count_supported(4)
+    {
         4
     } else {
         1
@@ -91,12 +107,18 @@ pub fn sample_count(adapter: &wgpu::Adapter) -> u32 {
 pub fn target_texture(device: &wgpu::Device, width: u32, height: u32) -> wgpu::Texture {
     device.create_texture(&wgpu::TextureDescriptor {
         label: Some("neckload target"),
-        size: wgpu::Extent3d { width: width.max(1), height: height.max(1), depth_or_array_layers: 1 },
+        size: wgpu::Extent3d {
+            width: width.max(1),
+            height: height.max(1),
+            depth_or_array_layers: 1,
+        },
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format: COLOR_FORMAT,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::TEXTURE_BINDING
+            | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     })
 }
@@ -110,7 +132,11 @@ fn padded_row(width: u32) -> u32 {
 
 /// Starts copying `texture` into a mappable buffer; returns the buffer and
 /// its padded row length. Finish with [`finish_readback`] once mapped.
-pub fn begin_readback(device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder, texture: &wgpu::Texture) -> (wgpu::Buffer, u32) {
+pub fn begin_readback(
+    device: &wgpu::Device,
+    encoder: &mut wgpu::CommandEncoder,
+    texture: &wgpu::Texture,
+) -> (wgpu::Buffer, u32) {
     let row = padded_row(texture.width());
     let buffer = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("neckload readback"),
@@ -122,41 +148,79 @@ pub fn begin_readback(device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder,
         texture.as_image_copy(),
         wgpu::TexelCopyBufferInfo {
             buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: None },
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(row),
+                rows_per_image: None,
+            },
         },
-        wgpu::Extent3d { width: texture.width(), height: texture.height(), depth_or_array_layers: 1 },
+        wgpu::Extent3d {
+            width: texture.width(),
+            height: texture.height(),
+            depth_or_array_layers: 1,
+        },
     );
     (buffer, row)
 }
 
 /// Reads a mapped read-back buffer into an image.
-pub fn finish_readback(buffer: &wgpu::Buffer, row: u32, width: u32, height: u32) -> Result<Image, String> {
-    let data = buffer.slice(..).get_mapped_range().map_err(|e| format!("cannot read the frame back: {e:?}"))?;
+pub fn finish_readback(
+    buffer: &wgpu::Buffer,
+    row: u32,
+    width: u32,
+    height: u32,
+) -> Result<Image, String> {
+    let data = buffer
+        .slice(..)
+        .get_mapped_range()
+        .map_err(|e| format!("cannot read the frame back: {e:?}"))?;
     let mut rgba = Vec::with_capacity((width * height * 4) as usize);
     for r in data.chunks_exact(row as usize).take(height as usize) {
         rgba.extend_from_slice(&r[..(width * 4) as usize]);
     }
     drop(data);
     buffer.unmap();
-    Ok(Image { width, height, rgba })
+    Ok(Image {
+        width,
+        height,
+        rgba,
+    })
 }
 
 /// Renders one frame off-screen and reads it back (blocking).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn render_image(gpu: &Gpu, renderer: &mut Renderer, scene: &Scene, camera: &Camera, width: u32, height: u32) -> Result<Image, String> {
+pub fn render_image(
+    gpu: &Gpu,
+    renderer: &mut Renderer,
+    scene: &Scene,
+    camera: &Camera,
+    width: u32,
+    height: u32,
+) -> Result<Image, String> {
     let texture = target_texture(&gpu.device, width, height);
     let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
     renderer.prepare(&gpu.device, &gpu.queue, scene, camera, [width, height]);
-    let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("neckload offscreen") });
+    let mut encoder = gpu
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("neckload offscreen"),
+        });
     renderer.paint(&mut encoder, &view);
     let (buffer, row) = begin_readback(&gpu.device, &mut encoder, &texture);
     let index = gpu.queue.submit(std::iter::once(encoder.finish()));
     let (tx, rx) = std::sync::mpsc::channel();
-    buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| drop(tx.send(r)));
+    buffer
+        .slice(..)
+        .map_async(wgpu::MapMode::Read, move |r| drop(tx.send(r)));
     gpu.device
-        .poll(wgpu::PollType::Wait { submission_index: Some(index), timeout: Some(std::time::Duration::from_secs(60)) })
+        .poll(wgpu::PollType::Wait {
+            submission_index: Some(index),
+            timeout: Some(std::time::Duration::from_secs(60)),
+        })
         .map_err(|e| format!("the GPU did not finish the frame: {e}"))?;
-    rx.recv().map_err(|e| e.to_string())?.map_err(|e| format!("cannot map the frame: {e}"))?;
+    rx.recv()
+        .map_err(|e| e.to_string())?
+        .map_err(|e| format!("cannot map the frame: {e}"))?;
     finish_readback(&buffer, row, width, height)
 }
 

@@ -51,13 +51,15 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
     for bk in (0..nz).step_by(BLOCK) {
         for bj in (0..ny).step_by(BLOCK) {
             for bi in (0..nx).step_by(BLOCK) {
-                let centre = lo + Vec3::new(bi as f32 + 1.5, bj as f32 + 1.5, bk as f32 + 1.5) * cell_mm;
+                let centre =
+                    lo + Vec3::new(bi as f32 + 1.5, bj as f32 + 1.5, bk as f32 + 1.5) * cell_mm;
                 let dc = shape.distance(centre);
                 let far = dc.abs() > 1.5 * half_diag + cell_mm;
                 for k in bk..(bk + BLOCK).min(nz) {
                     for j in bj..(bj + BLOCK).min(ny) {
                         for i in bi..(bi + BLOCK).min(nx) {
-                            field[idx(i, j, k)] = if far { dc } else { shape.distance(at(i, j, k)) };
+                            field[idx(i, j, k)] =
+                                if far { dc } else { shape.distance(at(i, j, k)) };
                         }
                     }
                 }
@@ -68,8 +70,30 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
     // One vertex per crossed cell.
     let mut cell_vertex = vec![u32::MAX; nx * ny * nz];
     let mut mesh = Mesh::default();
-    const CORNERS: [(usize, usize, usize); 8] = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0), (0, 0, 1), (1, 0, 1), (0, 1, 1), (1, 1, 1)];
-    const EDGES: [(usize, usize); 12] = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)];
+    const CORNERS: [(usize, usize, usize); 8] = [
+        (0, 0, 0),
+        (1, 0, 0),
+        (0, 1, 0),
+        (1, 1, 0),
+        (0, 0, 1),
+        (1, 0, 1),
+        (0, 1, 1),
+        (1, 1, 1),
+    ];
+    const EDGES: [(usize, usize); 12] = [
+        (0, 1),
+        (2, 3),
+        (4, 5),
+        (6, 7),
+        (0, 2),
+        (1, 3),
+        (4, 6),
+        (5, 7),
+        (0, 4),
+        (1, 5),
+        (2, 6),
+        (3, 7),
+    ];
     for k in 0..nz - 1 {
         for j in 0..ny - 1 {
             for i in 0..nx - 1 {
@@ -83,8 +107,16 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
                 for (a, b) in EDGES {
                     if (v[a] < 0.0) != (v[b] < 0.0) {
                         let t = v[a] / (v[a] - v[b]);
-                        let pa = Vec3::new(CORNERS[a].0 as f32, CORNERS[a].1 as f32, CORNERS[a].2 as f32);
-                        let pb = Vec3::new(CORNERS[b].0 as f32, CORNERS[b].1 as f32, CORNERS[b].2 as f32);
+                        let pa = Vec3::new(
+                            CORNERS[a].0 as f32,
+                            CORNERS[a].1 as f32,
+                            CORNERS[a].2 as f32,
+                        );
+                        let pb = Vec3::new(
+                            CORNERS[b].0 as f32,
+                            CORNERS[b].1 as f32,
+                            CORNERS[b].2 as f32,
+                        );
                         sum += pa + (pb - pa) * t;
                         n += 1.0;
                     }
@@ -92,7 +124,8 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
                 let p = at(i, j, k) + sum / n * cell_mm;
                 cell_vertex[idx(i, j, k)] = mesh.positions.len() as u32;
                 mesh.positions.push(p.to_array());
-                mesh.normals.push(gradient(shape, p, cell_mm * 0.5).to_array());
+                mesh.normals
+                    .push(gradient(shape, p, cell_mm * 0.5).to_array());
             }
         }
     }
@@ -103,7 +136,11 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
         if q.contains(&u32::MAX) {
             return;
         }
-        let (a, b, c, d) = if flip { (q[0], q[3], q[2], q[1]) } else { (q[0], q[1], q[2], q[3]) };
+        let (a, b, c, d) = if flip {
+            (q[0], q[3], q[2], q[1])
+        } else {
+            (q[0], q[1], q[2], q[3])
+        };
         mesh.indices.extend_from_slice(&[a, b, c, a, c, d]);
     };
     for k in 1..nz - 1 {
@@ -111,13 +148,40 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
             for i in 1..nx - 1 {
                 let here = field[idx(i, j, k)] < 0.0;
                 if i + 1 < nx && here != (field[idx(i + 1, j, k)] < 0.0) {
-                    quad([idx(i, j - 1, k - 1), idx(i, j, k - 1), idx(i, j, k), idx(i, j - 1, k)], !here, &mut mesh);
+                    quad(
+                        [
+                            idx(i, j - 1, k - 1),
+                            idx(i, j, k - 1),
+                            idx(i, j, k),
+                            idx(i, j - 1, k),
+                        ],
+                        !here,
+                        &mut mesh,
+                    );
                 }
                 if j + 1 < ny && here != (field[idx(i, j + 1, k)] < 0.0) {
-                    quad([idx(i - 1, j, k - 1), idx(i - 1, j, k), idx(i, j, k), idx(i, j, k - 1)], !here, &mut mesh);
+                    quad(
+                        [
+                            idx(i - 1, j, k - 1),
+                            idx(i - 1, j, k),
+                            idx(i, j, k),
+                            idx(i, j, k - 1),
+                        ],
+                        !here,
+                        &mut mesh,
+                    );
                 }
                 if k + 1 < nz && here != (field[idx(i, j, k + 1)] < 0.0) {
-                    quad([idx(i - 1, j - 1, k), idx(i, j - 1, k), idx(i, j, k), idx(i - 1, j, k)], !here, &mut mesh);
+                    quad(
+                        [
+                            idx(i - 1, j - 1, k),
+                            idx(i, j - 1, k),
+                            idx(i, j, k),
+                            idx(i - 1, j, k),
+                        ],
+                        !here,
+                        &mut mesh,
+                    );
                 }
             }
         }
@@ -141,13 +205,19 @@ mod tests {
     #[test]
     fn a_sphere_meshes_closed_with_outward_faces() {
         let mut s = Shape::default();
-        s.add(Prim::ellipsoid(Vec3::new(1.0, 2.0, 3.0), Vec3::splat(10.0)), 0.0);
+        s.add(
+            Prim::ellipsoid(Vec3::new(1.0, 2.0, 3.0), Vec3::splat(10.0)),
+            0.0,
+        );
         let m = mesh_shape(&s, 1.0);
         assert!(m.triangle_count() > 500);
         let c = Vec3::new(1.0, 2.0, 3.0);
         for (p, n) in m.positions.iter().zip(&m.normals) {
             let p = Vec3::from_array(*p);
-            assert!(((p - c).length() - 10.0).abs() < 0.15, "vertex off the sphere: {p}");
+            assert!(
+                ((p - c).length() - 10.0).abs() < 0.15,
+                "vertex off the sphere: {p}"
+            );
             assert!(Vec3::from_array(*n).dot((p - c) / 10.0) > 0.95);
         }
         // Every triangle faces outward (counter-clockwise seen from outside).

@@ -136,18 +136,18 @@ fn mat4(a: &glam::DAffine3) -> Mat4 {
 
 /// Whether muscle `i`'s step was solved.
 pub fn muscle_solved(model: &Model, sol: &Solution, i: usize) -> bool {
-    model
-        .steps
-        .iter()
-        .position(|s| s.unknowns.contains(&Unknown::Muscle(i)))
-        .is_some_and(|si| sol.steps[si].is_some())
+    sol.solved(model, Unknown::Muscle(i))
 }
 
 /// Builds the scene of a solution.
 pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneStyle) -> Scene {
     let mut scene = Scene::default();
     for (i, b) in bones.iter().enumerate() {
-        let color = if style.highlight == Some(Pick::Bone(i)) { brighten(BONE_RGBA) } else { BONE_RGBA };
+        let color = if style.highlight == Some(Pick::Bone(i)) {
+            brighten(BONE_RGBA)
+        } else {
+            BONE_RGBA
+        };
         scene.bones.push(MeshInstance {
             mesh: i,
             world_from_mesh: mat4(&sol.kin.world_from_body[b.body]),
@@ -157,7 +157,11 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
     let w = sol.loads.head_weight_n;
     if style.show_muscles {
         for (i, m) in model.muscles.iter().enumerate() {
-            let f = if muscle_solved(model, sol, i) { sol.muscle_n[i] } else { 0.0 };
+            let f = if muscle_solved(model, sol, i) {
+                sol.muscle_n[i]
+            } else {
+                0.0
+            };
             let mut color = muscle_rgba(f, w);
             if style.highlight == Some(Pick::Muscle(i)) {
                 color = brighten(color);
@@ -173,7 +177,11 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
     // Fixed thorax attachment points.
     for (i, p) in model.points.iter().enumerate() {
         if p.body == 0 && model.muscles.iter().any(|m| m.points.contains(&i)) {
-            scene.markers.push(Marker { centre_mm: sol.kin.points_mm[i].as_vec3(), radius_mm: 2.6, color: ANCHOR_RGBA });
+            scene.markers.push(Marker {
+                centre_mm: sol.kin.points_mm[i].as_vec3(),
+                radius_mm: 2.6,
+                color: ANCHOR_RGBA,
+            });
         }
     }
     if style.show_forces {
@@ -183,20 +191,22 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
                 let at = sol.kin.points_mm[step.reaction.point];
                 let c = colors.get(si).copied().unwrap_or(FR_RGBA);
                 push_arrow(&mut scene, at, r.reaction_n, c);
-                scene.overlay_markers.push(Marker { centre_mm: at.as_vec3(), radius_mm: 2.4, color: c });
+                scene.overlay_markers.push(Marker {
+                    centre_mm: at.as_vec3(),
+                    radius_mm: 2.4,
+                    color: c,
+                });
             }
         }
         for (ci, c) in model.contacts.iter().enumerate() {
-            let solved = model
-                .steps
-                .iter()
-                .position(|s| s.unknowns.contains(&Unknown::Contact(ci)))
-                .is_some_and(|si| sol.steps[si].is_some());
-            if solved {
-                let along = sol.kin.points_mm[c.along[1]] - sol.kin.points_mm[c.along[0]];
-                let axis = sol.kin.world_from_body[c.axis_body].transform_vector3(c.axis);
-                let dir = along.cross(axis).try_normalize().unwrap_or(DVec3::ZERO);
-                push_arrow(&mut scene, sol.kin.points_mm[c.point], dir * sol.contact_n[ci], FT_RGBA);
+            if sol.solved(model, Unknown::Contact(ci)) {
+                let dir = sol.contact_direction(model, ci);
+                push_arrow(
+                    &mut scene,
+                    sol.kin.points_mm[c.point],
+                    dir * sol.contact_n[ci],
+                    FT_RGBA,
+                );
             }
         }
     }
@@ -216,7 +226,12 @@ fn push_arrow(scene: &mut Scene, at: DVec3, force_n: DVec3, color: Rgba) {
         return;
     }
     let tip = at.as_vec3();
-    scene.arrows.push(Arrow { tail_mm: tip - dir * len, tip_mm: tip, radius_mm: 2.2, color });
+    scene.arrows.push(Arrow {
+        tail_mm: tip - dir * len,
+        tip_mm: tip,
+        radius_mm: 2.2,
+        color,
+    });
 }
 
 /// The placement of a unit cylinder (z from 0 to 1, radius 1) as the tube
@@ -306,7 +321,8 @@ impl Camera {
     pub fn clip_from_world(&self, aspect: f32) -> Mat4 {
         let near = (self.distance_mm * 0.1).max(1.0);
         let far = self.distance_mm * 4.0 + 1000.0;
-        glam::camera::rh::proj::directx::perspective(self.fov_y_rad, aspect.max(0.05), near, far) * self.view_from_world()
+        glam::camera::rh::proj::directx::perspective(self.fov_y_rad, aspect.max(0.05), near, far)
+            * self.view_from_world()
     }
 
     /// Drags the orbit: `delta` in pixels of a view `height_px` tall.

@@ -11,18 +11,31 @@ use glam::{Mat3, Vec3};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Prim {
     /// An ellipsoid with centre and semi-axes along the rotated x, y, z.
-    Ellipsoid { centre: Vec3, radii: Vec3, rot: Mat3 },
+    Ellipsoid {
+        centre: Vec3,
+        radii: Vec3,
+        rot: Mat3,
+    },
     /// A capsule whose radius goes linearly from `ra` at `a` to `rb` at `b`
     /// (a "round cone", approximated).
     Capsule { a: Vec3, b: Vec3, ra: f32, rb: f32 },
     /// A box with rounded edges: centre, half-extents, edge radius, rotation.
-    RoundBox { centre: Vec3, half: Vec3, round: f32, rot: Mat3 },
+    RoundBox {
+        centre: Vec3,
+        half: Vec3,
+        round: f32,
+        rot: Mat3,
+    },
 }
 
 impl Prim {
     /// An axis-aligned ellipsoid.
     pub fn ellipsoid(centre: Vec3, radii: Vec3) -> Prim {
-        Prim::Ellipsoid { centre, radii, rot: Mat3::IDENTITY }
+        Prim::Ellipsoid {
+            centre,
+            radii,
+            rot: Mat3::IDENTITY,
+        }
     }
 
     /// A capsule of constant radius.
@@ -46,10 +59,19 @@ impl Prim {
             Prim::Capsule { a, b, ra, rb } => {
                 let ab = b - a;
                 let len2 = ab.length_squared();
-                let t = if len2 > 0.0 { ((p - a).dot(ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+                let t = if len2 > 0.0 {
+                    ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
                 (p - (a + ab * t)).length() - (ra + (rb - ra) * t)
             }
-            Prim::RoundBox { centre, half, round, rot } => {
+            Prim::RoundBox {
+                centre,
+                half,
+                round,
+                rot,
+            } => {
                 let q = (rot.transpose() * (p - centre)).abs() - (half - Vec3::splat(round));
                 q.max(Vec3::ZERO).length() + q.max_element().min(0.0) - round
             }
@@ -121,7 +143,10 @@ impl Shape {
                     smooth_min(d, prim.distance(p), k)
                 }
                 Op::Cut(k) => {
-                    if outside > k || -d > k + outside {
+                    // A cut changes the distance only within |d| + k of the
+                    // cutting solid (and not at all outside it when p is
+                    // outside the shape).
+                    if outside > (-d).max(0.0) + k {
                         continue;
                     }
                     -smooth_min(-d, prim.distance(p), k)
@@ -170,7 +195,12 @@ mod tests {
         assert!(e.distance(Vec3::ZERO) < 0.0);
         let c = Prim::capsule(Vec3::ZERO, Vec3::new(0.0, 0.0, 10.0), 2.0);
         assert!((c.distance(Vec3::new(5.0, 0.0, 5.0)) - 3.0).abs() < 1e-5);
-        let b = Prim::RoundBox { centre: Vec3::ZERO, half: Vec3::splat(4.0), round: 1.0, rot: Mat3::IDENTITY };
+        let b = Prim::RoundBox {
+            centre: Vec3::ZERO,
+            half: Vec3::splat(4.0),
+            round: 1.0,
+            rot: Mat3::IDENTITY,
+        };
         assert!((b.distance(Vec3::new(6.0, 0.0, 0.0)) - 2.0).abs() < 1e-5);
     }
 
