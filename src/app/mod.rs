@@ -292,6 +292,20 @@ impl NeckloadApp {
                 self.style,
             );
             self.hover_text = hover.map(|p| self.describe_pick(p));
+            if let Some(text) = &self.hover_text {
+                // Name what is under the mouse right there, too.
+                if let Some(pos) = ui.ctx().pointer_hover_pos() {
+                    egui::Area::new(egui::Id::unique("neckload pick label"))
+                        .fixed_pos(pos + egui::vec2(14.0, 10.0))
+                        .order(egui::Order::Tooltip)
+                        .interactable(false)
+                        .show(ui.ctx(), |ui| {
+                            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                                ui.label(text.as_str());
+                            });
+                        });
+                }
+            }
         });
     }
 
