@@ -86,6 +86,9 @@ pub enum Command {
         /// Camera: oblique, lateral (from the right, ventral to the right as in the paper's Fig. 1), frontal or dorsal.
         #[arg(long, default_value = "oblique")]
         view: String,
+        /// Render the whole window (panels and force bars), not only the 3D view.
+        #[arg(long)]
+        ui: bool,
     },
     /// Time one pose and a 1341-pose β sweep (build with --release).
     Bench {
@@ -308,6 +311,7 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
             width,
             height,
             view,
+            ui,
         }) => {
             let loads = loads.loads(&model)?;
             let sol = Solution::solve(&model, pose.pose(), loads).map_err(|e| e.to_string())?;
@@ -319,7 +323,11 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
                     "--width and --height must be 16 to 8192 pixels (got {width}×{height})"
                 ));
             }
-            render_png(&model, &sol, view, *width, *height, path)?;
+            if *ui {
+                render_ui_png(model.clone(), pose, &sol, view, *width, *height, path)?;
+            } else {
+                render_png(&model, &sol, view, *width, *height, path)?;
+            }
             writeln!(out, "wrote {}×{} px to {}", width, height, path.display()).map_err(io)
         }
         Some(Command::Bench { repeats }) => {
@@ -370,6 +378,49 @@ fn render_png(
     )?;
     let png = offscreen::encode_png(&img)?;
     std::fs::write(path, png).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+#[cfg(feature = "app")]
+fn render_ui_png(
+    model: Model,
+    pose: &PoseArgs,
+    sol: &Solution,
+    view: crate::scene::View,
+    width: u32,
+    height: u32,
+    path: &std::path::Path,
+) -> Result<(), String> {
+    let mut inputs = crate::app::Inputs::defaults(&model);
+    inputs.angles_deg = [pose.beta, pose.alpha, pose.gamma];
+    inputs.head_weight_n = sol.loads.head_weight_n;
+    inputs.g = sol.loads.acceleration_g.to_array();
+    if let Some(h) = sol.loads.helmet {
+        inputs.helmet_on = true;
+        inputs.helmet_mass_kg = h.mass_kg;
+        inputs.helmet_com_mm = h.com_head_mm.to_array();
+    }
+    let img = crate::app::headless::render_ui(
+        model,
+        inputs,
+        Some(crate::scene::Camera::preset(view)),
+        width,
+        height,
+    )?;
+    let png = crate::render::offscreen::encode_png(&img)?;
+    std::fs::write(path, png).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+#[cfg(not(feature = "app"))]
+fn render_ui_png(
+    _: Model,
+    _: &PoseArgs,
+    _: &Solution,
+    _: crate::scene::View,
+    _: u32,
+    _: u32,
+    _: &std::path::Path,
+) -> Result<(), String> {
+    Err("this neckload was built without the `app` feature, so it cannot render: build with default features".into())
 }
 
 #[cfg(not(feature = "app"))]

@@ -55,3 +55,24 @@ fn the_3d_view_is_not_blank_and_changing_beta_changes_it() {
     let c = shot(0.0);
     assert!(a.differing_pixels(&c, 2) < 20);
 }
+
+#[test]
+fn the_full_ui_renders_off_screen() {
+    let m = Model::builtin().expect("model");
+    let mut inputs = neckload::app::Inputs::defaults(&m);
+    inputs.angles_deg = [30.0, 0.0, 10.0];
+    let img = neckload::app::headless::render_ui(m, inputs, None, 1280, 720).expect("renders");
+    assert_eq!((img.width, img.height), (1280, 720));
+    let drawn = img.non_background_pixels(8);
+    assert!(drawn > 1280 * 720 / 4, "only {drawn} pixels drawn");
+    // The panels are there: the left panel's background differs from the 3D view's.
+    let px = |x: u32, y: u32| {
+        let i = ((y * img.width + x) * 4) as usize;
+        [img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]]
+    };
+    assert_ne!(
+        px(150, 700),
+        px(600, 680),
+        "panel and 3D view look the same"
+    );
+}

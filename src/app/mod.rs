@@ -8,6 +8,8 @@
 //! nothing.
 
 pub mod hash;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod headless;
 pub mod pick;
 pub mod view3d;
 
@@ -170,9 +172,19 @@ impl NeckloadApp {
 
     /// Creates the app for a given model.
     pub fn with_model(cc: &eframe::CreationContext<'_>, model: Model) -> NeckloadApp {
-        style(&cc.egui_ctx);
+        Self::build(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), model)
+    }
+
+    /// Creates the app on an egui context and (optionally) a wgpu render
+    /// state, without eframe: the off-screen `neckload render --ui` path.
+    pub fn build(
+        ctx: &egui::Context,
+        render_state: Option<&egui_wgpu::RenderState>,
+        model: Model,
+    ) -> NeckloadApp {
+        style(ctx);
         let bones = build_bones(&model);
-        let view = view3d::View3d::new(cc.wgpu_render_state.as_ref(), &bones);
+        let view = view3d::View3d::new(render_state, &bones);
         let inputs = Inputs::defaults(&model);
         let solution =
             Solution::solve(&model, inputs.pose(), inputs.loads()).map_err(|e| e.to_string());
@@ -193,7 +205,7 @@ impl NeckloadApp {
             web: crate::web::WebState::default(),
         };
         #[cfg(target_arch = "wasm32")]
-        crate::web::on_start(&mut app, &cc.egui_ctx);
+        crate::web::on_start(&mut app, ctx);
         app
     }
 

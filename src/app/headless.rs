@@ -1,0 +1,140 @@
+//! The whole UI off-screen: `neckload render --ui`. The app runs on a plain
+//! egui context with a headless wgpu device; its 3D view renders through
+//! the same [`crate::render::Renderer`] as in the window, and egui's own
+//! renderer draws the frame into a texture that is read back.
+
+use super::{Inputs, NeckloadApp};
+use crate::core::Model;
+use crate::render::offscreen::{self, Image};
+
+/// Renders the full UI at `width`×`height` pixels for the given inputs.
+pub fn render_ui(
+    model: Model,
+    inputs: Inputs,
+    camera: Option<crate::scene::Camera>,
+    width: u32,
+    height: u32,
+) -> Result<Image, String> {
+    let setup =
+        egui_wgpu::WgpuSetup::CreateNew(egui_wgpu::WgpuSetupCreateNew::without_display_handle());
+    let instance = pollster::block_on(setup.new_instance());
+    let config = egui_wgpu::WgpuConfiguration {
+        wgpu_setup: setup,
+        ..Default::default()
+    };
+    let rs = pollster::block_on(egui_wgpu::RenderState::create(
+        &config,
+        &instance,
+        None,
+        egui_wgpu::RendererOptions::PREDICTABLE,
+    ))
+    .map_err(|e| {
+        format!("no GPU adapter for the UI ({e}); on Debian install `mesa-vulkan-drivers`")
+    })?;
+    let ctx = egui::Context::default();
+    let mut app = NeckloadApp::build(&ctx, Some(&rs), model);
+    app.inputs = inputs;
+    if let Some(c) = camera {
+        app.camera = c;
+    }
+    let screen =
+        egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(width as f32, height as f32));
+    let mut output = None;
+    // A few passes: egui lays out on the first and settles on the next.
+    for _ in 0..4 {
+        let input = egui::RawInput {
+            screen_rect: Some(screen),
+            ..Default::default()
+        };
+        let mut out = ctx.run_ui(input, |ui| app.draw(ui, Some(&rs)));
+        {
+            let mut r = rs.renderer.write();
+            for (id, deltas) in out.textures_delta.set.drain() {
+                for delta in &deltas {
+                    r.update_texture(&rs.device, &rs.queue, id, delta);
+                }
+            }
+            for id in out.textures_delta.free.drain() {
+                r.free_texture(&id);
+            }
+        }
+        output = Some(out);
+    }
+    let out = output.ok_or("no frame")?;
+    let prims = ctx.tessellate(out.shapes, 1.0);
+    let desc = egui_wgpu::ScreenDescriptor {
+        size_in_pixels: [width, height],
+        pixels_per_point: 1.0,
+    };
+    let texture = rs.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("neckload ui"),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: rs.target_format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+    // The render state's own egui renderer holds the fonts and the 3D view.
+    let mut renderer = rs.renderer.write();
+    let mut enc = rs
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("neckload ui"),
+        });
+    let user = renderer.update_buffers(&rs.device, &rs.queue, &mut enc, &prims, &desc);
+    {
+        let mut pass = enc
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("neckload ui"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                ..Default::default()
+            })
+            .forget_lifetime();
+        renderer.render(&mut pass, &prims, &desc);
+    }
+    let (buffer, row) = offscreen::begin_readback(&rs.device, &mut enc, &texture);
+    let index = rs
+        .queue
+        .submit(user.into_iter().chain(std::iter::once(enc.finish())));
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer
+        .slice(..)
+        .map_async(wgpu::MapMode::Read, move |r| drop(tx.send(r)));
+    rs.device
+        .poll(wgpu::PollType::Wait {
+            submission_index: Some(index),
+            timeout: Some(std::time::Duration::from_secs(60)),
+        })
+        .map_err(|e| format!("the GPU did not finish the frame: {e}"))?;
+    rx.recv()
+        .map_err(|e| e.to_string())?
+        .map_err(|e| format!("cannot map the frame: {e}"))?;
+    let mut img = offscreen::finish_readback(&buffer, row, width, height)?;
+    if matches!(
+        rs.target_format,
+        wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+    ) {
+        for p in img.rgba.chunks_exact_mut(4) {
+            p.swap(0, 2);
+        }
+    }
+    for p in img.rgba.chunks_exact_mut(4) {
+        p[3] = 255;
+    }
+    Ok(img)
+}
