@@ -107,24 +107,8 @@ pub fn render_ui(
             .forget_lifetime();
         renderer.render(&mut pass, &prims, &desc);
     }
-    let (buffer, row) = offscreen::begin_readback(&rs.device, &mut enc, &texture);
-    let index = rs
-        .queue
-        .submit(user.into_iter().chain(std::iter::once(enc.finish())));
-    let (tx, rx) = std::sync::mpsc::channel();
-    buffer
-        .slice(..)
-        .map_async(wgpu::MapMode::Read, move |r| drop(tx.send(r)));
-    rs.device
-        .poll(wgpu::PollType::Wait {
-            submission_index: Some(index),
-            timeout: Some(std::time::Duration::from_secs(60)),
-        })
-        .map_err(|e| format!("the GPU did not finish the frame: {e}"))?;
-    rx.recv()
-        .map_err(|e| e.to_string())?
-        .map_err(|e| format!("cannot map the frame: {e}"))?;
-    let mut img = offscreen::finish_readback(&buffer, row, width, height)?;
+    drop(renderer);
+    let mut img = offscreen::read_blocking(&rs.device, &rs.queue, enc, user, &texture)?;
     if matches!(
         rs.target_format,
         wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb

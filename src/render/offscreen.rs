@@ -206,13 +206,26 @@ pub fn render_image(
             label: Some("neckload offscreen"),
         });
     renderer.paint(&mut encoder, &view);
-    let (buffer, row) = begin_readback(&gpu.device, &mut encoder, &texture);
-    let index = gpu.queue.submit(std::iter::once(encoder.finish()));
+    read_blocking(&gpu.device, &gpu.queue, encoder, Vec::new(), &texture)
+}
+
+/// Submits `before` and `encoder` (which drew into `texture`), copies the
+/// texture out and waits for it (native only: the browser cannot block).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn read_blocking(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    mut encoder: wgpu::CommandEncoder,
+    before: Vec<wgpu::CommandBuffer>,
+    texture: &wgpu::Texture,
+) -> Result<Image, String> {
+    let (buffer, row) = begin_readback(device, &mut encoder, texture);
+    let index = queue.submit(before.into_iter().chain(std::iter::once(encoder.finish())));
     let (tx, rx) = std::sync::mpsc::channel();
     buffer
         .slice(..)
         .map_async(wgpu::MapMode::Read, move |r| drop(tx.send(r)));
-    gpu.device
+    device
         .poll(wgpu::PollType::Wait {
             submission_index: Some(index),
             timeout: Some(std::time::Duration::from_secs(60)),
@@ -221,7 +234,7 @@ pub fn render_image(
     rx.recv()
         .map_err(|e| e.to_string())?
         .map_err(|e| format!("cannot map the frame: {e}"))?;
-    finish_readback(&buffer, row, width, height)
+    finish_readback(&buffer, row, texture.width(), texture.height())
 }
 
 /// Encodes an image as PNG.
