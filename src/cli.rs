@@ -323,11 +323,18 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
                     "--width and --height must be 16 to 8192 pixels (got {width}×{height})"
                 ));
             }
-            if *ui {
-                render_ui_png(model.clone(), pose, &sol, view, *width, *height, path)?;
-            } else {
-                render_png(&model, &sol, view, *width, *height, path)?;
-            }
+            render_to_png(
+                &model,
+                pose,
+                &sol,
+                RenderJob {
+                    view,
+                    width: *width,
+                    height: *height,
+                    path,
+                    ui: *ui,
+                },
+            )?;
             writeln!(out, "wrote {}×{} px to {}", width, height, path.display()).map_err(io)
         }
         Some(Command::Bench { repeats }) => {
@@ -349,88 +356,55 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
     }
 }
 
-#[cfg(feature = "app")]
-fn render_png(
-    model: &Model,
-    sol: &Solution,
+/// What `neckload render` draws and where.
+#[cfg_attr(not(feature = "app"), allow(dead_code))]
+struct RenderJob<'a> {
     view: crate::scene::View,
     width: u32,
     height: u32,
-    path: &std::path::Path,
-) -> Result<(), String> {
-    use crate::render::offscreen::{self, Gpu};
-    let gpu = Gpu::headless()?;
-    let bones = crate::scene::anatomy::build_bones(model);
-    let mut renderer = crate::render::Renderer::new(
-        &gpu.device,
-        crate::render::COLOR_FORMAT,
-        offscreen::sample_count(&gpu.adapter),
-        &bones,
-    );
-    let scene = crate::scene::build_scene(model, &bones, sol, crate::scene::SceneStyle::default());
-    let img = offscreen::render_image(
-        &gpu,
-        &mut renderer,
-        &scene,
-        &crate::scene::Camera::preset(view),
-        width,
-        height,
-    )?;
-    let png = offscreen::encode_png(&img)?;
-    std::fs::write(path, png).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    path: &'a std::path::Path,
+    /// The whole window, not only the 3D view.
+    ui: bool,
 }
 
 #[cfg(feature = "app")]
-fn render_ui_png(
-    model: Model,
+fn render_to_png(
+    model: &Model,
     pose: &PoseArgs,
     sol: &Solution,
-    view: crate::scene::View,
-    width: u32,
-    height: u32,
-    path: &std::path::Path,
+    job: RenderJob<'_>,
 ) -> Result<(), String> {
-    let mut inputs = crate::app::Inputs::defaults(&model);
-    inputs.angles_deg = [pose.beta, pose.alpha, pose.gamma];
-    inputs.head_weight_n = sol.loads.head_weight_n;
-    inputs.g = sol.loads.acceleration_g.to_array();
-    if let Some(h) = sol.loads.helmet {
-        inputs.helmet_on = true;
-        inputs.helmet_mass_kg = h.mass_kg;
-        inputs.helmet_com_mm = h.com_head_mm.to_array();
-    }
-    let img = crate::app::headless::render_ui(
-        model,
-        inputs,
-        Some(crate::scene::Camera::preset(view)),
-        width,
-        height,
-    )?;
-    let png = crate::render::offscreen::encode_png(&img)?;
-    std::fs::write(path, png).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    use crate::render::offscreen::{self, Gpu};
+    let camera = crate::scene::Camera::preset(job.view);
+    let img = if job.ui {
+        let mut inputs = crate::app::Inputs::defaults(model);
+        inputs.angles_deg = [pose.beta, pose.alpha, pose.gamma];
+        inputs.head_weight_n = sol.loads.head_weight_n;
+        inputs.g = sol.loads.acceleration_g.to_array();
+        if let Some(h) = sol.loads.helmet {
+            inputs.helmet_on = true;
+            inputs.helmet_mass_kg = h.mass_kg;
+            inputs.helmet_com_mm = h.com_head_mm.to_array();
+        }
+        crate::app::headless::render_ui(model.clone(), inputs, Some(camera), job.width, job.height)?
+    } else {
+        let gpu = Gpu::headless()?;
+        let bones = crate::scene::anatomy::build_bones(model);
+        let mut renderer = crate::render::Renderer::new(
+            &gpu.device,
+            crate::render::COLOR_FORMAT,
+            offscreen::sample_count(&gpu.adapter),
+            &bones,
+        );
+        let scene =
+            crate::scene::build_scene(model, &bones, sol, crate::scene::SceneStyle::default());
+        offscreen::render_image(&gpu, &mut renderer, &scene, &camera, job.width, job.height)?
+    };
+    let png = offscreen::encode_png(&img)?;
+    std::fs::write(job.path, png).map_err(|e| format!("cannot write {}: {e}", job.path.display()))
 }
 
 #[cfg(not(feature = "app"))]
-fn render_ui_png(
-    _: Model,
-    _: &PoseArgs,
-    _: &Solution,
-    _: crate::scene::View,
-    _: u32,
-    _: u32,
-    _: &std::path::Path,
-) -> Result<(), String> {
-    Err("this neckload was built without the `app` feature, so it cannot render: build with default features".into())
-}
-
-#[cfg(not(feature = "app"))]
-fn render_png(
-    _: &Model,
-    _: &Solution,
-    _: crate::scene::View,
-    _: u32,
-    _: u32,
-    _: &std::path::Path,
-) -> Result<(), String> {
+fn render_to_png(_: &Model, _: &PoseArgs, _: &Solution, _: RenderJob<'_>) -> Result<(), String> {
     Err("this neckload was built without the `app` feature, so it cannot render: build with default features".into())
 }

@@ -194,3 +194,28 @@ fn help_and_no_command() {
     assert_eq!(code, 2);
     assert!(err.contains("frobnicate"), "{err}");
 }
+
+#[test]
+fn render_writes_a_png_or_says_why_not() {
+    let dir = std::env::temp_dir().join(format!("neckload-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let png = dir.join("pose.png");
+    let p = png.to_string_lossy().into_owned();
+    let (code, out, err) = neckload(&[
+        "render", "--beta", "30", "--view", "lateral", "--width", "320", "--height", "240",
+        "--out", &p,
+    ]);
+    if cfg!(feature = "app") {
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains("wrote 320×240 px"), "{out}");
+        let bytes = std::fs::read(&png).expect("png written");
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    } else {
+        assert_eq!(code, 2);
+        assert!(err.contains("`app` feature"), "{err}");
+    }
+    let (code, _, err) = neckload(&["render", "--view", "sideways", "--out", &p]);
+    assert_eq!(code, 2);
+    assert!(err.contains("oblique, lateral, frontal or dorsal"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
