@@ -372,40 +372,20 @@ impl Renderer {
                 );
             }
         }
-        // Arrows: shaft and head.
-        let head = |a: &crate::scene::Arrow| {
-            let len = (a.tip_mm - a.tail_mm).length();
-            (len * 0.28).clamp(6.0, 16.0).min(len)
-        };
-        group(
-            Layer::Overlay,
-            self.units.cylinder,
-            &mut scene.arrows.iter().map(|a| {
-                let dir = (a.tip_mm - a.tail_mm).try_normalize().unwrap_or(Vec3::Z);
-                Instance {
-                    m: tube_matrix(a.tail_mm, a.tip_mm - dir * head(a), a.radius_mm)
-                        .to_cols_array_2d(),
-                    color: a.color,
-                }
-            }),
-            &mut inst,
-            &mut draws,
-        );
-        group(
-            Layer::Overlay,
-            self.units.cone,
-            &mut scene.arrows.iter().map(|a| {
-                let dir = (a.tip_mm - a.tail_mm).try_normalize().unwrap_or(Vec3::Z);
-                let h = head(a);
-                Instance {
-                    m: tube_matrix(a.tip_mm - dir * h, a.tip_mm, a.radius_mm * 2.6)
-                        .to_cols_array_2d(),
-                    color: a.color,
-                }
-            }),
-            &mut inst,
-            &mut draws,
-        );
+        // Arrows: a cylinder shaft and a cone head each.
+        let parts: Vec<[Instance; 2]> = scene.arrows.iter().map(arrow_parts).collect();
+        for (k, mesh) in [self.units.cylinder, self.units.cone]
+            .into_iter()
+            .enumerate()
+        {
+            group(
+                Layer::Overlay,
+                mesh,
+                &mut parts.iter().map(|p| p[k]),
+                &mut inst,
+                &mut draws,
+            );
+        }
         group(
             Layer::Overlay,
             self.units.sphere,
@@ -513,6 +493,24 @@ impl Renderer {
             }
         }
     }
+}
+
+/// An arrow's shaft (unit cylinder) and head (unit cone) instances.
+fn arrow_parts(a: &crate::scene::Arrow) -> [Instance; 2] {
+    let len = (a.tip_mm - a.tail_mm).length();
+    let head = (len * 0.28).clamp(6.0, 16.0).min(len);
+    let dir = (a.tip_mm - a.tail_mm).try_normalize().unwrap_or(Vec3::Z);
+    let neck = a.tip_mm - dir * head;
+    [
+        Instance {
+            m: tube_matrix(a.tail_mm, neck, a.radius_mm).to_cols_array_2d(),
+            color: a.color,
+        },
+        Instance {
+            m: tube_matrix(neck, a.tip_mm, a.radius_mm * 2.6).to_cols_array_2d(),
+            color: a.color,
+        },
+    ]
 }
 
 fn sphere_matrix(c: Vec3, r: f32) -> [[f32; 4]; 4] {
