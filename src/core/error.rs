@@ -118,6 +118,12 @@ pub enum InputError {
     NotFinite { what: &'static str },
     /// A load outside what the model accepts.
     LoadOutOfRange { what: &'static str, message: String },
+    /// A muscle has no wrapped path in this pose.
+    Wrap {
+        muscle: String,
+        surface: String,
+        problem: crate::core::wrap::WrapError,
+    },
 }
 
 impl fmt::Display for InputError {
@@ -142,6 +148,22 @@ impl fmt::Display for InputError {
                 write!(f, "{what} is not a finite number: give a plain number")
             }
             InputError::LoadOutOfRange { what, message } => write!(f, "{what}: {message}"),
+            InputError::Wrap {
+                muscle,
+                surface,
+                problem: crate::core::wrap::WrapError::EndInside,
+            } => write!(
+                f,
+                "in this pose a point of muscle {muscle} lies inside wrap surface '{surface}', so it has no wrapped path: use straight paths (--paths paper) or make the surface smaller in the model file"
+            ),
+            InputError::Wrap {
+                muscle,
+                surface,
+                problem: crate::core::wrap::WrapError::NoConvergence,
+            } => write!(
+                f,
+                "the path of muscle {muscle} over wrap surface '{surface}' was not found (the iterative method did not converge): use straight paths (--paths paper) for this pose"
+            ),
         }
     }
 }

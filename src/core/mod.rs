@@ -11,6 +11,7 @@ pub mod report;
 pub mod statics;
 pub mod sweep;
 pub mod table1;
+pub mod wrap;
 
 pub use error::{Angle, InputError, ModelError};
 pub use kinematics::{Kinematics, Pose};

@@ -20,6 +20,7 @@ use toml::Spanned;
 
 use super::coupling::{Coupling, CouplingUnit, Segment};
 use super::error::{line_col, Angle, ModelError};
+use super::wrap::{PathMode, Shape, Surface};
 
 /// The built-in model file, embedded in the binary.
 pub const BUILTIN_MODEL_TOML: &str = include_str!("../../assets/models/snijders1991.toml");
@@ -96,6 +97,20 @@ pub struct Muscle {
     pub points: [PointId; 2],
     pub side: Side,
     pub source: String,
+    /// The wrap surfaces this muscle may wrap over, in the order the path
+    /// meets them from its first point (the order of `[[surface]]`).
+    pub wraps: Vec<WrapRef>,
+}
+
+/// A muscle's use of a wrap surface.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WrapRef {
+    /// Index into [`Model::surfaces`].
+    pub surface: usize,
+    /// In the surface's frame: the side the path bends to when its straight
+    /// line runs exactly through the centre (towards the muscle's neutral
+    /// mid-point; docs/model.md §Wrap surfaces).
+    pub side: DVec3,
 }
 
 /// A contact force that is not a muscle (FT): a signed magnitude along a
@@ -170,6 +185,10 @@ pub struct Model {
     pub contacts: Vec<Contact>,
     pub couplings: Vec<Coupling>,
     pub steps: Vec<Step>,
+    /// Wrap surfaces (`[[surface]]`).
+    pub surfaces: Vec<Surface>,
+    /// Which lines of action the statics use (`paths = …`, default paper).
+    pub paths: PathMode,
 }
 
 impl Model {
@@ -221,6 +240,12 @@ impl Model {
             message: format!("cannot read the model file: {e}"),
         })?;
         Model::from_toml(&text, &name)
+    }
+
+    /// This model with its muscles on `paths`.
+    pub fn with_paths(mut self, paths: PathMode) -> Model {
+        self.paths = paths;
+        self
     }
 
     /// The point with this name.
@@ -285,6 +310,32 @@ struct RawModel {
     contact: Vec<Spanned<RawContact>>,
     coupling: Vec<Spanned<RawCoupling>>,
     step: Vec<Spanned<RawStep>>,
+    #[serde(default)]
+    surface: Vec<Spanned<RawSurface>>,
+    paths: Option<Spanned<String>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSurface {
+    name: String,
+    #[serde(default)]
+    label: String,
+    body: String,
+    shape: String,
+    radius_mm: Option<f64>,
+    half_length_mm: Option<f64>,
+    radii_mm: Option<[f64; 3]>,
+    centre_mm: [f64; 3],
+    #[serde(default = "z_axis")]
+    axis: [f64; 3],
+    x_axis: Option<[f64; 3]>,
+    muscles: Vec<String>,
+    source: String,
+}
+
+fn z_axis() -> [f64; 3] {
+    [0.0, 0.0, 1.0]
 }
 
 #[derive(Deserialize)]
@@ -911,6 +962,7 @@ impl Builder<'_> {
                 points: [a, b],
                 side,
                 source: m.source.clone(),
+                wraps: Vec::new(),
             });
         }
 
@@ -1142,6 +1194,17 @@ impl Builder<'_> {
             ));
         }
 
+        let surfaces = self.surfaces(&raw, &bodies, &points, &mut muscles, &steps, &step_of_body)?;
+        let paths = match &raw.paths {
+            None => PathMode::Paper,
+            Some(sp) => PathMode::parse(sp.get_ref()).ok_or_else(|| {
+                self.err(
+                    &sp.span(),
+                    format!("paths = '{}' must be 'paper' or 'wrapped'", sp.get_ref()),
+                )
+            })?,
+        };
+
         Ok(Model {
             name: raw.name,
             source: raw.source,
@@ -1155,7 +1218,152 @@ impl Builder<'_> {
             contacts,
             couplings,
             steps,
+            surfaces,
+            paths,
         })
+    }
+
+    /// Reads the `[[surface]]` tables and attaches them to their muscles.
+    fn surfaces(
+        &self,
+        raw: &RawModel,
+        bodies: &[Body],
+        points: &[Point],
+        muscles: &mut [Muscle],
+        steps: &[Step],
+        step_of_body: &[Option<usize>],
+    ) -> Result<Vec<Surface>, ModelError> {
+        let mut out: Vec<Surface> = Vec::with_capacity(raw.surface.len());
+        for sp in &raw.surface {
+            let span = sp.span();
+            let s = sp.get_ref();
+            let ctx = format!("surface '{}'", s.name);
+            if s.name.is_empty() {
+                return Err(self.err(&span, "a surface needs a non-empty name"));
+            }
+            if out.iter().any(|o| o.name == s.name) {
+                return Err(self.err(&span, format!("surface '{}' is defined twice", s.name)));
+            }
+            let Some(body) = bodies.iter().position(|b| b.name == s.body) else {
+                return Err(self.err(&span, format!("{ctx}: unknown body '{}'", s.body)));
+            };
+            let positive = |what: &str, v: Option<f64>| -> Result<f64, ModelError> {
+                match v {
+                    Some(x) if x.is_finite() && x > 0.0 => Ok(x),
+                    Some(x) => Err(self.err(&span, format!("{ctx}: {what} must be a positive finite number of mm (got {x})"))),
+                    None => Err(self.err(&span, format!("{ctx}: a {} needs {what}", s.shape))),
+                }
+            };
+            let unused = |what: &str, present: bool| -> Result<(), ModelError> {
+                if present {
+                    Err(self.err(&span, format!("{ctx}: a {} has no {what}", s.shape)))
+                } else {
+                    Ok(())
+                }
+            };
+            let shape = match s.shape.as_str() {
+                "sphere" => {
+                    unused("half_length_mm", s.half_length_mm.is_some())?;
+                    unused("radii_mm", s.radii_mm.is_some())?;
+                    Shape::Sphere {
+                        radius_mm: positive("radius_mm", s.radius_mm)?,
+                    }
+                }
+                "cylinder" => {
+                    unused("radii_mm", s.radii_mm.is_some())?;
+                    Shape::Cylinder {
+                        radius_mm: positive("radius_mm", s.radius_mm)?,
+                        half_length_mm: positive("half_length_mm", s.half_length_mm)?,
+                    }
+                }
+                "ellipsoid" => {
+                    unused("radius_mm", s.radius_mm.is_some())?;
+                    unused("half_length_mm", s.half_length_mm.is_some())?;
+                    let r = s.radii_mm.ok_or_else(|| self.err(&span, format!("{ctx}: an ellipsoid needs radii_mm = [a, b, c]")))?;
+                    for x in r {
+                        positive("each of radii_mm", Some(x))?;
+                    }
+                    Shape::Ellipsoid {
+                        radii_mm: DVec3::from_array(r),
+                    }
+                }
+                other => {
+                    return Err(self.err(
+                        &span,
+                        format!("{ctx}: shape '{other}' must be sphere, cylinder or ellipsoid"),
+                    ))
+                }
+            };
+            self.finite(&span, &format!("{ctx}: centre_mm"), &s.centre_mm)?;
+            self.finite(&span, &format!("{ctx}: axis"), &s.axis)?;
+            let z = unit_or(DVec3::from_array(s.axis), || {
+                self.err(&span, format!("{ctx}: axis has zero length"))
+            })?;
+            let x_hint = match s.x_axis {
+                Some(x) => {
+                    self.finite(&span, &format!("{ctx}: x_axis"), &x)?;
+                    DVec3::from_array(x)
+                }
+                None => z.any_orthonormal_vector(),
+            };
+            let x = unit_or(x_hint - z * x_hint.dot(z), || {
+                self.err(&span, format!("{ctx}: x_axis is parallel to axis"))
+            })?;
+            let y = z.cross(x);
+            let body_from_surface = glam::DAffine3::from_cols(x, y, z, DVec3::from_array(s.centre_mm));
+            let surface_from_body = body_from_surface.inverse();
+            let index = out.len();
+            let mut ids = Vec::new();
+            for mname in &s.muscles {
+                let Some(mi) = muscles.iter().position(|m| &m.name == mname) else {
+                    return Err(self.err(&span, format!("{ctx}: unknown muscle '{mname}'")));
+                };
+                if ids.contains(&mi) {
+                    return Err(self.err(&span, format!("{ctx}: muscle '{mname}' is listed twice")));
+                }
+                // The force on the surface's body must be known when that
+                // body is solved: it is the ground or solved in the
+                // muscle's step or later.
+                let owner = steps
+                    .iter()
+                    .position(|st| st.unknowns.contains(&Unknown::Muscle(mi)));
+                let ok = body == 0
+                    || matches!((owner, step_of_body[body]), (Some(o), Some(b)) if b >= o);
+                if !ok {
+                    return Err(self.err(
+                        &span,
+                        format!("{ctx}: is on body '{}', which is solved before muscle '{mname}'; a wrap surface must be on the ground or on a body solved in the muscle's step or later", s.body),
+                    ));
+                }
+                let ends = muscles[mi].points.map(|p| points[p].neutral_mm);
+                for (k, e) in ends.iter().enumerate() {
+                    let l = surface_from_body.transform_point3(*e);
+                    if shape.level(l) < 0.0 && l.z.abs() < shape.half_length_mm() {
+                        return Err(self.err(
+                            &span,
+                            format!(
+                                "{ctx}: point '{}' of muscle '{mname}' lies inside the surface in the neutral pose; make the surface smaller or move it",
+                                points[muscles[mi].points[k]].name
+                            ),
+                        ));
+                    }
+                }
+                let mid = surface_from_body.transform_point3((ends[0] + ends[1]) * 0.5);
+                let side = mid.try_normalize().unwrap_or(DVec3::X);
+                muscles[mi].wraps.push(super::model::WrapRef { surface: index, side });
+                ids.push(mi);
+            }
+            out.push(Surface {
+                name: s.name.clone(),
+                label: s.label.clone(),
+                body,
+                shape,
+                body_from_surface,
+                muscles: ids,
+                source: s.source.clone(),
+            });
+        }
+        Ok(out)
     }
 }
 

@@ -13,6 +13,7 @@ use glam::{DMat3, DVec3};
 use super::error::InputError;
 use super::kinematics::{Kinematics, Pose};
 use super::model::{Model, Unknown, UNKNOWNS_PER_STEP};
+use super::wrap::path::{muscle_path, MusclePath, PathCache};
 
 /// Standard gravity, m/s² (to turn a helmet mass into a weight).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
@@ -192,6 +193,9 @@ pub enum Status {
 pub struct Solution {
     pub kin: Kinematics,
     pub loads: Loads,
+    /// Each muscle's path (straight or wrapped, as the model's
+    /// [`Model::paths`]), indexed as [`Model::muscles`].
+    pub paths: Vec<MusclePath>,
     /// Muscle magnitudes (N, ≥ 0 up to rounding), indexed as [`Model::muscles`].
     /// Zero for muscles not chosen and for steps not solved.
     pub muscle_n: Vec<f64>,
@@ -219,8 +223,28 @@ impl Solution {
     /// assert!((fr - 130.0).abs() < 5.0); // Table 1: 130 N
     /// ```
     pub fn solve(model: &Model, pose: Pose, loads: Loads) -> Result<Solution, InputError> {
+        Solution::solve_cached(model, pose, loads, &mut PathCache::default())
+    }
+
+    /// As [`Solution::solve`], warm-starting iterative wrapped paths from
+    /// (and updating) `cache`, the state of the last pose solved.
+    pub fn solve_cached(
+        model: &Model,
+        pose: Pose,
+        loads: Loads,
+        cache: &mut PathCache,
+    ) -> Result<Solution, InputError> {
         loads.check()?;
         let kin = Kinematics::new(model, pose)?;
+        let mut paths = Vec::with_capacity(model.muscles.len());
+        for mi in 0..model.muscles.len() {
+            let path = muscle_path(model, &kin, mi, model.paths, cache).map_err(|e| InputError::Wrap {
+                muscle: model.muscles[mi].name.clone(),
+                surface: model.surfaces[e.surface].name.clone(),
+                problem: e.error,
+            })?;
+            paths.push(path);
+        }
         let contact_dir: Vec<DVec3> = model
             .contacts
             .iter()
@@ -229,6 +253,7 @@ impl Solution {
         let mut sol = Solution {
             kin,
             loads,
+            paths,
             muscle_n: vec![0.0; model.muscles.len()],
             contact_n: vec![0.0; model.contacts.len()],
             steps: vec![None; model.steps.len()],
@@ -263,13 +288,14 @@ impl Solution {
         let scale = fg.length() + mg.length() / MOMENT_SCALE_MM;
         let tension_tol = TENSION_REL * scale;
 
-        // Unit direction on this body and moment arm column of each unknown.
+        // Force and moment (about the reaction point) of each unknown at
+        // unit magnitude on this step's bodies.
         let mut dirs = Vec::with_capacity(step.unknowns.len());
         let mut moms = Vec::with_capacity(step.unknowns.len());
         for &u in &step.unknowns {
-            let (d, p) = self.unknown_line(model, si, u, contact_dir);
+            let (d, m) = self.unit_load(model, si, u, contact_dir, m_pt);
             dirs.push(d);
-            moms.push((p - m_pt).cross(d));
+            moms.push(m);
         }
 
         let mut best: Option<(f64, [f64; 3], [usize; 3], DVec3)> = None;
@@ -323,31 +349,31 @@ impl Solution {
         })
     }
 
-    /// The unit direction and application point of an unknown as it acts on
-    /// step `si`'s free body.
-    fn unknown_line(
+    /// The force and the moment about `about` of unknown `u` at unit
+    /// magnitude on step `si`'s bodies (a wrapped muscle may act on them at
+    /// several points).
+    fn unit_load(
         &self,
         model: &Model,
         si: usize,
         u: Unknown,
         contact_dir: &[DVec3],
+        about: DVec3,
     ) -> (DVec3, DVec3) {
+        let bodies = &model.steps[si].bodies;
         match u {
-            Unknown::Muscle(i) => {
-                let m = &model.muscles[i];
-                let bodies = &model.steps[si].bodies;
-                let (here, there) = if bodies.contains(&model.points[m.points[0]].body) {
-                    (m.points[0], m.points[1])
-                } else {
-                    (m.points[1], m.points[0])
-                };
-                let p = self.kin.points_mm[here];
-                let d = (self.kin.points_mm[there] - p)
-                    .try_normalize()
-                    .unwrap_or(DVec3::ZERO);
-                (d, p)
+            Unknown::Muscle(i) => self.paths[i]
+                .pulls
+                .iter()
+                .filter(|p| bodies.contains(&p.body))
+                .fold((DVec3::ZERO, DVec3::ZERO), |(f, m), p| {
+                    (f + p.dir, m + (p.point_mm - about).cross(p.dir))
+                }),
+            Unknown::Contact(i) => {
+                let d = contact_dir[i];
+                let p = self.kin.points_mm[model.contacts[i].point];
+                (d, (p - about).cross(d))
             }
-            Unknown::Contact(i) => (contact_dir[i], self.kin.points_mm[model.contacts[i].point]),
         }
     }
 
@@ -387,20 +413,14 @@ impl Solution {
             }
         }
         for (i, m) in model.muscles.iter().enumerate() {
-            for (end, other) in [(0, 1), (1, 0)] {
-                if bodies.contains(&model.points[m.points[end]].body) {
-                    let p = self.kin.points_mm[m.points[end]];
-                    let d = (self.kin.points_mm[m.points[other]] - p)
-                        .try_normalize()
-                        .unwrap_or(DVec3::ZERO);
-                    f(AppliedForce {
-                        name: &m.name,
-                        kind: ForceKind::Muscle,
-                        vector_n: d * self.muscle_n[i],
-                        point_mm: p,
-                        value_n: self.muscle_n[i],
-                    });
-                }
+            for pull in self.paths[i].pulls.iter().filter(|p| bodies.contains(&p.body)) {
+                f(AppliedForce {
+                    name: &m.name,
+                    kind: ForceKind::Muscle,
+                    vector_n: pull.dir * self.muscle_n[i],
+                    point_mm: pull.point_mm,
+                    value_n: self.muscle_n[i],
+                });
             }
         }
         for (i, c) in model.contacts.iter().enumerate() {

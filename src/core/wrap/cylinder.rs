@@ -1,0 +1,125 @@
+//! The shortest path over a finite cylinder, in closed form.
+//!
+//! Behavior: the cylinder's side unrolls into a plane, so the path is found
+//! in the cross-section (a circle problem, as for the sphere) and the axial
+//! coordinate grows in proportion to the length along the cross-section:
+//! straight legs and a helix between the tangent points. If the straight
+//! segment stays outside, the path is straight. If the helix would leave the
+//! cylinder past a cap, the path goes over the cap's rim instead: the point
+//! on the rim circle that makes the two straight legs shortest (an edge
+//! contact, flagged [`Contact::on_edge`]).
+//!
+//! Returns: `Ok(None)` for a straight path, the contact otherwise, and
+//! [`WrapError::EndInside`] if an end point is inside the cylinder.
+//!
+//! # Example
+//! ```
+//! use glam::DVec3;
+//! use neckload::core::wrap::cylinder;
+//! let c = cylinder::wrap(10.0, 50.0, DVec3::new(-20.0, 5.0, -10.0), DVec3::new(20.0, 5.0, 10.0), DVec3::Y)
+//!     .expect("ends outside")
+//!     .expect("the segment passes 5 mm from the axis");
+//! assert!((c.start.truncate().length() - 10.0).abs() < 1e-12);
+//! ```
+
+use glam::DVec3;
+
+use super::sphere::{circle, perpendicular_towards};
+use super::{clearance, Contact, Shape, WrapError};
+
+/// The shortest path from `p` to `q` outside a cylinder of radius
+/// `radius_mm` about the z-axis, from z = −half_length_mm to +half_length_mm.
+pub fn wrap(
+    radius_mm: f64,
+    half_length_mm: f64,
+    p: DVec3,
+    q: DVec3,
+    side: DVec3,
+) -> Result<Option<Contact>, WrapError> {
+    let (r, h) = (radius_mm, half_length_mm);
+    let shape = Shape::Cylinder {
+        radius_mm: r,
+        half_length_mm: h,
+    };
+    let inside = |x: DVec3| x.truncate().length() < r && x.z.abs() < h;
+    if inside(p) || inside(q) {
+        return Err(WrapError::EndInside);
+    }
+    if clearance::segment(&shape, p, q) >= 0.0 {
+        return Ok(None);
+    }
+    let (p2, q2) = (p.with_z(0.0), q.with_z(0.0));
+    if p2.length() <= r || q2.length() <= r {
+        // An end above or below a cap: the path crosses that cap's rim.
+        let z = if p2.length() <= r { p.z } else { q.z };
+        return Ok(Some(over_rim(r, h.copysign(z), p, q)));
+    }
+    let cz = p2.cross(q2).z;
+    let nrm = if cz.abs() > 1e-12 * p2.length() * q2.length() {
+        DVec3::Z * cz.signum()
+    } else {
+        p2.cross(perpendicular_towards(q2 - p2, side.with_z(0.0)))
+            .try_normalize()
+            .unwrap_or(DVec3::Z)
+    };
+    let (a1, arc, e1, e2) = circle(r, p2, q2, nrm);
+    if arc <= 0.0 {
+        return Ok(None);
+    }
+    let l1 = (p2.length_squared() - r * r).sqrt();
+    let l2 = (q2.length_squared() - r * r).sqrt();
+    let total = l1 + r * arc + l2;
+    let dz = q.z - p.z;
+    let z1 = p.z + dz * l1 / total;
+    let z2 = p.z + dz * (l1 + r * arc) / total;
+    if z1.abs() > h || z2.abs() > h {
+        let z = if z1.abs() > z2.abs() { z1 } else { z2 };
+        return Ok(Some(over_rim(r, h.copysign(z), p, q)));
+    }
+    let (s1, c1) = a1.sin_cos();
+    let start = (e1 * c1 + e2 * s1) * r + DVec3::Z * z1;
+    let along = (-e1 * s1 + e2 * c1) * (r * arc) + DVec3::Z * (z2 - z1);
+    let length = along.length();
+    Ok(Some(Contact::along_geodesic(
+        &shape,
+        start,
+        along / length,
+        length,
+    )))
+}
+
+/// The path over the rim of the cap at z = `zc`: the rim point minimising
+/// |p − x| + |x − q| (golden-section search on the rim angle, started from
+/// the best of 64 samples).
+fn over_rim(r: f64, zc: f64, p: DVec3, q: DVec3) -> Contact {
+    let rim = |phi: f64| DVec3::new(r * phi.cos(), r * phi.sin(), zc);
+    let f = |phi: f64| (rim(phi) - p).length() + (q - rim(phi)).length();
+    let n = 64;
+    let step = std::f64::consts::TAU / n as f64;
+    let best = (0..n)
+        .map(|k| k as f64 * step)
+        .min_by(|a, b| f(*a).total_cmp(&f(*b)))
+        .unwrap_or(0.0);
+    let (mut lo, mut hi) = (best - step, best + step);
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..80 {
+        let m1 = hi - g * (hi - lo);
+        let m2 = lo + g * (hi - lo);
+        if f(m1) < f(m2) {
+            hi = m2;
+        } else {
+            lo = m1;
+        }
+    }
+    let x = rim((lo + hi) / 2.0);
+    let din = (x - p).try_normalize().unwrap_or(DVec3::Z);
+    let dout = (q - x).try_normalize().unwrap_or(DVec3::Z);
+    Contact {
+        start: x,
+        start_dir: din,
+        length_mm: 0.0,
+        end: x,
+        end_dir: dout,
+        on_edge: true,
+    }
+}

@@ -1,0 +1,215 @@
+//! The iterative method: geodesic shooting with Newton's method, for a path
+//! over one ellipsoid or over several surfaces in a row (after Scholz et al.
+//! 2015, "A fast multi-obstacle muscle wrapping method using natural
+//! geodesic variations").
+//!
+//! Behavior: each surface the path touches contributes four unknowns: where
+//! the geodesic starts (two, as a step in the tangent plane projected back
+//! onto the surface), its direction there (one angle) and its length (one).
+//! The four conditions per surface are that the straight leg arriving at the
+//! start and the one leaving the end are tangent to the surface and aligned
+//! with the geodesic there (their components along the normal and the
+//! binormal vanish). Newton's method with a finite-difference Jacobian and
+//! a halving line search solves them; the caller gives the start (the last
+//! pose's solution, or a closed-form guess).
+//!
+//! Returns: the converged geodesics, or [`WrapError::NoConvergence`].
+
+use glam::{DAffine3, DVec3};
+
+use super::{geodesic, Contact, Shape, WrapError};
+
+/// A surface in a chain, placed in the world.
+#[derive(Debug, Clone, Copy)]
+pub struct Placed {
+    pub shape: Shape,
+    pub world_from_surface: DAffine3,
+}
+
+/// The unknowns of one geodesic, in the surface's own frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Geodesic {
+    pub start: DVec3,
+    pub dir: DVec3,
+    pub length_mm: f64,
+}
+
+impl Geodesic {
+    pub fn from_contact(c: &Contact) -> Geodesic {
+        Geodesic {
+            start: c.start,
+            dir: c.start_dir,
+            length_mm: c.length_mm,
+        }
+    }
+
+    pub fn contact(&self, shape: &Shape) -> Contact {
+        Contact::along_geodesic(shape, self.start, self.dir, self.length_mm)
+    }
+
+    /// This geodesic moved by `d` = (along, across, turn, lengthen).
+    fn stepped(&self, shape: &Shape, d: [f64; 4]) -> Geodesic {
+        let n = shape.normal(self.start);
+        let b = n.cross(self.dir);
+        let moved = self.start + self.dir * d[0] + b * d[1];
+        let start = shape.project_along(moved, n);
+        let n2 = shape.normal(start);
+        let (s, c) = d[2].sin_cos();
+        let t = self.dir * c + b * s;
+        let dir = (t - n2 * t.dot(n2)).try_normalize().unwrap_or(self.dir);
+        Geodesic {
+            start,
+            dir,
+            length_mm: self.length_mm + d[3],
+        }
+    }
+}
+
+/// Residual tolerance (sines of angles) for convergence.
+const CONVERGED: f64 = 1e-13;
+/// Accepted at the end if Newton stalls below this.
+const ACCEPTABLE: f64 = 1e-10;
+const MAX_ITER: usize = 60;
+/// Finite-difference steps: mm for positions and lengths, rad for the turn.
+const FD_MM: f64 = 1e-6;
+const FD_RAD: f64 = 1e-7;
+
+/// The 4·n conditions for the chain from `p` to `q` (world coordinates).
+fn residuals(chain: &[Placed], p: DVec3, q: DVec3, g: &[Geodesic], out: &mut [f64]) {
+    let n = chain.len();
+    let ends: Vec<(DVec3, DVec3, DVec3, DVec3, DVec3, DVec3)> = chain
+        .iter()
+        .zip(g)
+        .map(|(pl, gi)| {
+            let m = &pl.world_from_surface;
+            let (y, w) = geodesic::walk(&pl.shape, gi.start, gi.dir, gi.length_mm);
+            (
+                m.transform_point3(gi.start),
+                m.transform_vector3(gi.dir),
+                m.transform_vector3(pl.shape.normal(gi.start)),
+                m.transform_point3(y),
+                m.transform_vector3(w),
+                m.transform_vector3(pl.shape.normal(y)),
+            )
+        })
+        .collect();
+    for i in 0..n {
+        let (x, t, nx, y, w, ny) = ends[i];
+        let prev = if i == 0 { p } else { ends[i - 1].3 };
+        let next = if i + 1 == n { q } else { ends[i + 1].0 };
+        let din = (x - prev).try_normalize().unwrap_or(t);
+        let dout = (next - y).try_normalize().unwrap_or(w);
+        out[4 * i] = din.dot(nx);
+        out[4 * i + 1] = din.dot(nx.cross(t));
+        out[4 * i + 2] = dout.dot(ny);
+        out[4 * i + 3] = dout.dot(ny.cross(w));
+    }
+}
+
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0f64, |m, x| if x.is_finite() { m.max(x.abs()) } else { f64::INFINITY })
+}
+
+/// Solves `a·x = b` (dense, row-major n×n) by Gaussian elimination with
+/// partial pivoting; `None` if singular.
+pub(crate) fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> Option<Vec<f64>> {
+    for col in 0..n {
+        let piv = (col..n).max_by(|&i, &j| a[i * n + col].abs().total_cmp(&a[j * n + col].abs()))?;
+        if a[piv * n + col].abs() < 1e-300 || !a[piv * n + col].is_finite() {
+            return None;
+        }
+        if piv != col {
+            for k in 0..n {
+                a.swap(piv * n + k, col * n + k);
+            }
+            b.swap(piv, col);
+        }
+        for row in col + 1..n {
+            let f = a[row * n + col] / a[col * n + col];
+            if f != 0.0 {
+                for k in col..n {
+                    a[row * n + k] -= f * a[col * n + k];
+                }
+                b[row] -= f * b[col];
+            }
+        }
+    }
+    let mut x = vec![0.0; n];
+    for row in (0..n).rev() {
+        let mut s = b[row];
+        for k in row + 1..n {
+            s -= a[row * n + k] * x[k];
+        }
+        x[row] = s / a[row * n + row];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
+}
+
+/// Newton's method from `start` for the chain `chain` between `p` and `q`.
+pub fn solve(chain: &[Placed], p: DVec3, q: DVec3, start: &[Geodesic]) -> Result<Vec<Geodesic>, WrapError> {
+    let n = chain.len();
+    let m = 4 * n;
+    if n == 0 || start.len() != n {
+        return Err(WrapError::NoConvergence);
+    }
+    let mut g = start.to_vec();
+    let mut r = vec![0.0; m];
+    residuals(chain, p, q, &g, &mut r);
+    let mut norm = max_abs(&r);
+    let mut jac = vec![0.0; m * m];
+    let mut rp = vec![0.0; m];
+    for _ in 0..MAX_ITER {
+        if norm < CONVERGED {
+            break;
+        }
+        // Forward-difference Jacobian, one unknown at a time.
+        for j in 0..m {
+            let (leg, k) = (j / 4, j % 4);
+            let mut d = [0.0; 4];
+            let h = if k == 2 { FD_RAD } else { FD_MM };
+            d[k] = h;
+            let saved = g[leg];
+            g[leg] = saved.stepped(&chain[leg].shape, d);
+            residuals(chain, p, q, &g, &mut rp);
+            g[leg] = saved;
+            for i in 0..m {
+                jac[i * m + j] = (rp[i] - r[i]) / h;
+            }
+        }
+        let mut b: Vec<f64> = r.iter().map(|v| -v).collect();
+        let mut a = jac.clone();
+        let Some(delta) = solve_dense(&mut a, &mut b, m) else {
+            break;
+        };
+        let mut lambda = 1.0;
+        let mut accepted = false;
+        for _ in 0..30 {
+            let trial: Vec<Geodesic> = g
+                .iter()
+                .enumerate()
+                .map(|(leg, gi)| {
+                    let d = [0, 1, 2, 3].map(|k| delta[4 * leg + k] * lambda);
+                    gi.stepped(&chain[leg].shape, d)
+                })
+                .collect();
+            residuals(chain, p, q, &trial, &mut rp);
+            let tn = max_abs(&rp);
+            if tn < norm {
+                g = trial;
+                r.copy_from_slice(&rp);
+                norm = tn;
+                accepted = true;
+                break;
+            }
+            lambda *= 0.5;
+        }
+        if !accepted {
+            break;
+        }
+    }
+    if norm < ACCEPTABLE {
+        Ok(g)
+    } else {
+        Err(WrapError::NoConvergence)
+    }
+}
