@@ -11,6 +11,7 @@ use glam::DVec3;
 
 use crate::core::report;
 use crate::core::sweep::{self, SweepSpec};
+use crate::core::wrap::PathMode;
 use crate::core::{table1, Angle, Helmet, Loads, Model, Pose, Solution};
 
 /// Exit code for bad input (a wrong angle, a broken model file).
@@ -27,6 +28,11 @@ pub struct Cli {
     /// Use this model file instead of the built-in one (TOML, see assets/models/).
     #[arg(long, global = true, value_name = "PATH")]
     pub model: Option<PathBuf>,
+    /// Lines of action: straight as in the paper, or wrapped over the model's
+    /// wrap surfaces (default: the model file's `paths`, wrapped for the
+    /// built-in model).
+    #[arg(long, global = true, value_enum)]
+    pub paths: Option<PathsArg>,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -134,6 +140,21 @@ pub struct LoadArgs {
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy)]
+pub enum PathsArg {
+    Paper,
+    Wrapped,
+}
+
+impl From<PathsArg> for PathMode {
+    fn from(p: PathsArg) -> PathMode {
+        match p {
+            PathsArg::Paper => PathMode::Paper,
+            PathsArg::Wrapped => PathMode::Wrapped,
+        }
+    }
+}
+
+#[derive(ValueEnum, Debug, Clone, Copy)]
 pub enum AngleArg {
     Beta,
     Alpha,
@@ -231,7 +252,10 @@ pub fn load_model(path: Option<&std::path::Path>) -> Result<Model, String> {
 }
 
 fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
-    let model = load_model(cli.model.as_deref())?;
+    let mut model = load_model(cli.model.as_deref())?;
+    if let Some(p) = cli.paths {
+        model = model.with_paths(p.into());
+    }
     let io = |e: std::io::Error| format!("cannot write the output: {e}");
     match &cli.command {
         None => {
@@ -295,14 +319,27 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
             }
         }
         Some(Command::Table1) => {
-            let rows = table1::compare(&model).map_err(|e| e.to_string())?;
+            let paper = model.clone().with_paths(PathMode::Paper);
+            let rows = table1::compare(&paper).map_err(|e| e.to_string())?;
             writeln!(
                 out,
-                "Table 1 of Snijders et al. (1991) against neckload ({}):\n",
+                "Table 1 of Snijders et al. (1991) against neckload ({}), straight lines of action as in the paper:\n",
                 model.name
             )
             .map_err(io)?;
-            write!(out, "{}", table1::format_markdown(&rows)).map_err(io)
+            write!(out, "{}", table1::format_markdown(&rows)).map_err(io)?;
+            if !model.surfaces.is_empty() {
+                let wrapped = table1::compare(&model.clone().with_paths(PathMode::Wrapped))
+                    .map_err(|e| e.to_string())?;
+                writeln!(
+                    out,
+                    "\nThe same poses with muscles wrapped over the model's {} wrap surfaces:\n",
+                    model.surfaces.len()
+                )
+                .map_err(io)?;
+                write!(out, "{}", table1::format_paths_markdown(&rows, &wrapped)).map_err(io)?;
+            }
+            Ok(())
         }
         Some(Command::Render {
             pose,

@@ -1,6 +1,7 @@
 //! The documents say what the code does: the Table 1 comparison in
 //! docs/model.md is the one `neckload table1` prints now.
 
+use neckload::core::wrap::PathMode;
 use neckload::core::{table1, Model};
 
 fn read(rel: &str) -> String {
@@ -11,12 +12,18 @@ fn read(rel: &str) -> String {
 #[test]
 fn model_md_holds_the_current_table1() {
     let m = Model::builtin().expect("model");
-    let rows = table1::compare(&m).expect("valid");
+    let rows = table1::compare(&m.clone().with_paths(PathMode::Paper)).expect("valid");
     let table = table1::format_markdown(&rows);
     let doc = read("docs/model.md");
     assert!(
         doc.contains(table.trim()),
         "docs/model.md is out of date; paste the output of `neckload table1`:\n{table}"
+    );
+    let wrapped = table1::compare(&m.with_paths(PathMode::Wrapped)).expect("valid");
+    let both = table1::format_paths_markdown(&rows, &wrapped);
+    assert!(
+        doc.contains(both.trim()),
+        "docs/model.md is out of date; paste the second table of `neckload table1`:\n{both}"
     );
 }
 

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{model, Rng, FORCE_TOL_N, MOMENT_TOL_NMM};
+use common::{model, wrapped, Rng, FORCE_TOL_N, MOMENT_TOL_NMM};
 use glam::DVec3;
 use neckload::core::model::Unknown;
 use neckload::core::report;
@@ -10,7 +10,13 @@ use neckload::core::{Loads, Pose, Solution, Status};
 
 #[test]
 fn every_solved_body_is_in_equilibrium_at_random_poses_and_loads() {
-    let m = model();
+    for m in [model(), wrapped()] {
+        equilibrium_at_random_poses(&m);
+    }
+}
+
+fn equilibrium_at_random_poses(m: &neckload::core::Model) {
+    let m = m.clone();
     let mut rng = Rng::new(2024);
     let (mut solved, mut infeasible) = (0, 0);
     for _ in 0..5000 {
@@ -51,7 +57,13 @@ fn every_solved_body_is_in_equilibrium_at_random_poses_and_loads() {
 
 #[test]
 fn equilibrium_recomputed_from_the_json_alone() {
-    let m = model();
+    for m in [model(), wrapped()] {
+        equilibrium_from_json(&m);
+    }
+}
+
+fn equilibrium_from_json(m: &neckload::core::Model) {
+    let m = m.clone();
     let mut rng = Rng::new(99);
     for _ in 0..300 {
         let s = Solution::solve(&m, rng.pose(&m), rng.loads()).expect("valid");

@@ -19,6 +19,14 @@ fn placed(shape: Shape, at: DAffine3) -> Placed {
     }
 }
 
+/// The side of the shortest path: towards the segment's closest point to
+/// the centre.
+fn nearest_side(p: DVec3, q: DVec3) -> DVec3 {
+    let d = q - p;
+    let t = (-p.dot(d) / d.length_squared()).clamp(0.0, 1.0);
+    p + d * t
+}
+
 fn length(p: DVec3, c: &Contact, q: DVec3) -> f64 {
     (c.start - p).length() + c.length_mm + (q - c.end).length()
 }
@@ -50,7 +58,7 @@ fn sphere_closed_form_is_tangent_and_matches_the_formula() {
         let r = rng.range(5.0, 30.0);
         let p = DVec3::new(rng.range(-80.0, 80.0), rng.range(-80.0, 80.0), rng.range(-80.0, 80.0));
         let q = DVec3::new(rng.range(-80.0, 80.0), rng.range(-80.0, 80.0), rng.range(-80.0, 80.0));
-        let Ok(res) = sphere::wrap(r, p, q, DVec3::X) else {
+        let Ok(res) = sphere::wrap(r, p, q, nearest_side(p, q)) else {
             assert!(p.length() <= r || q.length() <= r);
             continue;
         };
@@ -92,7 +100,8 @@ fn cylinder_closed_form_unrolls_to_a_straight_line() {
         let h = 1000.0;
         let p = DVec3::new(rng.range(-60.0, 60.0), rng.range(-60.0, 60.0), rng.range(-60.0, 60.0));
         let q = DVec3::new(rng.range(-60.0, 60.0), rng.range(-60.0, 60.0), rng.range(-60.0, 60.0));
-        let Ok(Some(c)) = cylinder::wrap(r, h, p, q, DVec3::X) else {
+        let side = nearest_side(p.with_z(0.0), q.with_z(0.0));
+        let Ok(Some(c)) = cylinder::wrap(r, h, p, q, side) else {
             continue;
         };
         checked += 1;
@@ -133,6 +142,7 @@ fn iterative_method_agrees_with_the_sphere_and_cylinder_closed_forms() {
                 Shape::Cylinder { .. } => cylinder::wrap(r, 1000.0, p, q, DVec3::X),
                 _ => sphere::wrap(r, p, q, DVec3::X),
             };
+            // (Either side: the iterative method is started near it.)
             let Ok(Some(c)) = closed else { continue };
             if c.length_mm < 1.0 {
                 continue;
@@ -260,3 +270,46 @@ fn geodesic_walk_stays_on_the_surface() {
     }
 }
 
+
+#[test]
+fn a_line_swept_through_the_centre_stays_on_its_side_without_jumps() {
+    // The unconstrained shortest path flips sides when the straight line
+    // crosses the centre; with the side fixed, length and its derivative
+    // stay continuous all the way through and out of the other side. (On a
+    // sphere the side acts within the plane of the end points and the
+    // centre, so the sweep keeps `side` in that plane.)
+    let r = 10.0;
+    for shape in ["sphere", "cylinder"] {
+        let dz = if shape == "sphere" { 0.0 } else { 8.0 };
+        let mut last: Option<(f64, f64)> = None;
+        let n = 4000;
+        for k in 0..=n {
+            let y = -20.0 + 40.0 * k as f64 / n as f64;
+            let p = DVec3::new(-40.0, y, -dz);
+            let q = DVec3::new(40.0, y, dz);
+            let c = match shape {
+                "sphere" => sphere::wrap(r, p, q, DVec3::Y),
+                _ => cylinder::wrap(r, 500.0, p, q, DVec3::Y),
+            }
+            .expect("ends outside");
+            let len = c.map_or((q - p).length(), |c| length(p, &c, q));
+            if y < 10.0 {
+                assert!(c.is_some(), "{shape}: a line at y = {y} must wrap round +y");
+            }
+            if let Some(c) = c {
+                assert!(c.start.y > -1e-9 && c.end.y > -1e-9, "{shape}: wrong side at y = {y}");
+            }
+            if let Some((l0, d0)) = last {
+                let h = 40.0 / n as f64;
+                let d = (len - l0) / h;
+                assert!((len - l0).abs() < 0.05, "{shape}: length jumps at y = {y}");
+                if k > 1 {
+                    assert!((d - d0).abs() < 0.05, "{shape}: dL/dy jumps at y = {y}: {d0} → {d}");
+                }
+                last = Some((len, d));
+            } else {
+                last = Some((len, 0.0));
+            }
+        }
+    }
+}

@@ -164,6 +164,14 @@ impl fmt::Display for InputError {
                 f,
                 "the path of muscle {muscle} over wrap surface '{surface}' was not found (the iterative method did not converge): use straight paths (--paths paper) for this pose"
             ),
+            InputError::Wrap {
+                muscle,
+                surface,
+                problem: crate::core::wrap::WrapError::RimAndSide,
+            } => write!(
+                f,
+                "in this pose muscle {muscle} would wrap over a cap of the cylinder '{surface}' and then round its side, which neckload does not compute: use straight paths (--paths paper) or make the cylinder longer in the model file"
+            ),
         }
     }
 }

@@ -3,6 +3,7 @@
 use super::error::{Angle, InputError};
 use super::kinematics::{Pose, RANGE_TOL_DEG};
 use super::model::Model;
+use super::wrap::path::PathCache;
 use super::statics::{Loads, Solution};
 
 /// The most poses one sweep may have.
@@ -86,8 +87,10 @@ pub fn run(
         base.with(spec.angle, a.to_radians()).check(model)?;
         base.with(spec.angle, b.to_radians()).check(model)?;
     }
+    // Warm-start iterative wrapped paths from the neighbouring pose.
+    let mut cache = PathCache::default();
     values
         .iter()
-        .map(|v| Solution::solve(model, base.with(spec.angle, v.to_radians()), loads))
+        .map(|v| Solution::solve_cached(model, base.with(spec.angle, v.to_radians()), loads, &mut cache))
         .collect()
 }

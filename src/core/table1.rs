@@ -200,3 +200,34 @@ pub fn mean_ratio(rows: &[Table1Row], f: impl Fn(&Table1Row) -> Option<(f64, f64
         v.iter().sum::<f64>() / v.len() as f64
     }
 }
+
+/// Straight against wrapped lines of action, pose by pose: FK and FR with
+/// `paper` paths and with `wrapped` paths, and the relative change.
+pub fn format_paths_markdown(paper: &[Table1Row], wrapped: &[Table1Row]) -> String {
+    let mut s = String::new();
+    s.push_str("| case | FK paper paths (N) | FK wrapped (N) | change | FR paper paths (N) | FR wrapped (N) | change |\n");
+    s.push_str("| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+    let num = |v: Option<f64>| v.map_or("no solution".to_string(), |v| format!("{v:.1}"));
+    let change = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) if a > 0.0 => format!("{:+.1} %", (b - a) / a * 100.0),
+        _ => "—".to_string(),
+    };
+    for (p, w) in paper.iter().zip(wrapped) {
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | {} | {} | {} |\n",
+            p.case.label,
+            num(p.fk_n),
+            num(w.fk_n),
+            change(p.fk_n, w.fk_n),
+            num(p.fr_n),
+            num(w.fr_n),
+            change(p.fr_n, w.fr_n)
+        ));
+    }
+    s.push_str(&format!(
+        "\nWith wrapped paths: mean |ΔFK| against the paper = {:.1} %, mean |ΔFR| = {:.1} %.\n",
+        100.0 * mean_abs(wrapped, Table1Row::fk_rel_diff),
+        100.0 * mean_abs(wrapped, Table1Row::fr_rel_diff),
+    ));
+    s
+}

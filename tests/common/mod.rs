@@ -67,6 +67,16 @@ impl Rng {
     }
 }
 
+/// The built-in model with straight lines of action, as in the paper.
 pub fn model() -> Model {
-    Model::builtin().expect("the built-in model loads")
+    Model::builtin()
+        .expect("the built-in model loads")
+        .with_paths(neckload::core::wrap::PathMode::Paper)
+}
+
+/// The built-in model with its muscles wrapped over its wrap surfaces.
+pub fn wrapped() -> Model {
+    Model::builtin()
+        .expect("the built-in model loads")
+        .with_paths(neckload::core::wrap::PathMode::Wrapped)
 }

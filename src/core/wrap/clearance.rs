@@ -54,22 +54,22 @@ pub fn segment(shape: &Shape, a: DVec3, b: DVec3) -> f64 {
             let f = |t: f64| cylinder_sdf(r, h, a + (b - a) * t);
             let (mut lo, mut hi) = (0.0f64, 1.0f64);
             let g = (5f64.sqrt() - 1.0) / 2.0;
-            // Start from the deepest point of the infinite cylinder, clipped
-            // to the caps' slab: where the minimum is when the segment enters.
-            let fc = f(cylinder_deepest(h, shape, a, b));
-            if fc < 0.0 {
-                return fc;
-            }
-            for _ in 0..90 {
-                let m1 = hi - g * (hi - lo);
-                let m2 = lo + g * (hi - lo);
-                if f(m1) < f(m2) {
+            let (mut m1, mut m2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+            let (mut f1, mut f2) = (f(m1), f(m2));
+            for _ in 0..70 {
+                if f1 < f2 {
                     hi = m2;
+                    (m2, f2) = (m1, f1);
+                    m1 = hi - g * (hi - lo);
+                    f1 = f(m1);
                 } else {
                     lo = m1;
+                    (m1, f1) = (m2, f2);
+                    m2 = lo + g * (hi - lo);
+                    f2 = f(m2);
                 }
             }
-            f((lo + hi) / 2.0).min(fc).min(f(0.0)).min(f(1.0))
+            f1.min(f2).min(f(0.0)).min(f(1.0))
         }
         Shape::Ellipsoid { .. } => {
             let t = deepest(shape, a, b);
@@ -84,27 +84,7 @@ pub fn segment(shape: &Shape, a: DVec3, b: DVec3) -> f64 {
     }
 }
 
-/// The parameter of the segment's deepest point in the infinite cylinder,
-/// clipped to the caps' slab: inside the finite cylinder if any point is.
-fn cylinder_deepest(h: f64, shape: &Shape, a: DVec3, b: DVec3) -> f64 {
-    let t = deepest(shape, a, b);
-    let dz = b.z - a.z;
-    if dz.abs() < 1e-300 {
-        return t;
-    }
-    let t0 = ((-h - a.z) / dz).clamp(0.0, 1.0);
-    let t1 = ((h - a.z) / dz).clamp(0.0, 1.0);
-    t.clamp(t0.min(t1), t0.max(t1))
-}
-
-/// Whether the segment enters the surface by more than `tol_mm` (the same
-/// answer as [`segment`], without searching for the size of a clearance).
+/// Whether the segment enters the surface by more than `tol_mm`.
 pub fn enters(shape: &Shape, a: DVec3, b: DVec3, tol_mm: f64) -> bool {
-    match *shape {
-        Shape::Cylinder {
-            radius_mm: r,
-            half_length_mm: h,
-        } => cylinder_sdf(r, h, a + (b - a) * cylinder_deepest(h, shape, a, b)) < -tol_mm,
-        _ => segment(shape, a, b) < -tol_mm,
-    }
+    segment(shape, a, b) < -tol_mm
 }

@@ -1,10 +1,11 @@
 //! The shortest path over a finite cylinder, in closed form.
 //!
 //! Behavior: the cylinder's side unrolls into a plane, so the path is found
-//! in the cross-section (a circle problem, as for the sphere) and the axial
-//! coordinate grows in proportion to the length along the cross-section:
-//! straight legs and a helix between the tangent points. If the straight
-//! segment stays outside, the path is straight. If the helix would leave the
+//! in the cross-section (a circle problem, as for the sphere, on the side of
+//! `side`) and the axial coordinate grows in proportion to the length along
+//! the cross-section: straight legs and a helix between the tangent points.
+//! If the straight segment passes on `side`'s side outside, or entirely
+//! beyond a cap, the path is straight. If the helix would leave the
 //! cylinder past a cap, the path goes over the cap's rim instead: the point
 //! on the rim circle that makes the two straight legs shortest (an edge
 //! contact, flagged [`Contact::on_edge`]).
@@ -24,7 +25,7 @@
 
 use glam::DVec3;
 
-use super::sphere::{circle, perpendicular_towards};
+use super::sphere::circle;
 use super::{clearance, Contact, Shape, WrapError};
 
 /// The shortest path from `p` to `q` outside a cylinder of radius
@@ -45,25 +46,22 @@ pub fn wrap(
     if inside(p) || inside(q) {
         return Err(WrapError::EndInside);
     }
-    if clearance::segment(&shape, p, q) >= 0.0 {
-        return Ok(None);
-    }
     let (p2, q2) = (p.with_z(0.0), q.with_z(0.0));
     if p2.length() <= r || q2.length() <= r {
+        if clearance::segment(&shape, p, q) >= 0.0 {
+            return Ok(None);
+        }
         // An end above or below a cap: the path crosses that cap's rim.
         let z = if p2.length() <= r { p.z } else { q.z };
-        return Ok(Some(over_rim(r, h.copysign(z), p, q)));
+        return checked(&shape, over_rim(r, h.copysign(z), p, q), p, q);
     }
-    let cz = p2.cross(q2).z;
-    let nrm = if cz.abs() > 1e-12 * p2.length() * q2.length() {
-        DVec3::Z * cz.signum()
-    } else {
-        p2.cross(perpendicular_towards(q2 - p2, side.with_z(0.0)))
-            .try_normalize()
-            .unwrap_or(DVec3::Z)
-    };
-    let (a1, arc, e1, e2) = circle(r, p2, q2, nrm);
+    let (a1, arc, e1, e2) = circle(r, p2, q2, DVec3::Z, side.with_z(0.0));
     if arc <= 0.0 {
+        return Ok(None);
+    }
+    if z_beyond_caps(r, h, p, q, p2, q2, arc) && clearance::segment(&shape, p, q) >= 0.0 {
+        // Round the side only beyond the caps: the straight line passes
+        // above or below the cylinder.
         return Ok(None);
     }
     let l1 = (p2.length_squared() - r * r).sqrt();
@@ -74,7 +72,7 @@ pub fn wrap(
     let z2 = p.z + dz * (l1 + r * arc) / total;
     if z1.abs() > h || z2.abs() > h {
         let z = if z1.abs() > z2.abs() { z1 } else { z2 };
-        return Ok(Some(over_rim(r, h.copysign(z), p, q)));
+        return checked(&shape, over_rim(r, h.copysign(z), p, q), p, q);
     }
     let (s1, c1) = a1.sin_cos();
     let start = (e1 * c1 + e2 * s1) * r + DVec3::Z * z1;
@@ -86,6 +84,27 @@ pub fn wrap(
         along / length,
         length,
     )))
+}
+
+/// Whether the helix of the infinite cylinder touches it only beyond the caps.
+fn z_beyond_caps(r: f64, h: f64, p: DVec3, q: DVec3, p2: DVec3, q2: DVec3, arc: f64) -> bool {
+    let l1 = (p2.length_squared() - r * r).sqrt();
+    let l2 = (q2.length_squared() - r * r).sqrt();
+    let total = l1 + r * arc + l2;
+    let z1 = p.z + (q.z - p.z) * l1 / total;
+    let z2 = p.z + (q.z - p.z) * (l1 + r * arc) / total;
+    (z1 > h && z2 > h) || (z1 < -h && z2 < -h)
+}
+
+/// A rim path whose legs stay outside; otherwise the shortest path would
+/// also wrap the side, which this closed form does not cover.
+fn checked(shape: &Shape, c: Contact, p: DVec3, q: DVec3) -> Result<Option<Contact>, WrapError> {
+    const LEG_TOL_MM: f64 = 1e-6;
+    if clearance::enters(shape, p, c.start, LEG_TOL_MM) || clearance::enters(shape, c.end, q, LEG_TOL_MM) {
+        Err(WrapError::RimAndSide)
+    } else {
+        Ok(Some(c))
+    }
 }
 
 /// The path over the rim of the cap at z = `zc`: the rim point minimising

@@ -180,6 +180,9 @@ pub enum WrapError {
     EndInside,
     /// The iterative method did not converge from a warm or a cold start.
     NoConvergence,
+    /// The path would cross a cylinder's rim and then wrap its side, which
+    /// is not supported (the cylinder is too short for this pose).
+    RimAndSide,
 }
 
 /// Where a wrap surface is in world coordinates.

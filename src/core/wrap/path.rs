@@ -2,8 +2,10 @@
 //!
 //! Behavior: in [`PathMode::Paper`] the path is the straight line between
 //! the muscle's two points. In [`PathMode::Wrapped`] it is the shortest path
-//! that does not enter any of the muscle's wrap surfaces: the surfaces the
-//! straight line enters become active; one active sphere or cylinder is
+//! that does not enter any of the muscle's wrap surfaces and passes each on
+//! the muscle's own side ([`crate::core::model::WrapRef::side`]): the
+//! surfaces the straight line enters or passes on the other side become
+//! active; one active sphere or cylinder is
 //! solved in closed form, anything else by [`shooting`] (warm-started from
 //! the last pose in a [`PathCache`], cold-started from closed-form guesses
 //! if that fails or lands on the other side). Surfaces whose geodesic
@@ -18,12 +20,10 @@
 use glam::{DAffine3, DVec3};
 
 use super::shooting::{self, Geodesic, Placed};
-use super::{clearance, cylinder, geodesic, sphere, world_from_surface, Contact, PathMode, Shape, WrapError};
+use super::{cylinder, geodesic, sphere, world_from_surface, Contact, PathMode, Shape, WrapError};
 use crate::core::kinematics::Kinematics;
 use crate::core::model::{BodyId, Model};
 
-/// A straight leg entering a surface by more than this (mm) activates it.
-const ENTER_TOL_MM: f64 = 1e-9;
 /// A geodesic shorter than this (mm) has lifted off.
 const LIFT_OFF_MM: f64 = 1e-9;
 
@@ -140,8 +140,9 @@ pub fn muscle_path(
         }
     }
     let shape = |k: usize| model.surfaces[m.wraps[k].surface].shape;
+    let side = |k: usize| m.wraps[k].side;
     let mut active: Vec<usize> = (0..m.wraps.len())
-        .filter(|&k| clearance::enters(&shape(k), local(k, p), local(k, q), ENTER_TOL_MM))
+        .filter(|&k| engaged(&shape(k), local(k, p), local(k, q), side(k)))
         .collect();
     let mut last_err = WrapError::NoConvergence;
     for _round in 0..2 * m.wraps.len() + 2 {
@@ -208,7 +209,7 @@ pub fn muscle_path(
             !active.contains(k)
                 && legs
                     .iter()
-                    .any(|(a, b)| clearance::enters(&shape(*k), local(*k, *a), local(*k, *b), ENTER_TOL_MM))
+                    .any(|(a, b)| engaged(&shape(*k), local(*k, *a), local(*k, *b), side(*k)))
         });
         if let Some(k) = new {
             let pos = active.iter().position(|&a| a > k).unwrap_or(active.len());
@@ -231,6 +232,24 @@ pub fn muscle_path(
         surface: active.first().map_or(m.wraps[0].surface, |&k| m.wraps[k].surface),
         error: last_err,
     })
+}
+
+/// Whether the straight segment `a`–`b` (surface frame) must wrap: it enters
+/// the surface or passes it on the other side than `side`. An ellipsoid
+/// answers as the unit sphere it becomes when scaled (the question is
+/// affine-invariant).
+fn engaged(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> bool {
+    match *shape {
+        Shape::Sphere { radius_mm } => matches!(sphere::wrap(radius_mm, a, b, side), Ok(Some(_))),
+        Shape::Cylinder {
+            radius_mm,
+            half_length_mm,
+        } => !matches!(cylinder::wrap(radius_mm, half_length_mm, a, b, side), Ok(None)),
+        Shape::Ellipsoid { radii_mm } => matches!(
+            sphere::wrap(1.0, a / radii_mm, b / radii_mm, side / radii_mm),
+            Ok(Some(_))
+        ),
+    }
 }
 
 fn placed(model: &Model, surface: usize, frame: DAffine3) -> Placed {

@@ -1,12 +1,14 @@
 //! The shortest path over a sphere, in closed form.
 //!
 //! Behavior: the path lies in the plane through the two end points and the
-//! centre. If the straight segment stays outside, the path is straight;
+//! centre and passes the sphere on the side of `side` (a direction from the
+//! centre: the muscle's side, docs/model.md §Wrap surfaces). If the straight
+//! segment passes on that side outside the sphere, the path is straight;
 //! otherwise it runs from `p` to the tangent point, along the great circle,
-//! and from the second tangent point to `q`, round the side of the smaller
-//! angle. When `p`, `q` and the centre are collinear every plane is a
-//! shortest path; `side` (a direction) then picks the one the path bends
-//! towards (the caller passes the side of the previous pose).
+//! and from the second tangent point to `q`. Keeping the side fixed is what
+//! removes the jump of an unconstrained shortest path, which flips to the
+//! other side when the straight line crosses the centre. When `p`, `q` and
+//! the centre are collinear the plane is the one that holds `side`.
 //!
 //! Returns: `Ok(None)` for a straight path, the contact otherwise, and
 //! [`WrapError::EndInside`] if an end point is inside the sphere.
@@ -26,17 +28,32 @@ use glam::DVec3;
 use super::{Contact, Shape, WrapError};
 
 /// A tangent path round a circle of radius `r` in the plane with unit normal
-/// `nrm` through the origin, from `p` to `q` (both in that plane),
-/// counter-clockwise about `nrm`.
+/// `nrm` through the origin, from `p` to `q` (both in that plane), on the
+/// side of `side`: of the two ways round, the one whose arc from `p` to `q`
+/// does not pass the direction −side (if `side` has no part in the plane,
+/// the shorter way).
 ///
 /// Returns: the first tangent point's angle from `p`'s direction, the wrapped
-/// angle (≤ 0: no wrap) and the in-plane basis (e1 towards p).
-pub(crate) fn circle(r: f64, p: DVec3, q: DVec3, nrm: DVec3) -> (f64, f64, DVec3, DVec3) {
+/// angle (≤ 0: the straight line already passes on `side`'s side) and the
+/// in-plane basis (e1 towards p, e2 the way round).
+pub(crate) fn circle(r: f64, p: DVec3, q: DVec3, nrm: DVec3, side: DVec3) -> (f64, f64, DVec3, DVec3) {
+    use std::f64::consts::TAU;
     let dp = p.length();
     let dq = q.length();
     let e1 = p / dp;
-    let e2 = nrm.cross(e1);
-    let theta_q = q.dot(e2).atan2(q.dot(e1));
+    let mut e2 = nrm.cross(e1);
+    let angle = |v: DVec3, e2: DVec3| v.dot(e2).atan2(v.dot(e1)).rem_euclid(TAU);
+    let mut theta_q = angle(q, e2);
+    let s_in = side - nrm * side.dot(nrm);
+    if s_in.length() > 1e-9 * side.length().max(1e-300) {
+        if angle(-s_in, e2) < theta_q {
+            e2 = -e2;
+            theta_q = TAU - theta_q;
+        }
+    } else if theta_q > std::f64::consts::PI {
+        e2 = -e2;
+        theta_q = TAU - theta_q;
+    }
     let a1 = (r / dp).clamp(-1.0, 1.0).acos();
     let a2 = (r / dq).clamp(-1.0, 1.0).acos();
     (a1, theta_q - a1 - a2, e1, e2)
@@ -64,7 +81,7 @@ pub fn wrap(radius_mm: f64, p: DVec3, q: DVec3, side: DVec3) -> Result<Option<Co
         // Collinear with the centre: bend towards `side`.
         p.cross(perpendicular_towards(q - p, side)).try_normalize().unwrap_or(DVec3::Z)
     };
-    let (a1, arc, e1, e2) = circle(r, p, q, nrm);
+    let (a1, arc, e1, e2) = circle(r, p, q, nrm, side);
     if arc <= 0.0 {
         return Ok(None);
     }
