@@ -1,4 +1,4 @@
-//! `cargo bench`: median time of one pose and of a 1341-pose β sweep.
+//! `cargo bench`: median time of one pose and of 1341-pose β and γ sweeps.
 
 fn main() {
     let model = match neckload::core::Model::builtin() {
@@ -9,10 +9,7 @@ fn main() {
         }
     };
     match neckload::bench::run(&model, 31) {
-        Ok(r) => println!(
-            "solve one pose: median {:.2} µs\nβ sweep of {} poses: median {:.3} ms\n(medians of {} repeats)",
-            r.pose_median_us, r.sweep_poses, r.sweep_median_ms, r.repeats
-        ),
+        Ok(r) => println!("{}", r.summary(&model)),
         Err(e) => {
             eprintln!("{e}");
             std::process::exit(1);

@@ -1,5 +1,5 @@
-//! Timing of the solver: one pose, and a 1341-pose β sweep (−89…45° in
-//! 0.1° steps). Used by `neckload bench` and `cargo bench`.
+//! Timing of the solver: one pose, a 1341-pose β sweep (−89…45° in 0.1°
+//! steps) and as many poses over the whole γ range (where muscles wrap). Used by `neckload bench` and `cargo bench`.
 
 use std::time::Instant;
 
@@ -15,8 +15,27 @@ pub struct BenchReport {
     pub sweep_median_ms: f64,
     /// Poses in the sweep.
     pub sweep_poses: usize,
+    /// Median time for a sweep of as many poses over the whole γ range, ms
+    /// (where muscles wrap).
+    pub gamma_sweep_median_ms: f64,
     /// How many timed repeats each median is over.
     pub repeats: usize,
+}
+
+impl BenchReport {
+    /// The report as printed by `neckload bench` and `cargo bench`.
+    pub fn summary(&self, model: &Model) -> String {
+        format!(
+            "paths: {}\none pose (kinematics + paths + 3 steps): median {:.2} µs\n{}-pose β sweep: median {:.3} ms\n{}-pose γ sweep (−98…98°): median {:.3} ms\n(medians of {} repeats)",
+            model.paths.name(),
+            self.pose_median_us,
+            self.sweep_poses,
+            self.sweep_median_ms,
+            self.sweep_poses,
+            self.gamma_sweep_median_ms,
+            self.repeats
+        )
+    }
 }
 
 /// The sweep timed: β over the model's whole range in 0.1° steps.
@@ -27,6 +46,18 @@ pub fn bench_sweep(model: &Model) -> SweepSpec {
         from_deg: r.min_deg,
         to_deg: r.max_deg,
         step_deg: 0.1,
+    }
+}
+
+/// The same number of poses over the whole γ range, where wrap surfaces are
+/// used most.
+pub fn bench_gamma_sweep(model: &Model, poses: usize) -> SweepSpec {
+    let r = model.range(Angle::Gamma);
+    SweepSpec {
+        angle: Angle::Gamma,
+        from_deg: r.min_deg,
+        to_deg: r.max_deg,
+        step_deg: (r.max_deg - r.min_deg) / (poses.max(2) - 1) as f64,
     }
 }
 
@@ -77,11 +108,21 @@ pub fn run(model: &Model, repeats: usize) -> Result<BenchReport, InputError> {
         sink += sols.last().map(|s| s.muscle_n[0]).unwrap_or(0.0);
     }
     per_sweep.remove(0);
+    let gspec = bench_gamma_sweep(model, n);
+    let mut per_gamma = Vec::with_capacity(repeats);
+    for _ in 0..repeats + 1 {
+        let t0 = Instant::now();
+        let sols = sweep::run(model, Pose::NEUTRAL, loads, gspec)?;
+        per_gamma.push(t0.elapsed().as_secs_f64() * 1e3);
+        sink += sols.last().map(|s| s.muscle_n[0]).unwrap_or(0.0);
+    }
+    per_gamma.remove(0);
     std::hint::black_box(sink);
     Ok(BenchReport {
         pose_median_us: median(per_pose),
         sweep_median_ms: median(per_sweep),
         sweep_poses: n,
+        gamma_sweep_median_ms: median(per_gamma),
         repeats,
     })
 }

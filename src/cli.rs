@@ -383,12 +383,7 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
                 .map_err(io)?;
             }
             let r = crate::bench::run(&model, *repeats).map_err(|e| e.to_string())?;
-            writeln!(
-                out,
-                "one pose (kinematics + 3 steps): median {:.2} µs\n{}-pose β sweep: median {:.3} ms\n(medians of {} repeats)",
-                r.pose_median_us, r.sweep_poses, r.sweep_median_ms, r.repeats
-            )
-            .map_err(io)
+            writeln!(out, "{}", r.summary(&model)).map_err(io)
         }
     }
 }

@@ -181,6 +181,40 @@ fn table1_prints_the_comparison() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("| neutral | 68 | 71.4 |"), "{out}");
     assert!(out.contains("Mean |ΔFK|"), "{out}");
+    // Straight against wrapped, beside each other.
+    assert!(out.contains("| γ = 50° | 147.4 | 194.7 |"), "{out}");
+}
+
+#[test]
+fn paths_switch_between_straight_and_wrapped_lines() {
+    let json = |paths: &str| {
+        let (code, out, err) = neckload(&["solve", "--gamma", "50", "--json", "--paths", paths]);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str::<serde_json::Value>(&out).expect("json")
+    };
+    let (p, w) = (json("paper"), json("wrapped"));
+    assert_eq!(p["paths"], "paper");
+    assert_eq!(w["paths"], "wrapped");
+    let wraps = |v: &serde_json::Value, name: &str| {
+        v["muscle_paths"]
+            .as_array()
+            .expect("array")
+            .iter()
+            .find(|m| m["name"] == name)
+            .map(|m| m["wraps"].as_array().expect("wraps").len())
+    };
+    assert_eq!(wraps(&p, "FSCML"), Some(0));
+    assert_eq!(wraps(&w, "FSCML"), Some(1));
+    // The default is the model file's: wrapped.
+    let (_, out, _) = neckload(&["solve", "--gamma", "50", "--json"]);
+    assert!(out.contains("\"paths\": \"wrapped\""), "{out}");
+    let (code, _, err) = neckload(&["solve", "--paths", "curved"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("paper") && err.contains("wrapped"), "{err}");
+    // A pose that becomes infeasible with wrapping says so, in words.
+    let (code, out, _) = neckload(&["solve", "--gamma", "75"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("INFEASIBLE"), "{out}");
 }
 
 #[test]

@@ -202,3 +202,83 @@ fn a_file_that_cannot_be_read_says_so() {
         "{e}"
     );
 }
+
+/// The line of the `[[surface]]` header of surface `name`.
+fn surface_line(name: &str) -> usize {
+    line_of(&format!("[[surface]]\nname = \"{name}\"")) 
+}
+
+#[test]
+fn broken_wrap_surfaces_name_the_surface_and_the_line() {
+    let col = surface_line("column");
+    expect_err(
+        load_edited("body = \"OE\"\nshape = \"cylinder\"", "body = \"C9\"\nshape = \"cylinder\""),
+        col,
+        &["surface 'column'", "unknown body 'C9'"],
+    );
+    expect_err(
+        load_edited("shape = \"cylinder\"", "shape = \"torus\""),
+        col,
+        &["surface 'column'", "torus", "sphere, cylinder or ellipsoid"],
+    );
+    expect_err(
+        load_edited("half_length_mm = 120.0\n", ""),
+        col,
+        &["needs half_length_mm"],
+    );
+    expect_err(
+        load_edited("radius_mm = 14.0", "radius_mm = -3.0"),
+        col,
+        &["radius_mm", "positive"],
+    );
+    expect_err(
+        load_edited("radius_mm = 14.0", "radius_mm = nan"),
+        col,
+        &["radius_mm", "positive finite"],
+    );
+    expect_err(
+        load_edited("muscles = [\"FSCML\", \"FSCMR\"]", "muscles = [\"FSCML\", \"FSCMX\"]"),
+        col,
+        &["unknown muscle 'FSCMX'"],
+    );
+    expect_err(
+        load_edited("muscles = [\"FSCML\", \"FSCMR\"]", "muscles = [\"FSCML\", \"FSCML\"]"),
+        col,
+        &["listed twice"],
+    );
+    expect_err(
+        load_edited("axis = [0.266, 0.0, 0.964]", "axis = [0.0, 0.0, 0.0]"),
+        col,
+        &["axis has zero length"],
+    );
+    let ax = surface_line("axis");
+    // A sphere big enough to swallow the longus colli's atlas point.
+    expect_err(
+        load_edited("radius_mm = 9.0", "radius_mm = 30.0"),
+        ax,
+        &["point 'C1V'", "inside the surface in the neutral pose"],
+    );
+    expect_err(
+        load_edited("shape = \"sphere\"\nradius_mm = 9.0", "shape = \"sphere\"\nradius_mm = 9.0\nradii_mm = [1.0, 2.0, 3.0]"),
+        ax,
+        &["a sphere has no radii_mm"],
+    );
+    // On the head, solved before the C1–C2 muscles' step: the force on it
+    // would be unknown when the head is solved.
+    expect_err(
+        load_edited("body = \"C2\"\nshape = \"sphere\"", "body = \"C0\"\nshape = \"sphere\""),
+        ax,
+        &["solved before muscle 'FLC1L'"],
+    );
+    let l = line_of("paths = \"wrapped\"");
+    expect_err(load_edited("paths = \"wrapped\"", "paths = \"curly\""), l, &["'paper' or 'wrapped'"]);
+}
+
+#[test]
+fn a_model_without_surfaces_or_paths_is_the_paper_model() {
+    let start = BUILTIN_MODEL_TOML.find("\n[[surface]]").expect("surfaces");
+    let text = BUILTIN_MODEL_TOML[..start].replacen("paths = \"wrapped\"\n", "", 1);
+    let m = Model::from_toml(&text, "plain.toml").expect("loads");
+    assert!(m.surfaces.is_empty());
+    assert_eq!(m.paths, neckload::core::wrap::PathMode::Paper);
+}

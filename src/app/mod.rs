@@ -18,6 +18,8 @@ use egui::{Color32, RichText};
 use crate::core::model::Unknown;
 use crate::core::report;
 use crate::core::{Angle, Helmet, Loads, Model, Pose, Solution};
+use crate::core::wrap::path::PathCache;
+use crate::core::wrap::PathMode;
 use crate::scene::anatomy::{build_bones, Bone};
 use crate::scene::{muscle_solved, Camera, Pick, SceneStyle, View};
 
@@ -109,6 +111,8 @@ pub struct Inputs {
     pub helmet_on: bool,
     pub helmet_mass_kg: f64,
     pub helmet_com_mm: [f64; 3],
+    /// Straight (paper) or wrapped lines of action.
+    pub paths: PathMode,
 }
 
 impl Inputs {
@@ -121,6 +125,7 @@ impl Inputs {
             helmet_on: false,
             helmet_mass_kg: 1.5,
             helmet_com_mm: [tc.x + 15.0, tc.y, tc.z + 45.0],
+            paths: model.paths,
         }
     }
 
@@ -152,6 +157,8 @@ pub struct NeckloadApp {
     pub solve_count: u64,
     pub camera: Camera,
     pub style: SceneStyle,
+    /// Last pose's wrapped paths, to warm-start the next.
+    path_cache: PathCache,
     view: view3d::View3d,
     /// A message shown at the top of the window (bad link, screenshot saved, …).
     pub notice: Option<String>,
@@ -198,6 +205,7 @@ impl NeckloadApp {
             solve_count: 1,
             camera: Camera::preset(View::Oblique),
             style: SceneStyle::default(),
+            path_cache: PathCache::default(),
             view,
             notice: None,
             hover_text: None,
@@ -249,8 +257,14 @@ impl NeckloadApp {
         if self.solved_for == Some(self.inputs) {
             return;
         }
-        self.solution = Solution::solve(&self.model, self.inputs.pose(), self.inputs.loads())
-            .map_err(|e| e.to_string());
+        self.model.paths = self.inputs.paths;
+        self.solution = Solution::solve_cached(
+            &self.model,
+            self.inputs.pose(),
+            self.inputs.loads(),
+            &mut self.path_cache,
+        )
+        .map_err(|e| e.to_string());
         self.solved_for = Some(self.inputs);
         self.solve_count += 1;
         self.view.mark_dirty();
@@ -341,6 +355,19 @@ impl NeckloadApp {
                 let before = self.style;
                 ui.checkbox(&mut self.style.show_muscles, "muscles");
                 ui.checkbox(&mut self.style.show_forces, "joint forces");
+                if !self.model.surfaces.is_empty() {
+                    ui.checkbox(&mut self.style.show_surfaces, "wrap surfaces")
+                        .on_hover_text("draw the wrap surfaces (translucent) and where paths touch them");
+                    ui.separator();
+                    ui.label("paths:");
+                    for mode in PathMode::ALL {
+                        ui.selectable_value(&mut self.inputs.paths, mode, mode.name())
+                            .on_hover_text(match mode {
+                                PathMode::Paper => "straight lines of action, as in the paper",
+                                PathMode::Wrapped => "muscles wrap over the wrap surfaces (shortest paths on their own side)",
+                            });
+                    }
+                }
                 if before != self.style {
                     self.view.mark_dirty();
                 }

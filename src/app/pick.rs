@@ -58,11 +58,11 @@ impl Picker {
                 consider(Pick::Bone(inst.mesh), t);
             }
         }
-        for (i, t) in scene.tubes.iter().enumerate() {
+        for t in &scene.tubes {
             let c = Capsule::new(t.a_mm, t.b_mm, t.radius_mm.max(MUSCLE_PICK_RADIUS_MM));
             if let Some(hit) = c.cast_local_ray(&Ray::new(origin, dir), 1e5, true) {
                 // Muscles lie on the bones' surfaces: prefer them when close.
-                consider(Pick::Muscle(i), hit - 2.0);
+                consider(Pick::Muscle(t.muscle), hit - 2.0);
             }
         }
         best

@@ -30,6 +30,9 @@ pub struct SolutionJson<'m> {
     pub forces: Vec<ForceSummaryJson<'m>>,
     pub bodies: Vec<BodyJson<'m>>,
     pub points: BTreeMap<&'m str, [f64; 3]>,
+    /// `paper` (straight lines) or `wrapped`.
+    pub paths: &'static str,
+    pub muscle_paths: Vec<MusclePathJson<'m>>,
 }
 
 #[derive(Serialize)]
@@ -102,6 +105,23 @@ pub struct ForceJson<'m> {
     /// Signed value: as magnitude_n, but for a contact + along its own
     /// direction on its own body.
     pub value_n: f64,
+}
+
+/// One muscle's path.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct MusclePathJson<'m> {
+    pub name: &'m str,
+    pub length_mm: f64,
+    pub wraps: Vec<WrapJson<'m>>,
+}
+
+/// Where a path runs over a wrap surface.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct WrapJson<'m> {
+    pub surface: &'m str,
+    pub start_mm: [f64; 3],
+    pub end_mm: [f64; 3],
+    pub length_mm: f64,
 }
 
 fn body_names<'m>(model: &'m Model, s: &crate::core::model::Step) -> Vec<&'m str> {
@@ -251,6 +271,26 @@ pub fn to_json<'m>(model: &'m Model, sol: &Solution) -> SolutionJson<'m> {
             .iter()
             .zip(&sol.kin.points_mm)
             .map(|(p, x)| (p.name.as_str(), x.to_array()))
+            .collect(),
+        paths: model.paths.name(),
+        muscle_paths: model
+            .muscles
+            .iter()
+            .zip(&sol.paths)
+            .map(|(m, p)| MusclePathJson {
+                name: &m.name,
+                length_mm: p.length_mm,
+                wraps: p
+                    .contacts
+                    .iter()
+                    .map(|w| WrapJson {
+                        surface: &model.surfaces[w.surface].name,
+                        start_mm: w.start_mm.to_array(),
+                        end_mm: w.end_mm.to_array(),
+                        length_mm: w.contact.length_mm,
+                    })
+                    .collect(),
+            })
             .collect(),
     }
 }

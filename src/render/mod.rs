@@ -372,6 +372,22 @@ impl Renderer {
                 );
             }
         }
+        for unit in [crate::scene::Unit::Sphere, crate::scene::Unit::Cylinder] {
+            let mesh = match unit {
+                crate::scene::Unit::Sphere => self.units.sphere,
+                crate::scene::Unit::Cylinder => self.units.cylinder,
+            };
+            group(
+                Layer::Translucent,
+                mesh,
+                &mut scene.surfaces.iter().filter(|s| s.unit == unit).map(|s| Instance {
+                    m: s.world_from_unit.to_cols_array_2d(),
+                    color: s.color,
+                }),
+                &mut inst,
+                &mut draws,
+            );
+        }
         // Arrows: a cylinder shaft and a cone head each.
         let parts: Vec<[Instance; 2]> = scene.arrows.iter().map(arrow_parts).collect();
         for (k, mesh) in [self.units.cylinder, self.units.cone]

@@ -41,12 +41,31 @@ pub struct MeshInstance {
     pub color: Rgba,
 }
 
-/// A cylinder between two points.
+/// A cylinder between two points: one straight piece of a muscle's path.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tube {
     pub a_mm: Vec3,
     pub b_mm: Vec3,
     pub radius_mm: f32,
+    pub color: Rgba,
+    /// Index into the model's muscles.
+    pub muscle: usize,
+}
+
+/// A unit mesh of the renderer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Unit {
+    /// Radius 1 about the origin.
+    Sphere,
+    /// Radius 1 about the z-axis, z from 0 to 1.
+    Cylinder,
+}
+
+/// A translucent wrap surface: a unit mesh placed (and scaled) in the world.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceInstance {
+    pub unit: Unit,
+    pub world_from_unit: Mat4,
     pub color: Rgba,
 }
 
@@ -71,8 +90,10 @@ pub struct Marker {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Scene {
     pub bones: Vec<MeshInstance>,
-    /// Translucent surfaces (wrap surfaces), drawn after the opaque ones.
+    /// Translucent meshes, drawn after the opaque ones.
     pub translucent: Vec<MeshInstance>,
+    /// Wrap surfaces, drawn translucent.
+    pub surfaces: Vec<SurfaceInstance>,
     pub tubes: Vec<Tube>,
     /// Drawn on top of everything, so forces inside bones stay visible.
     pub arrows: Vec<Arrow>,
@@ -93,6 +114,8 @@ pub enum Pick {
 pub struct SceneStyle {
     pub show_forces: bool,
     pub show_muscles: bool,
+    /// Draw the wrap surfaces (translucent) and the tangent points.
+    pub show_surfaces: bool,
     pub highlight: Option<Pick>,
 }
 
@@ -101,10 +124,18 @@ impl Default for SceneStyle {
         SceneStyle {
             show_forces: true,
             show_muscles: true,
+            show_surfaces: true,
             highlight: None,
         }
     }
 }
+
+/// Segments per wrapped arc when a path is drawn.
+const ARC_SEGMENTS: usize = 12;
+/// Colour of the wrap surfaces (translucent blue).
+pub const SURFACE_RGBA: Rgba = [0.35, 0.62, 0.95, 0.28];
+/// Colour of the tangent points where a path meets or leaves a surface.
+pub const TANGENT_RGBA: Rgba = [0.10, 0.45, 0.95, 1.0];
 
 /// A muscle's tube radius for a force.
 pub fn muscle_radius_mm(force_n: f64) -> f32 {
@@ -156,7 +187,7 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
     }
     let w = sol.loads.head_weight_n;
     if style.show_muscles {
-        for (i, m) in model.muscles.iter().enumerate() {
+        for i in 0..model.muscles.len() {
             let f = if muscle_solved(model, sol, i) {
                 sol.muscle_n[i]
             } else {
@@ -166,11 +197,53 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
             if style.highlight == Some(Pick::Muscle(i)) {
                 color = brighten(color);
             }
-            scene.tubes.push(Tube {
-                a_mm: sol.kin.points_mm[m.points[0]].as_vec3(),
-                b_mm: sol.kin.points_mm[m.points[1]].as_vec3(),
-                radius_mm: muscle_radius_mm(f),
-                color,
+            let path = &sol.paths[i];
+            let line = path.polyline(model, &sol.kin, ARC_SEGMENTS);
+            for ab in line.windows(2) {
+                scene.tubes.push(Tube {
+                    a_mm: ab[0].as_vec3(),
+                    b_mm: ab[1].as_vec3(),
+                    radius_mm: muscle_radius_mm(f),
+                    color,
+                    muscle: i,
+                });
+            }
+            if style.show_surfaces {
+                for w in &path.contacts {
+                    for at in [w.start_mm, w.end_mm] {
+                        scene.markers.push(Marker {
+                            centre_mm: at.as_vec3(),
+                            radius_mm: muscle_radius_mm(f) + 0.8,
+                            color: TANGENT_RGBA,
+                        });
+                    }
+                }
+            }
+        }
+    }
+    if style.show_surfaces && model.paths == crate::core::wrap::PathMode::Wrapped {
+        for s in &model.surfaces {
+            let world = crate::core::wrap::world_from_surface(&sol.kin.world_from_body[s.body], s);
+            let (unit, local) = match s.shape {
+                crate::core::wrap::Shape::Sphere { radius_mm } => {
+                    (Unit::Sphere, Mat4::from_scale(Vec3::splat(radius_mm as f32)))
+                }
+                crate::core::wrap::Shape::Ellipsoid { radii_mm } => {
+                    (Unit::Sphere, Mat4::from_scale(radii_mm.as_vec3()))
+                }
+                crate::core::wrap::Shape::Cylinder {
+                    radius_mm,
+                    half_length_mm,
+                } => (
+                    Unit::Cylinder,
+                    Mat4::from_translation(Vec3::new(0.0, 0.0, -half_length_mm as f32))
+                        * Mat4::from_scale(Vec3::new(radius_mm as f32, radius_mm as f32, 2.0 * half_length_mm as f32)),
+                ),
+            };
+            scene.surfaces.push(SurfaceInstance {
+                unit,
+                world_from_unit: mat4(&world) * local,
+                color: SURFACE_RGBA,
             });
         }
     }
