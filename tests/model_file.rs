@@ -205,14 +205,17 @@ fn a_file_that_cannot_be_read_says_so() {
 
 /// The line of the `[[surface]]` header of surface `name`.
 fn surface_line(name: &str) -> usize {
-    line_of(&format!("[[surface]]\nname = \"{name}\"")) 
+    line_of(&format!("[[surface]]\nname = \"{name}\""))
 }
 
 #[test]
 fn broken_wrap_surfaces_name_the_surface_and_the_line() {
     let col = surface_line("column");
     expect_err(
-        load_edited("body = \"OE\"\nshape = \"cylinder\"", "body = \"C9\"\nshape = \"cylinder\""),
+        load_edited(
+            "body = \"OE\"\nshape = \"cylinder\"",
+            "body = \"C9\"\nshape = \"cylinder\"",
+        ),
         col,
         &["surface 'column'", "unknown body 'C9'"],
     );
@@ -237,12 +240,18 @@ fn broken_wrap_surfaces_name_the_surface_and_the_line() {
         &["radius_mm", "positive finite"],
     );
     expect_err(
-        load_edited("muscles = [\"FSCML\", \"FSCMR\"]", "muscles = [\"FSCML\", \"FSCMX\"]"),
+        load_edited(
+            "muscles = [\"FSCML\", \"FSCMR\"]",
+            "muscles = [\"FSCML\", \"FSCMX\"]",
+        ),
         col,
         &["unknown muscle 'FSCMX'"],
     );
     expect_err(
-        load_edited("muscles = [\"FSCML\", \"FSCMR\"]", "muscles = [\"FSCML\", \"FSCML\"]"),
+        load_edited(
+            "muscles = [\"FSCML\", \"FSCMR\"]",
+            "muscles = [\"FSCML\", \"FSCML\"]",
+        ),
         col,
         &["listed twice"],
     );
@@ -259,19 +268,29 @@ fn broken_wrap_surfaces_name_the_surface_and_the_line() {
         &["point 'C1V'", "inside the surface in the neutral pose"],
     );
     expect_err(
-        load_edited("shape = \"sphere\"\nradius_mm = 9.0", "shape = \"sphere\"\nradius_mm = 9.0\nradii_mm = [1.0, 2.0, 3.0]"),
+        load_edited(
+            "shape = \"sphere\"\nradius_mm = 9.0",
+            "shape = \"sphere\"\nradius_mm = 9.0\nradii_mm = [1.0, 2.0, 3.0]",
+        ),
         ax,
         &["a sphere has no radii_mm"],
     );
     // On the head, solved before the C1–C2 muscles' step: the force on it
     // would be unknown when the head is solved.
     expect_err(
-        load_edited("body = \"C2\"\nshape = \"sphere\"", "body = \"C0\"\nshape = \"sphere\""),
+        load_edited(
+            "body = \"C2\"\nshape = \"sphere\"",
+            "body = \"C0\"\nshape = \"sphere\"",
+        ),
         ax,
         &["solved before muscle 'FLC1L'"],
     );
     let l = line_of("paths = \"wrapped\"");
-    expect_err(load_edited("paths = \"wrapped\"", "paths = \"curly\""), l, &["'paper' or 'wrapped'"]);
+    expect_err(
+        load_edited("paths = \"wrapped\"", "paths = \"curly\""),
+        l,
+        &["'paper' or 'wrapped'"],
+    );
 }
 
 #[test]

@@ -10,12 +10,14 @@ use neckload::core::{Loads, Pose, Solution, Status};
 
 #[test]
 fn every_solved_body_is_in_equilibrium_at_random_poses_and_loads() {
-    for m in [model(), wrapped()] {
-        equilibrium_at_random_poses(&m);
+    // Wrapped paths leave extreme rotations without a tension-only
+    // equilibrium (docs/model.md §Wrap surfaces), so fewer poses solve.
+    for (m, min_solved) in [(model(), 4000), (wrapped(), 3000)] {
+        equilibrium_at_random_poses(&m, min_solved);
     }
 }
 
-fn equilibrium_at_random_poses(m: &neckload::core::Model) {
+fn equilibrium_at_random_poses(m: &neckload::core::Model, min_solved: usize) {
     let m = m.clone();
     let mut rng = Rng::new(2024);
     let (mut solved, mut infeasible) = (0, 0);
@@ -52,7 +54,10 @@ fn equilibrium_at_random_poses(m: &neckload::core::Model) {
             infeasible += 1;
         }
     }
-    assert!(solved > 4000, "solved {solved}, infeasible {infeasible}");
+    assert!(
+        solved > min_solved,
+        "solved {solved}, infeasible {infeasible}"
+    );
 }
 
 #[test]

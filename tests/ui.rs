@@ -123,3 +123,38 @@ fn hovering_names_the_bone_or_muscle_under_the_mouse() {
     );
     assert!(h.query_all_by_label_contains(" N").count() >= 1);
 }
+
+#[test]
+fn the_paths_switch_re_solves_bars_and_picture_at_once() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = app_harness();
+    set_pose(&mut h, 0.0, 0.0, 50.0);
+    let wrapped_fk = h
+        .state()
+        .solution
+        .as_ref()
+        .ok()
+        .and_then(|s| s.reaction_n(&h.state().model, "FK"))
+        .map(|v| v.length());
+    assert!(h
+        .state()
+        .solution
+        .as_ref()
+        .is_ok_and(|s| s.paths.iter().any(|p| p.is_wrapped())));
+    let (solves, renders) = (h.state().solve_count, h.state().renders());
+    h.get_by_label("paper").click();
+    h.run();
+    h.run();
+    let st = h.state();
+    assert_eq!(st.inputs.paths, neckload::core::wrap::PathMode::Paper);
+    assert!(st.solve_count > solves && st.renders() > renders);
+    let s = st.solution.as_ref().expect("solved");
+    assert!(s.paths.iter().all(|p| !p.is_wrapped()));
+    let paper_fk = s.reaction_n(&st.model, "FK").map(|v| v.length());
+    assert!(wrapped_fk.is_some_and(|w| paper_fk.is_some_and(|p| (w - p).abs() > 10.0)));
+    // Table 1, γ = 50°: 147.4 N with straight lines (docs/model.md).
+    assert!(
+        paper_fk.is_some_and(|v| (v - 147.4).abs() < 0.05),
+        "{paper_fk:?}"
+    );
+}

@@ -5,7 +5,9 @@ mod common;
 
 use glam::{DAffine3, DVec3};
 use neckload::core::wrap::shooting::{self, Geodesic, Placed};
-use neckload::core::wrap::{clearance, cylinder, geodesic, path::cold_start, sphere, Contact, Shape};
+use neckload::core::wrap::{
+    clearance, cylinder, geodesic, path::cold_start, sphere, Contact, Shape,
+};
 
 use common::Rng;
 
@@ -56,8 +58,16 @@ fn sphere_closed_form_is_tangent_and_matches_the_formula() {
     let mut checked = 0;
     for _ in 0..2000 {
         let r = rng.range(5.0, 30.0);
-        let p = DVec3::new(rng.range(-80.0, 80.0), rng.range(-80.0, 80.0), rng.range(-80.0, 80.0));
-        let q = DVec3::new(rng.range(-80.0, 80.0), rng.range(-80.0, 80.0), rng.range(-80.0, 80.0));
+        let p = DVec3::new(
+            rng.range(-80.0, 80.0),
+            rng.range(-80.0, 80.0),
+            rng.range(-80.0, 80.0),
+        );
+        let q = DVec3::new(
+            rng.range(-80.0, 80.0),
+            rng.range(-80.0, 80.0),
+            rng.range(-80.0, 80.0),
+        );
         let Ok(res) = sphere::wrap(r, p, q, nearest_side(p, q)) else {
             assert!(p.length() <= r || q.length() <= r);
             continue;
@@ -72,8 +82,8 @@ fn sphere_closed_form_is_tangent_and_matches_the_formula() {
                 assert!((c.start.length() - r).abs() < 1e-9 && (c.end.length() - r).abs() < 1e-9);
                 assert!((c.start - p).dot(c.start).abs() < 1e-9 * r * r);
                 assert!((q - c.end).dot(c.end).abs() < 1e-9 * r * r);
-                let din = (c.start - p).normalize();
-                let dout = (q - c.end).normalize();
+                let din = (c.start - p).normalize_or_zero();
+                let dout = (q - c.end).normalize_or_zero();
                 assert!((din - c.start_dir).length() < 1e-9);
                 assert!((dout - c.end_dir).length() < 1e-9);
                 // Length: tangents plus the great-circle arc between them.
@@ -81,7 +91,11 @@ fn sphere_closed_form_is_tangent_and_matches_the_formula() {
                 let angle = p.angle_between(q);
                 let arc = angle - (r / dp).acos() - (r / dq).acos();
                 let expect = (dp * dp - r * r).sqrt() + (dq * dq - r * r).sqrt() + r * arc;
-                assert!((length(p, &c, q) - expect).abs() < AGREE_MM, "{} vs {expect}", length(p, &c, q));
+                assert!(
+                    (length(p, &c, q) - expect).abs() < AGREE_MM,
+                    "{} vs {expect}",
+                    length(p, &c, q)
+                );
                 // Both legs stay outside.
                 assert!(clearance::segment(&shape, p, c.start) >= -1e-9);
                 assert!(clearance::segment(&shape, c.end, q) >= -1e-9);
@@ -98,8 +112,16 @@ fn cylinder_closed_form_unrolls_to_a_straight_line() {
     for _ in 0..2000 {
         let r = rng.range(5.0, 20.0);
         let h = 1000.0;
-        let p = DVec3::new(rng.range(-60.0, 60.0), rng.range(-60.0, 60.0), rng.range(-60.0, 60.0));
-        let q = DVec3::new(rng.range(-60.0, 60.0), rng.range(-60.0, 60.0), rng.range(-60.0, 60.0));
+        let p = DVec3::new(
+            rng.range(-60.0, 60.0),
+            rng.range(-60.0, 60.0),
+            rng.range(-60.0, 60.0),
+        );
+        let q = DVec3::new(
+            rng.range(-60.0, 60.0),
+            rng.range(-60.0, 60.0),
+            rng.range(-60.0, 60.0),
+        );
         let side = nearest_side(p.with_z(0.0), q.with_z(0.0));
         let Ok(Some(c)) = cylinder::wrap(r, h, p, q, side) else {
             continue;
@@ -108,11 +130,12 @@ fn cylinder_closed_form_unrolls_to_a_straight_line() {
         let (p2, q2) = (p.truncate(), q.truncate());
         let angle = p2.angle_to(q2).abs();
         let arc = angle - (r / p2.length()).acos() - (r / q2.length()).acos();
-        let flat = (p2.length_squared() - r * r).sqrt() + (q2.length_squared() - r * r).sqrt() + r * arc;
+        let flat =
+            (p2.length_squared() - r * r).sqrt() + (q2.length_squared() - r * r).sqrt() + r * arc;
         let expect = (flat * flat + (q.z - p.z).powi(2)).sqrt();
         assert!((length(p, &c, q) - expect).abs() < AGREE_MM);
-        let din = (c.start - p).normalize();
-        let dout = (q - c.end).normalize();
+        let din = (c.start - p).normalize_or_zero();
+        let dout = (q - c.end).normalize_or_zero();
         assert!((din - c.start_dir).length() < 1e-9);
         assert!((dout - c.end_dir).length() < 1e-9, "{dout} {}", c.end_dir);
     }
@@ -126,8 +149,16 @@ fn iterative_method_agrees_with_the_sphere_and_cylinder_closed_forms() {
     let mut n = 0;
     while n < 300 {
         let r = rng.range(5.0, 20.0);
-        let p = DVec3::new(rng.range(-60.0, -25.0), rng.range(-10.0, 10.0), rng.range(-30.0, 30.0));
-        let q = DVec3::new(rng.range(25.0, 60.0), rng.range(-10.0, 10.0), rng.range(-30.0, 30.0));
+        let p = DVec3::new(
+            rng.range(-60.0, -25.0),
+            rng.range(-10.0, 10.0),
+            rng.range(-30.0, 30.0),
+        );
+        let q = DVec3::new(
+            rng.range(25.0, 60.0),
+            rng.range(-10.0, 10.0),
+            rng.range(-30.0, 30.0),
+        );
         for shape in [
             Shape::Sphere { radius_mm: r },
             Shape::Cylinder {
@@ -150,8 +181,15 @@ fn iterative_method_agrees_with_the_sphere_and_cylinder_closed_forms() {
             let it = shoot(shape, p, q, rough(&shape, &c));
             let d = (it.start - c.start).length().max((it.end - c.end).length());
             let dl = (length(p, &it, q) - length(p, &c, q)).abs();
-            let tol = if matches!(shape, Shape::Ellipsoid { .. }) { 1e-6 } else { AGREE_MM };
-            assert!(d < tol && dl < tol, "{shape:?}: points {d} mm, length {dl} mm");
+            let tol = if matches!(shape, Shape::Ellipsoid { .. }) {
+                1e-6
+            } else {
+                AGREE_MM
+            };
+            assert!(
+                d < tol && dl < tol,
+                "{shape:?}: points {d} mm, length {dl} mm"
+            );
             if !matches!(shape, Shape::Ellipsoid { .. }) {
                 worst = worst.max(d).max(dl);
             }
@@ -200,14 +238,28 @@ fn ellipsoid_path_in_a_principal_plane_matches_the_ellipse() {
         let guess = cold_start(&[placed(shape, DAffine3::IDENTITY)], p, q, &[DVec3::X]);
         let it = shoot(shape, p, q, guess[0]);
         // Exact: the tangent points on the +x side.
-        let tp = ellipse_tangents(a, c, p).into_iter().max_by(|u, v| u.x.total_cmp(&v.x)).expect("two");
-        let tq = ellipse_tangents(a, c, q).into_iter().max_by(|u, v| u.x.total_cmp(&v.x)).expect("two");
+        let tp = ellipse_tangents(a, c, p)
+            .into_iter()
+            .max_by(|u, v| u.x.total_cmp(&v.x))
+            .expect("two");
+        let tq = ellipse_tangents(a, c, q)
+            .into_iter()
+            .max_by(|u, v| u.x.total_cmp(&v.x))
+            .expect("two");
         let t0 = (tp.z / c).atan2(tp.x / a);
         let t1 = (tq.z / c).atan2(tq.x / a);
         let exact = (tp - p).length() + ellipse_arc(a, c, t0, t1) + (q - tq).length();
-        assert!((it.start - tp).length() < 1e-6, "start {} vs {tp}", it.start);
+        assert!(
+            (it.start - tp).length() < 1e-6,
+            "start {} vs {tp}",
+            it.start
+        );
         assert!((it.end - tq).length() < 1e-6, "end {} vs {tq}", it.end);
-        assert!((length(p, &it, q) - exact).abs() < 1e-6, "{} vs {exact}", length(p, &it, q));
+        assert!(
+            (length(p, &it, q) - exact).abs() < 1e-6,
+            "{} vs {exact}",
+            length(p, &it, q)
+        );
     }
 }
 
@@ -218,8 +270,14 @@ fn two_spheres_in_a_row_match_the_planar_belt() {
     let r = 10.0;
     let (c1, c2) = (DVec3::new(-30.0, 0.0, 0.0), DVec3::new(30.0, 0.0, 0.0));
     let chain = [
-        placed(Shape::Sphere { radius_mm: r }, DAffine3::from_translation(c1)),
-        placed(Shape::Sphere { radius_mm: r }, DAffine3::from_translation(c2)),
+        placed(
+            Shape::Sphere { radius_mm: r },
+            DAffine3::from_translation(c1),
+        ),
+        placed(
+            Shape::Sphere { radius_mm: r },
+            DAffine3::from_translation(c2),
+        ),
     ];
     let p = DVec3::new(-60.0, 5.0, 0.0);
     let q = DVec3::new(60.0, 5.0, 0.0);
@@ -239,7 +297,11 @@ fn two_spheres_in_a_row_match_the_planar_belt() {
     assert!((chain[0].world_from_surface.transform_point3(end1) - top1).length() < AGREE_MM);
     assert!((chain[1].world_from_surface.transform_point3(g[1].start) - top2).length() < AGREE_MM);
     let arc1 = r * (t1 - c1).angle_between(top1 - c1);
-    assert!((g[0].length_mm - arc1).abs() < AGREE_MM, "{} vs {arc1}", g[0].length_mm);
+    assert!(
+        (g[0].length_mm - arc1).abs() < AGREE_MM,
+        "{} vs {arc1}",
+        g[0].length_mm
+    );
     assert!((g[0].length_mm - g[1].length_mm).abs() < AGREE_MM);
 }
 
@@ -258,18 +320,28 @@ fn geodesic_walk_stays_on_the_surface() {
     let mut rng = Rng::new(15);
     for shape in shapes {
         for _ in 0..50 {
-            let dir = DVec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
-            let x = shape.project_along(DVec3::ZERO + dir.with_z(dir.z * 0.1), dir.normalize_or_zero());
+            let dir = DVec3::new(
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+            );
+            let x = shape.project_along(
+                DVec3::ZERO + dir.with_z(dir.z * 0.1),
+                dir.normalize_or_zero(),
+            );
             let n = shape.normal(x);
             let t = n.any_orthonormal_vector();
             let (y, w) = geodesic::walk(&shape, x, t, rng.range(0.0, 40.0));
-            assert!(shape.level(y).abs() < 1e-9, "{shape:?}: F = {}", shape.level(y));
+            assert!(
+                shape.level(y).abs() < 1e-9,
+                "{shape:?}: F = {}",
+                shape.level(y)
+            );
             assert!(w.dot(shape.normal(y)).abs() < 1e-9);
             assert!((w.length() - 1.0).abs() < 1e-9);
         }
     }
 }
-
 
 #[test]
 fn a_line_swept_through_the_centre_stays_on_its_side_without_jumps() {
@@ -297,14 +369,20 @@ fn a_line_swept_through_the_centre_stays_on_its_side_without_jumps() {
                 assert!(c.is_some(), "{shape}: a line at y = {y} must wrap round +y");
             }
             if let Some(c) = c {
-                assert!(c.start.y > -1e-9 && c.end.y > -1e-9, "{shape}: wrong side at y = {y}");
+                assert!(
+                    c.start.y > -1e-9 && c.end.y > -1e-9,
+                    "{shape}: wrong side at y = {y}"
+                );
             }
             if let Some((l0, d0)) = last {
                 let h = 40.0 / n as f64;
                 let d = (len - l0) / h;
                 assert!((len - l0).abs() < 0.05, "{shape}: length jumps at y = {y}");
                 if k > 1 {
-                    assert!((d - d0).abs() < 0.05, "{shape}: dL/dy jumps at y = {y}: {d0} → {d}");
+                    assert!(
+                        (d - d0).abs() < 0.05,
+                        "{shape}: dL/dy jumps at y = {y}: {d0} → {d}"
+                    );
                 }
                 last = Some((len, d));
             } else {

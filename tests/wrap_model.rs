@@ -99,7 +99,10 @@ fn no_path_enters_its_surfaces_anywhere_on_a_grid() {
         m.surfaces.iter().map(|s| &s.name).zip(&wrapped_paths).collect::<Vec<_>>()
     );
     println!("contacts along each surface's axis (mm): {axial:?}");
-    assert!(wrapped_paths.iter().all(|&n| n > 0), "a surface is never used: {wrapped_paths:?}");
+    assert!(
+        wrapped_paths.iter().all(|&n| n > 0),
+        "a surface is never used: {wrapped_paths:?}"
+    );
 }
 
 /// Length (mm) of every muscle along a sweep of `angle` at 0.05° steps.
@@ -129,7 +132,11 @@ fn lengths_and_moment_arms_have_no_jumps_along_every_sweep() {
     let m = wrapped();
     let straight = model();
     let h = SWEEP_STEP_DEG.to_radians();
-    let bases = [Pose::NEUTRAL, Pose::from_deg(20.0, 10.0, 0.0), Pose::from_deg(-30.0, 0.0, 30.0)];
+    let bases = [
+        Pose::NEUTRAL,
+        Pose::from_deg(20.0, 10.0, 0.0),
+        Pose::from_deg(-30.0, 0.0, 30.0),
+    ];
     for base in bases {
         for angle in Angle::ALL {
             let (xs, lens, wraps) = sweep_lengths(&m, angle, base);
@@ -146,7 +153,9 @@ fn lengths_and_moment_arms_have_no_jumps_along_every_sweep() {
             for mi in 0..m.muscles.len() {
                 let l = &lens[mi];
                 // Moment arm −dL/dθ by central differences, mm.
-                let arm: Vec<f64> = (1..l.len() - 1).map(|k| -(l[k + 1] - l[k - 1]) / (2.0 * h)).collect();
+                let arm: Vec<f64> = (1..l.len() - 1)
+                    .map(|k| -(l[k + 1] - l[k - 1]) / (2.0 * h))
+                    .collect();
                 for k in 1..l.len() {
                     assert!(
                         (l[k] - l[k - 1]).abs() < 0.2,
@@ -173,9 +182,18 @@ fn lengths_and_moment_arms_have_no_jumps_along_every_sweep() {
                 }
                 // Where wrapping engages, report it and how far the wrapped
                 // path is from the straight line.
-                let on: Vec<f64> = xs.iter().zip(&wraps[mi]).filter(|(_, w)| **w).map(|(x, _)| *x).collect();
+                let on: Vec<f64> = xs
+                    .iter()
+                    .zip(&wraps[mi])
+                    .filter(|(_, w)| **w)
+                    .map(|(x, _)| *x)
+                    .collect();
                 if let (Some(a), Some(b)) = (on.first(), on.last()) {
-                    let extra = l.iter().zip(&plain[mi]).map(|(w, p)| w - p).fold(0.0, f64::max);
+                    let extra = l
+                        .iter()
+                        .zip(&plain[mi])
+                        .map(|(w, p)| w - p)
+                        .fold(0.0, f64::max);
                     println!(
                         "{:6} {} sweep (base β {:.0} α {:.0} γ {:.0}): wraps {a:.2}…{b:.2}°, up to {extra:.3} mm longer than straight, largest moment-arm step {largest:.4} mm",
                         m.muscles[mi].name,
@@ -205,7 +223,8 @@ fn warm_and_cold_starts_give_the_same_paths() {
         let kin = Kinematics::new(&m, Pose::from_deg(10.0, 5.0, g)).expect("in range");
         for mi in 0..m.muscles.len() {
             let a = muscle_path(&m, &kin, mi, PathMode::Wrapped, &mut warm).expect("warm");
-            let b = muscle_path(&m, &kin, mi, PathMode::Wrapped, &mut PathCache::default()).expect("cold");
+            let b = muscle_path(&m, &kin, mi, PathMode::Wrapped, &mut PathCache::default())
+                .expect("cold");
             assert_eq!(a.corners_mm.len(), b.corners_mm.len());
             for (x, y) in a.corners_mm.iter().zip(&b.corners_mm) {
                 worst = worst.max(x.distance(*y));
@@ -225,7 +244,8 @@ fn equilibrium_holds_with_wrapping_where_paths_bend() {
         // Mostly rotated poses, where the surfaces are used.
         let mut pose = rng.pose(&m);
         if rng.below(2) == 0 {
-            pose.gamma_rad = rng.range(35.0, 98.0).to_radians() * if rng.below(2) == 0 { 1.0 } else { -1.0 };
+            pose.gamma_rad =
+                rng.range(35.0, 98.0).to_radians() * if rng.below(2) == 0 { 1.0 } else { -1.0 };
         }
         let s = Solution::solve(&m, pose, rng.loads()).expect("valid");
         let any_bent = s.paths.iter().any(|p| p.is_wrapped());
@@ -234,7 +254,10 @@ fn equilibrium_holds_with_wrapping_where_paths_bend() {
                 continue;
             }
             let (f, mo) = s.residual(&m, si);
-            assert!(f.length() < FORCE_TOL_N && mo.length() < MOMENT_TOL_NMM, "{f} {mo} at {pose:?}");
+            assert!(
+                f.length() < FORCE_TOL_N && mo.length() < MOMENT_TOL_NMM,
+                "{f} {mo} at {pose:?}"
+            );
         }
         // Wrapping forces are internal: on all bodies plus the ground they
         // cancel for every muscle.
@@ -282,10 +305,14 @@ fn an_ellipsoid_with_equal_radii_wraps_like_the_sphere() {
     let mut cache = PathCache::default();
     for g in (-98..=98).map(f64::from) {
         let pose = Pose::from_deg(0.0, 0.0, g);
-        let (ks, ke) = (Kinematics::new(&s, pose).expect("ok"), Kinematics::new(&e, pose).expect("ok"));
+        let (ks, ke) = (
+            Kinematics::new(&s, pose).expect("ok"),
+            Kinematics::new(&e, pose).expect("ok"),
+        );
         for name in ["FLC1L", "FLC1R"] {
             let mi = s.muscle_id(name).expect("muscle");
-            let a = muscle_path(&s, &ks, mi, PathMode::Wrapped, &mut PathCache::default()).expect("sphere");
+            let a = muscle_path(&s, &ks, mi, PathMode::Wrapped, &mut PathCache::default())
+                .expect("sphere");
             let b = muscle_path(&e, &ke, mi, PathMode::Wrapped, &mut cache).expect("ellipsoid");
             assert_eq!(a.contacts.len(), b.contacts.len(), "{name} at γ = {g}");
             n += a.contacts.len();
@@ -295,7 +322,9 @@ fn an_ellipsoid_with_equal_radii_wraps_like_the_sphere() {
             worst = worst.max((a.length_mm - b.length_mm).abs());
         }
     }
-    println!("ellipsoid (iterative) vs sphere (closed form): {n} wrapped paths, worst {worst:.2e} mm");
+    println!(
+        "ellipsoid (iterative) vs sphere (closed form): {n} wrapped paths, worst {worst:.2e} mm"
+    );
     assert!(n > 50);
     assert!(worst < 1e-6, "{worst}");
 }

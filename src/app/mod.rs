@@ -17,9 +17,9 @@ use egui::{Color32, RichText};
 
 use crate::core::model::Unknown;
 use crate::core::report;
-use crate::core::{Angle, Helmet, Loads, Model, Pose, Solution};
 use crate::core::wrap::path::PathCache;
 use crate::core::wrap::PathMode;
+use crate::core::{Angle, Helmet, Loads, Model, Pose, Solution};
 use crate::scene::anatomy::{build_bones, Bone};
 use crate::scene::{muscle_solved, Camera, Pick, SceneStyle, View};
 
@@ -355,19 +355,6 @@ impl NeckloadApp {
                 let before = self.style;
                 ui.checkbox(&mut self.style.show_muscles, "muscles");
                 ui.checkbox(&mut self.style.show_forces, "joint forces");
-                if !self.model.surfaces.is_empty() {
-                    ui.checkbox(&mut self.style.show_surfaces, "wrap surfaces")
-                        .on_hover_text("draw the wrap surfaces (translucent) and where paths touch them");
-                    ui.separator();
-                    ui.label("paths:");
-                    for mode in PathMode::ALL {
-                        ui.selectable_value(&mut self.inputs.paths, mode, mode.name())
-                            .on_hover_text(match mode {
-                                PathMode::Paper => "straight lines of action, as in the paper",
-                                PathMode::Wrapped => "muscles wrap over the wrap surfaces (shortest paths on their own side)",
-                            });
-                    }
-                }
                 if before != self.style {
                     self.view.mark_dirty();
                 }
@@ -510,8 +497,28 @@ impl NeckloadApp {
             let d = Inputs::defaults(&self.model);
             self.inputs = Inputs {
                 angles_deg: self.inputs.angles_deg,
+                paths: self.inputs.paths,
                 ..d
             };
+        }
+        if !self.model.surfaces.is_empty() {
+            ui.separator();
+            ui.horizontal(|ui| {
+                ui.label(RichText::new("Lines of action").strong());
+                for mode in PathMode::ALL {
+                    ui.selectable_value(&mut self.inputs.paths, mode, mode.name())
+                        .on_hover_text(match mode {
+                            PathMode::Paper => "straight lines, as in the paper",
+                            PathMode::Wrapped => "muscles wrap over the wrap surfaces (shortest paths on their own side)",
+                        });
+                }
+            });
+            let before = self.style;
+            ui.checkbox(&mut self.style.show_surfaces, "show wrap surfaces and tangent points")
+                .on_hover_text("the translucent column, C2 body and occiput; blue dots where a muscle meets and leaves them");
+            if before != self.style {
+                self.view.mark_dirty();
+            }
         }
     }
 

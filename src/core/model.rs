@@ -1194,7 +1194,8 @@ impl Builder<'_> {
             ));
         }
 
-        let surfaces = self.surfaces(&raw, &bodies, &points, &mut muscles, &steps, &step_of_body)?;
+        let surfaces =
+            self.surfaces(&raw, &bodies, &points, &mut muscles, &steps, &step_of_body)?;
         let paths = match &raw.paths {
             None => PathMode::Paper,
             Some(sp) => PathMode::parse(sp.get_ref()).ok_or_else(|| {
@@ -1250,7 +1251,10 @@ impl Builder<'_> {
             let positive = |what: &str, v: Option<f64>| -> Result<f64, ModelError> {
                 match v {
                     Some(x) if x.is_finite() && x > 0.0 => Ok(x),
-                    Some(x) => Err(self.err(&span, format!("{ctx}: {what} must be a positive finite number of mm (got {x})"))),
+                    Some(x) => Err(self.err(
+                        &span,
+                        format!("{ctx}: {what} must be a positive finite number of mm (got {x})"),
+                    )),
                     None => Err(self.err(&span, format!("{ctx}: a {} needs {what}", s.shape))),
                 }
             };
@@ -1279,7 +1283,12 @@ impl Builder<'_> {
                 "ellipsoid" => {
                     unused("radius_mm", s.radius_mm.is_some())?;
                     unused("half_length_mm", s.half_length_mm.is_some())?;
-                    let r = s.radii_mm.ok_or_else(|| self.err(&span, format!("{ctx}: an ellipsoid needs radii_mm = [a, b, c]")))?;
+                    let r = s.radii_mm.ok_or_else(|| {
+                        self.err(
+                            &span,
+                            format!("{ctx}: an ellipsoid needs radii_mm = [a, b, c]"),
+                        )
+                    })?;
                     for x in r {
                         positive("each of radii_mm", Some(x))?;
                     }
@@ -1310,7 +1319,8 @@ impl Builder<'_> {
                 self.err(&span, format!("{ctx}: x_axis is parallel to axis"))
             })?;
             let y = z.cross(x);
-            let body_from_surface = glam::DAffine3::from_cols(x, y, z, DVec3::from_array(s.centre_mm));
+            let body_from_surface =
+                glam::DAffine3::from_cols(x, y, z, DVec3::from_array(s.centre_mm));
             let surface_from_body = body_from_surface.inverse();
             let index = out.len();
             let mut ids = Vec::new();
@@ -1350,7 +1360,10 @@ impl Builder<'_> {
                 }
                 let mid = surface_from_body.transform_point3((ends[0] + ends[1]) * 0.5);
                 let side = mid.try_normalize().unwrap_or(DVec3::X);
-                muscles[mi].wraps.push(super::model::WrapRef { surface: index, side });
+                muscles[mi].wraps.push(super::model::WrapRef {
+                    surface: index,
+                    side,
+                });
                 ids.push(mi);
             }
             out.push(Surface {

@@ -238,11 +238,12 @@ impl Solution {
         let kin = Kinematics::new(model, pose)?;
         let mut paths = Vec::with_capacity(model.muscles.len());
         for mi in 0..model.muscles.len() {
-            let path = muscle_path(model, &kin, mi, model.paths, cache).map_err(|e| InputError::Wrap {
-                muscle: model.muscles[mi].name.clone(),
-                surface: model.surfaces[e.surface].name.clone(),
-                problem: e.error,
-            })?;
+            let path =
+                muscle_path(model, &kin, mi, model.paths, cache).map_err(|e| InputError::Wrap {
+                    muscle: model.muscles[mi].name.clone(),
+                    surface: model.surfaces[e.surface].name.clone(),
+                    problem: e.error,
+                })?;
             paths.push(path);
         }
         let contact_dir: Vec<DVec3> = model
@@ -413,7 +414,11 @@ impl Solution {
             }
         }
         for (i, m) in model.muscles.iter().enumerate() {
-            for pull in self.paths[i].pulls.iter().filter(|p| bodies.contains(&p.body)) {
+            for pull in self.paths[i]
+                .pulls
+                .iter()
+                .filter(|p| bodies.contains(&p.body))
+            {
                 f(AppliedForce {
                     name: &m.name,
                     kind: ForceKind::Muscle,

@@ -3,8 +3,8 @@
 use super::error::{Angle, InputError};
 use super::kinematics::{Pose, RANGE_TOL_DEG};
 use super::model::Model;
-use super::wrap::path::PathCache;
 use super::statics::{Loads, Solution};
+use super::wrap::path::PathCache;
 
 /// The most poses one sweep may have.
 pub const MAX_SWEEP_POSES: usize = 1_000_000;
@@ -91,6 +91,13 @@ pub fn run(
     let mut cache = PathCache::default();
     values
         .iter()
-        .map(|v| Solution::solve_cached(model, base.with(spec.angle, v.to_radians()), loads, &mut cache))
+        .map(|v| {
+            Solution::solve_cached(
+                model,
+                base.with(spec.angle, v.to_radians()),
+                loads,
+                &mut cache,
+            )
+        })
         .collect()
 }

@@ -380,10 +380,14 @@ impl Renderer {
             group(
                 Layer::Translucent,
                 mesh,
-                &mut scene.surfaces.iter().filter(|s| s.unit == unit).map(|s| Instance {
-                    m: s.world_from_unit.to_cols_array_2d(),
-                    color: s.color,
-                }),
+                &mut scene
+                    .surfaces
+                    .iter()
+                    .filter(|s| s.unit == unit)
+                    .map(|s| Instance {
+                        m: s.world_from_unit.to_cols_array_2d(),
+                        color: s.color,
+                    }),
                 &mut inst,
                 &mut draws,
             );

@@ -225,9 +225,10 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
         for s in &model.surfaces {
             let world = crate::core::wrap::world_from_surface(&sol.kin.world_from_body[s.body], s);
             let (unit, local) = match s.shape {
-                crate::core::wrap::Shape::Sphere { radius_mm } => {
-                    (Unit::Sphere, Mat4::from_scale(Vec3::splat(radius_mm as f32)))
-                }
+                crate::core::wrap::Shape::Sphere { radius_mm } => (
+                    Unit::Sphere,
+                    Mat4::from_scale(Vec3::splat(radius_mm as f32)),
+                ),
                 crate::core::wrap::Shape::Ellipsoid { radii_mm } => {
                     (Unit::Sphere, Mat4::from_scale(radii_mm.as_vec3()))
                 }
@@ -237,7 +238,11 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
                 } => (
                     Unit::Cylinder,
                     Mat4::from_translation(Vec3::new(0.0, 0.0, -half_length_mm as f32))
-                        * Mat4::from_scale(Vec3::new(radius_mm as f32, radius_mm as f32, 2.0 * half_length_mm as f32)),
+                        * Mat4::from_scale(Vec3::new(
+                            radius_mm as f32,
+                            radius_mm as f32,
+                            2.0 * half_length_mm as f32,
+                        )),
                 ),
             };
             scene.surfaces.push(SurfaceInstance {

@@ -100,7 +100,9 @@ fn z_beyond_caps(r: f64, h: f64, p: DVec3, q: DVec3, p2: DVec3, q2: DVec3, arc: 
 /// also wrap the side, which this closed form does not cover.
 fn checked(shape: &Shape, c: Contact, p: DVec3, q: DVec3) -> Result<Option<Contact>, WrapError> {
     const LEG_TOL_MM: f64 = 1e-6;
-    if clearance::enters(shape, p, c.start, LEG_TOL_MM) || clearance::enters(shape, c.end, q, LEG_TOL_MM) {
+    if clearance::enters(shape, p, c.start, LEG_TOL_MM)
+        || clearance::enters(shape, c.end, q, LEG_TOL_MM)
+    {
         Err(WrapError::RimAndSide)
     } else {
         Ok(Some(c))

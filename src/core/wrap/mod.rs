@@ -30,11 +30,18 @@ use super::model::BodyId;
 /// The shape of a wrap surface, in its own frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shape {
-    Sphere { radius_mm: f64 },
+    Sphere {
+        radius_mm: f64,
+    },
     /// Axis along z from −half_length to +half_length; flat caps.
-    Cylinder { radius_mm: f64, half_length_mm: f64 },
+    Cylinder {
+        radius_mm: f64,
+        half_length_mm: f64,
+    },
     /// Semi-axes along x, y, z.
-    Ellipsoid { radii_mm: DVec3 },
+    Ellipsoid {
+        radii_mm: DVec3,
+    },
 }
 
 impl Shape {
@@ -160,7 +167,12 @@ pub struct Contact {
 impl Contact {
     /// A contact that starts at `start` along `start_dir` and follows the
     /// geodesic for `length_mm`.
-    pub fn along_geodesic(shape: &Shape, start: DVec3, start_dir: DVec3, length_mm: f64) -> Contact {
+    pub fn along_geodesic(
+        shape: &Shape,
+        start: DVec3,
+        start_dir: DVec3,
+        length_mm: f64,
+    ) -> Contact {
         let (end, end_dir) = geodesic::walk(shape, start, start_dir, length_mm);
         Contact {
             start,

@@ -161,8 +161,16 @@ pub fn muscle_path(
                 } => cylinder::wrap(radius_mm, half_length_mm, pl, ql, side),
                 Shape::Ellipsoid { .. } => {
                     let chain = [placed(model, m.wraps[k].surface, frames[k])];
-                    iterate(&chain, &[k], p, q, mi, cache, side_hints(model, mi, &active))
-                        .map(|v| v.into_iter().next())
+                    iterate(
+                        &chain,
+                        &[k],
+                        p,
+                        q,
+                        mi,
+                        cache,
+                        side_hints(model, mi, &active),
+                    )
+                    .map(|v| v.into_iter().next())
                 }
             };
             match single {
@@ -181,7 +189,15 @@ pub fn muscle_path(
                 .iter()
                 .map(|&k| placed(model, m.wraps[k].surface, frames[k]))
                 .collect();
-            match iterate(&chain, &active, p, q, mi, cache, side_hints(model, mi, &active)) {
+            match iterate(
+                &chain,
+                &active,
+                p,
+                q,
+                mi,
+                cache,
+                side_hints(model, mi, &active),
+            ) {
                 Ok(v) => v,
                 Err(e) => {
                     last_err = e;
@@ -229,7 +245,9 @@ pub fn muscle_path(
         return Ok(assemble(model, body_p, body_q, p, q, wrapped));
     }
     Err(PathError {
-        surface: active.first().map_or(m.wraps[0].surface, |&k| m.wraps[k].surface),
+        surface: active
+            .first()
+            .map_or(m.wraps[0].surface, |&k| m.wraps[k].surface),
         error: last_err,
     })
 }
@@ -244,7 +262,10 @@ fn engaged(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> bool {
         Shape::Cylinder {
             radius_mm,
             half_length_mm,
-        } => !matches!(cylinder::wrap(radius_mm, half_length_mm, a, b, side), Ok(None)),
+        } => !matches!(
+            cylinder::wrap(radius_mm, half_length_mm, a, b, side),
+            Ok(None)
+        ),
         Shape::Ellipsoid { radii_mm } => matches!(
             sphere::wrap(1.0, a / radii_mm, b / radii_mm, side / radii_mm),
             Ok(Some(_))
@@ -260,7 +281,10 @@ fn placed(model: &Model, surface: usize, frame: DAffine3) -> Placed {
 }
 
 fn side_hints(model: &Model, mi: usize, active: &[usize]) -> Vec<DVec3> {
-    active.iter().map(|&k| model.muscles[mi].wraps[k].side).collect()
+    active
+        .iter()
+        .map(|&k| model.muscles[mi].wraps[k].side)
+        .collect()
 }
 
 /// The iterative solution for the chain of `active` wraps: warm from the
@@ -294,7 +318,10 @@ fn iterate(
     match result {
         Ok(g) => {
             cache.warm[mi] = Some((active.to_vec(), g.clone()));
-            Ok(g.iter().zip(chain).map(|(gi, pl)| gi.contact(&pl.shape)).collect())
+            Ok(g.iter()
+                .zip(chain)
+                .map(|(gi, pl)| gi.contact(&pl.shape))
+                .collect())
         }
         Err(e) => {
             cache.warm[mi] = None;
@@ -324,8 +351,16 @@ pub fn cold_start(chain: &[Placed], p: DVec3, q: DVec3, sides: &[DVec3]) -> Vec<
         .map(|i| {
             let pl = &chain[i];
             let inv = pl.world_from_surface.inverse();
-            let a = if i == 0 { p } else { chain[i - 1].world_from_surface.translation };
-            let b = if i + 1 == n { q } else { chain[i + 1].world_from_surface.translation };
+            let a = if i == 0 {
+                p
+            } else {
+                chain[i - 1].world_from_surface.translation
+            };
+            let b = if i + 1 == n {
+                q
+            } else {
+                chain[i + 1].world_from_surface.translation
+            };
             let (a, b) = (inv.transform_point3(a), inv.transform_point3(b));
             let side = sides.get(i).copied().unwrap_or(DVec3::X);
             guess(&pl.shape, a, b, side)
@@ -339,18 +374,29 @@ fn guess(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> Geodesic {
         Shape::Cylinder { radius_mm, .. } => cylinder::wrap(radius_mm, f64::INFINITY, a, b, side)
             .ok()
             .flatten(),
-        Shape::Ellipsoid { radii_mm } => sphere::wrap(1.0, a / radii_mm, b / radii_mm, side / radii_mm)
-            .ok()
-            .flatten()
-            .map(|c| {
-                let pts = geodesic::trace(&Shape::Sphere { radius_mm: 1.0 }, c.start, c.start_dir, c.length_mm, 8);
-                let len: f64 = pts.windows(2).map(|w| ((w[1] - w[0]) * radii_mm).length()).sum();
-                let start = c.start * radii_mm;
-                let nrm = shape.normal(start);
-                let t = c.start_dir * radii_mm;
-                let dir = (t - nrm * t.dot(nrm)).try_normalize().unwrap_or(DVec3::X);
-                Contact::along_geodesic(shape, start, dir, len)
-            }),
+        Shape::Ellipsoid { radii_mm } => {
+            sphere::wrap(1.0, a / radii_mm, b / radii_mm, side / radii_mm)
+                .ok()
+                .flatten()
+                .map(|c| {
+                    let pts = geodesic::trace(
+                        &Shape::Sphere { radius_mm: 1.0 },
+                        c.start,
+                        c.start_dir,
+                        c.length_mm,
+                        8,
+                    );
+                    let len: f64 = pts
+                        .windows(2)
+                        .map(|w| ((w[1] - w[0]) * radii_mm).length())
+                        .sum();
+                    let start = c.start * radii_mm;
+                    let nrm = shape.normal(start);
+                    let t = c.start_dir * radii_mm;
+                    let dir = (t - nrm * t.dot(nrm)).try_normalize().unwrap_or(DVec3::X);
+                    Contact::along_geodesic(shape, start, dir, len)
+                })
+        }
     };
     if let Some(c) = closed {
         return Geodesic::from_contact(&c);
@@ -363,7 +409,9 @@ fn guess(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> Geodesic {
     let lx = x.dot(q * x).sqrt();
     let start = if lx > 0.0 { x / lx } else { side };
     let nrm = shape.normal(start);
-    let dir = (d - nrm * d.dot(nrm)).try_normalize().unwrap_or(nrm.any_orthonormal_vector());
+    let dir = (d - nrm * d.dot(nrm))
+        .try_normalize()
+        .unwrap_or(nrm.any_orthonormal_vector());
     Geodesic {
         start,
         dir,
@@ -372,7 +420,14 @@ fn guess(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> Geodesic {
 }
 
 /// The path through `corners` (p, contact starts and ends, q) and its pulls.
-fn assemble(model: &Model, body_p: BodyId, body_q: BodyId, p: DVec3, q: DVec3, contacts: Vec<Wrapped>) -> MusclePath {
+fn assemble(
+    model: &Model,
+    body_p: BodyId,
+    body_q: BodyId,
+    p: DVec3,
+    q: DVec3,
+    contacts: Vec<Wrapped>,
+) -> MusclePath {
     let mut corners = Vec::with_capacity(2 + 2 * contacts.len());
     corners.push(p);
     for w in &contacts {

@@ -107,14 +107,21 @@ fn residuals(chain: &[Placed], p: DVec3, q: DVec3, g: &[Geodesic], out: &mut [f6
 }
 
 fn max_abs(v: &[f64]) -> f64 {
-    v.iter().fold(0.0f64, |m, x| if x.is_finite() { m.max(x.abs()) } else { f64::INFINITY })
+    v.iter().fold(0.0f64, |m, x| {
+        if x.is_finite() {
+            m.max(x.abs())
+        } else {
+            f64::INFINITY
+        }
+    })
 }
 
 /// Solves `a·x = b` (dense, row-major n×n) by Gaussian elimination with
 /// partial pivoting; `None` if singular.
 pub(crate) fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> Option<Vec<f64>> {
     for col in 0..n {
-        let piv = (col..n).max_by(|&i, &j| a[i * n + col].abs().total_cmp(&a[j * n + col].abs()))?;
+        let piv =
+            (col..n).max_by(|&i, &j| a[i * n + col].abs().total_cmp(&a[j * n + col].abs()))?;
         if a[piv * n + col].abs() < 1e-300 || !a[piv * n + col].is_finite() {
             return None;
         }
@@ -146,7 +153,12 @@ pub(crate) fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> Option<Vec<
 }
 
 /// Newton's method from `start` for the chain `chain` between `p` and `q`.
-pub fn solve(chain: &[Placed], p: DVec3, q: DVec3, start: &[Geodesic]) -> Result<Vec<Geodesic>, WrapError> {
+pub fn solve(
+    chain: &[Placed],
+    p: DVec3,
+    q: DVec3,
+    start: &[Geodesic],
+) -> Result<Vec<Geodesic>, WrapError> {
     let n = chain.len();
     let m = 4 * n;
     if n == 0 || start.len() != n {

@@ -36,7 +36,13 @@ use super::{Contact, Shape, WrapError};
 /// Returns: the first tangent point's angle from `p`'s direction, the wrapped
 /// angle (≤ 0: the straight line already passes on `side`'s side) and the
 /// in-plane basis (e1 towards p, e2 the way round).
-pub(crate) fn circle(r: f64, p: DVec3, q: DVec3, nrm: DVec3, side: DVec3) -> (f64, f64, DVec3, DVec3) {
+pub(crate) fn circle(
+    r: f64,
+    p: DVec3,
+    q: DVec3,
+    nrm: DVec3,
+    side: DVec3,
+) -> (f64, f64, DVec3, DVec3) {
     use std::f64::consts::TAU;
     let dp = p.length();
     let dq = q.length();
@@ -79,7 +85,9 @@ pub fn wrap(radius_mm: f64, p: DVec3, q: DVec3, side: DVec3) -> Result<Option<Co
         cross / cross.length()
     } else {
         // Collinear with the centre: bend towards `side`.
-        p.cross(perpendicular_towards(q - p, side)).try_normalize().unwrap_or(DVec3::Z)
+        p.cross(perpendicular_towards(q - p, side))
+            .try_normalize()
+            .unwrap_or(DVec3::Z)
     };
     let (a1, arc, e1, e2) = circle(r, p, q, nrm, side);
     if arc <= 0.0 {
