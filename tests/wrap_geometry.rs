@@ -29,6 +29,24 @@ fn nearest_side(p: DVec3, q: DVec3) -> DVec3 {
     p + d * t
 }
 
+/// A random point in the cube of half-side `half` (mm).
+fn point(rng: &mut Rng, half: f64) -> DVec3 {
+    DVec3::new(
+        rng.range(-half, half),
+        rng.range(-half, half),
+        rng.range(-half, half),
+    )
+}
+
+/// The legs point along the path's directions where it meets and leaves the
+/// surface (the path is tangent and its direction continuous).
+fn assert_legs_aligned(p: DVec3, c: &Contact, q: DVec3) {
+    let din = (c.start - p).normalize_or_zero();
+    let dout = (q - c.end).normalize_or_zero();
+    assert!((din - c.start_dir).length() < 1e-9, "{din} {}", c.start_dir);
+    assert!((dout - c.end_dir).length() < 1e-9, "{dout} {}", c.end_dir);
+}
+
 fn length(p: DVec3, c: &Contact, q: DVec3) -> f64 {
     (c.start - p).length() + c.length_mm + (q - c.end).length()
 }
@@ -58,16 +76,8 @@ fn sphere_closed_form_is_tangent_and_matches_the_formula() {
     let mut checked = 0;
     for _ in 0..2000 {
         let r = rng.range(5.0, 30.0);
-        let p = DVec3::new(
-            rng.range(-80.0, 80.0),
-            rng.range(-80.0, 80.0),
-            rng.range(-80.0, 80.0),
-        );
-        let q = DVec3::new(
-            rng.range(-80.0, 80.0),
-            rng.range(-80.0, 80.0),
-            rng.range(-80.0, 80.0),
-        );
+        let p = point(&mut rng, 80.0);
+        let q = point(&mut rng, 80.0);
         let Ok(res) = sphere::wrap(r, p, q, nearest_side(p, q)) else {
             assert!(p.length() <= r || q.length() <= r);
             continue;
@@ -82,10 +92,7 @@ fn sphere_closed_form_is_tangent_and_matches_the_formula() {
                 assert!((c.start.length() - r).abs() < 1e-9 && (c.end.length() - r).abs() < 1e-9);
                 assert!((c.start - p).dot(c.start).abs() < 1e-9 * r * r);
                 assert!((q - c.end).dot(c.end).abs() < 1e-9 * r * r);
-                let din = (c.start - p).normalize_or_zero();
-                let dout = (q - c.end).normalize_or_zero();
-                assert!((din - c.start_dir).length() < 1e-9);
-                assert!((dout - c.end_dir).length() < 1e-9);
+                assert_legs_aligned(p, &c, q);
                 // Length: tangents plus the great-circle arc between them.
                 let (dp, dq) = (p.length(), q.length());
                 let angle = p.angle_between(q);
@@ -112,16 +119,8 @@ fn cylinder_closed_form_unrolls_to_a_straight_line() {
     for _ in 0..2000 {
         let r = rng.range(5.0, 20.0);
         let h = 1000.0;
-        let p = DVec3::new(
-            rng.range(-60.0, 60.0),
-            rng.range(-60.0, 60.0),
-            rng.range(-60.0, 60.0),
-        );
-        let q = DVec3::new(
-            rng.range(-60.0, 60.0),
-            rng.range(-60.0, 60.0),
-            rng.range(-60.0, 60.0),
-        );
+        let p = point(&mut rng, 60.0);
+        let q = point(&mut rng, 60.0);
         let side = nearest_side(p.with_z(0.0), q.with_z(0.0));
         let Ok(Some(c)) = cylinder::wrap(r, h, p, q, side) else {
             continue;
@@ -134,10 +133,7 @@ fn cylinder_closed_form_unrolls_to_a_straight_line() {
             (p2.length_squared() - r * r).sqrt() + (q2.length_squared() - r * r).sqrt() + r * arc;
         let expect = (flat * flat + (q.z - p.z).powi(2)).sqrt();
         assert!((length(p, &c, q) - expect).abs() < AGREE_MM);
-        let din = (c.start - p).normalize_or_zero();
-        let dout = (q - c.end).normalize_or_zero();
-        assert!((din - c.start_dir).length() < 1e-9);
-        assert!((dout - c.end_dir).length() < 1e-9, "{dout} {}", c.end_dir);
+        assert_legs_aligned(p, &c, q);
     }
     assert!(checked > 200, "only {checked} wrapped cases");
 }
