@@ -358,20 +358,6 @@ impl Renderer {
             &mut inst,
             &mut draws,
         );
-        for t in &scene.translucent {
-            if t.mesh < self.units.cylinder {
-                group(
-                    Layer::Translucent,
-                    t.mesh,
-                    &mut std::iter::once(Instance {
-                        m: t.world_from_mesh.to_cols_array_2d(),
-                        color: t.color,
-                    }),
-                    &mut inst,
-                    &mut draws,
-                );
-            }
-        }
         for unit in [crate::scene::Unit::Sphere, crate::scene::Unit::Cylinder] {
             let mesh = match unit {
                 crate::scene::Unit::Sphere => self.units.sphere,

@@ -90,9 +90,7 @@ pub struct Marker {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Scene {
     pub bones: Vec<MeshInstance>,
-    /// Translucent meshes, drawn after the opaque ones.
-    pub translucent: Vec<MeshInstance>,
-    /// Wrap surfaces, drawn translucent.
+    /// Wrap surfaces, drawn translucent after the opaque meshes.
     pub surfaces: Vec<SurfaceInstance>,
     pub tubes: Vec<Tube>,
     /// Drawn on top of everything, so forces inside bones stay visible.
