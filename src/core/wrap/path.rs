@@ -141,8 +141,17 @@ pub fn muscle_path(
     }
     let shape = |k: usize| model.surfaces[m.wraps[k].surface].shape;
     let side = |k: usize| m.wraps[k].side;
+    // The closed form of each sphere and cylinder between the two points:
+    // it says whether the surface is used and, if it is the only one, is
+    // the path.
+    let direct: Vec<Option<Result<Option<Contact>, WrapError>>> = (0..m.wraps.len())
+        .map(|k| closed_form(&shape(k), local(k, p), local(k, q), side(k)))
+        .collect();
     let mut active: Vec<usize> = (0..m.wraps.len())
-        .filter(|&k| engaged(&shape(k), local(k, p), local(k, q), side(k)))
+        .filter(|&k| match &direct[k] {
+            Some(r) => !matches!(r, Ok(None)),
+            None => engaged(&shape(k), local(k, p), local(k, q), side(k)),
+        })
         .collect();
     let mut last_err = WrapError::NoConvergence;
     for _round in 0..2 * m.wraps.len() + 2 {
@@ -151,15 +160,9 @@ pub fn muscle_path(
             return Ok(assemble(model, body_p, body_q, p, q, Vec::new()));
         }
         let contacts: Vec<Contact> = if let [k] = active[..] {
-            let (pl, ql) = (local(k, p), local(k, q));
-            let side = m.wraps[k].side;
-            let single = match shape(k) {
-                Shape::Sphere { radius_mm } => sphere::wrap(radius_mm, pl, ql, side),
-                Shape::Cylinder {
-                    radius_mm,
-                    half_length_mm,
-                } => cylinder::wrap(radius_mm, half_length_mm, pl, ql, side),
-                Shape::Ellipsoid { .. } => {
+            let single = match direct[k] {
+                Some(r) => r,
+                None => {
                     let chain = [placed(model, m.wraps[k].surface, frames[k])];
                     iterate(
                         &chain,
@@ -252,24 +255,36 @@ pub fn muscle_path(
     })
 }
 
+/// The closed-form path over a sphere or cylinder from `a` to `b` (surface
+/// frame) on `side`; `None` for an ellipsoid, which has none.
+fn closed_form(
+    shape: &Shape,
+    a: DVec3,
+    b: DVec3,
+    side: DVec3,
+) -> Option<Result<Option<Contact>, WrapError>> {
+    match *shape {
+        Shape::Sphere { radius_mm } => Some(sphere::wrap(radius_mm, a, b, side)),
+        Shape::Cylinder {
+            radius_mm,
+            half_length_mm,
+        } => Some(cylinder::wrap(radius_mm, half_length_mm, a, b, side)),
+        Shape::Ellipsoid { .. } => None,
+    }
+}
+
 /// Whether the straight segment `a`–`b` (surface frame) must wrap: it enters
 /// the surface or passes it on the other side than `side`. An ellipsoid
 /// answers as the unit sphere it becomes when scaled (the question is
 /// affine-invariant).
 fn engaged(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> bool {
-    match *shape {
-        Shape::Sphere { radius_mm } => matches!(sphere::wrap(radius_mm, a, b, side), Ok(Some(_))),
-        Shape::Cylinder {
-            radius_mm,
-            half_length_mm,
-        } => !matches!(
-            cylinder::wrap(radius_mm, half_length_mm, a, b, side),
-            Ok(None)
-        ),
-        Shape::Ellipsoid { radii_mm } => matches!(
+    match (*shape, closed_form(shape, a, b, side)) {
+        (_, Some(r)) => !matches!(r, Ok(None)),
+        (Shape::Ellipsoid { radii_mm }, None) => matches!(
             sphere::wrap(1.0, a / radii_mm, b / radii_mm, side / radii_mm),
             Ok(Some(_))
         ),
+        _ => false,
     }
 }
 
