@@ -301,3 +301,15 @@ fn a_model_without_surfaces_or_paths_is_the_paper_model() {
     assert!(m.surfaces.is_empty());
     assert_eq!(m.paths, neckload::core::wrap::PathMode::Paper);
 }
+
+#[test]
+fn a_bad_cross_section_names_the_muscle() {
+    let l = line_of("[[muscle]]\nname = \"FTRL\"");
+    expect_err(
+        load_edited("pcsa = { cm2 = 4.58", "pcsa = { cm2 = -1.0"),
+        l,
+        &["muscle 'FTRL'", "pcsa.cm2", "positive"],
+    );
+    let r = load_edited("pcsa = { cm2 = 4.58,", "pcsa = { cm2 = 4.58, tons = 2,");
+    assert!(r.expect_err("rejected").message.contains("tons"));
+}

@@ -158,3 +158,36 @@ fn the_paths_switch_re_solves_bars_and_picture_at_once() {
         "{paper_fk:?}"
     );
 }
+
+#[test]
+fn bars_show_capacity_and_warn_above_100_percent() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = app_harness();
+    set_pose(&mut h, 0.0, 0.0, 0.0);
+    assert!(h
+        .query_by_label_contains("more than the muscles can give")
+        .is_none());
+    // A pilot at +5 Gz with the head flexed 40°: the dorsal C2–thorax
+    // muscles need 118 % of their capacity (docs/model.md §Muscle capacity).
+    h.state_mut().inputs.g = [0.0, 0.0, 5.0];
+    set_pose(&mut h, 40.0, 0.0, 0.0);
+    h.run();
+    assert!(
+        h.query_by_label_contains("more than the muscles can give: FSC2L")
+            .is_some(),
+        "over-capacity warning shown"
+    );
+    let st = h.state();
+    let i = st.model.muscle_id("FSC2L").expect("FSC2L");
+    let used = st.capacity[i]
+        .expect("capacity")
+        .used(st.solution.as_ref().expect("ok").muscle_n[i]);
+    assert!(used > 1.0, "{used}");
+    // The other maximum stress re-solves the capacities at once.
+    let before = st.capacity[i].expect("cap").capacity_n;
+    h.get_by_label("46 N/cm²").click();
+    h.run();
+    h.run();
+    let after = h.state().capacity[i].expect("cap").capacity_n;
+    assert!((after / before - 0.92).abs() < 1e-12);
+}

@@ -15,6 +15,9 @@ pub mod view3d;
 
 use egui::{Color32, RichText};
 
+use crate::core::capacity::{
+    capacities, neutral_lengths_mm, over_capacity, over_capacity_message, MuscleCapacity, Stress,
+};
 use crate::core::model::Unknown;
 use crate::core::report;
 use crate::core::wrap::path::PathCache;
@@ -113,6 +116,8 @@ pub struct Inputs {
     pub helmet_com_mm: [f64; 3],
     /// Straight (paper) or wrapped lines of action.
     pub paths: PathMode,
+    /// Maximum muscle stress for the capacities.
+    pub stress: Stress,
 }
 
 impl Inputs {
@@ -126,6 +131,7 @@ impl Inputs {
             helmet_mass_kg: 1.5,
             helmet_com_mm: [tc.x + 15.0, tc.y, tc.z + 45.0],
             paths: model.paths,
+            stress: Stress::default(),
         }
     }
 
@@ -159,6 +165,8 @@ pub struct NeckloadApp {
     pub style: SceneStyle,
     /// Last pose's wrapped paths, to warm-start the next.
     path_cache: PathCache,
+    /// Each muscle's capacity in the current pose (empty if not solved).
+    pub capacity: Vec<Option<MuscleCapacity>>,
     view: view3d::View3d,
     /// A message shown at the top of the window (bad link, screenshot saved, …).
     pub notice: Option<String>,
@@ -206,12 +214,14 @@ impl NeckloadApp {
             camera: Camera::preset(View::Oblique),
             style: SceneStyle::default(),
             path_cache: PathCache::default(),
+            capacity: Vec::new(),
             view,
             notice: None,
             hover_text: None,
             #[cfg(target_arch = "wasm32")]
             web: crate::web::WebState::default(),
         };
+        app.update_capacity();
         #[cfg(target_arch = "wasm32")]
         crate::web::on_start(&mut app, ctx);
         app
@@ -265,9 +275,22 @@ impl NeckloadApp {
             &mut self.path_cache,
         )
         .map_err(|e| e.to_string());
+        self.update_capacity();
         self.solved_for = Some(self.inputs);
         self.solve_count += 1;
         self.view.mark_dirty();
+    }
+
+    fn update_capacity(&mut self) {
+        self.capacity = match &self.solution {
+            Ok(s) => capacities(
+                &self.model,
+                s,
+                &neutral_lengths_mm(&self.model),
+                self.inputs.stress,
+            ),
+            Err(_) => Vec::new(),
+        };
     }
 
     /// The current solution as the JSON of `neckload solve --json`.
@@ -498,11 +521,19 @@ impl NeckloadApp {
             self.inputs = Inputs {
                 angles_deg: self.inputs.angles_deg,
                 paths: self.inputs.paths,
+                stress: self.inputs.stress,
                 ..d
             };
         }
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.label(RichText::new("Muscle stress").strong());
+            for st in Stress::ALL {
+                ui.selectable_value(&mut self.inputs.stress, st, st.short_label())
+                    .on_hover_text(format!("{}: maximum stress × cross-section (003 Table B3) × Thelen force–length = capacity; bars show the % used", st.label()));
+            }
+        });
         if !self.model.surfaces.is_empty() {
-            ui.separator();
             ui.horizontal(|ui| {
                 ui.label(RichText::new("Lines of action").strong());
                 for mode in PathMode::ALL {
@@ -544,6 +575,9 @@ impl NeckloadApp {
                         .color(Color32::from_rgb(120, 220, 140)),
                 );
             }
+        }
+        if let Some(m) = over_capacity_message(model, &over_capacity(model, sol, &self.capacity)) {
+            warning(ui, &format!("Warning: {m}."));
         }
         // A common scale: the largest force drawn, at least twice the head weight.
         let mut scale = (2.0 * w).max(1.0);
@@ -608,6 +642,7 @@ impl NeckloadApp {
                             solved,
                             muscle_color(f, w),
                             width,
+                            self.capacity.get(i).copied().flatten(),
                         );
                     }
                 });
@@ -634,6 +669,7 @@ impl NeckloadApp {
                     sol.steps[si].is_some(),
                     colors.get(si).copied().unwrap_or(Color32::GRAY),
                     full,
+                    None,
                 );
             }
             for (ci, c) in model.contacts.iter().enumerate() {
@@ -654,6 +690,7 @@ impl NeckloadApp {
                     solved,
                     Color32::from_rgb(60, 200, 80),
                     full,
+                    None,
                 );
             }
         }
@@ -753,6 +790,7 @@ fn force_bar(
     solved: bool,
     color: Color32,
     width: f32,
+    capacity: Option<MuscleCapacity>,
 ) {
     let (rect, resp) = ui.allocate_exact_size(egui::vec2(width, 18.0), egui::Sense::hover());
     let p = ui.painter();
@@ -772,12 +810,22 @@ fn force_bar(
         color
     };
     p.rect_filled(bar, 2.0, fill);
+    let used = capacity.filter(|_| solved).map(|c| c.used(v));
+    if used.is_some_and(|u| u > 1.0) {
+        p.rect_stroke(
+            rect,
+            2.0,
+            egui::Stroke::new(1.5, Color32::from_rgb(255, 80, 80)),
+            egui::StrokeKind::Inside,
+        );
+    }
+    let pct = used.map_or(String::new(), |u| format!(" · {:.0} %", u * 100.0));
     let text = if !solved {
         format!("{name}  —")
     } else if w > 0.0 {
-        format!("{name} {v:.1} N · {:.2} W", v / w)
+        format!("{name} {v:.1} N · {:.2} W{pct}", v / w)
     } else {
-        format!("{name} {v:.1} N")
+        format!("{name} {v:.1} N{pct}")
     };
     p.text(
         rect.left_center() + egui::vec2(4.0, 0.0),
@@ -791,7 +839,17 @@ fn force_bar(
         },
     );
     resp.on_hover_text(if solved {
-        format!("{name}: {v:.2} N")
+        match capacity {
+            Some(c) => format!(
+                "{name}: {v:.2} N = {:.0} % of its capacity {:.0} N ({:.0} N isometric × force–length {:.2} at {:.0} % of its neutral length)",
+                c.used(v) * 100.0,
+                c.capacity_n,
+                c.isometric_n,
+                c.force_length,
+                c.length_norm * 100.0
+            ),
+            None => format!("{name}: {v:.2} N"),
+        }
     } else {
         format!("{name}: not solved in this pose")
     });

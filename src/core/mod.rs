@@ -3,6 +3,7 @@
 //! Imports nothing of wgpu, egui or winit; builds and tests with
 //! `--no-default-features`.
 
+pub mod capacity;
 pub mod coupling;
 pub mod error;
 pub mod kinematics;

@@ -97,6 +97,9 @@ pub struct Muscle {
     pub points: [PointId; 2],
     pub side: Side,
     pub source: String,
+    /// Physiological cross-section this line stands for, cm² (docs/model.md
+    /// §Muscle capacity); `None` if the model file gives none.
+    pub pcsa_cm2: Option<f64>,
     /// The wrap surfaces this muscle may wrap over, in the order the path
     /// meets them from its first point (the order of `[[surface]]`).
     pub wraps: Vec<WrapRef>,
@@ -453,6 +456,15 @@ struct RawMuscle {
     label: String,
     points: [String; 2],
     side: String,
+    source: String,
+    pcsa: Option<RawPcsa>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPcsa {
+    cm2: f64,
+    #[allow(dead_code)]
     source: String,
 }
 
@@ -962,6 +974,16 @@ impl Builder<'_> {
                 points: [a, b],
                 side,
                 source: m.source.clone(),
+                pcsa_cm2: match &m.pcsa {
+                    None => None,
+                    Some(pc) if pc.cm2.is_finite() && pc.cm2 > 0.0 => Some(pc.cm2),
+                    Some(pc) => {
+                        return Err(self.err(
+                            &span,
+                            format!("{ctx}: pcsa.cm2 must be a positive finite cross-section in cm² (got {})", pc.cm2),
+                        ))
+                    }
+                },
                 wraps: Vec::new(),
             });
         }

@@ -346,6 +346,14 @@ pub fn to_text(model: &Model, sol: &Solution) -> String {
     } else {
         let _ = writeln!(s, "status: ok");
     }
+    let neutral = super::capacity::neutral_lengths_mm(model);
+    let caps = super::capacity::capacities(model, sol, &neutral, super::capacity::Stress::Table003);
+    if let Some(m) = super::capacity::over_capacity_message(
+        model,
+        &super::capacity::over_capacity(model, sol, &caps),
+    ) {
+        let _ = writeln!(s, "WARNING: {m}");
+    }
     let _ = writeln!(s, "\njoint coordinates:");
     for (c, v) in model.couplings.iter().zip(&sol.kin.coordinates) {
         let _ = writeln!(
@@ -373,24 +381,34 @@ pub fn to_text(model: &Model, sol: &Solution) -> String {
             step.subsets.len()
         );
         for u in &step.unknowns {
-            let (name, label, v) = match *u {
+            let (name, label, v, cap) = match *u {
                 Unknown::Muscle(m) => (
                     &model.muscles[m].name,
                     &model.muscles[m].label,
                     sol.muscle_n[m],
+                    caps[m],
                 ),
                 Unknown::Contact(c) => (
                     &model.contacts[c].name,
                     &model.contacts[c].label,
                     sol.contact_n[c],
+                    None,
                 ),
             };
+            let cap = cap.map_or(String::new(), |c| {
+                format!(
+                    "{:>4.0} % of {:>5.0} N",
+                    c.used(v.max(0.0)) * 100.0,
+                    c.capacity_n
+                )
+            });
             let _ = writeln!(
                 s,
-                "  {:<6} {:>9.2} N {:>7}  {}",
+                "  {:<6} {:>9.2} N {:>7} {:>17}  {}",
                 name,
                 clean(v, 2),
                 times_head(v, w),
+                cap,
                 label
             );
         }

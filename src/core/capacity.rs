@@ -1,0 +1,201 @@
+//! Muscle capacity: the largest force each muscle line can give in a pose.
+//!
+//! Behavior: a line's maximum isometric force is its physiological
+//! cross-section (model data, from 003 Table B3; docs/model.md §Muscle
+//! capacity) times a maximum stress — 0.5 MPa = 50 N/cm² (003 Table B2) or
+//! the specific tension 46 N/cm² (002 §4.2) — scaled by Thelen's active
+//! force–length curve f(L̃) = exp(−(L̃ − 1)²/γ), γ = 0.45 (002 §3.2,
+//! eq. 3.1), with L̃ the path length over its length in the neutral pose.
+//!
+//! # Example
+//! ```
+//! use neckload::core::capacity::{active_force_length, Stress};
+//! assert_eq!(active_force_length(1.0), 1.0);
+//! assert!((Stress::Table003.n_per_cm2() - 50.0).abs() < 1e-12);
+//! ```
+
+use glam::DVec3;
+
+use super::kinematics::{Kinematics, Pose};
+use super::model::Model;
+use super::statics::Solution;
+use super::wrap::path::{muscle_path, PathCache};
+
+/// Thelen's Gaussian shape factor γ (002 §3.2, after Gordon et al.).
+pub const THELEN_SHAPE: f64 = 0.45;
+
+/// The maximum stress of muscle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Stress {
+    /// 0.5 MPa (003 Table B2, the value of its model).
+    #[default]
+    Table003,
+    /// Specific tension 46 N/cm² (002 §4.2).
+    Specific002,
+}
+
+impl Stress {
+    pub const ALL: [Stress; 2] = [Stress::Table003, Stress::Specific002];
+
+    /// N per cm² of cross-section.
+    pub fn n_per_cm2(self) -> f64 {
+        match self {
+            // 0.5 MPa = 0.5 N/mm² = 50 N/cm².
+            Stress::Table003 => 50.0,
+            Stress::Specific002 => 46.0,
+        }
+    }
+
+    /// A short name for a button.
+    pub fn short_label(self) -> &'static str {
+        match self {
+            Stress::Table003 => "0.5 MPa",
+            Stress::Specific002 => "46 N/cm²",
+        }
+    }
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Stress::Table003 => "0.5 MPa (003 Table B2)",
+            Stress::Specific002 => "46 N/cm² (002 §4.2)",
+        }
+    }
+}
+
+/// Thelen's active force–length factor (002 eq. 3.1) at normalised length
+/// `l_norm` (1 at the optimal length): 1 there, falling off on both sides.
+pub fn active_force_length(l_norm: f64) -> f64 {
+    (-(l_norm - 1.0).powi(2) / THELEN_SHAPE).exp()
+}
+
+/// One muscle's capacity in one pose.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MuscleCapacity {
+    /// Cross-section × stress, N.
+    pub isometric_n: f64,
+    /// Path length over neutral path length.
+    pub length_norm: f64,
+    /// Thelen factor at that length.
+    pub force_length: f64,
+    /// isometric_n × force_length, N.
+    pub capacity_n: f64,
+}
+
+impl MuscleCapacity {
+    /// The fraction of capacity a force of `force_n` uses (1 = 100 %).
+    pub fn used(&self, force_n: f64) -> f64 {
+        if self.capacity_n > 0.0 {
+            force_n / self.capacity_n
+        } else {
+            f64::INFINITY
+        }
+    }
+}
+
+/// Each muscle's path length in the neutral pose (its optimal length here),
+/// with the model's paths.
+pub fn neutral_lengths_mm(model: &Model) -> Vec<f64> {
+    let Ok(kin) = Kinematics::new(model, Pose::NEUTRAL) else {
+        return vec![0.0; model.muscles.len()];
+    };
+    let mut cache = PathCache::default();
+    (0..model.muscles.len())
+        .map(|mi| {
+            muscle_path(model, &kin, mi, model.paths, &mut cache).map_or(0.0, |p| p.length_mm)
+        })
+        .collect()
+}
+
+/// Every muscle's capacity in the solution's pose; `None` for a muscle
+/// without a cross-section in the model file.
+pub fn capacities(
+    model: &Model,
+    sol: &Solution,
+    neutral_mm: &[f64],
+    stress: Stress,
+) -> Vec<Option<MuscleCapacity>> {
+    model
+        .muscles
+        .iter()
+        .enumerate()
+        .map(|(mi, m)| {
+            let pcsa = m.pcsa_cm2?;
+            let l0 = neutral_mm.get(mi).copied().filter(|l| *l > 0.0)?;
+            let length_norm = sol.paths[mi].length_mm / l0;
+            let isometric_n = pcsa * stress.n_per_cm2();
+            let force_length = active_force_length(length_norm);
+            Some(MuscleCapacity {
+                isometric_n,
+                length_norm,
+                force_length,
+                capacity_n: isometric_n * force_length,
+            })
+        })
+        .collect()
+}
+
+/// The muscles whose force exceeds their capacity, with the fraction used
+/// (> 1), in model order. Muscles of unsolved steps are left out.
+pub fn over_capacity(
+    model: &Model,
+    sol: &Solution,
+    caps: &[Option<MuscleCapacity>],
+) -> Vec<(usize, f64)> {
+    caps.iter()
+        .enumerate()
+        .filter(|(mi, _)| sol.solved(model, super::model::Unknown::Muscle(*mi)))
+        .filter_map(|(mi, c)| c.map(|c| (mi, c.used(sol.muscle_n[mi]))))
+        .filter(|(_, u)| *u > 1.0)
+        .collect()
+}
+
+/// A one-line warning naming the muscles over capacity, or `None`.
+pub fn over_capacity_message(model: &Model, over: &[(usize, f64)]) -> Option<String> {
+    if over.is_empty() {
+        return None;
+    }
+    let list: Vec<String> = over
+        .iter()
+        .map(|(mi, u)| format!("{} {:.0} %", model.muscles[*mi].name, u * 100.0))
+        .collect();
+    Some(format!(
+        "this pose asks more than the muscles can give: {} of capacity",
+        list.join(", ")
+    ))
+}
+
+/// The largest extension and flexion moments (N·m) about the C7–T1 joint
+/// (O, about the y-axis) that the muscles can give in the neutral pose, each
+/// muscle at its full capacity if it helps and idle if not.
+///
+/// Behavior: a muscle's moment on everything above C7–T1 is that of its
+/// pulls on the moving bodies (a muscle that does not reach the thorax pulls
+/// on both ends inside that group, and its moment is zero). Flexion is a
+/// positive moment about +y (face down).
+pub fn max_moments_c7t1_nm(model: &Model, stress: Stress) -> Option<(f64, f64)> {
+    let sol = Solution::solve(
+        model,
+        Pose::NEUTRAL,
+        super::statics::Loads::default_for(model),
+    )
+    .ok()?;
+    let about = model.point("O").map_or(DVec3::ZERO, |p| p.neutral_mm);
+    let (mut ext, mut flex) = (0.0, 0.0);
+    for (mi, m) in model.muscles.iter().enumerate() {
+        let Some(pcsa) = m.pcsa_cm2 else { continue };
+        let f = pcsa * stress.n_per_cm2();
+        let my: f64 = sol.paths[mi]
+            .pulls
+            .iter()
+            .filter(|p| p.body != 0)
+            .map(|p| (p.point_mm - about).cross(p.dir).y)
+            .sum();
+        let moment_nm = f * my / 1000.0;
+        if moment_nm > 0.0 {
+            flex += moment_nm;
+        } else {
+            ext -= moment_nm;
+        }
+    }
+    Some((ext, flex))
+}

@@ -1,0 +1,84 @@
+//! Muscle capacity: cross-sections from 003 Table B3, maximum stress,
+//! Thelen's force–length curve, and the model's neck strength against
+//! measured strength (Vasavada et al. 2001).
+
+mod common;
+
+use common::{model, wrapped};
+use neckload::core::capacity::{
+    active_force_length, capacities, max_moments_c7t1_nm, neutral_lengths_mm, Stress,
+};
+use neckload::core::{Loads, Pose, Solution};
+
+#[test]
+fn thelen_curve_is_one_at_the_optimum_and_falls_off_symmetrically() {
+    assert_eq!(active_force_length(1.0), 1.0);
+    for d in [0.05, 0.1, 0.3, 0.5] {
+        let (a, b) = (active_force_length(1.0 - d), active_force_length(1.0 + d));
+        assert!((a - b).abs() < 1e-15 && a < 1.0);
+    }
+    // 002 eq. 3.1 with γ = 0.45: exp(−0.25/0.45) at ±50 %.
+    assert!((active_force_length(1.5) - (-0.25f64 / 0.45).exp()).abs() < 1e-15);
+}
+
+#[test]
+fn every_muscle_has_a_cross_section_and_full_capacity_in_neutral() {
+    for m in [model(), wrapped()] {
+        let l0 = neutral_lengths_mm(&m);
+        let s = Solution::solve(&m, Pose::NEUTRAL, Loads::default_for(&m)).expect("valid");
+        for (mi, c) in capacities(&m, &s, &l0, Stress::Table003).iter().enumerate() {
+            let c = c.expect("a cross-section for every line");
+            let pcsa = m.muscles[mi].pcsa_cm2.expect("pcsa");
+            assert!((c.isometric_n - pcsa * 50.0).abs() < 1e-9);
+            assert!((c.length_norm - 1.0).abs() < 1e-12 && (c.force_length - 1.0).abs() < 1e-12);
+        }
+        // 46 N/cm² scales every capacity by 46/50.
+        let a = capacities(&m, &s, &l0, Stress::Table003);
+        let b = capacities(&m, &s, &l0, Stress::Specific002);
+        for (x, y) in a.iter().zip(&b) {
+            let (x, y) = (x.expect("cap"), y.expect("cap"));
+            assert!((y.capacity_n / x.capacity_n - 0.92).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn a_muscle_stretched_or_shortened_has_less_capacity() {
+    let m = wrapped();
+    let l0 = neutral_lengths_mm(&m);
+    let s =
+        Solution::solve(&m, Pose::from_deg(40.0, 0.0, 0.0), Loads::default_for(&m)).expect("ok");
+    let caps = capacities(&m, &s, &l0, Stress::Table003);
+    let tr = m.muscle_id("FTRL").expect("FTRL");
+    let c = caps[tr].expect("cap");
+    // In flexion the trapezius is stretched: longer, and weaker.
+    assert!(c.length_norm > 1.02, "{}", c.length_norm);
+    assert!(c.force_length < 1.0 && (c.capacity_n - c.isometric_n * c.force_length).abs() < 1e-9);
+    assert!((c.force_length - active_force_length(c.length_norm)).abs() < 1e-15);
+}
+
+#[test]
+fn neck_strength_about_c7_t1_is_compared_with_measured_strength() {
+    // Vasavada et al. 2001, males: extension 52 ± 11 N·m, flexion 30 ± 5 N·m.
+    for m in [model(), wrapped()] {
+        for stress in Stress::ALL {
+            let (ext, flex) = max_moments_c7t1_nm(&m, stress).expect("neutral solves");
+            println!(
+                "{} paths, {}: extension {ext:.1} N·m (measured 52 ± 11), flexion {flex:.1} N·m (30 ± 5)",
+                m.paths.name(),
+                stress.label()
+            );
+            // The model's strength has the right order of magnitude and the
+            // measured order: extensors stronger than flexors.
+            assert!(ext > flex, "extension {ext} ≤ flexion {flex}");
+            // Extension within one standard deviation of the measured mean;
+            // flexion within 50 % (the model is too strong in flexion:
+            // docs/model.md §Muscle capacity).
+            assert!(
+                (52.0 - 11.0..52.0 + 11.0).contains(&ext),
+                "extension {ext} N·m"
+            );
+            assert!((15.0..45.0).contains(&flex), "flexion {flex} N·m");
+        }
+    }
+}
