@@ -4,7 +4,8 @@
 use std::time::Instant;
 
 use crate::core::sweep::{self, SweepSpec};
-use crate::core::{Angle, Criterion, InputError, Loads, Model, Pose, Solution};
+use crate::core::wrap::path::PathCache;
+use crate::core::{Angle, Criterion, InputError, Loads, Model, Pose, Solution, SolveOptions};
 
 /// Median timings.
 #[derive(Debug, Clone)]
@@ -22,11 +23,13 @@ pub struct BenchReport {
     pub criteria_pose_us: Vec<(Criterion, f64)>,
     /// How many timed repeats each median is over.
     pub repeats: usize,
+    /// The options timed.
+    pub options: SolveOptions,
 }
 
 impl BenchReport {
     /// The report as printed by `neckload bench` and `cargo bench`.
-    pub fn summary(&self, model: &Model) -> String {
+    pub fn summary(&self) -> String {
         let criteria: String = self
             .criteria_pose_us
             .iter()
@@ -34,8 +37,8 @@ impl BenchReport {
             .collect();
         format!(
             "paths: {}, criterion: {}\none pose (kinematics + paths + 3 steps): median {:.2} µs\n{}-pose β sweep: median {:.3} ms\n{}-pose γ sweep (−98…98°): median {:.3} ms{criteria}\n(medians of {} repeats)",
-            model.paths.name(),
-            model.criterion.name(),
+            self.options.paths.name(),
+            self.options.criterion.name(),
             self.pose_median_us,
             self.sweep_poses,
             self.sweep_median_ms,
@@ -78,6 +81,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// after a warm-up round.
 fn time_poses(
     model: &Model,
+    options: &SolveOptions,
     poses: &[Pose],
     loads: Loads,
     repeats: usize,
@@ -87,7 +91,7 @@ fn time_poses(
     for _ in 0..repeats + 1 {
         let t0 = Instant::now();
         for p in poses {
-            let s = Solution::solve(model, *p, loads)?;
+            let s = Solution::solve_with(model, *p, loads, options, &mut PathCache::default())?;
             *sink += s.muscle_n.first().copied().unwrap_or(0.0);
         }
         per_pose.push(t0.elapsed().as_secs_f64() * 1e6 / poses.len().max(1) as f64);
@@ -97,7 +101,11 @@ fn time_poses(
 }
 
 /// Runs the benchmark. `repeats` timed rounds of each (at least 3).
-pub fn run(model: &Model, repeats: usize) -> Result<BenchReport, InputError> {
+pub fn run(
+    model: &Model,
+    options: &SolveOptions,
+    repeats: usize,
+) -> Result<BenchReport, InputError> {
     let repeats = repeats.max(3);
     let loads = Loads::default_for(model);
     // Poses spread over all three angles, solved in rounds of 100.
@@ -117,18 +125,21 @@ pub fn run(model: &Model, repeats: usize) -> Result<BenchReport, InputError> {
         })
         .collect();
     let mut sink = 0.0;
-    let pose_median_us = time_poses(model, &poses, loads, repeats, &mut sink)?;
+    let pose_median_us = time_poses(model, options, &poses, loads, repeats, &mut sink)?;
     let mut criteria_pose_us = Vec::new();
     for c in Criterion::ALL {
-        let m = model.clone().with_criterion(c);
-        criteria_pose_us.push((c, time_poses(&m, &poses, loads, repeats, &mut sink)?));
+        let with_c = options.with_criterion(c);
+        criteria_pose_us.push((
+            c,
+            time_poses(model, &with_c, &poses, loads, repeats, &mut sink)?,
+        ));
     }
     let spec = bench_sweep(model);
     let mut per_sweep = Vec::with_capacity(repeats);
     let mut n = 0;
     for _ in 0..repeats + 1 {
         let t0 = Instant::now();
-        let sols = sweep::run(model, Pose::NEUTRAL, loads, spec)?;
+        let sols = sweep::run(model, options, Pose::NEUTRAL, loads, spec)?;
         per_sweep.push(t0.elapsed().as_secs_f64() * 1e3);
         n = sols.len();
         sink += sols.last().map(|s| s.muscle_n[0]).unwrap_or(0.0);
@@ -138,7 +149,7 @@ pub fn run(model: &Model, repeats: usize) -> Result<BenchReport, InputError> {
     let mut per_gamma = Vec::with_capacity(repeats);
     for _ in 0..repeats + 1 {
         let t0 = Instant::now();
-        let sols = sweep::run(model, Pose::NEUTRAL, loads, gspec)?;
+        let sols = sweep::run(model, options, Pose::NEUTRAL, loads, gspec)?;
         per_gamma.push(t0.elapsed().as_secs_f64() * 1e3);
         sink += sols.last().map(|s| s.muscle_n[0]).unwrap_or(0.0);
     }
@@ -151,5 +162,6 @@ pub fn run(model: &Model, repeats: usize) -> Result<BenchReport, InputError> {
         sweep_poses: n,
         gamma_sweep_median_ms: median(per_gamma),
         repeats,
+        options: *options,
     })
 }

@@ -12,12 +12,32 @@ use wasm_bindgen::JsCast;
 use crate::app::hash::{parse_hash, to_hash};
 use crate::app::NeckloadApp;
 
+/// The app as the browser runs it: the app, and beside it what only the
+/// browser needs (the hash, the first-frame flag). The web shell knows the
+/// app; the app knows nothing of the web shell.
+pub struct WebApp {
+    pub app: NeckloadApp,
+    web: WebState,
+}
+
+impl eframe::App for WebApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        before_frame(self);
+        self.app.ui(ui, frame);
+        after_frame(self);
+    }
+
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+}
+
 /// The id of the page's canvas (index.html).
 pub const CANVAS_ID: &str = "neckload_canvas";
 
 /// The browser-side state of the app.
 #[derive(Default)]
-pub struct WebState {
+struct WebState {
     last_hash: String,
     hash_changed: Rc<Cell<bool>>,
     first_frame_done: bool,
@@ -62,10 +82,10 @@ fn apply_hash(app: &mut NeckloadApp, hash: &str) {
 }
 
 /// Called once when the app is created.
-pub fn on_start(app: &mut NeckloadApp, ctx: &egui::Context) {
+fn on_start(w: &mut WebApp, ctx: &egui::Context) {
     CONTEXT.with(|c| *c.borrow_mut() = Some(ctx.clone()));
-    apply_hash(app, &location_hash());
-    let flag = app.web.hash_changed.clone();
+    apply_hash(&mut w.app, &location_hash());
+    let flag = w.web.hash_changed.clone();
     let ctx2 = ctx.clone();
     let listener = Closure::<dyn FnMut()>::new(move || {
         flag.set(true);
@@ -74,31 +94,32 @@ pub fn on_start(app: &mut NeckloadApp, ctx: &egui::Context) {
     if let Some(w) = window() {
         let _ = w.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref());
     }
-    app.web._listener = Some(listener);
+    w.web._listener = Some(listener);
 }
 
 /// Before each frame: a link opened in this tab (hash changed) sets the pose.
-pub fn before_frame(app: &mut NeckloadApp, _ctx: &egui::Context) {
-    if app.web.hash_changed.replace(false) {
+fn before_frame(w: &mut WebApp) {
+    if w.web.hash_changed.replace(false) {
         let h = location_hash();
-        if h != app.web.last_hash {
-            apply_hash(app, &h);
+        if h != w.web.last_hash {
+            apply_hash(&mut w.app, &h);
         }
     }
 }
 
 /// After each frame: the hash follows the sliders; the first frame removes
 /// the loading text.
-pub fn after_frame(app: &mut NeckloadApp, _ctx: &egui::Context) {
+fn after_frame(wa: &mut WebApp) {
+    let app = &wa.app;
     let h = to_hash(&app.inputs, &app.default_inputs, app.plots.open);
-    if h != app.web.last_hash {
+    if h != wa.web.last_hash {
         if let Some(hist) = window().and_then(|w| w.history().ok()) {
             let _ = hist.replace_state_with_url(&JsValue::NULL, "", Some(&h));
         }
-        app.web.last_hash = h;
+        wa.web.last_hash = h;
     }
-    if !app.web.first_frame_done {
-        app.web.first_frame_done = true;
+    if !wa.web.first_frame_done {
+        wa.web.first_frame_done = true;
         if let Some(doc) = window().and_then(|w| w.document()) {
             if let Some(el) = doc.get_element_by_id("loading") {
                 el.remove();
@@ -118,28 +139,6 @@ pub fn after_frame(app: &mut NeckloadApp, _ctx: &egui::Context) {
     }
 }
 
-/// Offers `bytes` as a file download.
-pub fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), String> {
-    let err = |e: JsValue| format!("{e:?}");
-    let doc = window().and_then(|w| w.document()).ok_or("no document")?;
-    let array = js_sys::Uint8Array::from(bytes);
-    let parts = js_sys::Array::of1(&array);
-    let opts = web_sys::BlobPropertyBag::new();
-    opts.set_type(mime);
-    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts).map_err(err)?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
-    let a: web_sys::HtmlAnchorElement = doc
-        .create_element("a")
-        .map_err(err)?
-        .dyn_into()
-        .map_err(|_| "not an anchor")?;
-    a.set_href(&url);
-    a.set_download(name);
-    a.click();
-    let _ = web_sys::Url::revoke_object_url(&url);
-    Ok(())
-}
-
 /// The page's handle on the app: `window.neckload`.
 #[wasm_bindgen]
 pub struct WebHandle {
@@ -150,12 +149,12 @@ impl WebHandle {
     /// Runs `f` on the app and the egui context, then asks for a frame;
     /// false if the app is not running yet.
     fn with_app(&self, f: impl FnOnce(&mut NeckloadApp, &egui::Context)) -> bool {
-        let Some(mut app) = self.runner.app_mut::<NeckloadApp>() else {
+        let Some(mut w) = self.runner.app_mut::<WebApp>() else {
             return false;
         };
         CONTEXT.with(|c| match c.borrow().as_ref() {
             Some(ctx) => {
-                f(&mut app, ctx);
+                f(&mut w.app, ctx);
                 ctx.request_repaint();
                 true
             }
@@ -170,11 +169,11 @@ impl WebHandle {
     /// false if the app is not running yet.
     #[wasm_bindgen(js_name = setPose)]
     pub fn set_pose(&self, beta: f64, alpha: f64, gamma: f64) -> bool {
-        let Some(mut app) = self.runner.app_mut::<NeckloadApp>() else {
+        let Some(mut w) = self.runner.app_mut::<WebApp>() else {
             return false;
         };
-        app.set_pose_deg(beta, alpha, gamma);
-        app.update_solution();
+        w.app.set_pose_deg(beta, alpha, gamma);
+        w.app.update_solution();
         CONTEXT.with(|c| {
             if let Some(ctx) = c.borrow().as_ref() {
                 ctx.request_repaint();
@@ -197,8 +196,8 @@ impl WebHandle {
     #[wasm_bindgen(js_name = solutionJson)]
     pub fn solution_json(&self) -> String {
         self.runner
-            .app_mut::<NeckloadApp>()
-            .map(|a| a.solution_json())
+            .app_mut::<WebApp>()
+            .map(|w| w.app.solution_json())
             .unwrap_or_default()
     }
 
@@ -248,17 +247,16 @@ impl WebHandle {
     /// browser's compute speed, for comparison with the chunked run.
     #[wasm_bindgen(js_name = sensitivityComputeSeconds)]
     pub fn sensitivity_compute_seconds(&self, samples: f64) -> f64 {
-        let Some(app) = self.runner.app_mut::<NeckloadApp>() else {
+        let Some(w) = self.runner.app_mut::<WebApp>() else {
             return f64::NAN;
         };
         let Some(draft) = crate::core::model::ModelDraft::builtin().ok() else {
             return f64::NAN;
         };
-        let inputs = app.inputs;
+        let inputs = w.app.inputs;
         let setup = match crate::core::sensitivity::StudySetup::new(
             &draft,
-            inputs.paths,
-            inputs.criterion,
+            inputs.options,
             inputs.loads(),
             vec![("this pose".into(), inputs.pose())],
         ) {
@@ -276,10 +274,10 @@ impl WebHandle {
     /// "elapsed_s" }` (`null` if none was started).
     #[wasm_bindgen(js_name = sensitivityStatus)]
     pub fn sensitivity_status(&self) -> JsValue {
-        let Some(app) = self.runner.app_mut::<NeckloadApp>() else {
+        let Some(w) = self.runner.app_mut::<WebApp>() else {
             return JsValue::NULL;
         };
-        let Some(r) = &app.study.random else {
+        let Some(r) = &w.app.study.random else {
             return JsValue::NULL;
         };
         let text = serde_json::json!({
@@ -295,8 +293,8 @@ impl WebHandle {
     /// Whether the app has drawn its first frame.
     pub fn ready(&self) -> bool {
         self.runner
-            .app_mut::<NeckloadApp>()
-            .is_some_and(|a| a.web.first_frame_done)
+            .app_mut::<WebApp>()
+            .is_some_and(|w| w.web.first_frame_done)
     }
 }
 
@@ -322,7 +320,14 @@ pub fn start() {
             .start(
                 canvas,
                 eframe::WebOptions::default(),
-                Box::new(|cc| Ok(Box::new(NeckloadApp::new(cc)?) as Box<dyn eframe::App>)),
+                Box::new(|cc| {
+                    let mut w = WebApp {
+                        app: NeckloadApp::new(cc)?,
+                        web: WebState::default(),
+                    };
+                    on_start(&mut w, &cc.egui_ctx);
+                    Ok(Box::new(w) as Box<dyn eframe::App>)
+                }),
             )
             .await;
         match started {

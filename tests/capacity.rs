@@ -24,17 +24,17 @@ fn thelen_curve_is_one_at_the_optimum_and_falls_off_symmetrically() {
 #[test]
 fn every_muscle_has_a_cross_section_and_full_capacity_in_neutral() {
     for m in [model(), wrapped()] {
-        let l0 = neutral_lengths_mm(&m);
+        let l0 = neutral_lengths_mm(&m, m.defaults.paths);
         let s = Solution::solve(&m, Pose::NEUTRAL, Loads::default_for(&m)).expect("valid");
-        for (mi, c) in capacities(&m, &s, &l0, Stress::Table003).iter().enumerate() {
+        for (mi, c) in capacities(&m, &s, l0, Stress::Table003).iter().enumerate() {
             let c = c.expect("a cross-section for every line");
             let pcsa = m.muscles[mi].pcsa_cm2.expect("pcsa");
             assert!((c.isometric_n - pcsa * 50.0).abs() < 1e-9);
             assert!((c.length_norm - 1.0).abs() < 1e-12 && (c.force_length - 1.0).abs() < 1e-12);
         }
         // 46 N/cm² scales every capacity by 46/50.
-        let a = capacities(&m, &s, &l0, Stress::Table003);
-        let b = capacities(&m, &s, &l0, Stress::Specific002);
+        let a = capacities(&m, &s, l0, Stress::Table003);
+        let b = capacities(&m, &s, l0, Stress::Specific002);
         for (x, y) in a.iter().zip(&b) {
             let (x, y) = (x.expect("cap"), y.expect("cap"));
             assert!((y.capacity_n / x.capacity_n - 0.92).abs() < 1e-12);
@@ -45,10 +45,10 @@ fn every_muscle_has_a_cross_section_and_full_capacity_in_neutral() {
 #[test]
 fn a_muscle_stretched_or_shortened_has_less_capacity() {
     let m = wrapped();
-    let l0 = neutral_lengths_mm(&m);
+    let l0 = neutral_lengths_mm(&m, m.defaults.paths);
     let s =
         Solution::solve(&m, Pose::from_deg(40.0, 0.0, 0.0), Loads::default_for(&m)).expect("ok");
-    let caps = capacities(&m, &s, &l0, Stress::Table003);
+    let caps = capacities(&m, &s, l0, Stress::Table003);
     let tr = m.muscle_id("FTRL").expect("FTRL");
     let c = caps[tr].expect("cap");
     // In flexion the trapezius is stretched: longer, and weaker.
@@ -65,7 +65,7 @@ fn neck_strength_about_c7_t1_is_compared_with_measured_strength() {
             let (ext, flex) = max_moments_c7t1_nm(&m, stress).expect("neutral solves");
             println!(
                 "{} paths, {}: extension {ext:.1} N·m (measured 52 ± 11), flexion {flex:.1} N·m (30 ± 5)",
-                m.paths.name(),
+                m.defaults.paths.name(),
                 stress.label()
             );
             // The model's strength has the right order of magnitude and the

@@ -250,7 +250,7 @@ fn every_criterion_is_in_equilibrium_and_optimal_at_random_poses() {
             assert!(solved > 300, "{criterion:?}: only {solved} solved");
             println!(
                 "{criterion:?} ({}): {solved}/700 solved, worst KKT residual {worst_kkt:.1e}",
-                base.paths.name()
+                base.defaults.paths.name()
             );
         }
     }
@@ -432,7 +432,7 @@ fn sweeps_in_planes_stay_in_equilibrium_optimal_and_continuous() {
             }
             println!(
                 "{criterion:?} ({}): largest FR change left over 0.25°/4096 {:.2e} N at {:.4}°",
-                base.paths.name(),
+                base.defaults.paths.name(),
                 worst_jump.0,
                 worst_jump.1
             );

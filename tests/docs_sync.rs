@@ -12,15 +12,15 @@ fn read(rel: &str) -> String {
 #[test]
 fn model_md_holds_the_current_table1() {
     let m = Model::builtin().expect("model");
-    let rows = table1::compare(&m.clone().with_paths(PathMode::Paper)).expect("valid");
-    let table = table1::format_markdown(&rows);
+    let rows = table1::compare(&m, &m.defaults.with_paths(PathMode::Paper)).expect("valid");
+    let table = neckload::core::report::markdown::table1(&rows);
     let doc = read("docs/model.md");
     assert!(
         doc.contains(table.trim()),
         "docs/model.md is out of date; paste the output of `neckload table1`:\n{table}"
     );
-    let wrapped = table1::compare(&m.with_paths(PathMode::Wrapped)).expect("valid");
-    let both = table1::format_paths_markdown(&rows, &wrapped);
+    let wrapped = table1::compare(&m, &m.defaults.with_paths(PathMode::Wrapped)).expect("valid");
+    let both = neckload::core::report::markdown::table1_paths(&rows, &wrapped);
     assert!(
         doc.contains(both.trim()),
         "docs/model.md is out of date; paste the second table of `neckload table1`:\n{both}"

@@ -42,7 +42,7 @@ fn builtin_model_is_complete() {
     assert_eq!(m.points.len(), 29);
     assert_eq!(m.muscles.len(), 14);
     assert!(m.muscle_id("FRC").is_some());
-    assert_eq!(m.contacts.len(), 1);
+    assert_eq!(m.ligaments.len(), 1);
     assert_eq!(m.couplings.len(), 10);
     assert_eq!(m.head_weight_n, 45.0);
     let names: Vec<&str> = m.steps.iter().map(|s| s.reaction.name.as_str()).collect();
@@ -299,7 +299,7 @@ fn a_model_without_surfaces_or_paths_is_the_paper_model() {
     let text = BUILTIN_MODEL_TOML[..start].replacen("paths = \"wrapped\"\n", "", 1);
     let m = Model::from_toml(&text, "plain.toml").expect("loads");
     assert!(m.surfaces.is_empty());
-    assert_eq!(m.paths, neckload::core::wrap::PathMode::Paper);
+    assert_eq!(m.defaults.paths, neckload::core::wrap::PathMode::Paper);
 }
 
 #[test]

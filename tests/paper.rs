@@ -16,7 +16,8 @@ fn sweep(m: &Model, angle: Angle, from: f64, to: f64, step: f64) -> Vec<Solution
         to_deg: to,
         step_deg: step,
     };
-    let sols = sweep::run(m, Pose::NEUTRAL, Loads::default_for(m), spec).expect("valid sweep");
+    let sols = sweep::run(m, &m.defaults, Pose::NEUTRAL, Loads::default_for(m), spec)
+        .expect("valid sweep");
     assert!(
         sols.iter().all(Solution::is_ok),
         "every single-angle pose solves"
@@ -43,8 +44,8 @@ fn argmin(sols: &[Solution], angle: Angle, f: impl Fn(&Solution) -> f64) -> f64 
 #[test]
 fn table1_fr_within_20_percent_each_and_10_on_average_fk_20_on_average() {
     let m = model();
-    let rows = table1::compare(&m).expect("Table 1 poses are valid");
-    println!("{}", table1::format_markdown(&rows));
+    let rows = table1::compare(&m, &m.defaults).expect("Table 1 poses are valid");
+    println!("{}", neckload::core::report::markdown::table1(&rows));
     for r in &rows {
         let d = r.fr_rel_diff().expect("solved");
         assert!(
@@ -66,7 +67,7 @@ fn table1_fr_within_20_percent_each_and_10_on_average_fk_20_on_average() {
 #[test]
 fn mean_fk_to_fr_ratio_is_about_one_to_two_point_two() {
     let m = model();
-    let rows = table1::compare(&m).expect("valid");
+    let rows = table1::compare(&m, &m.defaults).expect("valid");
     let ours = table1::mean_ratio(&rows, |r| r.fk_n.zip(r.fr_n));
     // Paper: 1:2.4 (Table 1 and §4); disc areas 1:2.5.
     assert!((2.0..2.4).contains(&ours), "mean FR/FK = {ours}");
@@ -86,7 +87,7 @@ fn no_muscle_force_on_the_atlas_in_neutral_or_anywhere_in_flexion_extension() {
             );
         }
         // "The forces FK and FT are sufficient to equilibrate the load FN."
-        assert!(s.contact_by_name(&m, "FT").is_some());
+        assert!(s.ligament_by_name(&m, "FT").is_some());
     }
 }
 
@@ -115,7 +116,7 @@ fn ft_is_smallest_in_moderate_flexion() {
     let m = model();
     let sols = sweep(&m, Angle::Beta, -89.0, 45.0, 0.5);
     let at = argmin(&sols, Angle::Beta, |s| {
-        s.contact_by_name(&m, "FT").unwrap_or(0.0).abs()
+        s.ligament_by_name(&m, "FT").unwrap_or(0.0).abs()
     });
     assert!(
         (5.0..=25.0).contains(&at),
@@ -125,7 +126,7 @@ fn ft_is_smallest_in_moderate_flexion() {
     let ft = |b: f64| {
         sols.iter()
             .find(|s| (s.kin.pose.deg(Angle::Beta) - b).abs() < 1e-6)
-            .map(|s| s.contact_by_name(&m, "FT").unwrap_or(0.0).abs())
+            .map(|s| s.ligament_by_name(&m, "FT").unwrap_or(0.0).abs())
             .expect("pose")
     };
     assert!(ft(45.0) > ft(at) + 5.0 && ft(-40.0) > ft(at) + 5.0);

@@ -114,7 +114,11 @@ fn mutated_model_files_never_panic_and_valid_ones_solve_finitely() {
                 for _ in 0..5 {
                     let pose = rng.pose(&m);
                     if let Ok(s) = Solution::solve(&m, pose, rng.loads()) {
-                        assert!(s.muscle_n.iter().chain(&s.contact_n).all(|v| v.is_finite()));
+                        assert!(s
+                            .muscle_n
+                            .iter()
+                            .chain(&s.ligament_n)
+                            .all(|v| v.is_finite()));
                         assert!(s.steps.iter().flatten().all(|r| r.reaction_n.is_finite()));
                         let j = serde_json::to_string(&neckload::core::report::to_json(&m, &s))
                             .expect("serialises");
@@ -170,7 +174,11 @@ fn random_and_absurd_inputs_never_panic() {
         };
         match Solution::solve(&m, pose, loads) {
             Ok(s) => {
-                assert!(s.muscle_n.iter().chain(&s.contact_n).all(|v| v.is_finite()));
+                assert!(s
+                    .muscle_n
+                    .iter()
+                    .chain(&s.ligament_n)
+                    .all(|v| v.is_finite()));
                 assert!(s.steps.iter().flatten().all(|r| r.reaction_n.is_finite()));
             }
             Err(e) => assert!(!e.to_string().is_empty()),

@@ -155,8 +155,11 @@ fn wrapped_variants_that_break_a_surface_check_are_counted_not_solved() {
     let model = draft.build().expect("model");
     let s = StudySetup::new(
         &draft,
-        PathMode::Wrapped,
-        Criterion::Paper,
+        neckload::core::SolveOptions {
+            paths: PathMode::Wrapped,
+            criterion: Criterion::Paper,
+            ..Default::default()
+        },
         Loads::default_for(&model),
         study_poses(),
     )

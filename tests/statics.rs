@@ -47,7 +47,7 @@ fn equilibrium_at_random_poses(m: &neckload::core::Model, min_solved: usize) {
                 m.muscles[i].name
             );
         }
-        assert!(s.contact_n.iter().all(|v| v.is_finite()));
+        assert!(s.ligament_n.iter().all(|v| v.is_finite()));
         if s.is_ok() {
             solved += 1;
         } else {
@@ -157,13 +157,13 @@ fn scaling_every_load_scales_every_force() {
         let scale = a
             .muscle_n
             .iter()
-            .chain(&a.contact_n)
+            .chain(&a.ligament_n)
             .fold(1.0f64, |x, v| x.max(v.abs()));
         for (x, y) in a
             .muscle_n
             .iter()
             .zip(&b.muscle_n)
-            .chain(a.contact_n.iter().zip(&b.contact_n))
+            .chain(a.ligament_n.iter().zip(&b.ligament_n))
         {
             assert!((x * k - y).abs() < 1e-9 * scale * k, "{x}·{k} ≠ {y}");
         }
@@ -329,7 +329,7 @@ fn a_helmet_forward_of_tc_raises_the_dorsal_muscle_forces() {
     // Contacts are chosen from the free-sign set.
     assert!(matches!(
         plain.steps[1].map(|s| s.chosen[0]),
-        Some(Unknown::Contact(0))
+        Some(Unknown::Ligament(0))
     ));
 }
 

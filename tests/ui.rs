@@ -146,7 +146,10 @@ fn the_paths_switch_re_solves_bars_and_picture_at_once() {
     h.run();
     h.run();
     let st = h.state();
-    assert_eq!(st.inputs.paths, neckload::core::wrap::PathMode::Paper);
+    assert_eq!(
+        st.inputs.options.paths,
+        neckload::core::wrap::PathMode::Paper
+    );
     assert!(st.solve_count > solves && st.renders() > renders);
     let s = st.solution.as_ref().expect("solved");
     assert!(s.paths.iter().all(|p| !p.is_wrapped()));

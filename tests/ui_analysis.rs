@@ -58,7 +58,7 @@ fn files_in(dir: &std::path::Path, ending: &str) -> Vec<std::path::PathBuf> {
 /// The plot panel as in the paper: straight lines, the paper's criterion.
 fn plots_harness() -> egui_kittest::Harness<'static, neckload::app::NeckloadApp> {
     let mut h = app_harness();
-    h.state_mut().inputs.paths = PathMode::Paper;
+    h.state_mut().inputs.options.paths = PathMode::Paper;
     h.state_mut().plots.open = true;
     h.run();
     h
@@ -199,7 +199,7 @@ fn a_second_criterion_is_overlaid_and_the_selector_re_solves() {
     assert!(o.sols.iter().all(|s| s.criterion == Criterion::MinStress2));
     h.snapshot_options("ui_plots_overlay", &snapshot_options());
     // The criterion selector in the load panel.
-    h.state_mut().inputs.criterion = Criterion::MinMaxActivation;
+    h.state_mut().inputs.options.criterion = Criterion::MinMaxActivation;
     h.run();
     h.run();
     let st = h.state();
@@ -294,7 +294,7 @@ fn segment_weights_show_their_difference() {
 #[test]
 fn the_sensitivity_window_draws_a_tornado_and_runs_random_samples_with_progress() {
     let mut h = app_harness();
-    h.state_mut().inputs.paths = PathMode::Paper;
+    h.state_mut().inputs.options.paths = PathMode::Paper;
     h.state_mut().study.open = true;
     h.run();
     assert!(h.query_by_label_contains("One at a time").is_some());
@@ -318,7 +318,7 @@ fn the_sensitivity_window_studies_the_papers_poses_as_the_command_line_does() {
     use neckload::core::model::ModelDraft;
     use neckload::core::sensitivity::{one_at_a_time, StudySetup};
     let mut h = app_harness();
-    h.state_mut().inputs.paths = PathMode::Paper;
+    h.state_mut().inputs.options.paths = PathMode::Paper;
     // The sliders' angles do not matter at the paper's poses.
     set_pose(&mut h, 20.0, -10.0, 30.0);
     h.state_mut().study.open = true;

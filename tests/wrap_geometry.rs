@@ -5,9 +5,7 @@ mod common;
 
 use glam::{DAffine3, DVec3};
 use neckload::core::wrap::shooting::{self, Geodesic, Placed};
-use neckload::core::wrap::{
-    clearance, cylinder, geodesic, path::cold_start, sphere, Contact, Shape,
-};
+use neckload::core::wrap::{clearance, cylinder, geodesic, path::cold_start, sphere, Arc, Shape};
 
 use common::Rng;
 
@@ -40,25 +38,25 @@ fn point(rng: &mut Rng, half: f64) -> DVec3 {
 
 /// The legs point along the path's directions where it meets and leaves the
 /// surface (the path is tangent and its direction continuous).
-fn assert_legs_aligned(p: DVec3, c: &Contact, q: DVec3) {
+fn assert_legs_aligned(p: DVec3, c: &Arc, q: DVec3) {
     let din = (c.start - p).normalize_or_zero();
     let dout = (q - c.end).normalize_or_zero();
     assert!((din - c.start_dir).length() < 1e-9, "{din} {}", c.start_dir);
     assert!((dout - c.end_dir).length() < 1e-9, "{dout} {}", c.end_dir);
 }
 
-fn length(p: DVec3, c: &Contact, q: DVec3) -> f64 {
+fn length(p: DVec3, c: &Arc, q: DVec3) -> f64 {
     (c.start - p).length() + c.length_mm + (q - c.end).length()
 }
 
-fn shoot(shape: Shape, p: DVec3, q: DVec3, start: Geodesic) -> Contact {
+fn shoot(shape: Shape, p: DVec3, q: DVec3, start: Geodesic) -> Arc {
     let chain = [placed(shape, DAffine3::IDENTITY)];
     let g = shooting::solve(&chain, p, q, &[start]).expect("converges");
-    g[0].contact(&shape)
+    g[0].arc(&shape)
 }
 
 /// A rough start: the closed form's contact moved and turned a little.
-fn rough(shape: &Shape, c: &Contact) -> Geodesic {
+fn rough(shape: &Shape, c: &Arc) -> Geodesic {
     let n = shape.normal(c.start);
     let moved = shape.project_along(c.start + n.cross(c.start_dir) * 0.3 + c.start_dir * 0.2, n);
     let n2 = shape.normal(moved);

@@ -56,8 +56,11 @@ fn the_model_has_every_kind_of_surface_and_they_are_used() {
     for k in ["sphere", "cylinder", "ellipsoid"] {
         assert!(kinds.contains(&k), "no {k} in {kinds:?}");
     }
-    assert_eq!(model().paths, PathMode::Paper);
-    assert_eq!(Model::builtin().expect("model").paths, PathMode::Wrapped);
+    assert_eq!(model().defaults.paths, PathMode::Paper);
+    assert_eq!(
+        Model::builtin().expect("model").defaults.paths,
+        PathMode::Wrapped
+    );
 }
 
 #[test]
@@ -84,12 +87,12 @@ fn no_path_enters_its_surfaces_anywhere_on_a_grid() {
             );
             worst = worst.min(c);
             let path = muscle_path(&m, &kin, mi, PathMode::Wrapped, &mut cache).expect("path");
-            for w in &path.contacts {
-                let zs = [w.contact.start.z, w.contact.end.z];
+            for w in &path.wraps {
+                let zs = [w.arc.start.z, w.arc.end.z];
                 axial[w.surface].0 = axial[w.surface].0.min(zs[0].min(zs[1]));
                 axial[w.surface].1 = axial[w.surface].1.max(zs[0].max(zs[1]));
                 wrapped_paths[w.surface] += 1;
-                edges += usize::from(w.contact.on_edge);
+                edges += usize::from(w.arc.on_edge);
             }
         }
     }
@@ -119,7 +122,7 @@ fn sweep_lengths(m: &Model, angle: Angle, base: Pose) -> (Vec<f64>, Vec<Vec<f64>
         let kin = Kinematics::new(m, pose).expect("in range");
         xs.push(deg);
         for mi in 0..m.muscles.len() {
-            let p = muscle_path(m, &kin, mi, m.paths, &mut cache).expect("path");
+            let p = muscle_path(m, &kin, mi, m.defaults.paths, &mut cache).expect("path");
             lens[mi].push(p.length_mm);
             wraps[mi].push(p.is_wrapped());
         }
@@ -147,7 +150,7 @@ fn lengths_and_moment_arms_have_no_jumps_along_every_sweep() {
                 .couplings
                 .iter()
                 .filter(|c| c.driver == angle)
-                .flat_map(|c| c.segments.iter().skip(1).map(|s| s.from))
+                .flat_map(|c| c.pieces.iter().skip(1).map(|s| s.from))
                 .collect();
             let near_kink = |x: f64| kinks.iter().any(|k| (x - k).abs() < 2.5 * SWEEP_STEP_DEG);
             for mi in 0..m.muscles.len() {
@@ -284,7 +287,7 @@ fn where_nothing_wraps_the_wrapped_model_gives_the_paper_result() {
         }
         let sp = Solution::solve(&p, pose, loads).expect("valid");
         assert_eq!(sw.muscle_n, sp.muscle_n);
-        assert_eq!(sw.contact_n, sp.contact_n);
+        assert_eq!(sw.ligament_n, sp.ligament_n);
         same += 1;
     }
     assert!(same > 100);
@@ -314,8 +317,8 @@ fn an_ellipsoid_with_equal_radii_wraps_like_the_sphere() {
             let a = muscle_path(&s, &ks, mi, PathMode::Wrapped, &mut PathCache::default())
                 .expect("sphere");
             let b = muscle_path(&e, &ke, mi, PathMode::Wrapped, &mut cache).expect("ellipsoid");
-            assert_eq!(a.contacts.len(), b.contacts.len(), "{name} at γ = {g}");
-            n += a.contacts.len();
+            assert_eq!(a.wraps.len(), b.wraps.len(), "{name} at γ = {g}");
+            n += a.wraps.len();
             for (x, y) in a.corners_mm.iter().zip(&b.corners_mm) {
                 worst = worst.max(x.distance(*y));
             }

@@ -36,7 +36,7 @@ impl Exports {
         #[cfg(target_arch = "wasm32")]
         {
             let _ = &self.dir;
-            crate::web::download(name, bytes, mime)?;
+            download(name, bytes, mime)?;
             Ok(format!("downloaded {name}"))
         }
     }
@@ -80,4 +80,30 @@ pub fn png_of_region(
         height: (y1 - y0) as u32,
         rgba,
     })
+}
+
+/// Offers `bytes` as a file download (the browser's way to save a file).
+#[cfg(target_arch = "wasm32")]
+fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), String> {
+    let err = |e: wasm_bindgen::JsValue| format!("{e:?}");
+    let doc = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let array = js_sys::Uint8Array::from(bytes);
+    let parts = js_sys::Array::of1(&array);
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts).map_err(err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
+    use wasm_bindgen::JsCast;
+    let a: web_sys::HtmlAnchorElement = doc
+        .create_element("a")
+        .map_err(err)?
+        .dyn_into()
+        .map_err(|_| "not an anchor")?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
 }

@@ -41,33 +41,62 @@ pub fn parse_hash(model: &Model, hash: &str) -> (HashState, Vec<String>) {
     let hash = hash.trim_start_matches('#');
     for part in hash.split('&').filter(|p| !p.is_empty()) {
         let (key, value) = part.split_once('=').unwrap_or((part, ""));
+        let read = match st.read_setting(key, value) {
+            Some(r) => r,
+            None => st.read_number(model, part),
+        };
+        if let Err(n) = read {
+            notices.push(n);
+        }
+    }
+    (st, notices)
+}
+
+impl HashState {
+    /// Reads one of the settings that are words or lists (criterion, lines
+    /// of action, switches, stress, the helmet's place); `None` if `key` is
+    /// none of them. The error is the notice for the user.
+    fn read_setting(&mut self, key: &str, value: &str) -> Option<Result<(), String>> {
+        const SETTINGS: [&str; 6] = [
+            "criterion",
+            "paths",
+            "plots",
+            "segments",
+            "stress",
+            "helmet_at",
+        ];
+        SETTINGS
+            .contains(&key)
+            .then(|| self.set_setting(key, value))
+    }
+
+    /// Sets one of the settings of [`HashState::read_setting`].
+    fn set_setting(&mut self, key: &str, value: &str) -> Result<(), String> {
+        let st = self;
         match key {
-            "criterion" => {
-                match Criterion::parse(value) {
-                    Some(c) => st.criterion = Some(c),
-                    None => notices.push(format!(
+            "criterion" => match Criterion::parse(value) {
+                Some(c) => st.criterion = Some(c),
+                None => {
+                    return Err(format!(
                         "ignored criterion={value} in the link: use one of {}",
                         Criterion::ALL.map(|c| c.name()).join(", ")
-                    )),
+                    ))
                 }
-                continue;
-            }
-            "paths" => {
-                match PathMode::parse(value) {
-                    Some(p) => st.paths = Some(p),
-                    None => notices.push(format!(
+            },
+            "paths" => match PathMode::parse(value) {
+                Some(p) => st.paths = Some(p),
+                None => {
+                    return Err(format!(
                         "ignored paths={value} in the link: use paper or wrapped"
-                    )),
+                    ))
                 }
-                continue;
-            }
+            },
             "plots" | "segments" => {
                 let on = match value {
                     "1" => true,
                     "0" => false,
                     _ => {
-                        notices.push(format!("ignored {key}={value} in the link: use 1 or 0"));
-                        continue;
+                        return Err(format!("ignored {key}={value} in the link: use 1 or 0"));
                     }
                 };
                 if key == "plots" {
@@ -75,17 +104,15 @@ pub fn parse_hash(model: &Model, hash: &str) -> (HashState, Vec<String>) {
                 } else {
                     st.segment_weights = Some(on);
                 }
-                continue;
             }
             "stress" => {
                 match Stress::ALL.into_iter().find(|s| value == fmt(s.n_per_cm2())) {
                     Some(s) => st.stress = Some(s),
-                    None => notices.push(format!(
+                    None => return Err(format!(
                         "ignored stress={value} in the link: give the maximum muscle stress in N/cm², one of {}",
                         Stress::ALL.map(|s| fmt(s.n_per_cm2())).join(", ")
                     )),
                 }
-                continue;
             }
             "helmet_at" => {
                 let xyz: Vec<f64> = value
@@ -97,25 +124,31 @@ pub fn parse_hash(model: &Model, hash: &str) -> (HashState, Vec<String>) {
                     Ok(c) if glam::DVec3::from_array(c).length() <= MAX_HELMET_OFFSET_MM => {
                         st.helmet_com_mm = Some(c);
                     }
-                    _ => notices.push(format!(
+                    _ => return Err(format!(
                         "ignored helmet_at={value} in the link: give the helmet's centre of mass as x,y,z in mm (head frame), within {MAX_HELMET_OFFSET_MM} mm of the origin"
                     )),
                 }
-                continue;
             }
             _ => {}
         }
+        Ok(())
+    }
+
+    /// Reads a number: an angle (within the model's range), an acceleration,
+    /// the head weight or the helmet mass. The error is the notice.
+    fn read_number(&mut self, model: &Model, part: &str) -> Result<(), String> {
+        let (key, value) = part.split_once('=').unwrap_or((part, ""));
+        let st = self;
         let num = value.trim().parse::<f64>().ok().filter(|v| v.is_finite());
         let Some(v) = num else {
-            notices.push(format!(
+            return Err(format!(
                 "ignored '{part}' in the link: '{value}' is not a number"
             ));
-            continue;
         };
         if let Some(a) = Angle::parse(key) {
             let r = model.range(a);
             if v < r.min_deg || v > r.max_deg {
-                notices.push(format!(
+                return Err(format!(
                     "ignored {key}={value} in the link: {} must be {}° … {}°",
                     a.symbol(),
                     r.min_deg,
@@ -126,7 +159,7 @@ pub fn parse_hash(model: &Model, hash: &str) -> (HashState, Vec<String>) {
             }
         } else if let Some(i) = G_KEYS.iter().position(|k| *k == key) {
             if v.abs() > crate::core::statics::MAX_ACCELERATION_G {
-                notices.push(format!("ignored {key}={value} in the link: at most ±20 G"));
+                return Err(format!("ignored {key}={value} in the link: at most ±20 G"));
             } else {
                 st.g[i] = Some(v);
             }
@@ -134,21 +167,21 @@ pub fn parse_hash(model: &Model, hash: &str) -> (HashState, Vec<String>) {
             if (0.0..=crate::core::statics::MAX_HEAD_WEIGHT_N).contains(&v) {
                 st.head_weight_n = Some(v);
             } else {
-                notices.push(format!("ignored head={value} in the link: 0 … 500 N"));
+                return Err(format!("ignored head={value} in the link: 0 … 500 N"));
             }
         } else if key == "helmet" {
             if (0.0..=crate::core::statics::MAX_HELMET_MASS_KG).contains(&v) {
                 st.helmet_mass_kg = Some(v);
             } else {
-                notices.push(format!("ignored helmet={value} in the link: 0 … 20 kg"));
+                return Err(format!("ignored helmet={value} in the link: 0 … 20 kg"));
             }
         } else {
-            notices.push(format!(
+            return Err(format!(
                 "ignored '{key}' in the link: not a neckload setting"
             ));
         }
+        Ok(())
     }
-    (st, notices)
 }
 
 fn fmt(v: f64) -> String {
@@ -194,14 +227,17 @@ pub fn to_hash(inputs: &Inputs, defaults: &Inputs, plots: bool) -> String {
             ));
         }
     }
-    if inputs.criterion != defaults.criterion {
-        s.push_str(&format!("&criterion={}", inputs.criterion.name()));
+    if inputs.options.criterion != defaults.options.criterion {
+        s.push_str(&format!("&criterion={}", inputs.options.criterion.name()));
     }
-    if inputs.paths != defaults.paths {
-        s.push_str(&format!("&paths={}", inputs.paths.name()));
+    if inputs.options.paths != defaults.options.paths {
+        s.push_str(&format!("&paths={}", inputs.options.paths.name()));
     }
-    if inputs.stress != defaults.stress {
-        s.push_str(&format!("&stress={}", fmt(inputs.stress.n_per_cm2())));
+    if inputs.options.stress != defaults.options.stress {
+        s.push_str(&format!(
+            "&stress={}",
+            fmt(inputs.options.stress.n_per_cm2())
+        ));
     }
     if inputs.segment_weights != defaults.segment_weights {
         s.push_str(&format!("&segments={}", u8::from(inputs.segment_weights)));
@@ -235,13 +271,13 @@ pub fn apply(st: &HashState, inputs: &mut Inputs, plots: &mut bool) {
         inputs.helmet_com_mm = c;
     }
     if let Some(c) = st.criterion {
-        inputs.criterion = c;
+        inputs.options.criterion = c;
     }
     if let Some(p) = st.paths {
-        inputs.paths = p;
+        inputs.options.paths = p;
     }
     if let Some(s) = st.stress {
-        inputs.stress = s;
+        inputs.options.stress = s;
     }
     if let Some(s) = st.segment_weights {
         inputs.segment_weights = s;
@@ -269,8 +305,8 @@ mod tests {
         i.g = [0.0, 0.0, 3.0];
         i.helmet_on = true;
         i.helmet_mass_kg = 1.5;
-        i.criterion = Criterion::MinStress2;
-        i.paths = PathMode::Paper;
+        i.options.criterion = Criterion::MinStress2;
+        i.options.paths = PathMode::Paper;
         let h = to_hash(&i, &defaults, true);
         assert_eq!(
             h,
@@ -285,7 +321,7 @@ mod tests {
             forward_mm: 60.0,
         }
         .apply(&m, &mut j);
-        j.stress = Stress::Specific002;
+        j.options.stress = Stress::Specific002;
         j.segment_weights = true;
         let hj = to_hash(&j, &defaults, false);
         let c = j.helmet_com_mm;

@@ -15,22 +15,7 @@ pub fn render_ui(
     width: u32,
     height: u32,
 ) -> Result<Image, String> {
-    let setup =
-        egui_wgpu::WgpuSetup::CreateNew(egui_wgpu::WgpuSetupCreateNew::without_display_handle());
-    let instance = pollster::block_on(setup.new_instance());
-    let config = egui_wgpu::WgpuConfiguration {
-        wgpu_setup: setup,
-        ..Default::default()
-    };
-    let rs = pollster::block_on(egui_wgpu::RenderState::create(
-        &config,
-        &instance,
-        None,
-        egui_wgpu::RendererOptions::PREDICTABLE,
-    ))
-    .map_err(|e| {
-        format!("no GPU adapter for the UI ({e}); on Debian install `mesa-vulkan-drivers`")
-    })?;
+    let rs = render_state()?;
     let ctx = egui::Context::default();
     let mut app = NeckloadApp::build(&ctx, Some(&rs), model);
     app.inputs = inputs;
@@ -39,14 +24,46 @@ pub fn render_ui(
     }
     let screen =
         egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(width as f32, height as f32));
+    let out = run_frames(&ctx, &rs, &mut app, screen)?;
+    paint(&ctx, &rs, out, width, height)
+}
+
+/// A headless wgpu device with egui's renderer (Mesa's software Vulkan on a
+/// machine without a GPU).
+fn render_state() -> Result<egui_wgpu::RenderState, String> {
+    let setup =
+        egui_wgpu::WgpuSetup::CreateNew(egui_wgpu::WgpuSetupCreateNew::without_display_handle());
+    let instance = pollster::block_on(setup.new_instance());
+    let config = egui_wgpu::WgpuConfiguration {
+        wgpu_setup: setup,
+        ..Default::default()
+    };
+    pollster::block_on(egui_wgpu::RenderState::create(
+        &config,
+        &instance,
+        None,
+        egui_wgpu::RendererOptions::PREDICTABLE,
+    ))
+    .map_err(|e| {
+        format!("no GPU adapter for the UI ({e}); on Debian install `mesa-vulkan-drivers`")
+    })
+}
+
+/// Runs the app's UI a few frames (egui lays out on the first and settles
+/// on the next), uploading textures; the last frame's output.
+fn run_frames(
+    ctx: &egui::Context,
+    rs: &egui_wgpu::RenderState,
+    app: &mut NeckloadApp,
+    screen: egui::Rect,
+) -> Result<egui::FullOutput, String> {
     let mut output = None;
-    // A few passes: egui lays out on the first and settles on the next.
     for _ in 0..4 {
         let input = egui::RawInput {
             screen_rect: Some(screen),
             ..Default::default()
         };
-        let mut out = ctx.run_ui(input, |ui| app.draw(ui, Some(&rs)));
+        let mut out = ctx.run_ui(input, |ui| app.draw(ui, Some(rs)));
         {
             let mut r = rs.renderer.write();
             for (id, deltas) in out.textures_delta.set.drain() {
@@ -60,7 +77,17 @@ pub fn render_ui(
         }
         output = Some(out);
     }
-    let out = output.ok_or("no frame")?;
+    output.ok_or_else(|| "no frame".to_string())
+}
+
+/// Paints egui's output into a texture and reads it back as RGBA.
+fn paint(
+    ctx: &egui::Context,
+    rs: &egui_wgpu::RenderState,
+    out: egui::FullOutput,
+    width: u32,
+    height: u32,
+) -> Result<Image, String> {
     let prims = ctx.tessellate(out.shapes, 1.0);
     let desc = egui_wgpu::ScreenDescriptor {
         size_in_pixels: [width, height],

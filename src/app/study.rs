@@ -142,8 +142,7 @@ impl StudyPanel {
         };
         StudySetup::new(
             draft,
-            inputs.paths,
-            inputs.criterion,
+            inputs.options,
             inputs.loads(),
             poses,
         )
@@ -240,48 +239,7 @@ impl StudyPanel {
         if self.oat.is_none() && self.error.is_none() {
             self.run_one_at_a_time(model, inputs);
         }
-        if let Some((at, setup, effects)) = &self.oat {
-            // At the paper's poses the sliders' angles do not matter.
-            let stale = match self.oat_poses {
-                StudyPoses::Current => at != inputs,
-                StudyPoses::Paper => {
-                    let mut a = *at;
-                    a.angles_deg = inputs.angles_deg;
-                    a != *inputs
-                }
-            };
-            if stale {
-                ui.label(
-                    RichText::new("the pose or loads changed since: press run to update")
-                        .small()
-                        .italics(),
-                );
-            }
-            if setup.poses.len() > 1 || !setup.skipped.is_empty() {
-                ui.horizontal_wrapped(|ui| {
-                    ui.label("pose");
-                    for (i, (name, _)) in setup.poses.iter().enumerate() {
-                        ui.selectable_value(&mut self.pose, i, name.as_str());
-                    }
-                    for name in &setup.skipped {
-                        ui.label(
-                            RichText::new(format!("{name}: no equilibrium"))
-                                .small()
-                                .italics(),
-                        );
-                    }
-                });
-            }
-            ui.horizontal(|ui| {
-                ui.label("result");
-                for (o, name) in setup.outputs.iter().enumerate() {
-                    ui.selectable_value(&mut self.output, o, name.as_str());
-                }
-            });
-            let o = self.output.min(setup.outputs.len().saturating_sub(1));
-            let pose = self.pose.min(setup.poses.len().saturating_sub(1));
-            tornado(ui, setup, effects, pose, o);
-        }
+        self.one_at_a_time_results(ui, inputs);
         ui.separator();
         ui.horizontal(|ui| {
             let l = ui.label(RichText::new("All at once, random within ±10 %").strong());
@@ -302,57 +260,109 @@ impl StudyPanel {
             }
         });
         if let Some(r) = &self.random {
-            let frac = r.samples.len() as f32 / r.total.max(1) as f32;
-            let text = match r.elapsed_s {
-                Some(t) => format!("{} samples in {t:.2} s", r.total),
-                None => format!("{} / {} samples", r.samples.len(), r.total),
-            };
-            ui.add(egui::ProgressBar::new(frac).text(text));
-            let (spreads, invalid) = r.spread();
-            let setup = &r.study.setup;
-            egui::Grid::new("spread").striped(true).show(ui, |ui| {
-                let several = setup.poses.len() > 1;
-                if several {
-                    ui.label(RichText::new("pose").small().strong());
-                }
-                for h in [
-                    "result",
-                    "base",
-                    "5 % … 95 %",
-                    "min … max",
-                    "95 % within",
-                    "largest",
-                ] {
-                    ui.label(RichText::new(h).small().strong());
-                }
-                ui.end_row();
-                for s in &spreads {
-                    if several {
-                        ui.label(setup.poses[s.pose].0.as_str());
-                    }
-                    ui.label(setup.outputs[s.output].as_str());
-                    ui.label(format!("{:.1} N", s.base));
-                    ui.label(format!("{:.1} … {:.1} N", s.p5, s.p95));
-                    ui.label(format!("{:.1} … {:.1} N", s.min, s.max));
-                    ui.label(format!("±{:.1} %", 100.0 * s.p95_dev));
-                    ui.label(format!("{:.1} %", 100.0 * s.max_dev));
-                    ui.end_row();
-                }
-            });
-            let unsolved = r
-                .samples
-                .iter()
-                .filter(|s| !s.invalid_model && s.outputs.iter().any(|v| v.is_none()))
-                .count();
-            ui.label(
-                RichText::new(format!(
-                    "{unsolved} samples without an equilibrium{}, {invalid} with an invalid model (a point inside a wrap surface). The paper: all parameters together moved FR by up to 60 %.",
-                    if setup.poses.len() > 1 { " at some pose" } else { "" }
-                ))
-                .small(),
-            );
+            random_results(ui, r);
         }
     }
+
+    /// The one-at-a-time study's choices (pose, result) and its tornado.
+    fn one_at_a_time_results(&mut self, ui: &mut egui::Ui, inputs: &Inputs) {
+        let Some((at, setup, effects)) = &self.oat else {
+            return;
+        };
+        // At the paper's poses the sliders' angles do not matter.
+        let stale = match self.oat_poses {
+            StudyPoses::Current => at != inputs,
+            StudyPoses::Paper => {
+                let mut a = *at;
+                a.angles_deg = inputs.angles_deg;
+                a != *inputs
+            }
+        };
+        if stale {
+            ui.label(
+                RichText::new("the pose or loads changed since: press run to update")
+                    .small()
+                    .italics(),
+            );
+        }
+        if setup.poses.len() > 1 || !setup.skipped.is_empty() {
+            ui.horizontal_wrapped(|ui| {
+                ui.label("pose");
+                for (i, (name, _)) in setup.poses.iter().enumerate() {
+                    ui.selectable_value(&mut self.pose, i, name.as_str());
+                }
+                for name in &setup.skipped {
+                    ui.label(
+                        RichText::new(format!("{name}: no equilibrium"))
+                            .small()
+                            .italics(),
+                    );
+                }
+            });
+        }
+        ui.horizontal(|ui| {
+            ui.label("result");
+            for (o, name) in setup.outputs.iter().enumerate() {
+                ui.selectable_value(&mut self.output, o, name.as_str());
+            }
+        });
+        let o = self.output.min(setup.outputs.len().saturating_sub(1));
+        let pose = self.pose.min(setup.poses.len().saturating_sub(1));
+        tornado(ui, setup, effects, pose, o);
+    }
+}
+
+/// The random study's progress and the spread of each result.
+fn random_results(ui: &mut egui::Ui, r: &RandomRun) {
+    let frac = r.samples.len() as f32 / r.total.max(1) as f32;
+    let text = match r.elapsed_s {
+        Some(t) => format!("{} samples in {t:.2} s", r.total),
+        None => format!("{} / {} samples", r.samples.len(), r.total),
+    };
+    ui.add(egui::ProgressBar::new(frac).text(text));
+    let (spreads, invalid) = r.spread();
+    let setup = &r.study.setup;
+    egui::Grid::new("spread").striped(true).show(ui, |ui| {
+        let several = setup.poses.len() > 1;
+        if several {
+            ui.label(RichText::new("pose").small().strong());
+        }
+        for h in [
+            "result",
+            "base",
+            "5 % … 95 %",
+            "min … max",
+            "95 % within",
+            "largest",
+        ] {
+            ui.label(RichText::new(h).small().strong());
+        }
+        ui.end_row();
+        for s in &spreads {
+            if several {
+                ui.label(setup.poses[s.pose].0.as_str());
+            }
+            ui.label(setup.outputs[s.output].as_str());
+            ui.label(format!("{:.1} N", s.base));
+            ui.label(format!("{:.1} … {:.1} N", s.p5, s.p95));
+            ui.label(format!("{:.1} … {:.1} N", s.min, s.max));
+            ui.label(format!("±{:.1} %", 100.0 * s.p95_dev));
+            ui.label(format!("{:.1} %", 100.0 * s.max_dev));
+            ui.end_row();
+        }
+    });
+    let unsolved = r
+        .samples
+        .iter()
+        .filter(|s| !s.invalid_model && s.outputs.iter().any(|v| v.is_none()))
+        .count();
+    ui.label(
+        RichText::new(format!(
+            "{unsolved} samples without an equilibrium{}, {invalid} with an invalid model (a point inside a wrap surface). The paper: all parameters together moved FR by up to 60 %.",
+            if setup.poses.len() > 1 { " at some pose" } else { "" }
+        ))
+        .small(),
+    );
 }
 
 /// Horizontal bars, largest effect on top: the change at −10 % (blue) and
@@ -392,25 +402,14 @@ fn tornado(ui: &mut egui::Ui, setup: &StudySetup, effects: &[Effect], pose: usiz
             (e.low[o], Color32::from_rgb(90, 150, 255)),
             (e.high[o], Color32::from_rgb(255, 160, 60)),
         ] {
-            match c.relative() {
-                Some(v) => {
-                    let x = mid + px(v);
-                    let bar = egui::Rect::from_x_y_ranges(
-                        mid.min(x)..=mid.max(x),
-                        rect.top() + 3.0..=rect.bottom() - 3.0,
-                    );
-                    p.rect_filled(bar, 1.0, color);
-                }
-                None => {
-                    p.text(
-                        egui::pos2(mid, rect.center().y),
-                        egui::Align2::CENTER_CENTER,
-                        "×",
-                        egui::FontId::proportional(11.0),
-                        color,
-                    );
-                }
-            }
+            tornado_bar(
+                p,
+                rect,
+                mid,
+                px(c.relative().unwrap_or(0.0)),
+                c.relative().is_some(),
+                color,
+            );
         }
         for s in [-1.0, 1.0] {
             let x = mid + px(s * CRITICAL);
@@ -438,5 +437,33 @@ fn tornado(ui: &mut egui::Ui, setup: &StudySetup, effects: &[Effect], pose: usiz
             e.low[o].text(),
             e.high[o].text()
         ));
+    }
+}
+
+/// One half-bar of the tornado from `mid` by `dx` pixels, or a cross where
+/// the variant has no result (`has_value` false).
+fn tornado_bar(
+    p: &egui::Painter,
+    rect: egui::Rect,
+    mid: f32,
+    dx: f32,
+    has_value: bool,
+    color: Color32,
+) {
+    if has_value {
+        let x = mid + dx;
+        let bar = egui::Rect::from_x_y_ranges(
+            mid.min(x)..=mid.max(x),
+            rect.top() + 3.0..=rect.bottom() - 3.0,
+        );
+        p.rect_filled(bar, 1.0, color);
+    } else {
+        p.text(
+            egui::pos2(mid, rect.center().y),
+            egui::Align2::CENTER_CENTER,
+            "×",
+            egui::FontId::proportional(11.0),
+            color,
+        );
     }
 }

@@ -97,40 +97,8 @@ impl View3d {
     ) -> Option<Pick> {
         let size = ui.available_size().max(Vec2::splat(16.0));
         let (rect, resp) = ui.allocate_exact_size(size, Sense::click_and_drag());
-        // Interaction.
-        let h = rect.height();
-        if resp.dragged_by(egui::PointerButton::Primary) && !ui.input(|i| i.modifiers.shift) {
-            let d = resp.drag_delta();
-            camera.orbit(glam::Vec2::new(d.x, d.y), h);
-        } else if resp.dragged_by(egui::PointerButton::Secondary)
-            || resp.dragged_by(egui::PointerButton::Middle)
-            || (resp.dragged() && ui.input(|i| i.modifiers.shift))
-        {
-            let d = resp.drag_delta();
-            camera.pan(glam::Vec2::new(d.x, d.y), h);
-        }
-        if resp.hovered() {
-            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-            if scroll != 0.0 {
-                camera.zoom((scroll * 0.0025).exp());
-            }
-            if zoom != 1.0 {
-                camera.zoom(zoom);
-            }
-        }
-        if resp.double_clicked() {
-            *camera = Camera::preset(crate::scene::View::Oblique);
-        }
-        // Hover picking against the scene last drawn.
-        let aspect = rect.width() / rect.height().max(1.0);
-        let hover = resp.hover_pos().and_then(|p| {
-            let ndc = glam::Vec2::new(
-                (p.x - rect.left()) / rect.width() * 2.0 - 1.0,
-                1.0 - (p.y - rect.top()) / rect.height() * 2.0,
-            );
-            let (o, d) = camera.ray(ndc, aspect);
-            self.picker.pick(&self.scene, o, d).map(|(p, _)| p)
-        });
+        orbit_pan_zoom(ui, &resp, rect, camera);
+        let hover = self.pick(&resp, rect, camera);
         if hover != self.hover {
             self.hover = hover;
             self.dirty = true;
@@ -159,50 +127,11 @@ impl View3d {
             (rect.height() * ppp).round().max(1.0) as u32,
         ];
         let (Some(rs), Some(renderer), Some(sol)) = (rs, self.renderer.as_mut(), sol) else {
-            ui.painter()
-                .rect_filled(rect, 0.0, egui::Color32::from_gray(20));
-            let text = if sol.is_none() {
-                "no solution to show"
-            } else {
-                "3D view unavailable: no GPU renderer (the forces panel still works)"
-            };
-            ui.painter().text(
-                rect.center(),
-                egui::Align2::CENTER_CENTER,
-                text,
-                egui::FontId::proportional(16.0),
-                egui::Color32::LIGHT_GRAY,
-            );
+            placeholder(ui, rect, sol.is_none());
             self.dirty = false;
             return hover;
         };
-        // (Re)create the target texture for the size.
-        if self.target.as_ref().map(|t| t.size) != Some(px) {
-            let texture = offscreen::target_texture(&rs.device, px[0], px[1]);
-            let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-            let mut egui_renderer = rs.renderer.write();
-            let id = match &self.target {
-                Some(t) => {
-                    egui_renderer.update_egui_texture_from_wgpu_texture(
-                        &rs.device,
-                        &view,
-                        wgpu::FilterMode::Linear,
-                        t.id,
-                    );
-                    t.id
-                }
-                None => egui_renderer.register_native_texture(
-                    &rs.device,
-                    &view,
-                    wgpu::FilterMode::Linear,
-                ),
-            };
-            self.target = Some(Target {
-                texture,
-                view,
-                id,
-                size: px,
-            });
+        if ensure_target(&mut self.target, rs, px) {
             self.dirty = true;
         }
         let Some(target) = &self.target else {
@@ -228,6 +157,19 @@ impl View3d {
         );
         self.screenshot(ui.ctx(), rs, sol);
         hover
+    }
+
+    /// What the mouse is over, picked against the scene last drawn.
+    fn pick(&self, resp: &egui::Response, rect: egui::Rect, camera: &Camera) -> Option<Pick> {
+        let aspect = rect.width() / rect.height().max(1.0);
+        resp.hover_pos().and_then(|p| {
+            let ndc = glam::Vec2::new(
+                (p.x - rect.left()) / rect.width() * 2.0 - 1.0,
+                1.0 - (p.y - rect.top()) / rect.height() * 2.0,
+            );
+            let (o, d) = camera.ray(ndc, aspect);
+            self.picker.pick(&self.scene, o, d).map(|(p, _)| p)
+        })
     }
 
     /// Starts a screenshot when asked, and finishes it once the copy is mapped.
@@ -275,6 +217,82 @@ impl View3d {
                 self.pending = None;
             }
         }
+    }
+}
+
+/// (Re)creates the target texture when the view's size in pixels changed;
+/// true if it did.
+fn ensure_target(target: &mut Option<Target>, rs: &egui_wgpu::RenderState, px: [u32; 2]) -> bool {
+    if target.as_ref().map(|t| t.size) == Some(px) {
+        return false;
+    }
+    let texture = offscreen::target_texture(&rs.device, px[0], px[1]);
+    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+    let mut egui_renderer = rs.renderer.write();
+    let id = match &*target {
+        Some(t) => {
+            egui_renderer.update_egui_texture_from_wgpu_texture(
+                &rs.device,
+                &view,
+                wgpu::FilterMode::Linear,
+                t.id,
+            );
+            t.id
+        }
+        None => egui_renderer.register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear),
+    };
+    *target = Some(Target {
+        texture,
+        view,
+        id,
+        size: px,
+    });
+    true
+}
+
+/// What the 3D view shows without a solution or a GPU renderer.
+fn placeholder(ui: &egui::Ui, rect: egui::Rect, no_solution: bool) {
+    ui.painter()
+        .rect_filled(rect, 0.0, egui::Color32::from_gray(20));
+    let text = if no_solution {
+        "no solution to show"
+    } else {
+        "3D view unavailable: no GPU renderer (the forces panel still works)"
+    };
+    ui.painter().text(
+        rect.center(),
+        egui::Align2::CENTER_CENTER,
+        text,
+        egui::FontId::proportional(16.0),
+        egui::Color32::LIGHT_GRAY,
+    );
+}
+
+/// Drag to orbit, right-drag or Shift-drag to pan, scroll or pinch to
+/// zoom, double-click to reset the camera.
+fn orbit_pan_zoom(ui: &egui::Ui, resp: &egui::Response, rect: egui::Rect, camera: &mut Camera) {
+    let h = rect.height();
+    if resp.dragged_by(egui::PointerButton::Primary) && !ui.input(|i| i.modifiers.shift) {
+        let d = resp.drag_delta();
+        camera.orbit(glam::Vec2::new(d.x, d.y), h);
+    } else if resp.dragged_by(egui::PointerButton::Secondary)
+        || resp.dragged_by(egui::PointerButton::Middle)
+        || (resp.dragged() && ui.input(|i| i.modifiers.shift))
+    {
+        let d = resp.drag_delta();
+        camera.pan(glam::Vec2::new(d.x, d.y), h);
+    }
+    if resp.hovered() {
+        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        if scroll != 0.0 {
+            camera.zoom((scroll * 0.0025).exp());
+        }
+        if zoom != 1.0 {
+            camera.zoom(zoom);
+        }
+    }
+    if resp.double_clicked() {
+        *camera = Camera::preset(crate::scene::View::Oblique);
     }
 }
 

@@ -16,57 +16,12 @@
 
 use glam::DVec3;
 
-use super::kinematics::{Kinematics, Pose};
+use super::kinematics::Pose;
 use super::model::Model;
+pub use super::muscle::{active_force_length, THELEN_SHAPE};
+pub use super::options::Stress;
 use super::statics::Solution;
-use super::wrap::path::{muscle_path, PathCache};
-
-/// Thelen's Gaussian shape factor γ (002 §3.2, after Gordon et al.).
-pub const THELEN_SHAPE: f64 = 0.45;
-
-/// The maximum stress of muscle.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Stress {
-    /// 0.5 MPa (003 Table B2, the value of its model).
-    #[default]
-    Table003,
-    /// Specific tension 46 N/cm² (002 §4.2).
-    Specific002,
-}
-
-impl Stress {
-    pub const ALL: [Stress; 2] = [Stress::Table003, Stress::Specific002];
-
-    /// N per cm² of cross-section.
-    pub fn n_per_cm2(self) -> f64 {
-        match self {
-            // 0.5 MPa = 0.5 N/mm² = 50 N/cm².
-            Stress::Table003 => 50.0,
-            Stress::Specific002 => 46.0,
-        }
-    }
-
-    /// A short name for a button.
-    pub fn short_label(self) -> &'static str {
-        match self {
-            Stress::Table003 => "0.5 MPa",
-            Stress::Specific002 => "46 N/cm²",
-        }
-    }
-
-    pub fn label(self) -> &'static str {
-        match self {
-            Stress::Table003 => "0.5 MPa (003 Table B2)",
-            Stress::Specific002 => "46 N/cm² (002 §4.2)",
-        }
-    }
-}
-
-/// Thelen's active force–length factor (002 eq. 3.1) at normalised length
-/// `l_norm` (1 at the optimal length): 1 there, falling off on both sides.
-pub fn active_force_length(l_norm: f64) -> f64 {
-    (-(l_norm - 1.0).powi(2) / THELEN_SHAPE).exp()
-}
+pub use super::wrap::path::neutral_lengths_mm;
 
 /// One muscle's capacity in one pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -90,20 +45,6 @@ impl MuscleCapacity {
             f64::INFINITY
         }
     }
-}
-
-/// Each muscle's path length in the neutral pose (its optimal length here),
-/// with the model's paths.
-pub fn neutral_lengths_mm(model: &Model) -> Vec<f64> {
-    let Ok(kin) = Kinematics::new(model, Pose::NEUTRAL) else {
-        return vec![0.0; model.muscles.len()];
-    };
-    let mut cache = PathCache::default();
-    (0..model.muscles.len())
-        .map(|mi| {
-            muscle_path(model, &kin, mi, model.paths, &mut cache).map_or(0.0, |p| p.length_mm)
-        })
-        .collect()
 }
 
 /// Every muscle's capacity in the solution's pose; `None` for a muscle

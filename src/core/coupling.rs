@@ -1,11 +1,10 @@
 //! Coupling laws (§2.1.1–2.1.4): each joint coordinate as a piecewise-linear
 //! function of one head angle, read from the model file.
 
-use super::error::Angle;
-use super::model::AngleRange;
+use super::ids::{Angle, AngleRange};
 
-/// How far a breakpoint may be from the next segment's start, and how far
-/// two segments' values may differ there (the laws are continuous).
+/// How far a breakpoint may be from the next piece's start, and how far
+/// two pieces' values may differ there (the laws are continuous).
 const CONTINUITY_TOL: f64 = 1e-9;
 
 /// The largest joint angle a coupling may reach, degrees.
@@ -32,7 +31,7 @@ impl CouplingUnit {
 
 /// One linear piece: `value + slope · (x − at)` for `from ≤ x ≤ to`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Segment {
+pub struct Piece {
     pub from: f64,
     pub to: f64,
     pub at: f64,
@@ -40,7 +39,7 @@ pub struct Segment {
     pub slope: f64,
 }
 
-impl Segment {
+impl Piece {
     fn eval(&self, x: f64) -> f64 {
         self.value + self.slope * (x - self.at)
     }
@@ -55,8 +54,8 @@ pub struct Coupling {
     /// The head angle it follows.
     pub driver: Angle,
     pub unit: CouplingUnit,
-    /// Contiguous, increasing segments.
-    pub segments: Vec<Segment>,
+    /// Contiguous, increasing pieces (`segments` in the model file).
+    pub pieces: Vec<Piece>,
     pub source: String,
 }
 
@@ -66,10 +65,10 @@ impl Coupling {
     /// Returns: the index of the segment at fault (if one is) and a message
     /// saying what is wrong.
     pub fn check(&self, range: AngleRange) -> Result<(), (Option<usize>, String)> {
-        let (Some(first), Some(last)) = (self.segments.first(), self.segments.last()) else {
+        let (Some(first), Some(last)) = (self.pieces.first(), self.pieces.last()) else {
             return Err((None, "has no segments".into()));
         };
-        for (i, w) in self.segments.windows(2).enumerate() {
+        for (i, w) in self.pieces.windows(2).enumerate() {
             if (w[0].to - w[1].from).abs() > CONTINUITY_TOL {
                 return Err((
                     Some(i + 1),
@@ -97,7 +96,7 @@ impl Coupling {
             CouplingUnit::Degrees => MAX_ABS_DEG,
             CouplingUnit::Millimetres => MAX_ABS_MM,
         };
-        for (i, s) in self.segments.iter().enumerate() {
+        for (i, s) in self.pieces.iter().enumerate() {
             for v in [s.eval(s.from), s.eval(s.to)] {
                 if !v.is_finite() || v.abs() > limit {
                     return Err((
@@ -137,8 +136,8 @@ impl Coupling {
     /// table are clamped to its ends (the pose is range-checked before, so
     /// this only absorbs rounding at the range ends).
     pub fn eval(&self, x_deg: f64) -> f64 {
-        let n = self.segments.len();
-        for (i, s) in self.segments.iter().enumerate() {
+        let n = self.pieces.len();
+        for (i, s) in self.pieces.iter().enumerate() {
             if x_deg <= s.to || i + 1 == n {
                 return s.eval(x_deg.clamp(s.from, s.to));
             }
@@ -149,10 +148,10 @@ impl Coupling {
     /// The derivative d(value)/d(driver) at `x_deg` (right-hand at a
     /// breakpoint).
     pub fn slope(&self, x_deg: f64) -> f64 {
-        self.segments
+        self.pieces
             .iter()
             .find(|s| x_deg < s.to)
-            .or(self.segments.last())
+            .or(self.pieces.last())
             .map(|s| s.slope)
             .unwrap_or(0.0)
     }
@@ -168,22 +167,22 @@ mod tests {
             label: String::new(),
             driver: Angle::Beta,
             unit: CouplingUnit::Degrees,
-            segments: vec![
-                Segment {
+            pieces: vec![
+                Piece {
                     from: -89.0,
                     to: 0.0,
                     at: 0.0,
                     value: 0.0,
                     slope: 13.0 / 89.0,
                 },
-                Segment {
+                Piece {
                     from: 0.0,
                     to: 8.0,
                     at: 0.0,
                     value: 0.0,
                     slope: 1.0,
                 },
-                Segment {
+                Piece {
                     from: 8.0,
                     to: 45.0,
                     at: 8.0,
@@ -213,13 +212,13 @@ mod tests {
         };
         assert!(lambda().check(r).is_ok());
         let mut c = lambda();
-        c.segments[2].from = 9.0;
+        c.pieces[2].from = 9.0;
         assert!(c.check(r).expect_err("rejected").1.contains("contiguous"));
         let mut c = lambda();
-        c.segments[2].value = 9.0;
+        c.pieces[2].value = 9.0;
         assert!(c.check(r).expect_err("rejected").1.contains("jumps"));
         let mut c = lambda();
-        c.segments[2].to = 40.0;
+        c.pieces[2].to = 40.0;
         assert!(c.check(r).expect_err("rejected").1.contains("covers"));
     }
 }

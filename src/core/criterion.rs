@@ -20,21 +20,8 @@
 
 use glam::{DMat3, DVec3};
 
+pub use super::options::Criterion;
 use super::qp::{self, Qp, QpError};
-
-/// The criterion that shares a body's load among its unknowns.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum Criterion {
-    /// Every 3-subset, tension only, smallest joint reaction (§2.2).
-    #[default]
-    Paper,
-    /// Smallest joint reaction over all non-negative muscle combinations.
-    MinJointForce,
-    /// Smallest sum of squared muscle stresses.
-    MinStress2,
-    /// Smallest largest activation (force over capacity).
-    MinMaxActivation,
-}
 
 /// Relative ridge added to every criterion's quadratic term: picks one
 /// optimum where the criterion has many, and moves the criterion's value by
@@ -48,59 +35,6 @@ const POLISH_REG: f64 = 1e-12;
 /// The moment balance a solution must meet: residual ≤ this × the sum of
 /// the moments' sizes (about 1e-9 N·mm on a 45 N head), else it is refused.
 const BALANCE_REL: f64 = 1e-12;
-
-impl Criterion {
-    pub const ALL: [Criterion; 4] = [
-        Criterion::Paper,
-        Criterion::MinJointForce,
-        Criterion::MinStress2,
-        Criterion::MinMaxActivation,
-    ];
-
-    /// The name on the command line and in the JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            Criterion::Paper => "paper",
-            Criterion::MinJointForce => "min-joint-force",
-            Criterion::MinStress2 => "min-stress2",
-            Criterion::MinMaxActivation => "min-max-activation",
-        }
-    }
-
-    /// The name as shown to a reader.
-    pub fn label(self) -> &'static str {
-        match self {
-            Criterion::Paper => "paper (§2.2)",
-            Criterion::MinJointForce => "min joint force",
-            Criterion::MinStress2 => "min Σ stress²",
-            Criterion::MinMaxActivation => "min max activation",
-        }
-    }
-
-    /// One sentence on what it does.
-    pub fn description(self) -> &'static str {
-        match self {
-            Criterion::Paper => "the paper's rule (§2.2): every subset of three unknowns, muscles only pull, smallest joint reaction",
-            Criterion::MinJointForce => "smallest joint reaction over all combinations of all muscles that only pull",
-            Criterion::MinStress2 => "smallest sum of squared muscle stresses (force / cross-section), as OpenSim's static optimisation",
-            Criterion::MinMaxActivation => "smallest largest activation (force / capacity), as AnyBody's min/max",
-        }
-    }
-
-    /// Parses [`Criterion::name`] (also `min-stress²`).
-    pub fn parse(s: &str) -> Option<Criterion> {
-        let s = s.trim();
-        Criterion::ALL
-            .into_iter()
-            .find(|c| c.name() == s)
-            .or((s == "min-stress²").then_some(Criterion::MinStress2))
-    }
-
-    /// Whether the criterion needs every muscle's cross-section.
-    pub fn needs_pcsa(self) -> bool {
-        matches!(self, Criterion::MinStress2 | Criterion::MinMaxActivation)
-    }
-}
 
 /// One unknown of a step, at unit magnitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -150,8 +84,8 @@ impl StepProblem {
             _ => 0,
         };
         let nv = n + extra;
-        let mut h = vec![0.0; nv * nv];
-        let mut c = vec![0.0; nv];
+        let h = vec![0.0; nv * nv];
+        let c = vec![0.0; nv];
         let m_rows = 3 + if extra > 0 { muscles.len() } else { 0 };
         let mut a = vec![0.0; m_rows * nv];
         let mut b = vec![0.0; m_rows];
@@ -166,64 +100,73 @@ impl StepProblem {
         for (r, v) in self.known_moment_nmm.to_array().into_iter().enumerate() {
             b[r] = -v / k;
         }
-        let ridge = 2.0 * RIDGE;
-        match self.criterion {
-            Criterion::Paper | Criterion::MinJointForce => {
-                // |f̂ + D x|² + ridge |x|², f̂ = known force / scale.
-                let f = self.known_force_n / self.scale_n;
-                for i in 0..n {
-                    for j in 0..n {
-                        h[i * nv + j] = 2.0 * self.unknowns[i].force.dot(self.unknowns[j].force);
-                    }
-                    h[i * nv + i] += ridge;
-                    c[i] = 2.0 * self.unknowns[i].force.dot(f);
-                }
-            }
-            Criterion::MinStress2 => {
-                // Σ (x A_ref / A)², A_ref the largest cross-section.
-                let a_ref = self.muscles().fold(0.0f64, |s, (_, u)| s.max(u.size));
-                for (j, u) in self.unknowns.iter().enumerate() {
-                    let w = if u.muscle {
-                        (a_ref / u.size).powi(2)
-                    } else {
-                        0.0
-                    };
-                    h[j * nv + j] = 2.0 * w + ridge;
-                }
-            }
-            Criterion::MinMaxActivation => {
-                // t + ridge/2 (Σ ã² + contacts² + t² + slack²), with
-                // ã = x C_ref / C and ã + slack − t = 0, slack ≥ 0, t ≥ 0.
-                let c_ref = self.muscles().fold(0.0f64, |s, (_, u)| s.max(u.size));
-                let t = n;
-                c[t] = 1.0;
-                bounded[t] = true;
-                h[t * nv + t] = ridge;
-                for (row, &j) in muscles.iter().enumerate() {
-                    let kj = c_ref / self.unknowns[j].size;
-                    let s = n + 1 + row;
-                    bounded[s] = true;
-                    h[j * nv + j] = ridge * kj * kj;
-                    h[s * nv + s] = ridge;
-                    let r = 3 + row;
-                    a[r * nv + j] = kj;
-                    a[r * nv + s] = 1.0;
-                    a[r * nv + t] = -1.0;
-                }
-                for (j, u) in self.unknowns.iter().enumerate() {
-                    if !u.muscle {
-                        h[j * nv + j] = ridge;
-                    }
-                }
-            }
-        }
-        Qp {
+        let mut qp = Qp {
             n: nv,
             h,
             c,
             a,
             b,
             bounded,
+        };
+        match self.criterion {
+            Criterion::Paper | Criterion::MinJointForce => self.joint_force_objective(&mut qp),
+            Criterion::MinStress2 => self.stress2_objective(&mut qp),
+            Criterion::MinMaxActivation => self.min_max_objective(&mut qp, &muscles),
+        }
+        qp
+    }
+
+    /// |f̂ + D x|² + ridge |x|², f̂ = known force / scale.
+    fn joint_force_objective(&self, qp: &mut Qp) {
+        let (n, nv, ridge) = (self.n(), qp.n, 2.0 * RIDGE);
+        let f = self.known_force_n / self.scale_n;
+        for i in 0..n {
+            for j in 0..n {
+                qp.h[i * nv + j] = 2.0 * self.unknowns[i].force.dot(self.unknowns[j].force);
+            }
+            qp.h[i * nv + i] += ridge;
+            qp.c[i] = 2.0 * self.unknowns[i].force.dot(f);
+        }
+    }
+
+    /// Σ (x A_ref / A)², A_ref the largest cross-section (plus the ridge).
+    fn stress2_objective(&self, qp: &mut Qp) {
+        let (nv, ridge) = (qp.n, 2.0 * RIDGE);
+        let a_ref = self.muscles().fold(0.0f64, |s, (_, u)| s.max(u.size));
+        for (j, u) in self.unknowns.iter().enumerate() {
+            let w = if u.muscle {
+                (a_ref / u.size).powi(2)
+            } else {
+                0.0
+            };
+            qp.h[j * nv + j] = 2.0 * w + ridge;
+        }
+    }
+
+    /// t + ridge/2 (Σ ã² + contacts² + t² + slack²), with ã = x C_ref / C
+    /// and ã + slack − t = 0, slack ≥ 0, t ≥ 0.
+    fn min_max_objective(&self, qp: &mut Qp, muscles: &[usize]) {
+        let (n, nv, ridge) = (self.n(), qp.n, 2.0 * RIDGE);
+        let c_ref = self.muscles().fold(0.0f64, |s, (_, u)| s.max(u.size));
+        let t = n;
+        qp.c[t] = 1.0;
+        qp.bounded[t] = true;
+        qp.h[t * nv + t] = ridge;
+        for (row, &j) in muscles.iter().enumerate() {
+            let kj = c_ref / self.unknowns[j].size;
+            let s = n + 1 + row;
+            qp.bounded[s] = true;
+            qp.h[j * nv + j] = ridge * kj * kj;
+            qp.h[s * nv + s] = ridge;
+            let r = 3 + row;
+            qp.a[r * nv + j] = kj;
+            qp.a[r * nv + s] = 1.0;
+            qp.a[r * nv + t] = -1.0;
+        }
+        for (j, u) in self.unknowns.iter().enumerate() {
+            if !u.muscle {
+                qp.h[j * nv + j] = ridge;
+            }
         }
     }
 

@@ -3,6 +3,9 @@
 
 use std::fmt;
 
+use super::ids::Angle;
+use super::wrap::geometry::WrapError;
+
 /// A model file that cannot be used: a TOML syntax error, a missing field,
 /// an unknown name or an inconsistent definition.
 ///
@@ -55,55 +58,6 @@ pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
-/// One of the three head angles.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Angle {
-    /// β, flexion (+, face down) and extension (−) in the sagittal plane.
-    Beta,
-    /// α, lateral flexion, + to the left.
-    Alpha,
-    /// γ, axial rotation, + to the left.
-    Gamma,
-}
-
-impl Angle {
-    /// All three, in the order β, α, γ.
-    pub const ALL: [Angle; 3] = [Angle::Beta, Angle::Alpha, Angle::Gamma];
-
-    /// The name used in the model file and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Angle::Beta => "beta",
-            Angle::Alpha => "alpha",
-            Angle::Gamma => "gamma",
-        }
-    }
-
-    /// The Greek letter.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            Angle::Beta => "β",
-            Angle::Alpha => "α",
-            Angle::Gamma => "γ",
-        }
-    }
-
-    /// Index into `[β, α, γ]`.
-    pub fn index(self) -> usize {
-        match self {
-            Angle::Beta => 0,
-            Angle::Alpha => 1,
-            Angle::Gamma => 2,
-        }
-    }
-
-    /// Parses `beta`, `alpha` or `gamma`.
-    pub fn parse(s: &str) -> Option<Angle> {
-        Angle::ALL.into_iter().find(|a| a.name() == s)
-    }
-}
-
 /// A pose or load the model cannot take.
 #[derive(Debug, Clone, PartialEq)]
 pub enum InputError {
@@ -122,7 +76,7 @@ pub enum InputError {
     Wrap {
         muscle: String,
         surface: String,
-        problem: crate::core::wrap::WrapError,
+        problem: WrapError,
     },
     /// The criterion needs a cross-section the model file does not give.
     Criterion {
@@ -160,7 +114,7 @@ impl fmt::Display for InputError {
             InputError::Wrap {
                 muscle,
                 surface,
-                problem: crate::core::wrap::WrapError::EndInside,
+                problem: WrapError::EndInside,
             } => write!(
                 f,
                 "in this pose a point of muscle {muscle} lies inside wrap surface '{surface}', so it has no wrapped path: use straight paths (--paths paper) or make the surface smaller in the model file"
@@ -168,7 +122,7 @@ impl fmt::Display for InputError {
             InputError::Wrap {
                 muscle,
                 surface,
-                problem: crate::core::wrap::WrapError::NoConvergence,
+                problem: WrapError::NoConvergence,
             } => write!(
                 f,
                 "the path of muscle {muscle} over wrap surface '{surface}' was not found (the iterative method did not converge): use straight paths (--paths paper) for this pose"
@@ -176,7 +130,7 @@ impl fmt::Display for InputError {
             InputError::Wrap {
                 muscle,
                 surface,
-                problem: crate::core::wrap::WrapError::RimAndSide,
+                problem: WrapError::RimAndSide,
             } => write!(
                 f,
                 "in this pose muscle {muscle} would wrap over a cap of the cylinder '{surface}' and then round its side, which neckload does not compute: use straight paths (--paths paper) or make the cylinder longer in the model file"

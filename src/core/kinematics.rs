@@ -9,7 +9,8 @@
 
 use glam::{DAffine3, DMat3, DQuat, DVec3};
 
-use super::error::{Angle, InputError};
+use super::error::InputError;
+use super::ids::Angle;
 use super::model::{Model, MotionKind};
 
 /// How far outside its range an angle may be and still count as the range

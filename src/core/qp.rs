@@ -247,15 +247,7 @@ pub fn solve(qp: &Qp, x0: &[f64]) -> Result<QpSolution, QpError> {
     let tol = TOL * scale;
     let mut x = x0.to_vec();
     let x_scale = 1.0f64.max(x.iter().fold(0.0f64, |s, v| s.max(v.abs())));
-    if x.iter()
-        .zip(&qp.bounded)
-        .any(|(v, &b)| b && *v < -1e-9 * x_scale)
-        || !x.iter().all(|v| v.is_finite())
-        || qp
-            .equality_residual(&x)
-            .iter()
-            .any(|r| r.abs() > 1e-7 * scale * x_scale)
-    {
+    if !feasible_start(qp, &x, scale, x_scale) {
         return Err(QpError::InfeasibleStart);
     }
     // Working set: the bounds held at zero.
@@ -276,19 +268,7 @@ pub fn solve(qp: &Qp, x0: &[f64]) -> Result<QpSolution, QpError> {
         let (p_free, nu) = equality_step(qp, &free, &g)?;
         let step_norm = p_free.iter().fold(0.0f64, |s, v| s.max(v.abs()));
         if at_subspace_min || step_norm <= STEP_TOL * x_scale {
-            // Multipliers of the working bounds: μ = g − Aᵀν.
-            let mut mu = vec![0.0; n];
-            let mut most_negative: Option<(usize, f64)> = None;
-            for i in 0..n {
-                if !working[i] {
-                    continue;
-                }
-                let at_nu: f64 = (0..m).map(|r| qp.a[r * n + i] * nu[r]).sum();
-                mu[i] = g[i] - at_nu;
-                if mu[i] < -tol && most_negative.is_none_or(|(_, v)| mu[i] < v) {
-                    most_negative = Some((i, mu[i]));
-                }
-            }
+            let (mu, most_negative) = bound_multipliers(qp, &working, &g, &nu, tol);
             match most_negative {
                 None => {
                     return Ok(QpSolution {
@@ -305,19 +285,7 @@ pub fn solve(qp: &Qp, x0: &[f64]) -> Result<QpSolution, QpError> {
             }
             continue;
         }
-        // Longest feasible step along p (≤ 1), and the bound that blocks.
-        let mut alpha = 1.0;
-        let mut blocking = None;
-        for (k, &i) in free.iter().enumerate() {
-            let p = p_free[k];
-            if qp.bounded[i] && p < 0.0 {
-                let a = -x[i] / p;
-                if a < alpha {
-                    alpha = a;
-                    blocking = Some(i);
-                }
-            }
-        }
+        let (alpha, blocking) = longest_step(qp, &free, &p_free, &x);
         for (k, &i) in free.iter().enumerate() {
             x[i] += alpha * p_free[k];
         }
@@ -330,6 +298,62 @@ pub fn solve(qp: &Qp, x0: &[f64]) -> Result<QpSolution, QpError> {
         }
     }
     Err(QpError::IterationLimit)
+}
+
+/// Whether `x` is a feasible start: finite, bounded variables ≥ 0 and the
+/// equalities held (to rounding).
+fn feasible_start(qp: &Qp, x: &[f64], scale: f64, x_scale: f64) -> bool {
+    !(x.iter()
+        .zip(&qp.bounded)
+        .any(|(v, &b)| b && *v < -1e-9 * x_scale)
+        || !x.iter().all(|v| v.is_finite())
+        || qp
+            .equality_residual(x)
+            .iter()
+            .any(|r| r.abs() > 1e-7 * scale * x_scale))
+}
+
+/// The multipliers of the working bounds, μ = g − Aᵀν, and the most
+/// negative one below −`tol` (the bound to release), if any.
+fn bound_multipliers(
+    qp: &Qp,
+    working: &[bool],
+    g: &[f64],
+    nu: &[f64],
+    tol: f64,
+) -> (Vec<f64>, Option<(usize, f64)>) {
+    let (n, m) = (qp.n, qp.m());
+    let mut mu = vec![0.0; n];
+    let mut most_negative: Option<(usize, f64)> = None;
+    for i in 0..n {
+        if !working[i] {
+            continue;
+        }
+        let at_nu: f64 = (0..m).map(|r| qp.a[r * n + i] * nu[r]).sum();
+        mu[i] = g[i] - at_nu;
+        if mu[i] < -tol && most_negative.is_none_or(|(_, v)| mu[i] < v) {
+            most_negative = Some((i, mu[i]));
+        }
+    }
+    (mu, most_negative)
+}
+
+/// The longest feasible step along `p_free` (at most 1) from `x`, and the
+/// bound that blocks it.
+fn longest_step(qp: &Qp, free: &[usize], p_free: &[f64], x: &[f64]) -> (f64, Option<usize>) {
+    let mut alpha = 1.0;
+    let mut blocking = None;
+    for (k, &i) in free.iter().enumerate() {
+        let p = p_free[k];
+        if qp.bounded[i] && p < 0.0 {
+            let a = -x[i] / p;
+            if a < alpha {
+                alpha = a;
+                blocking = Some(i);
+            }
+        }
+    }
+    (alpha, blocking)
 }
 
 /// The step p on the free variables that minimises the model with A p = 0,

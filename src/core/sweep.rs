@@ -1,8 +1,10 @@
 //! Sweeps: one head angle stepped over an interval, the others held.
 
-use super::error::{Angle, InputError};
+use super::error::InputError;
+use super::ids::Angle;
 use super::kinematics::{Pose, RANGE_TOL_DEG};
 use super::model::Model;
+use super::options::SolveOptions;
 use super::statics::{Loads, Solution};
 use super::wrap::path::PathCache;
 
@@ -77,6 +79,7 @@ impl SweepSpec {
 /// range, a bad step).
 pub fn run(
     model: &Model,
+    options: &SolveOptions,
     base: Pose,
     loads: Loads,
     spec: SweepSpec,
@@ -92,10 +95,11 @@ pub fn run(
     values
         .iter()
         .map(|v| {
-            Solution::solve_cached(
+            Solution::solve_with(
                 model,
                 base.with(spec.angle, v.to_radians()),
                 loads,
+                options,
                 &mut cache,
             )
         })
@@ -129,15 +133,15 @@ pub fn series(model: &Model, sols: &[Solution]) -> Vec<Series> {
                 .collect(),
         });
     }
-    for (ci, c) in model.contacts.iter().enumerate() {
+    for (ci, c) in model.ligaments.iter().enumerate() {
         out.push(Series {
             name: c.name.clone(),
             kind: ForceKind::Contact,
             values: sols
                 .iter()
                 .map(|x| {
-                    x.solved(model, Unknown::Contact(ci))
-                        .then(|| x.contact_n[ci])
+                    x.solved(model, Unknown::Ligament(ci))
+                        .then(|| x.ligament_n[ci])
                 })
                 .collect(),
         });
@@ -196,15 +200,4 @@ pub fn infeasible_spans(x: &[f64], sols: &[Solution]) -> Vec<(f64, f64)> {
         }
     }
     out
-}
-
-/// The sweep as CSV (the rows of `neckload sweep`).
-pub fn to_csv(model: &Model, sols: &[Solution]) -> String {
-    let mut text = super::report::csv_header(model);
-    text.push('\n');
-    for s in sols {
-        text.push_str(&super::report::csv_row(model, s));
-        text.push('\n');
-    }
-    text
 }

@@ -3,7 +3,9 @@
 use super::error::InputError;
 use super::kinematics::Pose;
 use super::model::Model;
+use super::options::SolveOptions;
 use super::statics::{Loads, Solution};
+use super::wrap::path::PathCache;
 
 /// One row of Table 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -116,16 +118,18 @@ impl Table1Row {
     }
 }
 
-/// Solves every Table 1 pose with the model's default loads.
-pub fn compare(model: &Model) -> Result<Vec<Table1Row>, InputError> {
+/// Solves every Table 1 pose with the model's default loads and `options`.
+pub fn compare(model: &Model, options: &SolveOptions) -> Result<Vec<Table1Row>, InputError> {
     let loads = Loads::default_for(model);
     TABLE1
         .iter()
         .map(|c| {
-            let s = Solution::solve(
+            let s = Solution::solve_with(
                 model,
                 Pose::from_deg(c.beta_deg, c.alpha_deg, c.gamma_deg),
                 loads,
+                options,
+                &mut PathCache::default(),
             )?;
             Ok(Table1Row {
                 case: *c,
@@ -146,46 +150,6 @@ pub fn mean_abs(rows: &[Table1Row], f: impl Fn(&Table1Row) -> Option<f64>) -> f6
     }
 }
 
-/// The comparison as a Markdown table, with the means.
-pub fn format_markdown(rows: &[Table1Row]) -> String {
-    let mut s = String::new();
-    s.push_str("| case | FK paper (N) | FK neckload (N) | ΔFK | FR paper (N) | FR neckload (N) | ΔFR | FK:FR paper | FK:FR neckload |\n");
-    s.push_str("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
-    let num = |v: Option<f64>| v.map_or("no solution".to_string(), |v| format!("{v:.1}"));
-    let pct = |v: Option<f64>| v.map_or("—".to_string(), |v| format!("{:+.1} %", v * 100.0));
-    for r in rows {
-        let ratio = match (r.fk_n, r.fr_n) {
-            (Some(k), Some(f)) if k > 0.0 => format!("1:{:.2}", f / k),
-            _ => "—".into(),
-        };
-        s.push_str(&format!(
-            "| {} | {:.0} | {} | {} | {:.0} | {} | {} | 1:{:.2} | {} |\n",
-            r.case.label,
-            r.case.fk_paper_n,
-            num(r.fk_n),
-            pct(r.fk_rel_diff()),
-            r.case.fr_paper_n,
-            num(r.fr_n),
-            pct(r.fr_rel_diff()),
-            r.case.fr_paper_n / r.case.fk_paper_n,
-            ratio
-        ));
-    }
-    let worst = |f: fn(&Table1Row) -> Option<f64>| {
-        rows.iter().filter_map(f).map(f64::abs).fold(0.0, f64::max)
-    };
-    s.push_str(&format!(
-        "\nMean |ΔFK| = {:.1} % (worst {:.1} %), mean |ΔFR| = {:.1} % (worst {:.1} %); mean FK:FR = 1:{:.2} (paper 1:{:.2}).\n",
-        100.0 * mean_abs(rows, Table1Row::fk_rel_diff),
-        100.0 * worst(Table1Row::fk_rel_diff),
-        100.0 * mean_abs(rows, Table1Row::fr_rel_diff),
-        100.0 * worst(Table1Row::fr_rel_diff),
-        mean_ratio(rows, |r| r.fk_n.zip(r.fr_n)),
-        mean_ratio(rows, |r| Some((r.case.fk_paper_n, r.case.fr_paper_n))),
-    ));
-    s
-}
-
 /// Mean of FR/FK over the rows.
 pub fn mean_ratio(rows: &[Table1Row], f: impl Fn(&Table1Row) -> Option<(f64, f64)>) -> f64 {
     let v: Vec<f64> = rows
@@ -199,35 +163,4 @@ pub fn mean_ratio(rows: &[Table1Row], f: impl Fn(&Table1Row) -> Option<(f64, f64
     } else {
         v.iter().sum::<f64>() / v.len() as f64
     }
-}
-
-/// Straight against wrapped lines of action, pose by pose: FK and FR with
-/// `paper` paths and with `wrapped` paths, and the relative change.
-pub fn format_paths_markdown(paper: &[Table1Row], wrapped: &[Table1Row]) -> String {
-    let mut s = String::new();
-    s.push_str("| case | FK paper paths (N) | FK wrapped (N) | change | FR paper paths (N) | FR wrapped (N) | change |\n");
-    s.push_str("| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
-    let num = |v: Option<f64>| v.map_or("no solution".to_string(), |v| format!("{v:.1}"));
-    let change = |a: Option<f64>, b: Option<f64>| match (a, b) {
-        (Some(a), Some(b)) if a > 0.0 => format!("{:+.1} %", (b - a) / a * 100.0),
-        _ => "—".to_string(),
-    };
-    for (p, w) in paper.iter().zip(wrapped) {
-        s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {} |\n",
-            p.case.label,
-            num(p.fk_n),
-            num(w.fk_n),
-            change(p.fk_n, w.fk_n),
-            num(p.fr_n),
-            num(w.fr_n),
-            change(p.fr_n, w.fr_n)
-        ));
-    }
-    s.push_str(&format!(
-        "\nWith wrapped paths: mean |ΔFK| against the paper = {:.1} %, mean |ΔFR| = {:.1} %.\n",
-        100.0 * mean_abs(wrapped, Table1Row::fk_rel_diff),
-        100.0 * mean_abs(wrapped, Table1Row::fr_rel_diff),
-    ));
-    s
 }

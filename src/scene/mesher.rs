@@ -38,6 +38,28 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
     if nx < 3 || ny < 3 || nz < 3 || nx * ny * nz > 50_000_000 {
         return Mesh::default();
     }
+    let g = Grid {
+        lo,
+        cell_mm,
+        n: [nx, ny, nz],
+    };
+    let field = sample_field(shape, &g);
+    let mut mesh = Mesh::default();
+    let cell_vertex = place_vertices(shape, &g, &field, &mut mesh);
+    join_quads(&g, &field, &cell_vertex, &mut mesh);
+    mesh
+}
+
+/// The sampling grid: `n` points per axis from `lo`, `cell_mm` apart.
+struct Grid {
+    lo: Vec3,
+    cell_mm: f32,
+    n: [usize; 3],
+}
+
+/// The signed distance at every grid point, sampled in a narrow band.
+fn sample_field(shape: &Shape, g: &Grid) -> Vec<f32> {
+    let (lo, cell_mm, [nx, ny, nz]) = (g.lo, g.cell_mm, g.n);
     let idx = |i: usize, j: usize, k: usize| (k * ny + j) * nx + i;
     let at = |i: usize, j: usize, k: usize| lo + Vec3::new(i as f32, j as f32, k as f32) * cell_mm;
     // Narrow band: one sample per block of BLOCK³ points; a block whose
@@ -66,10 +88,17 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
             }
         }
     }
+    field
+}
 
+/// One vertex per crossed cell, at the mean of its edges' crossings;
+/// returns each cell's vertex (u32::MAX where none).
+fn place_vertices(shape: &Shape, g: &Grid, field: &[f32], mesh: &mut Mesh) -> Vec<u32> {
+    let (lo, cell_mm, [nx, ny, nz]) = (g.lo, g.cell_mm, g.n);
+    let idx = |i: usize, j: usize, k: usize| (k * ny + j) * nx + i;
+    let at = |i: usize, j: usize, k: usize| lo + Vec3::new(i as f32, j as f32, k as f32) * cell_mm;
     // One vertex per crossed cell.
     let mut cell_vertex = vec![u32::MAX; nx * ny * nz];
-    let mut mesh = Mesh::default();
     const CORNERS: [(usize, usize, usize); 8] = [
         (0, 0, 0),
         (1, 0, 0),
@@ -129,8 +158,13 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
             }
         }
     }
+    cell_vertex
+}
 
-    // One quad per crossed edge, joining the four cells around it.
+/// One quad per crossed edge, joining the four cells around it.
+fn join_quads(g: &Grid, field: &[f32], cell_vertex: &[u32], mesh: &mut Mesh) {
+    let [nx, ny, nz] = g.n;
+    let idx = |i: usize, j: usize, k: usize| (k * ny + j) * nx + i;
     let quad = |cells: [usize; 4], flip: bool, mesh: &mut Mesh| {
         let q = cells.map(|c| cell_vertex[c]);
         if q.contains(&u32::MAX) {
@@ -156,7 +190,7 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
                             idx(i, j - 1, k),
                         ],
                         !here,
-                        &mut mesh,
+                        mesh,
                     );
                 }
                 if j + 1 < ny && here != (field[idx(i, j + 1, k)] < 0.0) {
@@ -168,7 +202,7 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
                             idx(i, j, k - 1),
                         ],
                         !here,
-                        &mut mesh,
+                        mesh,
                     );
                 }
                 if k + 1 < nz && here != (field[idx(i, j, k + 1)] < 0.0) {
@@ -180,13 +214,12 @@ pub fn mesh_shape(shape: &Shape, cell_mm: f32) -> Mesh {
                             idx(i - 1, j, k),
                         ],
                         !here,
-                        &mut mesh,
+                        mesh,
                     );
                 }
             }
         }
     }
-    mesh
 }
 
 /// The unit gradient of the field (outward normal) by central differences.

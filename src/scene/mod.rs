@@ -171,6 +171,22 @@ pub fn muscle_solved(model: &Model, sol: &Solution, i: usize) -> bool {
 /// Builds the scene of a solution.
 pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneStyle) -> Scene {
     let mut scene = Scene::default();
+    push_bones(&mut scene, bones, sol, style);
+    if style.show_muscles {
+        push_muscles(&mut scene, model, sol, style);
+    }
+    if style.show_surfaces && sol.options.paths == crate::core::wrap::PathMode::Wrapped {
+        push_surfaces(&mut scene, model, sol);
+    }
+    push_anchors(&mut scene, model, sol);
+    if style.show_forces {
+        push_forces(&mut scene, model, sol);
+    }
+    scene
+}
+
+/// Each bone placed by its body, the one under the mouse brightened.
+fn push_bones(scene: &mut Scene, bones: &[Bone], sol: &Solution, style: SceneStyle) {
     for (i, b) in bones.iter().enumerate() {
         let color = if style.highlight == Some(Pick::Bone(i)) {
             brighten(BONE_RGBA)
@@ -183,74 +199,82 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
             color,
         });
     }
+}
+
+/// Each muscle as tubes along its path, coloured by its force; the points
+/// where it meets and leaves a wrap surface if those are shown.
+fn push_muscles(scene: &mut Scene, model: &Model, sol: &Solution, style: SceneStyle) {
     let w = sol.loads.head_weight_n;
-    if style.show_muscles {
-        for i in 0..model.muscles.len() {
-            let f = if muscle_solved(model, sol, i) {
-                sol.muscle_n[i]
-            } else {
-                0.0
-            };
-            let mut color = muscle_rgba(f, w);
-            if style.highlight == Some(Pick::Muscle(i)) {
-                color = brighten(color);
-            }
-            let path = &sol.paths[i];
-            let line = path.polyline(model, &sol.kin, ARC_SEGMENTS);
-            for ab in line.windows(2) {
-                scene.tubes.push(Tube {
-                    a_mm: ab[0].as_vec3(),
-                    b_mm: ab[1].as_vec3(),
-                    radius_mm: muscle_radius_mm(f),
-                    color,
-                    muscle: i,
-                });
-            }
-            if style.show_surfaces {
-                for w in &path.contacts {
-                    for at in [w.start_mm, w.end_mm] {
-                        scene.markers.push(Marker {
-                            centre_mm: at.as_vec3(),
-                            radius_mm: muscle_radius_mm(f) + 0.8,
-                            color: TANGENT_RGBA,
-                        });
-                    }
-                }
-            }
+    for i in 0..model.muscles.len() {
+        let f = if muscle_solved(model, sol, i) {
+            sol.muscle_n[i]
+        } else {
+            0.0
+        };
+        let mut color = muscle_rgba(f, w);
+        if style.highlight == Some(Pick::Muscle(i)) {
+            color = brighten(color);
         }
-    }
-    if style.show_surfaces && model.paths == crate::core::wrap::PathMode::Wrapped {
-        for s in &model.surfaces {
-            let world = crate::core::wrap::world_from_surface(&sol.kin.world_from_body[s.body], s);
-            let (unit, local) = match s.shape {
-                crate::core::wrap::Shape::Sphere { radius_mm } => (
-                    Unit::Sphere,
-                    Mat4::from_scale(Vec3::splat(radius_mm as f32)),
-                ),
-                crate::core::wrap::Shape::Ellipsoid { radii_mm } => {
-                    (Unit::Sphere, Mat4::from_scale(radii_mm.as_vec3()))
-                }
-                crate::core::wrap::Shape::Cylinder {
-                    radius_mm,
-                    half_length_mm,
-                } => (
-                    Unit::Cylinder,
-                    Mat4::from_translation(Vec3::new(0.0, 0.0, -half_length_mm as f32))
-                        * Mat4::from_scale(Vec3::new(
-                            radius_mm as f32,
-                            radius_mm as f32,
-                            2.0 * half_length_mm as f32,
-                        )),
-                ),
-            };
-            scene.surfaces.push(SurfaceInstance {
-                unit,
-                world_from_unit: mat4(&world) * local,
-                color: SURFACE_RGBA,
+        let path = &sol.paths[i];
+        let line = path.polyline(model, &sol.kin, ARC_SEGMENTS);
+        for ab in line.windows(2) {
+            scene.tubes.push(Tube {
+                a_mm: ab[0].as_vec3(),
+                b_mm: ab[1].as_vec3(),
+                radius_mm: muscle_radius_mm(f),
+                color,
+                muscle: i,
             });
         }
+        if style.show_surfaces {
+            for w in &path.wraps {
+                for at in [w.start_world_mm, w.end_world_mm] {
+                    scene.markers.push(Marker {
+                        centre_mm: at.as_vec3(),
+                        radius_mm: muscle_radius_mm(f) + 0.8,
+                        color: TANGENT_RGBA,
+                    });
+                }
+            }
+        }
     }
-    // Fixed thorax attachment points.
+}
+
+/// The wrap surfaces, translucent.
+fn push_surfaces(scene: &mut Scene, model: &Model, sol: &Solution) {
+    for s in &model.surfaces {
+        let world = crate::core::wrap::world_from_surface(&sol.kin.world_from_body[s.body], s);
+        let (unit, local) = match s.shape {
+            crate::core::wrap::Shape::Sphere { radius_mm } => (
+                Unit::Sphere,
+                Mat4::from_scale(Vec3::splat(radius_mm as f32)),
+            ),
+            crate::core::wrap::Shape::Ellipsoid { radii_mm } => {
+                (Unit::Sphere, Mat4::from_scale(radii_mm.as_vec3()))
+            }
+            crate::core::wrap::Shape::Cylinder {
+                radius_mm,
+                half_length_mm,
+            } => (
+                Unit::Cylinder,
+                Mat4::from_translation(Vec3::new(0.0, 0.0, -half_length_mm as f32))
+                    * Mat4::from_scale(Vec3::new(
+                        radius_mm as f32,
+                        radius_mm as f32,
+                        2.0 * half_length_mm as f32,
+                    )),
+            ),
+        };
+        scene.surfaces.push(SurfaceInstance {
+            unit,
+            world_from_unit: mat4(&world) * local,
+            color: SURFACE_RGBA,
+        });
+    }
+}
+
+/// The muscles' fixed attachment points on the thorax.
+fn push_anchors(scene: &mut Scene, model: &Model, sol: &Solution) {
     for (i, p) in model.points.iter().enumerate() {
         if p.body == 0 && model.muscles.iter().any(|m| m.points.contains(&i)) {
             scene.markers.push(Marker {
@@ -260,33 +284,34 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
             });
         }
     }
-    if style.show_forces {
-        let colors = [FN_RGBA, FK_RGBA, FR_RGBA];
-        for (si, step) in model.steps.iter().enumerate() {
-            if let Some(r) = sol.steps[si] {
-                let at = sol.kin.points_mm[step.reaction.point];
-                let c = colors.get(si).copied().unwrap_or(FR_RGBA);
-                push_arrow(&mut scene, at, r.reaction_n, c);
-                scene.overlay_markers.push(Marker {
-                    centre_mm: at.as_vec3(),
-                    radius_mm: 2.4,
-                    color: c,
-                });
-            }
-        }
-        for (ci, c) in model.contacts.iter().enumerate() {
-            if sol.solved(model, Unknown::Contact(ci)) {
-                let dir = sol.contact_direction(model, ci);
-                push_arrow(
-                    &mut scene,
-                    sol.kin.points_mm[c.point],
-                    dir * sol.contact_n[ci],
-                    FT_RGBA,
-                );
-            }
+}
+
+/// The joint reactions and the ligament force as arrows.
+fn push_forces(scene: &mut Scene, model: &Model, sol: &Solution) {
+    let colors = [FN_RGBA, FK_RGBA, FR_RGBA];
+    for (si, step) in model.steps.iter().enumerate() {
+        if let Some(r) = sol.steps[si] {
+            let at = sol.kin.points_mm[step.reaction.point];
+            let c = colors.get(si).copied().unwrap_or(FR_RGBA);
+            push_arrow(scene, at, r.reaction_n, c);
+            scene.overlay_markers.push(Marker {
+                centre_mm: at.as_vec3(),
+                radius_mm: 2.4,
+                color: c,
+            });
         }
     }
-    scene
+    for (ci, c) in model.ligaments.iter().enumerate() {
+        if sol.solved(model, Unknown::Ligament(ci)) {
+            let dir = sol.ligament_direction(model, ci);
+            push_arrow(
+                scene,
+                sol.kin.points_mm[c.point],
+                dir * sol.ligament_n[ci],
+                FT_RGBA,
+            );
+        }
+    }
 }
 
 /// An arrow whose tip is at the point of application: the force pushes on

@@ -8,23 +8,20 @@ pub const FORCE_TOL_N: f64 = 1e-6;
 /// Equilibrium tolerance for moments, N·mm (the 1e-6).
 pub const MOMENT_TOL_NMM: f64 = 1e-6;
 
-/// SplitMix64: small, seeded, reproducible.
-pub struct Rng(u64);
+/// The project's seeded generator (`neckload::core::rng`, SplitMix64),
+/// with helpers for random poses and loads.
+pub struct Rng(neckload::core::rng::SplitMix64);
 
 impl Rng {
     pub fn new(seed: u64) -> Rng {
-        Rng(seed)
+        Rng(neckload::core::rng::SplitMix64::new(seed))
     }
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
     /// Uniform in [0, 1).
     pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+        self.0.unit()
     }
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.unit()

@@ -17,7 +17,7 @@
 
 use glam::{DAffine3, DVec3};
 
-use super::{geodesic, Contact, Shape, WrapError};
+use super::{geodesic, Arc, Shape, WrapError};
 
 /// A surface in a chain, placed in the world.
 #[derive(Debug, Clone, Copy)]
@@ -35,7 +35,7 @@ pub struct Geodesic {
 }
 
 impl Geodesic {
-    pub fn from_contact(c: &Contact) -> Geodesic {
+    pub fn from_arc(c: &Arc) -> Geodesic {
         Geodesic {
             start: c.start,
             dir: c.start_dir,
@@ -43,8 +43,8 @@ impl Geodesic {
         }
     }
 
-    pub fn contact(&self, shape: &Shape) -> Contact {
-        Contact::along_geodesic(shape, self.start, self.dir, self.length_mm)
+    pub fn arc(&self, shape: &Shape) -> Arc {
+        Arc::along_geodesic(shape, self.start, self.dir, self.length_mm)
     }
 
     /// This geodesic moved by `d` = (along, across, turn, lengthen).

@@ -8,7 +8,7 @@
 //! beyond a cap, the path is straight. If the helix would leave the
 //! cylinder past a cap, the path goes over the cap's rim instead: the point
 //! on the rim circle that makes the two straight legs shortest (an edge
-//! contact, flagged [`Contact::on_edge`]).
+//! contact, flagged [`Arc::on_edge`]).
 //!
 //! Returns: `Ok(None)` for a straight path, the contact otherwise, and
 //! [`WrapError::EndInside`] if an end point is inside the cylinder.
@@ -26,7 +26,7 @@
 use glam::DVec3;
 
 use super::sphere::circle;
-use super::{clearance, Contact, Shape, WrapError};
+use super::{clearance, Arc, Shape, WrapError};
 
 /// The shortest path from `p` to `q` outside a cylinder of radius
 /// `radius_mm` about the z-axis, from z = −half_length_mm to +half_length_mm.
@@ -36,7 +36,7 @@ pub fn wrap(
     p: DVec3,
     q: DVec3,
     side: DVec3,
-) -> Result<Option<Contact>, WrapError> {
+) -> Result<Option<Arc>, WrapError> {
     let (r, h) = (radius_mm, half_length_mm);
     let shape = Shape::Cylinder {
         radius_mm: r,
@@ -78,7 +78,7 @@ pub fn wrap(
     let start = (e1 * c1 + e2 * s1) * r + DVec3::Z * z1;
     let along = (-e1 * s1 + e2 * c1) * (r * arc) + DVec3::Z * (z2 - z1);
     let length = along.length();
-    Ok(Some(Contact::along_geodesic(
+    Ok(Some(Arc::along_geodesic(
         &shape,
         start,
         along / length,
@@ -98,7 +98,7 @@ fn z_beyond_caps(r: f64, h: f64, p: DVec3, q: DVec3, p2: DVec3, q2: DVec3, arc: 
 
 /// A rim path whose legs stay outside; otherwise the shortest path would
 /// also wrap the side, which this closed form does not cover.
-fn checked(shape: &Shape, c: Contact, p: DVec3, q: DVec3) -> Result<Option<Contact>, WrapError> {
+fn checked(shape: &Shape, c: Arc, p: DVec3, q: DVec3) -> Result<Option<Arc>, WrapError> {
     const LEG_TOL_MM: f64 = 1e-6;
     if clearance::enters(shape, p, c.start, LEG_TOL_MM)
         || clearance::enters(shape, c.end, q, LEG_TOL_MM)
@@ -112,7 +112,7 @@ fn checked(shape: &Shape, c: Contact, p: DVec3, q: DVec3) -> Result<Option<Conta
 /// The path over the rim of the cap at z = `zc`: the rim point minimising
 /// |p − x| + |x − q| (golden-section search on the rim angle, started from
 /// the best of 64 samples).
-fn over_rim(r: f64, zc: f64, p: DVec3, q: DVec3) -> Contact {
+fn over_rim(r: f64, zc: f64, p: DVec3, q: DVec3) -> Arc {
     let rim = |phi: f64| DVec3::new(r * phi.cos(), r * phi.sin(), zc);
     let f = |phi: f64| (rim(phi) - p).length() + (q - rim(phi)).length();
     let n = 64;
@@ -135,7 +135,7 @@ fn over_rim(r: f64, zc: f64, p: DVec3, q: DVec3) -> Contact {
     let x = rim((lo + hi) / 2.0);
     let din = (x - p).try_normalize().unwrap_or(DVec3::Z);
     let dout = (q - x).try_normalize().unwrap_or(DVec3::Z);
-    Contact {
+    Arc {
         start: x,
         start_dir: din,
         length_mm: 0.0,

@@ -25,7 +25,7 @@
 
 use glam::DVec3;
 
-use super::{Contact, Shape, WrapError};
+use super::{Arc, Shape, WrapError};
 
 /// A tangent path round a circle of radius `r` in the plane with unit normal
 /// `nrm` through the origin, from `p` to `q` (both in that plane), on the
@@ -74,7 +74,7 @@ pub(crate) fn perpendicular_towards(v: DVec3, side: DVec3) -> DVec3 {
 
 /// The shortest path from `p` to `q` outside a sphere of radius `radius_mm`
 /// at the origin (see the module documentation).
-pub fn wrap(radius_mm: f64, p: DVec3, q: DVec3, side: DVec3) -> Result<Option<Contact>, WrapError> {
+pub fn wrap(radius_mm: f64, p: DVec3, q: DVec3, side: DVec3) -> Result<Option<Arc>, WrapError> {
     let r = radius_mm;
     let (dp, dq) = (p.length(), q.length());
     if dp <= r || dq <= r {
@@ -96,7 +96,7 @@ pub fn wrap(radius_mm: f64, p: DVec3, q: DVec3, side: DVec3) -> Result<Option<Co
     let (s1, c1) = a1.sin_cos();
     let start = (e1 * c1 + e2 * s1) * r;
     let start_dir = -e1 * s1 + e2 * c1;
-    Ok(Some(Contact::along_geodesic(
+    Ok(Some(Arc::along_geodesic(
         &Shape::Sphere { radius_mm: r },
         start,
         start_dir,

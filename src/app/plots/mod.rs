@@ -5,8 +5,10 @@
 //! without an equilibrium is a shaded gap. A second criterion can be
 //! overlaid (dashed).
 
-use egui::{Color32, RichText};
-use egui_plot::{Line, LineStyle, Plot, PlotPoint, PlotTransform, Span, VLine};
+use egui::Color32;
+use egui_plot::{PlotPoint, PlotTransform};
+
+mod show;
 
 use super::Inputs;
 use crate::core::model::Model;
@@ -196,10 +198,10 @@ impl PlotPanel {
         for (fi, (angle, _, _)) in FIGURES.iter().enumerate() {
             let mut key_inputs = *inputs;
             key_inputs.angles_deg[angle.index()] = 0.0;
-            key_inputs.stress = Default::default();
+            key_inputs.options.stress = Default::default();
             let main_key = Key {
                 inputs: key_inputs,
-                criterion: inputs.criterion,
+                criterion: inputs.options.criterion,
             };
             let second_key = self.overlay.map(|c| Key {
                 inputs: key_inputs,
@@ -229,235 +231,12 @@ impl PlotPanel {
             }
         }
     }
-
-    /// Draws the panel; returns what the user asked for.
-    pub fn show(
-        &mut self,
-        ui: &mut egui::Ui,
-        model: &Model,
-        inputs: &Inputs,
-        current: Option<&Solution>,
-    ) -> Option<Action> {
-        let mut action = None;
-        self.rect = Some(ui.max_rect());
-        ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new("Plots").strong())
-                .on_hover_text("click or drag on a plot to set its angle; the yellow line is the current pose; red bands have no tension-only equilibrium");
-            for (i, name) in model.steps.iter().map(|s| s.reaction.name.as_str()).chain(model.contacts.iter().map(|c| c.name.as_str())).enumerate() {
-                ui.label(RichText::new(name).small().strong().color(reaction_color(i)));
-            }
-            ui.separator();
-            for (i, m) in model.muscles.iter().enumerate() {
-                if let Some(on) = self.shown.get_mut(i) {
-                    ui.toggle_value(on, RichText::new(&m.name).small().color(muscle_color(i)))
-                        .on_hover_text(format!("{}: show in the muscle plots", m.label));
-                }
-            }
-            ui.separator();
-            let l = ui.label(RichText::new("overlay").small());
-            egui::ComboBox::from_id_salt("overlay")
-                .selected_text(self.overlay.map_or("none", |c| c.label()))
-                .show_ui(ui, |ui| {
-                    ui.selectable_value(&mut self.overlay, None, "none");
-                    for c in Criterion::ALL {
-                        if c != inputs.criterion {
-                            ui.selectable_value(&mut self.overlay, Some(c), c.label())
-                                .on_hover_text(c.description());
-                        }
-                    }
-                })
-                .response
-                .labelled_by(l.id)
-                .on_hover_text(format!("draw a second criterion dashed beside {}", inputs.criterion.label()));
-            if ui
-                .small_button("PNG")
-                .on_hover_text("save the plot panel as a PNG")
-                .clicked()
-            {
-                action = Some(Action::Png);
-            }
-        });
-        if let Some(e) = &self.error {
-            ui.colored_label(
-                Color32::from_rgb(255, 120, 120),
-                format!("cannot sweep: {e}"),
-            );
-            return action;
-        }
-        // Common y ranges, so the three figures compare at a glance.
-        let mut react = Vec::new();
-        let mut musc = Vec::new();
-        for c in self.main.iter().chain(self.second.iter()).flatten() {
-            let near = near_limit(&c.sols);
-            for s in sweep::series(model, &c.sols) {
-                let to = match s.kind {
-                    ForceKind::Muscle => {
-                        let i = model.muscle_id(&s.name).unwrap_or(usize::MAX);
-                        if !self.shown.get(i).copied().unwrap_or(false) {
-                            continue;
-                        }
-                        &mut musc
-                    }
-                    _ => &mut react,
-                };
-                to.extend(
-                    s.values
-                        .iter()
-                        .zip(&near)
-                        .filter_map(|(v, n)| v.filter(|v| v.is_finite()).map(|v| (v, *n))),
-                );
-            }
-        }
-        let (react, musc) = (AxisRange::of(&react), AxisRange::of(&musc));
-        if react.clipped || musc.clipped {
-            ui.label(
-                RichText::new(format!(
-                    "Off scale within {}° of a pose without equilibrium, where the forces grow without bound: up to {:.0} N (reactions) and {:.0} N (muscles). The CSV has every value.",
-                    NEAR_LIMIT_STEPS as f64 * STEP_DEG,
-                    react.largest_n,
-                    musc.largest_n
-                ))
-                .small()
-                .italics(),
-            );
-        }
-        let height = ((ui.available_height() - 30.0) / 2.0).max(60.0);
-        ui.columns(3, |cols| {
-            for (fi, (angle, fig, title)) in FIGURES.iter().enumerate() {
-                let ui = &mut cols[fi];
-                ui.horizontal(|ui| {
-                    ui.label(
-                        RichText::new(format!(
-                            "{fig} — {title}; criterion {}",
-                            inputs.criterion.label()
-                        ))
-                        .strong()
-                        .small(),
-                    );
-                    if ui
-                        .small_button("CSV")
-                        .on_hover_text(format!("save this sweep of {} as CSV", angle.symbol()))
-                        .clicked()
-                    {
-                        action = Some(Action::Csv(fi));
-                    }
-                });
-                let current_deg = inputs.angles_deg[angle.index()];
-                for (pi, (what, range)) in [("reactions", &react), ("muscles", &musc)]
-                    .into_iter()
-                    .enumerate()
-                {
-                    let id = format!("plot {fig} {what}");
-                    let r = model.range(*angle);
-                    let plot = Plot::new(id.as_str())
-                        .height(height)
-                        .allow_drag(false)
-                        .allow_zoom(false)
-                        .allow_scroll(false)
-                        .allow_boxed_zoom(false)
-                        .allow_double_click_reset(false)
-                        .default_x_bounds(r.min_deg, r.max_deg)
-                        .default_y_bounds(
-                            range.lo_n - 0.05 * (range.hi_n - range.lo_n),
-                            range.hi_n * 1.08,
-                        )
-                        .x_axis_label(if pi == 1 {
-                            format!("{} (°)", angle.symbol())
-                        } else {
-                            String::new()
-                        })
-                        .y_axis_label(format!("{what}, N"))
-                        .y_axis_min_width(40.0)
-                        .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [5.0, 15.0, 45.0]))
-                        .y_grid_spacer(egui_plot::uniform_grid_spacer(|g| {
-                            force_steps(g.base_step_size, g.bounds.1 - g.bounds.0)
-                        }));
-                    let main = self.main[fi].as_ref();
-                    let second = self.second[fi].as_ref();
-                    let shown = &self.shown;
-                    let resp = plot.show(ui, |pui| {
-                        for (c, dashed) in [(main, false), (second, true)] {
-                            let Some(c) = c else { continue };
-                            if !dashed {
-                                for (a, b) in sweep::infeasible_spans(&c.x_deg, &c.sols) {
-                                    pui.add(
-                                        Span::new("no equilibrium", a..=b)
-                                            .fill(Color32::from_rgba_unmultiplied(200, 60, 60, 40)),
-                                    );
-                                }
-                            }
-                            for (si, s) in sweep::series(model, &c.sols).into_iter().enumerate() {
-                                let (keep, color) = match s.kind {
-                                    ForceKind::Muscle => {
-                                        let i = model.muscle_id(&s.name).unwrap_or(usize::MAX);
-                                        (
-                                            pi == 1 && shown.get(i).copied().unwrap_or(false),
-                                            muscle_color(i),
-                                        )
-                                    }
-                                    _ => (pi == 0, reaction_color(si)),
-                                };
-                                if !keep {
-                                    continue;
-                                }
-                                let name = if dashed {
-                                    format!("{} · {}", s.name, c.key.criterion.label())
-                                } else {
-                                    s.name.clone()
-                                };
-                                for (k, run) in
-                                    sweep::runs(&c.x_deg, &s.values).into_iter().enumerate()
-                                {
-                                    let mut line = Line::new(name.clone(), run)
-                                        .color(color)
-                                        .width(if dashed { 1.2 } else { 1.8 })
-                                        .id((name.as_str(), k));
-                                    if dashed {
-                                        line = line.style(LineStyle::dashed_dense());
-                                    }
-                                    pui.line(line);
-                                }
-                            }
-                        }
-                        pui.add(
-                            VLine::new("current pose", current_deg)
-                                .color(Color32::from_rgb(255, 220, 90))
-                                .width(1.5),
-                        );
-                        if let Some(sol) = current {
-                            let points = current_points(model, sol, pi, shown, current_deg);
-                            if !points.is_empty() {
-                                pui.add(
-                                    egui_plot::Points::new("current pose", points)
-                                        .radius(3.0)
-                                        .color(Color32::from_rgb(255, 220, 90)),
-                                );
-                            }
-                        }
-                        pui.pointer_coordinate()
-                    });
-                    if pi == 0 {
-                        self.transforms[fi] = Some(resp.transform);
-                    }
-                    if resp.response.clicked() || resp.response.dragged() {
-                        if let Some(p) = resp.inner {
-                            action = Some(Action::SetAngle(*angle, snap(p, model, *angle)));
-                        }
-                    }
-                }
-            }
-        });
-        action
-    }
 }
 
 /// The sweep of `angle` for `key`.
 fn compute(model: &Model, inputs: &Inputs, angle: Angle, key: Key) -> Result<Computed, String> {
-    let m = model
-        .clone()
-        .with_paths(inputs.paths)
-        .with_criterion(key.criterion);
-    let r = m.range(angle);
+    let options = inputs.options.with_criterion(key.criterion);
+    let r = model.range(angle);
     let spec = SweepSpec {
         angle,
         from_deg: r.min_deg,
@@ -466,7 +245,8 @@ fn compute(model: &Model, inputs: &Inputs, angle: Angle, key: Key) -> Result<Com
     };
     let x_deg = spec.values_deg().map_err(|e| e.to_string())?;
     let base = inputs.pose().with(angle, 0.0);
-    let sols = sweep::run(&m, base, inputs.loads(), spec).map_err(|e| e.to_string())?;
+    let sols =
+        sweep::run(model, &options, base, inputs.loads(), spec).map_err(|e| e.to_string())?;
     Ok(Computed {
         key,
         angle,
@@ -506,15 +286,11 @@ fn current_points(
 
 /// FN, FK, FR, FT: the colours of the force bars.
 fn reaction_color(i: usize) -> Color32 {
-    [
-        Color32::from_rgb(70, 130, 255),
-        Color32::from_rgb(40, 200, 220),
-        Color32::from_rgb(170, 90, 250),
-        Color32::from_rgb(60, 200, 80),
-    ]
-    .get(i)
-    .copied()
-    .unwrap_or(Color32::GRAY)
+    match i {
+        0..=2 => super::palette::reaction(i),
+        3 => super::palette::ligament(),
+        _ => Color32::GRAY,
+    }
 }
 
 /// A distinct colour per muscle.

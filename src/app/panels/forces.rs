@@ -1,0 +1,221 @@
+//! The forces panel: the solution's status and warnings, a bar per muscle
+//! (left and right side by side) and per joint reaction and ligament, all
+//! to one scale.
+
+use egui::{Color32, RichText};
+
+use crate::app::widgets::{base_label, muscle_color, palette, warning, ForceBar};
+use crate::app::NeckloadApp;
+use crate::core::capacity::{over_capacity, over_capacity_message};
+use crate::core::model::{Side, Unknown};
+use crate::core::report;
+use crate::core::Solution;
+use crate::scene::{muscle_solved, Pick};
+
+impl NeckloadApp {
+    pub(in crate::app) fn forces_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Forces");
+        let sol = match &self.solution {
+            Ok(s) => s,
+            Err(e) => {
+                warning(ui, &format!("cannot solve: {e}"));
+                return;
+            }
+        };
+        self.forces_status(ui, sol);
+        let scale = bar_scale_n(self, sol);
+        ui.label(
+            RichText::new(format!(
+                "bars to a common scale of {scale:.0} N; W = head weight {:.0} N",
+                sol.loads.head_weight_n
+            ))
+            .small(),
+        );
+        for si in 0..self.model.steps.len() {
+            self.muscle_bars(ui, sol, si, scale);
+        }
+        ui.add_space(8.0);
+        ui.label(RichText::new("Joint reactions and the ligament").strong());
+        self.reaction_bars(ui, sol, scale);
+    }
+
+    /// Whether every body is in equilibrium, what is over capacity, the
+    /// criterion, and what the segment weights add.
+    fn forces_status(&self, ui: &mut egui::Ui, sol: &Solution) {
+        let model = &self.model;
+        match report::status_message(model, sol) {
+            Some(m) => warning(
+                ui,
+                &format!("Warning: {m}. Bars of the unsolved bodies are greyed."),
+            ),
+            None => {
+                ui.label(
+                    RichText::new("every body in equilibrium with muscles that only pull")
+                        .color(Color32::from_rgb(120, 220, 140)),
+                );
+            }
+        }
+        if let Some(m) = over_capacity_message(model, &over_capacity(model, sol, &self.capacity)) {
+            warning(ui, &format!("Warning: {m}."));
+        }
+        ui.label(
+            RichText::new(format!("criterion: {}", sol.criterion.label()))
+                .small()
+                .strong(),
+        )
+        .on_hover_text(sol.criterion.description());
+        if sol.steps.iter().flatten().any(|r| r.criterion_fallback) {
+            warning(
+                ui,
+                "Warning: the criterion's optimiser failed on a body; it keeps the paper's subset.",
+            );
+        }
+        if let Some(without) = &self.without_segments {
+            let diffs: Vec<String> = model
+                .steps
+                .iter()
+                .zip(&sol.steps)
+                .zip(without)
+                .filter_map(|((st, with), without)| {
+                    let d = with.as_ref()?.reaction_n.length() - (*without)?;
+                    Some(format!("{} {:+.1} N", st.reaction.name, d))
+                })
+                .collect();
+            ui.label(RichText::new(format!("weights of C1–C7 add: {}", diffs.join(", "))).small());
+        }
+    }
+
+    /// Step `si`'s heading, its active unknowns and a bar per muscle.
+    fn muscle_bars(&self, ui: &mut egui::Ui, sol: &Solution, si: usize, scale: f64) {
+        let model = &self.model;
+        let step = &model.steps[si];
+        let w = sol.loads.head_weight_n;
+        let solved = sol.steps[si].is_some();
+        ui.add_space(6.0);
+        let chosen = sol.steps[si].map(|r| {
+            r.chosen
+                .iter()
+                .map(|u| model.unknown_name(*u).to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        });
+        ui.label(RichText::new(format!("{} ({})", step.label, step.name)).strong());
+        ui.label(
+            RichText::new(match &chosen {
+                Some(c) if c.is_empty() => "no force needed".into(),
+                Some(c) => format!("active: {c}"),
+                None => "not solved".into(),
+            })
+            .small(),
+        );
+        // Muscles, left and right side by side: one row per muscle name.
+        let mut rows: Vec<(String, Vec<usize>)> = Vec::new();
+        for u in &step.unknowns {
+            if let Unknown::Muscle(i) = *u {
+                let base = base_label(&model.muscles[i].label);
+                match rows.iter_mut().find(|r| r.0 == base) {
+                    Some(r) => r.1.push(i),
+                    None => rows.push((base, vec![i])),
+                }
+            }
+        }
+        let full = ui.available_width().min(340.0);
+        for (label, muscles) in &mut rows {
+            muscles.sort_by_key(|i| model.muscles[*i].side != Side::Left);
+            ui.label(RichText::new(label.as_str()).small());
+            let width = (full - 4.0 * (muscles.len() as f32 - 1.0)) / muscles.len() as f32;
+            ui.horizontal(|ui| {
+                ui.spacing_mut().item_spacing.x = 4.0;
+                for &i in muscles.iter() {
+                    let f = sol.muscle_n[i];
+                    ForceBar {
+                        name: &model.muscles[i].name,
+                        value_n: f,
+                        head_weight_n: w,
+                        scale_n: scale,
+                        solved,
+                        color: muscle_color(f, w),
+                        width,
+                        capacity: self.capacity.get(i).copied().flatten(),
+                    }
+                    .show(ui);
+                }
+            });
+        }
+    }
+
+    /// A bar per joint reaction (FN, FK, FR) and per ligament force (FT).
+    fn reaction_bars(&self, ui: &mut egui::Ui, sol: &Solution, scale: f64) {
+        let model = &self.model;
+        let w = sol.loads.head_weight_n;
+        let full = ui.available_width().min(340.0);
+        for (si, step) in model.steps.iter().enumerate() {
+            ui.label(RichText::new(&step.reaction.label).small());
+            ForceBar {
+                name: &step.reaction.name,
+                value_n: sol.steps[si].map(|r| r.reaction_n.length()).unwrap_or(0.0),
+                head_weight_n: w,
+                scale_n: scale,
+                solved: sol.steps[si].is_some(),
+                color: palette::reaction(si),
+                width: full,
+                capacity: None,
+            }
+            .show(ui);
+        }
+        for (ci, c) in model.ligaments.iter().enumerate() {
+            let v = sol.ligament_n[ci];
+            let sense = if v >= 0.0 {
+                "loads the ligament"
+            } else {
+                "dens presses the arch"
+            };
+            ui.label(RichText::new(format!("{} ({sense})", c.label)).small());
+            ForceBar {
+                name: &c.name,
+                value_n: v.abs(),
+                head_weight_n: w,
+                scale_n: scale,
+                solved: sol.solved(model, Unknown::Ligament(ci)),
+                color: palette::ligament(),
+                width: full,
+                capacity: None,
+            }
+            .show(ui);
+        }
+    }
+
+    /// What the mouse is over, in words.
+    pub(in crate::app) fn describe_pick(&self, p: Pick) -> String {
+        match p {
+            Pick::Bone(i) => self
+                .bones
+                .get(i)
+                .map(|b| format!("{} — {}", b.name, b.label))
+                .unwrap_or_default(),
+            Pick::Muscle(i) => {
+                let m = &self.model.muscles[i];
+                let f = match &self.solution {
+                    Ok(s) if muscle_solved(&self.model, s, i) => format!("{:.1} N", s.muscle_n[i]),
+                    _ => "not solved".into(),
+                };
+                format!("{} — {} — {f}", m.name, m.label)
+            }
+        }
+    }
+}
+
+/// A common scale for the bars: the largest force drawn, at least twice
+/// the head weight.
+fn bar_scale_n(app: &NeckloadApp, sol: &Solution) -> f64 {
+    let mut scale = (2.0 * sol.loads.head_weight_n).max(1.0);
+    for (i, f) in sol.muscle_n.iter().enumerate() {
+        if muscle_solved(&app.model, sol, i) {
+            scale = scale.max(*f);
+        }
+    }
+    for r in sol.steps.iter().flatten() {
+        scale = scale.max(r.reaction_n.length());
+    }
+    scale
+}

@@ -1,0 +1,9 @@
+//! The panels of the window, one file each: the top bar, posture, model,
+//! loads and forces. Each is an `impl NeckloadApp` block that draws its
+//! panel and changes only the app's inputs, style or camera.
+
+mod forces;
+mod loads;
+mod model;
+mod posture;
+mod top_bar;

@@ -1,0 +1,164 @@
+//! Small widgets shared by the panels: the force bar, warnings, drag
+//! values, labels and the colours (one palette, [`palette`]).
+
+use egui::{Color32, RichText};
+
+use crate::core::capacity::MuscleCapacity;
+use crate::scene::View;
+
+/// The colours of the forces in the UI (sRGB), next to the 3D view's
+/// (linear RGBA in [`crate::scene`]). Bars and plots take them from here.
+pub mod palette {
+    use egui::Color32;
+
+    /// FN, FK, FR: the joint reactions, in step order.
+    pub const REACTIONS: [[u8; 3]; 3] = [[70, 130, 255], [40, 200, 220], [170, 90, 250]];
+    /// FT, the ligament force.
+    pub const LIGAMENT: [u8; 3] = [60, 200, 80];
+
+    /// Step `si`'s reaction colour (grey past the third).
+    pub fn reaction(si: usize) -> Color32 {
+        REACTIONS
+            .get(si)
+            .map_or(Color32::GRAY, |c| Color32::from_rgb(c[0], c[1], c[2]))
+    }
+
+    /// The ligament's colour.
+    pub fn ligament() -> Color32 {
+        Color32::from_rgb(LIGAMENT[0], LIGAMENT[1], LIGAMENT[2])
+    }
+}
+
+/// A horizontal bar: name, a bar to `scale_n`, and the value in N and in
+/// multiples of the head weight. Greyed when its step was not solved.
+pub(super) struct ForceBar<'a> {
+    pub name: &'a str,
+    pub value_n: f64,
+    pub head_weight_n: f64,
+    pub scale_n: f64,
+    pub solved: bool,
+    pub color: Color32,
+    pub width: f32,
+    /// The muscle's capacity, for the % used and the over-capacity frame.
+    pub capacity: Option<MuscleCapacity>,
+}
+
+impl ForceBar<'_> {
+    pub fn show(self, ui: &mut egui::Ui) {
+        let (name, w) = (self.name, self.head_weight_n);
+        let (rect, resp) =
+            ui.allocate_exact_size(egui::vec2(self.width, 18.0), egui::Sense::hover());
+        let p = ui.painter();
+        p.rect_filled(rect, 2.0, Color32::from_gray(38));
+        let v = if self.solved && self.value_n.is_finite() {
+            self.value_n.max(0.0)
+        } else {
+            0.0
+        };
+        let frac = (v / self.scale_n.max(1e-9)).clamp(0.0, 1.0) as f32;
+        let bar =
+            egui::Rect::from_min_size(rect.min, egui::vec2(rect.width() * frac, rect.height()));
+        let fill = if !self.solved {
+            Color32::from_gray(70)
+        } else if v < 1e-6 {
+            Color32::from_gray(60)
+        } else {
+            self.color
+        };
+        p.rect_filled(bar, 2.0, fill);
+        let used = self.capacity.filter(|_| self.solved).map(|c| c.used(v));
+        if used.is_some_and(|u| u > 1.0) {
+            p.rect_stroke(
+                rect,
+                2.0,
+                egui::Stroke::new(1.5, Color32::from_rgb(255, 80, 80)),
+                egui::StrokeKind::Inside,
+            );
+        }
+        let pct = used.map_or(String::new(), |u| format!(" · {:.0} %", u * 100.0));
+        let text = if !self.solved {
+            format!("{name}  —")
+        } else if w > 0.0 {
+            format!("{name} {v:.1} N · {:.2} W{pct}", v / w)
+        } else {
+            format!("{name} {v:.1} N{pct}")
+        };
+        p.text(
+            rect.left_center() + egui::vec2(4.0, 0.0),
+            egui::Align2::LEFT_CENTER,
+            text,
+            egui::FontId::proportional(11.5),
+            if self.solved {
+                Color32::WHITE
+            } else {
+                Color32::from_gray(150)
+            },
+        );
+        resp.on_hover_text(if self.solved {
+            match self.capacity {
+                Some(c) => format!(
+                    "{name}: {v:.2} N = {:.0} % of its capacity {:.0} N ({:.0} N isometric × force–length {:.2} at {:.0} % of its neutral length)",
+                    c.used(v) * 100.0,
+                    c.capacity_n,
+                    c.isometric_n,
+                    c.force_length,
+                    c.length_norm * 100.0
+                ),
+                None => format!("{name}: {v:.2} N"),
+            }
+        } else {
+            format!("{name}: not solved in this pose")
+        });
+    }
+}
+
+/// Three drag values for x, y, z within ±`limit`.
+pub(super) fn xyz_drag(ui: &mut egui::Ui, v: &mut [f64; 3], limit: f64, speed: f64) {
+    ui.horizontal(|ui| {
+        for (c, axis) in v.iter_mut().zip(["x", "y", "z"]) {
+            ui.add(
+                egui::DragValue::new(c)
+                    .range(-limit..=limit)
+                    .speed(speed)
+                    .prefix(format!("{axis} ")),
+            );
+        }
+    });
+}
+
+pub(super) fn view_hint(v: View) -> &'static str {
+    match v {
+        View::Oblique => "from the front left",
+        View::Lateral => "from the right side, face to the right (the paper's Fig. 1)",
+        View::Frontal => "from the front",
+        View::Dorsal => "from behind",
+    }
+}
+
+/// "m. trapezius left" → "m. trapezius".
+pub(super) fn base_label(label: &str) -> String {
+    label.replace(" left", "").replace(" right", "")
+}
+
+pub(super) fn muscle_color(f: f64, w: f64) -> Color32 {
+    let c = crate::scene::muscle_rgba(f.max(1e-3), w);
+    Color32::from_rgb(
+        (c[0] * 255.0) as u8,
+        (c[1] * 255.0) as u8,
+        (c[2] * 255.0) as u8,
+    )
+}
+
+pub(super) fn warning(ui: &mut egui::Ui, text: &str) {
+    egui::Frame::new()
+        .fill(Color32::from_rgb(110, 30, 30))
+        .inner_margin(6.0)
+        .corner_radius(4.0)
+        .show(ui, |ui| {
+            ui.label(RichText::new(text).color(Color32::WHITE).strong());
+        });
+}
+
+pub(super) fn style(ctx: &egui::Context) {
+    ctx.set_visuals(egui::Visuals::dark());
+}

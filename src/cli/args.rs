@@ -1,0 +1,118 @@
+//! Arguments shared by several commands (pose, loads), and the core's own
+//! enums as clap values (no copies of them here).
+
+use clap::builder::PossibleValue;
+use clap::{Args, ValueEnum};
+use glam::DVec3;
+
+use crate::core::wrap::PathMode;
+use crate::core::{Angle, Criterion, Helmet, Loads, Model, Pose};
+
+#[derive(Args, Debug, Clone, Copy)]
+pub struct PoseArgs {
+    /// Flexion (+) / extension (−) β, degrees.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub beta: f64,
+    /// Lateral flexion α, degrees, + to the left.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub alpha: f64,
+    /// Axial rotation γ, degrees, + to the left.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub gamma: f64,
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct LoadArgs {
+    /// Weight of the head, N (default: the model's, 45 N).
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub head_weight: Option<f64>,
+    /// Acceleration along x (ventral), in G.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub gx: f64,
+    /// Acceleration along y (left), in G.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub gy: f64,
+    /// Acceleration along z (cranial), in G; 1 is gravity, a pilot's +Gz up to 9.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub gz: f64,
+    /// Helmet mass, kg.
+    #[arg(long, value_name = "KG", allow_negative_numbers = true)]
+    pub helmet_mass: Option<f64>,
+    /// Helmet centre of mass in head coordinates, mm, as X,Y,Z (default: TC).
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub helmet_com: Option<String>,
+    /// Add the weights of C1–C7 (001 Table 4.1) to the lower steps (the
+    /// paper leaves them out).
+    #[arg(long)]
+    pub segment_weights: bool,
+}
+
+impl ValueEnum for PathMode {
+    fn value_variants<'a>() -> &'a [Self] {
+        &PathMode::ALL
+    }
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.name()))
+    }
+}
+
+impl ValueEnum for Criterion {
+    fn value_variants<'a>() -> &'a [Self] {
+        &Criterion::ALL
+    }
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.name()))
+    }
+}
+
+impl ValueEnum for Angle {
+    fn value_variants<'a>() -> &'a [Self] {
+        &Angle::ALL
+    }
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.name()))
+    }
+}
+
+impl PoseArgs {
+    pub fn pose(&self) -> Pose {
+        Pose::from_deg(self.beta, self.alpha, self.gamma)
+    }
+}
+
+impl LoadArgs {
+    pub fn loads(&self, model: &Model) -> Result<Loads, String> {
+        let helmet_com = match &self.helmet_com {
+            None => None,
+            Some(s) => Some(parse_vec3(s).ok_or_else(|| {
+                format!("--helmet-com '{s}' is not three numbers: write it as X,Y,Z in mm, e.g. 80,0,200")
+            })?),
+        };
+        let helmet = match (self.helmet_mass, helmet_com) {
+            (None, None) => None,
+            (None, Some(_)) => return Err("--helmet-com needs --helmet-mass".into()),
+            (Some(m), c) => Some(Helmet {
+                mass_kg: m,
+                com_head_mm: c.unwrap_or(model.points[model.head_load_point].neutral_mm),
+            }),
+        };
+        Ok(Loads {
+            head_weight_n: self.head_weight.unwrap_or(model.head_weight_n),
+            acceleration_g: DVec3::new(self.gx, self.gy, self.gz),
+            helmet,
+            segment_weights: self.segment_weights,
+        })
+    }
+}
+
+pub fn parse_vec3(s: &str) -> Option<DVec3> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .ok()?;
+    match v.as_slice() {
+        [x, y, z] => Some(DVec3::new(*x, *y, *z)),
+        _ => None,
+    }
+}

@@ -1,0 +1,176 @@
+//! The command line: `neckload solve | sweep | table1 | render | sensitivity | bench`,
+//! one file per command (each a `struct …Command` with `run`), the shared
+//! arguments in [`args`].
+//!
+//! Errors are printed once, here, to stderr with exit code 2.
+
+mod args;
+mod bench;
+mod render;
+mod sensitivity;
+mod solve;
+mod sweep;
+mod table1;
+
+use std::ffi::OsString;
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+pub use args::{LoadArgs, PoseArgs};
+pub use bench::BenchCommand;
+pub use render::RenderCommand;
+pub use sensitivity::SensitivityCommand;
+pub use solve::SolveCommand;
+pub use sweep::SweepCommand;
+pub use table1::Table1Command;
+
+use crate::core::model::ModelDraft;
+use crate::core::wrap::PathMode;
+use crate::core::{Criterion, Model, SolveOptions};
+
+/// Exit code for bad input (a wrong angle, a broken model file).
+pub const EXIT_BAD_INPUT: i32 = 2;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "neckload",
+    version,
+    about = "The forces in the human neck: the static cervical spine model of Snijders et al. (1991).",
+    long_about = "The forces in the human neck: the static cervical spine model of Snijders et al. (1991).\n\nAngles in degrees: β flexion (+) / extension (−), α lateral flexion (+ left), γ axial rotation (+ left). Forces in newtons, lengths in millimetres."
+)]
+pub struct Cli {
+    /// Use this model file instead of the built-in one (TOML, see assets/models/).
+    #[arg(long, global = true, value_name = "PATH")]
+    pub model: Option<PathBuf>,
+    /// Lines of action: straight as in the paper, or wrapped over the model's
+    /// wrap surfaces (default: the model file's `paths`, wrapped for the
+    /// built-in model).
+    #[arg(long, global = true, value_enum)]
+    pub paths: Option<PathMode>,
+    /// How each body's load is shared among its muscles (default: the model
+    /// file's `criterion`, paper for the built-in model): paper (every
+    /// 3-subset, tension only, smallest joint reaction), min-joint-force,
+    /// min-stress2 (smallest Σ (F/PCSA)², as OpenSim) or min-max-activation
+    /// (smallest largest F/capacity, as AnyBody).
+    #[arg(long, global = true, value_enum)]
+    pub criterion: Option<Criterion>,
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Solve one pose and print every muscle and joint force.
+    Solve(SolveCommand),
+    /// Step one angle over an interval and write one CSV row per pose.
+    Sweep(SweepCommand),
+    /// Compare FK and FR with the paper's Table 1.
+    Table1(Table1Command),
+    /// Render the 3D view of a pose to a PNG file, without a window.
+    Render(RenderCommand),
+    /// The paper's §4 sensitivity analysis: every parameter (point
+    /// coordinates, φ₀, head weight) ±10 % alone at neutral and Table 1's
+    /// extreme poses, then all at once at random within ±10 %.
+    Sensitivity(SensitivityCommand),
+    /// Time one pose and a 1341-pose β sweep (build with --release).
+    Bench(BenchCommand),
+}
+
+/// What every command gets: the model, the solve options the global flags
+/// chose, and where the model came from.
+pub struct Context {
+    pub model: Model,
+    pub options: SolveOptions,
+    pub model_path: Option<PathBuf>,
+}
+
+impl Context {
+    /// The model file named on the command line, or the built-in one,
+    /// read but not built (for the sensitivity study's variants).
+    pub fn draft(&self) -> Result<ModelDraft, String> {
+        match &self.model_path {
+            Some(p) => {
+                let text = std::fs::read_to_string(p)
+                    .map_err(|e| format!("cannot read the model file {}: {e}", p.display()))?;
+                ModelDraft::parse(&text, &p.display().to_string()).map_err(|e| e.to_string())
+            }
+            None => ModelDraft::builtin().map_err(|e| e.to_string()),
+        }
+    }
+}
+
+/// The error of a failed write to the output.
+pub(crate) fn io_error(e: std::io::Error) -> String {
+    format!("cannot write the output: {e}")
+}
+
+/// Runs the command line with `args` (the first is the program name),
+/// writing results to `out` and messages to `err`. Returns the exit code.
+pub fn run(
+    args: impl IntoIterator<Item = OsString>,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> i32 {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            let code = e.exit_code();
+            if code == 0 {
+                let _ = write!(out, "{}", e.render());
+            } else {
+                let _ = write!(err, "{}", e.render());
+            }
+            return if code == 0 { 0 } else { EXIT_BAD_INPUT };
+        }
+    };
+    match execute(&cli, out) {
+        Ok(()) => 0,
+        Err(msg) => {
+            let _ = writeln!(err, "neckload: {msg}");
+            EXIT_BAD_INPUT
+        }
+    }
+}
+
+/// Loads the model named on the command line, or the built-in one.
+pub fn load_model(path: Option<&std::path::Path>) -> Result<Model, String> {
+    match path {
+        Some(p) => Model::from_path(p).map_err(|e| {
+            format!("{e}\n  (fix the model file, or leave out --model to use the built-in model)")
+        }),
+        None => Model::builtin().map_err(|e| e.to_string()),
+    }
+}
+
+fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
+    let model = load_model(cli.model.as_deref())?;
+    let mut options = model.defaults;
+    if let Some(p) = cli.paths {
+        options.paths = p;
+    }
+    if let Some(c) = cli.criterion {
+        options.criterion = c;
+    }
+    let ctx = Context {
+        model,
+        options,
+        model_path: cli.model.clone(),
+    };
+    match &cli.command {
+        None => {
+            let _ = writeln!(
+                out,
+                "neckload: give a command, e.g. `neckload solve --beta 30` or `neckload table1`; `neckload --help` lists them."
+            );
+            Ok(())
+        }
+        Some(Command::Solve(cmd)) => cmd.run(&ctx, out),
+        Some(Command::Sweep(cmd)) => cmd.run(&ctx, out),
+        Some(Command::Table1(cmd)) => cmd.run(&ctx, out),
+        Some(Command::Render(cmd)) => cmd.run(&ctx, out),
+        Some(Command::Sensitivity(cmd)) => cmd.run(&ctx, out),
+        Some(Command::Bench(cmd)) => cmd.run(&ctx, out),
+    }
+}

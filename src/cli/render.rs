@@ -1,0 +1,130 @@
+//! `neckload render`: the 3D view of a pose (or the whole window) to a PNG
+//! file, off-screen.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::Args;
+
+use super::args::{LoadArgs, PoseArgs};
+use super::{io_error, Context};
+use crate::core::wrap::path::PathCache;
+use crate::core::{Model, Solution};
+
+/// The arguments of `neckload render`.
+#[derive(Args, Debug)]
+pub struct RenderCommand {
+    #[command(flatten)]
+    pub pose: PoseArgs,
+    #[command(flatten)]
+    pub loads: LoadArgs,
+    /// The PNG file to write.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+    /// Width in pixels.
+    #[arg(long, default_value_t = 1280)]
+    pub width: u32,
+    /// Height in pixels.
+    #[arg(long, default_value_t = 720)]
+    pub height: u32,
+    /// Camera: oblique, lateral (from the right, ventral to the right as in the paper's Fig. 1), frontal or dorsal.
+    #[arg(long, default_value = "oblique")]
+    pub view: String,
+    /// Render the whole window (panels and force bars), not only the 3D view.
+    #[arg(long)]
+    pub ui: bool,
+}
+
+impl RenderCommand {
+    pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
+        let model = &ctx.model;
+        let loads = self.loads.loads(model)?;
+        let sol = Solution::solve_with(
+            model,
+            self.pose.pose(),
+            loads,
+            &ctx.options,
+            &mut PathCache::default(),
+        )
+        .map_err(|e| e.to_string())?;
+        let view = crate::scene::View::parse(&self.view).ok_or_else(|| {
+            format!(
+                "--view '{}' is not a view: use oblique, lateral, frontal or dorsal",
+                self.view
+            )
+        })?;
+        let (width, height) = (self.width, self.height);
+        if !(16..=8192).contains(&width) || !(16..=8192).contains(&height) {
+            return Err(format!(
+                "--width and --height must be 16 to 8192 pixels (got {width}×{height})"
+            ));
+        }
+        render_to_png(
+            model,
+            &self.pose,
+            &sol,
+            RenderJob {
+                view,
+                width,
+                height,
+                path: &self.out,
+                ui: self.ui,
+            },
+        )?;
+        writeln!(
+            out,
+            "wrote {}×{} px to {}",
+            width,
+            height,
+            self.out.display()
+        )
+        .map_err(io_error)
+    }
+}
+
+/// What `neckload render` draws and where.
+#[cfg_attr(not(feature = "app"), allow(dead_code))]
+struct RenderJob<'a> {
+    view: crate::scene::View,
+    width: u32,
+    height: u32,
+    path: &'a std::path::Path,
+    /// The whole window, not only the 3D view.
+    ui: bool,
+}
+
+#[cfg(feature = "app")]
+fn render_to_png(
+    model: &Model,
+    pose: &PoseArgs,
+    sol: &Solution,
+    job: RenderJob<'_>,
+) -> Result<(), String> {
+    use crate::render::offscreen::{self, Gpu};
+    let camera = crate::scene::Camera::preset(job.view);
+    let img = if job.ui {
+        let mut inputs = crate::app::Inputs::defaults(model);
+        inputs.angles_deg = [pose.beta, pose.alpha, pose.gamma];
+        inputs.set_loads(&sol.loads);
+        crate::app::headless::render_ui(model.clone(), inputs, Some(camera), job.width, job.height)?
+    } else {
+        let gpu = Gpu::headless()?;
+        let bones = crate::scene::anatomy::build_bones(model);
+        let mut renderer = crate::render::Renderer::new(
+            &gpu.device,
+            crate::render::COLOR_FORMAT,
+            offscreen::sample_count(&gpu.adapter),
+            &bones,
+        );
+        let scene =
+            crate::scene::build_scene(model, &bones, sol, crate::scene::SceneStyle::default());
+        offscreen::render_image(&gpu, &mut renderer, &scene, &camera, job.width, job.height)?
+    };
+    let png = offscreen::encode_png(&img)?;
+    std::fs::write(job.path, png).map_err(|e| format!("cannot write {}: {e}", job.path.display()))
+}
+
+#[cfg(not(feature = "app"))]
+fn render_to_png(_: &Model, _: &PoseArgs, _: &Solution, _: RenderJob<'_>) -> Result<(), String> {
+    Err("this neckload was built without the `app` feature, so it cannot render: build with default features".into())
+}

@@ -1,0 +1,72 @@
+//! Ids and units: the names every layer of the core shares.
+//!
+//! The bottom layer of the core (ARCHITECTURE.md §Layers): it imports
+//! nothing of the core. Indices into the model's lists are named for what
+//! they index, so that a signature says which list a number belongs to.
+
+/// Index of a body in `Model::bodies` (0 is the fixed ground, the thorax).
+pub type BodyId = usize;
+/// Index of a point in `Model::points`.
+pub type PointId = usize;
+/// Index of a muscle in `Model::muscles`.
+pub type MuscleId = usize;
+/// Index of a wrap surface in `Model::surfaces`.
+pub type SurfaceId = usize;
+/// Index of a static step in `Model::steps`.
+pub type StepId = usize;
+
+/// One of the three head angles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Angle {
+    /// β, flexion (+, face down) and extension (−) in the sagittal plane.
+    Beta,
+    /// α, lateral flexion, + to the left.
+    Alpha,
+    /// γ, axial rotation, + to the left.
+    Gamma,
+}
+
+impl Angle {
+    /// All three, in the order β, α, γ.
+    pub const ALL: [Angle; 3] = [Angle::Beta, Angle::Alpha, Angle::Gamma];
+
+    /// The name used in the model file and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Angle::Beta => "beta",
+            Angle::Alpha => "alpha",
+            Angle::Gamma => "gamma",
+        }
+    }
+
+    /// The Greek letter.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Angle::Beta => "β",
+            Angle::Alpha => "α",
+            Angle::Gamma => "γ",
+        }
+    }
+
+    /// Index into `[β, α, γ]`.
+    pub fn index(self) -> usize {
+        match self {
+            Angle::Beta => 0,
+            Angle::Alpha => 1,
+            Angle::Gamma => 2,
+        }
+    }
+
+    /// Parses `beta`, `alpha` or `gamma`.
+    pub fn parse(s: &str) -> Option<Angle> {
+        Angle::ALL.into_iter().find(|a| a.name() == s)
+    }
+}
+
+/// The range of one head angle, degrees.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AngleRange {
+    pub min_deg: f64,
+    pub max_deg: f64,
+}

@@ -1,0 +1,107 @@
+//! A model file read but not yet checked.
+
+use super::check::Checker;
+use super::file::RawModel;
+use super::{Model, BUILTIN_MODEL_NAME, BUILTIN_MODEL_TOML};
+use crate::core::error::{line_col, ModelError};
+
+/// A model file read but not yet checked: the base from which varied
+/// models are built (the sensitivity analysis changes its numbers and builds
+/// each variant with every check of [`Model::from_toml`]).
+#[derive(Clone)]
+pub struct ModelDraft {
+    raw: RawModel,
+    text: std::sync::Arc<str>,
+    file: String,
+}
+
+impl ModelDraft {
+    /// Parses `text` (TOML) without checking it.
+    pub fn parse(text: &str, file_name: &str) -> Result<ModelDraft, ModelError> {
+        let raw: RawModel = toml::from_str(text).map_err(|e| {
+            let (line, column) = match e.span() {
+                Some(span) => {
+                    let (l, c) = line_col(text, span.start);
+                    (Some(l), Some(c))
+                }
+                None => (None, None),
+            };
+            ModelError {
+                file: file_name.to_string(),
+                line,
+                column,
+                message: e.message().trim().to_string(),
+            }
+        })?;
+        Ok(ModelDraft {
+            raw,
+            text: text.into(),
+            file: file_name.to_string(),
+        })
+    }
+
+    /// The built-in model's file.
+    pub fn builtin() -> Result<ModelDraft, ModelError> {
+        ModelDraft::parse(BUILTIN_MODEL_TOML, BUILTIN_MODEL_NAME)
+    }
+
+    /// Checks and builds the model.
+    pub fn build(&self) -> Result<Model, ModelError> {
+        Checker {
+            text: &self.text,
+            file: &self.file,
+        }
+        .build(self.raw.clone())
+    }
+
+    /// The names of the points, in file order.
+    pub fn point_names(&self) -> Vec<String> {
+        self.raw
+            .points
+            .iter()
+            .map(|p| p.get_ref().name.clone())
+            .collect()
+    }
+
+    /// A point's neutral coordinates (mm) as in the file.
+    pub fn point_mm(&self, name: &str) -> Option<[f64; 3]> {
+        self.raw
+            .points
+            .iter()
+            .find(|p| p.get_ref().name == name)
+            .map(|p| p.get_ref().xyz_mm)
+    }
+
+    /// Sets a point's neutral coordinates; false if there is no such point.
+    pub fn set_point_mm(&mut self, name: &str, xyz_mm: [f64; 3]) -> bool {
+        match self
+            .raw
+            .points
+            .iter_mut()
+            .find(|p| p.get_ref().name == name)
+        {
+            Some(p) => {
+                p.get_mut().xyz_mm = xyz_mm;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// This draft without its wrap surfaces (for straight lines of action,
+    /// where they are not used and need not be checked).
+    pub fn without_surfaces(mut self) -> ModelDraft {
+        self.raw.surface.clear();
+        self
+    }
+
+    /// The head weight (N) as in the file.
+    pub fn head_weight_n(&self) -> f64 {
+        self.raw.loads.head_weight_n.get_ref().value
+    }
+
+    /// Sets the head weight (N).
+    pub fn set_head_weight_n(&mut self, value: f64) {
+        self.raw.loads.head_weight_n.get_mut().value = value;
+    }
+}

@@ -1,0 +1,101 @@
+//! CSV rows of solutions: one row per pose of a sweep.
+
+use super::{clean, round_deg};
+use crate::core::ids::Angle;
+use crate::core::model::{Model, Unknown};
+use crate::core::statics::Solution;
+
+/// CSV header for sweep rows.
+pub fn csv_header(model: &Model) -> String {
+    let mut cols: Vec<String> = vec![
+        "beta_deg".into(),
+        "alpha_deg".into(),
+        "gamma_deg".into(),
+        "status".into(),
+    ];
+    cols.extend(model.muscles.iter().map(|m| format!("{}_n", m.name)));
+    cols.extend(model.ligaments.iter().map(|c| format!("{}_n", c.name)));
+    for s in &model.steps {
+        let r = &s.reaction.name;
+        cols.extend([
+            format!("{r}_n"),
+            format!("{r}_x_n"),
+            format!("{r}_y_n"),
+            format!("{r}_z_n"),
+        ]);
+    }
+    cols.extend(model.steps.iter().map(|s| format!("chosen_{}", s.name)));
+    cols.push("criterion".into());
+    cols.join(",")
+}
+
+/// One CSV row; cells of unsolved steps are empty.
+pub fn csv_row(model: &Model, sol: &Solution) -> String {
+    let p = sol.kin.pose;
+    let mut cells: Vec<String> = vec![
+        fmt_num(round_deg(p.deg(Angle::Beta))),
+        fmt_num(round_deg(p.deg(Angle::Alpha))),
+        fmt_num(round_deg(p.deg(Angle::Gamma))),
+        if sol.is_ok() {
+            "ok".into()
+        } else {
+            "infeasible".into()
+        },
+    ];
+    let solved_step = |u: Unknown| sol.solved(model, u);
+    for (i, _) in model.muscles.iter().enumerate() {
+        cells.push(if solved_step(Unknown::Muscle(i)) {
+            fmt_num(sol.muscle_n[i])
+        } else {
+            String::new()
+        });
+    }
+    for (i, _) in model.ligaments.iter().enumerate() {
+        cells.push(if solved_step(Unknown::Ligament(i)) {
+            fmt_num(sol.ligament_n[i])
+        } else {
+            String::new()
+        });
+    }
+    for r in &sol.steps {
+        match r {
+            Some(r) => cells.extend([
+                fmt_num(r.reaction_n.length()),
+                fmt_num(r.reaction_n.x),
+                fmt_num(r.reaction_n.y),
+                fmt_num(r.reaction_n.z),
+            ]),
+            None => cells.extend(std::iter::repeat_n(String::new(), 4)),
+        }
+    }
+    for r in &sol.steps {
+        cells.push(
+            r.map(|r| {
+                r.chosen
+                    .iter()
+                    .map(|u| model.unknown_name(*u))
+                    .collect::<Vec<_>>()
+                    .join("+")
+            })
+            .unwrap_or_default(),
+        );
+    }
+    cells.push(sol.criterion.name().into());
+    cells.join(",")
+}
+
+fn fmt_num(v: f64) -> String {
+    format!("{}", clean(v, 9))
+}
+
+/// The sweep as CSV (the rows of `neckload sweep`): a header, then one row
+/// per solution.
+pub fn sweep_csv(model: &Model, sols: &[Solution]) -> String {
+    let mut text = csv_header(model);
+    text.push('\n');
+    for s in sols {
+        text.push_str(&csv_row(model, s));
+        text.push('\n');
+    }
+    text
+}

@@ -1,0 +1,315 @@
+//! One step of the sequential statics: the known loads on the free body,
+//! the paper's rule over every 3-subset of unknowns (§2.2, Appendix B), and
+//! an optimisation criterion from the paper's vertex.
+
+use glam::{DMat3, DVec3};
+
+use super::{Chosen, Solution, StepSolution, MOMENT_SCALE_MM};
+use crate::core::criterion::{Criterion, StepProblem, UnitUnknown};
+use crate::core::error::InputError;
+use crate::core::model::{Model, Step, Unknown};
+use crate::core::options::SolveOptions;
+use crate::core::wrap::path::{neutral_lengths_mm, MusclePath};
+
+/// A subset whose moment matrix has |det| below this fraction of the product
+/// of its column lengths is singular (e.g. a mirror pair in a symmetric pose)
+/// and is skipped.
+const SINGULAR_REL: f64 = 1e-10;
+/// A muscle magnitude above −TENSION_REL × (load scale) counts as tension.
+const TENSION_REL: f64 = 1e-9;
+/// A candidate replaces the best one only if its reaction is smaller by this
+/// fraction (makes the choice stable under rounding and scaling).
+const TIE_REL: f64 = 1e-9;
+/// An optimisation criterion's unknown above this fraction of the load
+/// scale counts as active (listed as chosen).
+const ACTIVE_REL: f64 = 1e-6;
+
+/// The paper's choice in one step: the tension-only subset of three with the
+/// smallest joint reaction.
+struct Vertex {
+    /// The three magnitudes, in the order of `subset`.
+    k: [f64; 3],
+    /// Indices into the step's unknowns.
+    subset: [usize; 3],
+    reaction_n: DVec3,
+    /// How many subsets gave a tension-only equilibrium.
+    feasible: usize,
+}
+
+impl Solution {
+    /// Solves step `si` with the solution's criterion: `None` if no
+    /// tension-only equilibrium exists.
+    pub(super) fn solve_step(
+        &mut self,
+        model: &Model,
+        si: usize,
+        contact_dir: &[DVec3],
+    ) -> Option<StepSolution> {
+        let step = &model.steps[si];
+        let m_pt = self.kin.points_mm[step.reaction.point];
+        let (fg, mg) = self.known_load(model, si, contact_dir, m_pt);
+        let scale = fg.length() + mg.length() / MOMENT_SCALE_MM;
+        // Force and moment (about the reaction point) of each unknown at
+        // unit magnitude on this step's bodies.
+        let (dirs, moms): (Vec<DVec3>, Vec<DVec3>) = step
+            .unknowns
+            .iter()
+            .map(|&u| self.unit_load(model, si, u, contact_dir, m_pt))
+            .unzip();
+        let v = paper_vertex(step, &dirs, &moms, fg, mg, TENSION_REL * scale)?;
+        if self.criterion == Criterion::Paper {
+            for (&j, kj) in v.subset.iter().zip(v.k) {
+                self.set_unknown(step.unknowns[j], kj);
+            }
+            return Some(StepSolution {
+                chosen: Chosen::new(v.subset.map(|j| step.unknowns[j])),
+                reaction_n: v.reaction_n,
+                feasible_subsets: v.feasible,
+                criterion_fallback: false,
+            });
+        }
+        // An optimisation criterion, from the paper's vertex.
+        let mut start = vec![0.0; step.unknowns.len()];
+        for (&j, kj) in v.subset.iter().zip(v.k) {
+            start[j] = kj;
+        }
+        let problem = step_problem_of(
+            model,
+            si,
+            self.criterion,
+            &self.sizes,
+            &dirs,
+            &moms,
+            fg,
+            mg,
+            scale,
+        );
+        let (forces, fallback) = if scale > 0.0 {
+            match problem.solve(&start) {
+                Ok(f) => (f, false),
+                Err(_) => (start, true),
+            }
+        } else {
+            (start, false)
+        };
+        let mut reaction = -fg;
+        let mut active = Vec::new();
+        for (j, &u) in step.unknowns.iter().enumerate() {
+            let f = forces[j];
+            reaction -= dirs[j] * f;
+            self.set_unknown(u, f);
+            let on = match u {
+                Unknown::Muscle(_) => f > ACTIVE_REL * scale,
+                Unknown::Ligament(_) => f.abs() > ACTIVE_REL * scale,
+            };
+            if on {
+                active.push(u);
+            }
+        }
+        Some(StepSolution {
+            chosen: Chosen::new(active),
+            reaction_n: reaction,
+            feasible_subsets: v.feasible,
+            criterion_fallback: fallback,
+        })
+    }
+
+    /// Sets unknown `u`'s magnitude (N).
+    fn set_unknown(&mut self, u: Unknown, value_n: f64) {
+        match u {
+            Unknown::Muscle(i) => self.muscle_n[i] = value_n,
+            Unknown::Ligament(i) => self.ligament_n[i] = value_n,
+        }
+    }
+
+    /// The net force and moment about `about` of everything already known
+    /// on step `si`'s free body (its unknowns at their current values).
+    fn known_load(
+        &self,
+        model: &Model,
+        si: usize,
+        contact_dir: &[DVec3],
+        about: DVec3,
+    ) -> (DVec3, DVec3) {
+        let mut fg = DVec3::ZERO;
+        let mut mg = DVec3::ZERO;
+        self.for_each_force(model, si, false, contact_dir, |f| {
+            fg += f.vector_n;
+            mg += (f.point_mm - about).cross(f.vector_n);
+        });
+        (fg, mg)
+    }
+
+    /// Step `si`'s optimisation problem under `criterion`, rebuilt from this
+    /// solution (its earlier steps give the known loads), and this
+    /// solution's magnitudes of the step's unknowns (N): for checking the
+    /// optimality (KKT) conditions. `None` if the step was not solved.
+    pub fn step_problem(
+        &self,
+        model: &Model,
+        si: usize,
+        criterion: Criterion,
+    ) -> Option<(StepProblem, Vec<f64>)> {
+        self.steps.get(si)?.as_ref()?;
+        let step = &model.steps[si];
+        let contact_dir = self.ligament_dirs(model);
+        let m_pt = self.kin.points_mm[step.reaction.point];
+        let (mut fg, mut mg) = self.known_load(model, si, &contact_dir, m_pt);
+        let mut dirs = Vec::new();
+        let mut moms = Vec::new();
+        let mut values = Vec::new();
+        for &u in &step.unknowns {
+            let (d, m) = self.unit_load(model, si, u, &contact_dir, m_pt);
+            let v = match u {
+                Unknown::Muscle(i) => self.muscle_n[i],
+                Unknown::Ligament(i) => self.ligament_n[i],
+            };
+            // The step's own unknowns are in the sums above: take them out.
+            fg -= d * v;
+            mg -= m * v;
+            dirs.push(d);
+            moms.push(m);
+            values.push(v);
+        }
+        let scale = fg.length() + mg.length() / MOMENT_SCALE_MM;
+        let options = self.options.with_criterion(criterion);
+        let sizes = criterion_sizes(model, &options, &self.paths).ok()?;
+        let p = step_problem_of(model, si, criterion, &sizes, &dirs, &moms, fg, mg, scale);
+        Some((p, values))
+    }
+}
+
+/// The paper's rule (§2.2, Appendix B): for every 3-subset of the step's
+/// unknowns, the 3×3 moment balance about the reaction point by Cramer's
+/// rule; subsets in which a muscle would push are rejected; of the rest,
+/// the one with the smallest joint reaction. `None` if none pulls only.
+fn paper_vertex(
+    step: &Step,
+    dirs: &[DVec3],
+    moms: &[DVec3],
+    fg: DVec3,
+    mg: DVec3,
+    tension_tol: f64,
+) -> Option<Vertex> {
+    let mut best: Option<(f64, Vertex)> = None;
+    let mut feasible = 0;
+    for sub in &step.subsets {
+        let [a, b, c] = *sub;
+        let mat = DMat3::from_cols(moms[a], moms[b], moms[c]);
+        let det = mat.determinant();
+        let col_scale = moms[a].length() * moms[b].length() * moms[c].length();
+        // NaN-safe: a NaN determinant is skipped too.
+        let regular = det.abs() > SINGULAR_REL * col_scale;
+        if !regular {
+            continue;
+        }
+        let rhs = -mg;
+        // Cramer's rule.
+        let k = [
+            DMat3::from_cols(rhs, moms[b], moms[c]).determinant() / det,
+            DMat3::from_cols(moms[a], rhs, moms[c]).determinant() / det,
+            DMat3::from_cols(moms[a], moms[b], rhs).determinant() / det,
+        ];
+        let pulls = sub.iter().zip(k).all(|(&j, kj)| match step.unknowns[j] {
+            Unknown::Muscle(_) => kj >= -tension_tol,
+            Unknown::Ligament(_) => true,
+        });
+        if !pulls || !k.iter().all(|v| v.is_finite()) {
+            continue;
+        }
+        feasible += 1;
+        let reaction = -fg - dirs[a] * k[0] - dirs[b] * k[1] - dirs[c] * k[2];
+        let r = reaction.length();
+        let better = match &best {
+            None => true,
+            Some((rb, _)) => r < rb * (1.0 - TIE_REL),
+        };
+        if better {
+            best = Some((
+                r,
+                Vertex {
+                    k,
+                    subset: *sub,
+                    reaction_n: reaction,
+                    feasible: 0,
+                },
+            ));
+        }
+    }
+    best.map(|(_, v)| Vertex { feasible, ..v })
+}
+
+/// Step `si`'s optimisation problem for `criterion`: each
+/// unknown at unit magnitude (`dirs`, `moms`), the known loads and the
+/// muscles' weights `sizes`.
+#[allow(clippy::too_many_arguments)]
+fn step_problem_of(
+    model: &Model,
+    si: usize,
+    criterion: Criterion,
+    sizes: &[f64],
+    dirs: &[DVec3],
+    moms: &[DVec3],
+    fg: DVec3,
+    mg: DVec3,
+    scale: f64,
+) -> StepProblem {
+    StepProblem {
+        criterion,
+        unknowns: model.steps[si]
+            .unknowns
+            .iter()
+            .enumerate()
+            .map(|(j, &u)| UnitUnknown {
+                force: dirs[j],
+                moment: moms[j],
+                muscle: matches!(u, Unknown::Muscle(_)),
+                size: match u {
+                    Unknown::Muscle(i) => sizes.get(i).copied().unwrap_or(1.0),
+                    Unknown::Ligament(_) => 1.0,
+                },
+            })
+            .collect(),
+        known_force_n: fg,
+        known_moment_nmm: mg,
+        scale_n: scale,
+        moment_scale_mm: MOMENT_SCALE_MM,
+    }
+}
+
+/// Each muscle's weight in the options' criterion (see `Solution::sizes`).
+pub(super) fn criterion_sizes(
+    model: &Model,
+    options: &SolveOptions,
+    paths: &[MusclePath],
+) -> Result<Vec<f64>, InputError> {
+    let criterion = options.criterion;
+    if !criterion.needs_pcsa() {
+        return Ok(vec![1.0; model.muscles.len()]);
+    }
+    let neutral = match criterion {
+        Criterion::MinMaxActivation => neutral_lengths_mm(model, options.paths),
+        _ => &[],
+    };
+    model
+        .muscles
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            let pcsa = m
+                .pcsa_cm2
+                .filter(|a| *a > 0.0)
+                .ok_or_else(|| InputError::Criterion {
+                    criterion: criterion.name(),
+                    muscle: m.name.clone(),
+                })?;
+            Ok(match criterion {
+                Criterion::MinMaxActivation => {
+                    let l0 = neutral.get(i).copied().filter(|l| *l > 0.0).unwrap_or(1.0);
+                    pcsa * crate::core::muscle::active_force_length(paths[i].length_mm / l0)
+                }
+                _ => pcsa,
+            })
+        })
+        .collect()
+}

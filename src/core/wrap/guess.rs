@@ -1,0 +1,84 @@
+//! Cold starts for geodesic shooting: closed-form guesses for each surface
+//! of a chain.
+
+use glam::DVec3;
+
+use super::geometry::shooting::{Geodesic, Placed};
+use super::{cylinder, geodesic, sphere, Arc, Shape};
+
+/// Closed-form guesses for each geodesic of a chain: surface i alone between
+/// the previous surface's centre (or `p`) and the next one's (or `q`). An
+/// ellipsoid is guessed as the sphere it becomes when scaled to unit radii.
+pub fn cold_start(chain: &[Placed], p: DVec3, q: DVec3, sides: &[DVec3]) -> Vec<Geodesic> {
+    let n = chain.len();
+    (0..n)
+        .map(|i| {
+            let pl = &chain[i];
+            let inv = pl.world_from_surface.inverse();
+            let a = if i == 0 {
+                p
+            } else {
+                chain[i - 1].world_from_surface.translation
+            };
+            let b = if i + 1 == n {
+                q
+            } else {
+                chain[i + 1].world_from_surface.translation
+            };
+            let (a, b) = (inv.transform_point3(a), inv.transform_point3(b));
+            let side = sides.get(i).copied().unwrap_or(DVec3::X);
+            guess(&pl.shape, a, b, side)
+        })
+        .collect()
+}
+
+fn guess(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> Geodesic {
+    let closed = match *shape {
+        Shape::Sphere { radius_mm } => sphere::wrap(radius_mm, a, b, side).ok().flatten(),
+        Shape::Cylinder { radius_mm, .. } => cylinder::wrap(radius_mm, f64::INFINITY, a, b, side)
+            .ok()
+            .flatten(),
+        Shape::Ellipsoid { radii_mm } => {
+            sphere::wrap(1.0, a / radii_mm, b / radii_mm, side / radii_mm)
+                .ok()
+                .flatten()
+                .map(|c| {
+                    let pts = geodesic::trace(
+                        &Shape::Sphere { radius_mm: 1.0 },
+                        c.start,
+                        c.start_dir,
+                        c.length_mm,
+                        8,
+                    );
+                    let len: f64 = pts
+                        .windows(2)
+                        .map(|w| ((w[1] - w[0]) * radii_mm).length())
+                        .sum();
+                    let start = c.start * radii_mm;
+                    let nrm = shape.normal(start);
+                    let t = c.start_dir * radii_mm;
+                    let dir = (t - nrm * t.dot(nrm)).try_normalize().unwrap_or(DVec3::X);
+                    Arc::along_geodesic(shape, start, dir, len)
+                })
+        }
+    };
+    if let Some(c) = closed {
+        return Geodesic::from_arc(&c);
+    }
+    // The straight line misses: start where it comes closest, along it.
+    let q = shape.quadric();
+    let d = b - a;
+    let t = (-a.dot(q * d) / d.dot(q * d).max(1e-300)).clamp(0.0, 1.0);
+    let x = a + d * t;
+    let lx = x.dot(q * x).sqrt();
+    let start = if lx > 0.0 { x / lx } else { side };
+    let nrm = shape.normal(start);
+    let dir = (d - nrm * d.dot(nrm))
+        .try_normalize()
+        .unwrap_or(nrm.any_orthonormal_vector());
+    Geodesic {
+        start,
+        dir,
+        length_mm: 0.5,
+    }
+}

@@ -1,0 +1,287 @@
+//! The physics core's layers import one way, bottom to top
+//! (ARCHITECTURE.md §Layers): every `crate::core::…` and `super::…` path in
+//! a file of `src/core` must name a module of its own layer or one below.
+//! Also: no import circle between the core's modules, and the app never
+//! names the web shell (the shell knows the app, not the reverse).
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+/// Module path prefix → layer, bottom (0) to top. The longest prefix wins.
+const LAYERS: &[(&str, usize, &str)] = &[
+    ("core::ids", 0, "ids and units"),
+    ("core::options", 0, "ids and units"),
+    ("core::rng", 0, "ids and units"),
+    ("core::wrap::geometry", 1, "pure geometry"),
+    ("core::error", 2, "errors"),
+    ("core::model", 3, "model"),
+    ("core::coupling", 3, "model"),
+    ("core::muscle", 3, "model"),
+    ("core::kinematics", 4, "kinematics"),
+    ("core::wrap", 5, "muscle paths"),
+    ("core::statics", 6, "statics"),
+    ("core::criterion", 6, "statics"),
+    ("core::qp", 6, "statics"),
+    ("core::capacity", 7, "analyses"),
+    ("core::sweep", 7, "analyses"),
+    ("core::sensitivity", 7, "analyses"),
+    ("core::table1", 7, "analyses"),
+    ("core::report", 8, "report"),
+];
+
+fn layer_of(module: &str) -> Option<(usize, &'static str, &'static str)> {
+    LAYERS
+        .iter()
+        .filter(|(p, _, _)| module == *p || module.starts_with(&format!("{p}::")))
+        .max_by_key(|(p, _, _)| p.len())
+        .map(|(p, l, n)| (*l, *n, *p))
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for e in std::fs::read_dir(dir).expect("readable src dir").flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            rust_files(&p, out);
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+/// `src/core/wrap/path.rs` → `core::wrap::path`; `…/mod.rs` → its folder.
+fn module_of(src: &Path, file: &Path) -> String {
+    let rel = file.strip_prefix(src).expect("under src");
+    let mut parts: Vec<String> = rel
+        .iter()
+        .map(|c| c.to_string_lossy().trim_end_matches(".rs").to_string())
+        .collect();
+    if parts.last().is_some_and(|l| l == "mod") {
+        parts.pop();
+    }
+    parts.join("::")
+}
+
+/// The code of a file without comments and string literals (so a doc
+/// example or a message does not count as an import).
+fn code_only(text: &str) -> String {
+    let mut out = String::new();
+    for line in text.lines() {
+        let mut l = line.to_string();
+        if let Some(i) = l.find("//") {
+            l.truncate(i);
+        }
+        let mut cleaned = String::new();
+        let mut in_str = false;
+        let mut prev = ' ';
+        for ch in l.chars() {
+            if ch == '"' && prev != '\\' && prev != '\'' {
+                in_str = !in_str;
+            } else if !in_str {
+                cleaned.push(ch);
+            }
+            prev = ch;
+        }
+        out.push_str(&cleaned);
+        out.push('\n');
+    }
+    out
+}
+
+/// The leading lower-case path of `s` (module names; a function's name
+/// may end it, which resolves to its module's layer all the same), e.g.
+/// `a::b::C` → `a::b`.
+fn leading_modules(s: &str) -> Vec<String> {
+    let mut mods = Vec::new();
+    for seg in s.split("::") {
+        let ident: String = seg
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect();
+        if ident.is_empty()
+            || ident.starts_with(|c: char| c.is_ascii_uppercase())
+            || ident == "self"
+        {
+            break;
+        }
+        let last = seg.len() > ident.len();
+        mods.push(ident);
+        if last {
+            break;
+        }
+    }
+    mods
+}
+
+/// Every module `code` of module `me` refers to through `crate::core::` or
+/// `super::` (braced groups expanded one level).
+fn references(me: &str, code: &str) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    let mut push = |base: Vec<String>, rest: &str| {
+        let rest = rest.trim_start();
+        if let Some(group) = rest.strip_prefix('{') {
+            let end = group.find('}').unwrap_or(group.len());
+            for item in group[..end].split(',') {
+                let mut m = base.clone();
+                m.extend(leading_modules(item.trim()));
+                out.insert(m.join("::"));
+            }
+        } else {
+            let mut m = base.clone();
+            m.extend(leading_modules(rest));
+            out.insert(m.join("::"));
+        }
+    };
+    for (i, _) in code.match_indices("crate::core::") {
+        push(vec!["core".into()], &code[i + "crate::core::".len()..]);
+    }
+    let me_parts: Vec<&str> = me.split("::").collect();
+    let mut i = 0;
+    while let Some(j) = code[i..].find("super::") {
+        let start = i + j;
+        // A `super::` inside a longer path (`crate::x::super::`) never occurs.
+        let mut rest = &code[start..];
+        let mut ups = 0;
+        while let Some(r) = rest.strip_prefix("super::") {
+            ups += 1;
+            rest = r;
+        }
+        if ups <= me_parts.len() {
+            let base: Vec<String> = me_parts[..me_parts.len() - ups]
+                .iter()
+                .map(|s| s.to_string())
+                .collect();
+            push(base, rest);
+        }
+        i = start + "super::".len() * ups.max(1);
+    }
+    out
+}
+
+fn core_references() -> Vec<(String, String)> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src.join("core"), &mut files);
+    let mut edges = Vec::new();
+    for f in files {
+        let me = module_of(&src, &f);
+        if me == "core" {
+            continue; // the root only declares and re-exports
+        }
+        let text = std::fs::read_to_string(&f).expect("readable source");
+        // `#[cfg(test)]` modules may use anything.
+        let text = text.split("#[cfg(test)]").next().unwrap_or("").to_string();
+        for r in references(&me, &code_only(&text)) {
+            if r != me && r.starts_with("core::") {
+                edges.push((me.clone(), r));
+            }
+        }
+    }
+    edges
+}
+
+#[test]
+fn every_core_file_imports_only_its_layer_or_below() {
+    let mut upward = Vec::new();
+    let mut unknown = BTreeSet::new();
+    for (from, to) in core_references() {
+        let (Some(a), Some(b)) = (layer_of(&from), layer_of(&to)) else {
+            unknown.insert(if layer_of(&from).is_none() { from } else { to });
+            continue;
+        };
+        if b.0 > a.0 {
+            upward.push(format!("{from} ({}) → {to} ({})", a.1, b.1));
+        }
+    }
+    assert!(
+        unknown.is_empty(),
+        "modules with no layer in tests/layers.rs: {unknown:?}"
+    );
+    assert!(upward.is_empty(), "upward imports:\n{}", upward.join("\n"));
+}
+
+#[test]
+fn the_core_modules_import_each_other_without_a_circle() {
+    // One node per layer entry (e.g. core::wrap::geometry, core::model).
+    let mut graph: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
+    for (from, to) in core_references() {
+        let (Some(a), Some(b)) = (layer_of(&from), layer_of(&to)) else {
+            continue;
+        };
+        if a.2 != b.2 {
+            graph.entry(a.2).or_default().insert(b.2);
+        }
+    }
+    // Depth-first search for a back edge.
+    fn visit<'a>(
+        n: &'a str,
+        g: &BTreeMap<&'a str, BTreeSet<&'a str>>,
+        state: &mut BTreeMap<&'a str, u8>,
+        path: &mut Vec<&'a str>,
+    ) -> Option<Vec<&'a str>> {
+        match state.get(n) {
+            Some(1) => {
+                let at = path.iter().position(|p| *p == n).unwrap_or(0);
+                let mut c = path[at..].to_vec();
+                c.push(n);
+                return Some(c);
+            }
+            Some(2) => return None,
+            _ => {}
+        }
+        state.insert(n, 1);
+        path.push(n);
+        for m in g.get(n).into_iter().flatten() {
+            if let Some(c) = visit(m, g, state, path) {
+                return Some(c);
+            }
+        }
+        path.pop();
+        state.insert(n, 2);
+        None
+    }
+    let mut state = BTreeMap::new();
+    for n in graph.keys() {
+        let mut path = Vec::new();
+        if let Some(c) = visit(n, &graph, &mut state, &mut path) {
+            panic!("import circle: {}", c.join(" → "));
+        }
+    }
+}
+
+#[test]
+fn the_app_never_names_the_web_shell() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src.join("app"), &mut files);
+    for f in files {
+        let code = code_only(&std::fs::read_to_string(&f).expect("readable source"));
+        assert!(
+            !code.contains("crate::web"),
+            "{} names crate::web: the web shell knows the app, the app not the shell",
+            f.display()
+        );
+    }
+}
+
+#[test]
+fn the_reference_parser_reads_groups_and_super() {
+    let r = references(
+        "core::wrap::path",
+        "use super::{geometry::Arc, PathMode};\nuse crate::core::model::{Model, Unknown};\nuse super::super::ids::Angle;",
+    );
+    let want: BTreeSet<String> = [
+        "core::wrap::geometry",
+        "core::wrap",
+        "core::model",
+        "core::ids",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    assert_eq!(r, want);
+    assert_eq!(
+        layer_of("core::wrap::geometry::sphere").map(|l| l.0),
+        Some(1)
+    );
+    assert_eq!(layer_of("core::wrap::path").map(|l| l.0), Some(5));
+}
