@@ -22,6 +22,9 @@ pub struct WebApp {
 
 impl eframe::App for WebApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        // eframe's CPU time of the previous frame (the app's update and
+        // egui's tessellation, not the GPU's drawing).
+        self.web.last_cpu_s = frame.info().cpu_usage;
         before_frame(self);
         self.app.ui(ui, frame);
         after_frame(self);
@@ -41,6 +44,10 @@ struct WebState {
     last_hash: String,
     hash_changed: Rc<Cell<bool>>,
     first_frame_done: bool,
+    last_cpu_s: Option<f32>,
+    /// The GPU adapter eframe runs on: name, backend, and the 3D view's
+    /// quality on it.
+    adapter: String,
     _listener: Option<Closure<dyn FnMut()>>,
 }
 
@@ -290,6 +297,26 @@ impl WebHandle {
         js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
     }
 
+    /// The CPU time of the last frame drawn, ms (the app's update and
+    /// egui's tessellation; the GPU's drawing is not in it); NaN before.
+    #[wasm_bindgen(js_name = lastFrameCpuMs)]
+    pub fn last_frame_cpu_ms(&self) -> f64 {
+        self.runner
+            .app_mut::<WebApp>()
+            .and_then(|w| w.web.last_cpu_s)
+            .map_or(f64::NAN, |s| f64::from(s) * 1e3)
+    }
+
+    /// The GPU adapter the app runs on, its backend and the 3D view's
+    /// quality there (empty before the app runs).
+    #[wasm_bindgen(js_name = adapterInfo)]
+    pub fn adapter_info(&self) -> String {
+        self.runner
+            .app_mut::<WebApp>()
+            .map(|w| w.web.adapter.clone())
+            .unwrap_or_default()
+    }
+
     /// Whether the app has drawn its first frame.
     pub fn ready(&self) -> bool {
         self.runner
@@ -325,6 +352,15 @@ pub fn start() {
                         app: NeckloadApp::new(cc)?,
                         web: WebState::default(),
                     };
+                    w.web.adapter = cc.wgpu_render_state.as_ref().map_or(String::new(), |rs| {
+                        let i = rs.adapter.get_info();
+                        format!(
+                            "{} ({:?}; 3D view {:?})",
+                            i.name,
+                            i.backend,
+                            w.app.quality()
+                        )
+                    });
                     on_start(&mut w, &cc.egui_ctx);
                     Ok(Box::new(w) as Box<dyn eframe::App>)
                 }),

@@ -194,3 +194,31 @@ fn bars_show_capacity_and_warn_above_100_percent() {
     let after = h.state().capacity[i].expect("cap").capacity_n;
     assert!((after / before - 0.92).abs() < 1e-12);
 }
+
+/// On a software rasteriser (the CI's llvmpipe is one) the app by itself
+/// draws the 3D view lighter, says so in the status bar, and still shows
+/// the neck.
+#[test]
+fn a_software_rasteriser_gets_the_lighter_3d_view_and_a_note() {
+    use egui_kittest::kittest::Queryable;
+    use neckload::render::Quality;
+    let mut h = egui_kittest::Harness::builder()
+        .with_size(egui::vec2(ui_common::UI_SIZE[0], ui_common::UI_SIZE[1]))
+        .wgpu()
+        .build_eframe(|cc| neckload::app::NeckloadApp::new(cc).expect("the built-in model loads"));
+    h.run();
+    let rs_quality = h.state().quality();
+    // llvmpipe (CI) is a software adapter; on a GPU the test machine would
+    // get full quality, and the note is absent.
+    if rs_quality == Quality::Software {
+        assert!(h.query_by_label_contains("software renderer").is_some());
+    } else {
+        assert!(h.query_by_label_contains("software renderer").is_none());
+    }
+    assert!(h.state().renders() > 0, "the 3D view was rendered");
+    // Forced full quality (as the snapshots are): no note.
+    let mut full = app_harness();
+    full.run();
+    assert_eq!(full.state().quality(), Quality::Full);
+    assert!(full.query_by_label_contains("software renderer").is_none());
+}

@@ -39,14 +39,14 @@ fn point(rng: &mut Rng, half: f64) -> DVec3 {
 /// The legs point along the path's directions where it meets and leaves the
 /// surface (the path is tangent and its direction continuous).
 fn assert_legs_aligned(p: DVec3, c: &Arc, q: DVec3) {
-    let din = (c.start - p).normalize_or_zero();
-    let dout = (q - c.end).normalize_or_zero();
+    let din = (c.start_local_mm - p).normalize_or_zero();
+    let dout = (q - c.end_local_mm).normalize_or_zero();
     assert!((din - c.start_dir).length() < 1e-9, "{din} {}", c.start_dir);
     assert!((dout - c.end_dir).length() < 1e-9, "{dout} {}", c.end_dir);
 }
 
 fn length(p: DVec3, c: &Arc, q: DVec3) -> f64 {
-    (c.start - p).length() + c.length_mm + (q - c.end).length()
+    (c.start_local_mm - p).length() + c.length_mm + (q - c.end_local_mm).length()
 }
 
 fn shoot(shape: Shape, p: DVec3, q: DVec3, start: Geodesic) -> Arc {
@@ -57,8 +57,11 @@ fn shoot(shape: Shape, p: DVec3, q: DVec3, start: Geodesic) -> Arc {
 
 /// A rough start: the closed form's contact moved and turned a little.
 fn rough(shape: &Shape, c: &Arc) -> Geodesic {
-    let n = shape.normal(c.start);
-    let moved = shape.project_along(c.start + n.cross(c.start_dir) * 0.3 + c.start_dir * 0.2, n);
+    let n = shape.normal(c.start_local_mm);
+    let moved = shape.project_along(
+        c.start_local_mm + n.cross(c.start_dir) * 0.3 + c.start_dir * 0.2,
+        n,
+    );
     let n2 = shape.normal(moved);
     let t = c.start_dir + n.cross(c.start_dir) * 0.05;
     Geodesic {
@@ -87,9 +90,12 @@ fn sphere_closed_form_is_tangent_and_matches_the_formula() {
                 checked += 1;
                 assert!(clearance::segment(&shape, p, q) < 1e-9);
                 // On the sphere, legs tangent, directions continuous.
-                assert!((c.start.length() - r).abs() < 1e-9 && (c.end.length() - r).abs() < 1e-9);
-                assert!((c.start - p).dot(c.start).abs() < 1e-9 * r * r);
-                assert!((q - c.end).dot(c.end).abs() < 1e-9 * r * r);
+                assert!(
+                    (c.start_local_mm.length() - r).abs() < 1e-9
+                        && (c.end_local_mm.length() - r).abs() < 1e-9
+                );
+                assert!((c.start_local_mm - p).dot(c.start_local_mm).abs() < 1e-9 * r * r);
+                assert!((q - c.end_local_mm).dot(c.end_local_mm).abs() < 1e-9 * r * r);
                 assert_legs_aligned(p, &c, q);
                 // Length: tangents plus the great-circle arc between them.
                 let (dp, dq) = (p.length(), q.length());
@@ -102,8 +108,8 @@ fn sphere_closed_form_is_tangent_and_matches_the_formula() {
                     length(p, &c, q)
                 );
                 // Both legs stay outside.
-                assert!(clearance::segment(&shape, p, c.start) >= -1e-9);
-                assert!(clearance::segment(&shape, c.end, q) >= -1e-9);
+                assert!(clearance::segment(&shape, p, c.start_local_mm) >= -1e-9);
+                assert!(clearance::segment(&shape, c.end_local_mm, q) >= -1e-9);
             }
         }
     }
@@ -173,7 +179,9 @@ fn iterative_method_agrees_with_the_sphere_and_cylinder_closed_forms() {
                 continue;
             }
             let it = shoot(shape, p, q, rough(&shape, &c));
-            let d = (it.start - c.start).length().max((it.end - c.end).length());
+            let d = (it.start_local_mm - c.start_local_mm)
+                .length()
+                .max((it.end_local_mm - c.end_local_mm).length());
             let dl = (length(p, &it, q) - length(p, &c, q)).abs();
             let tol = if matches!(shape, Shape::Ellipsoid { .. }) {
                 1e-6
@@ -244,11 +252,15 @@ fn ellipsoid_path_in_a_principal_plane_matches_the_ellipse() {
         let t1 = (tq.z / c).atan2(tq.x / a);
         let exact = (tp - p).length() + ellipse_arc(a, c, t0, t1) + (q - tq).length();
         assert!(
-            (it.start - tp).length() < 1e-6,
+            (it.start_local_mm - tp).length() < 1e-6,
             "start {} vs {tp}",
-            it.start
+            it.start_local_mm
         );
-        assert!((it.end - tq).length() < 1e-6, "end {} vs {tq}", it.end);
+        assert!(
+            (it.end_local_mm - tq).length() < 1e-6,
+            "end {} vs {tq}",
+            it.end_local_mm
+        );
         assert!(
             (length(p, &it, q) - exact).abs() < 1e-6,
             "{} vs {exact}",
@@ -364,7 +376,7 @@ fn a_line_swept_through_the_centre_stays_on_its_side_without_jumps() {
             }
             if let Some(c) = c {
                 assert!(
-                    c.start.y > -1e-9 && c.end.y > -1e-9,
+                    c.start_local_mm.y > -1e-9 && c.end_local_mm.y > -1e-9,
                     "{shape}: wrong side at y = {y}"
                 );
             }

@@ -88,7 +88,7 @@ fn no_path_enters_its_surfaces_anywhere_on_a_grid() {
             worst = worst.min(c);
             let path = muscle_path(&m, &kin, mi, PathMode::Wrapped, &mut cache).expect("path");
             for w in &path.wraps {
-                let zs = [w.arc.start.z, w.arc.end.z];
+                let zs = [w.arc.start_local_mm.z, w.arc.end_local_mm.z];
                 axial[w.surface].0 = axial[w.surface].0.min(zs[0].min(zs[1]));
                 axial[w.surface].1 = axial[w.surface].1.max(zs[0].max(zs[1]));
                 wrapped_paths[w.surface] += 1;

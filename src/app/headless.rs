@@ -6,6 +6,7 @@
 use super::{Inputs, NeckloadApp};
 use crate::core::Model;
 use crate::render::offscreen::{self, Image};
+use crate::render::Quality;
 
 /// Renders the full UI at `width`×`height` pixels for the given inputs.
 pub fn render_ui(
@@ -17,7 +18,8 @@ pub fn render_ui(
 ) -> Result<Image, String> {
     let rs = render_state()?;
     let ctx = egui::Context::default();
-    let mut app = NeckloadApp::build(&ctx, Some(&rs), model);
+    // Off-screen pictures are for documents: always full quality.
+    let mut app = NeckloadApp::build(&ctx, Some(&rs), model, Some(Quality::Full));
     app.inputs = inputs;
     if let Some(c) = camera {
         app.camera = c;

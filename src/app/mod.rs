@@ -29,6 +29,7 @@ pub use widgets::palette;
 use crate::core::capacity::MuscleCapacity;
 use crate::core::wrap::path::PathCache;
 use crate::core::{Model, Solution};
+use crate::render::Quality;
 use crate::scene::anatomy::{build_bones, Bone};
 use crate::scene::{Camera, SceneStyle, View};
 
@@ -78,14 +79,28 @@ impl NeckloadApp {
     /// Returns: the model error if the embedded model is broken (a test rules
     /// that out).
     pub fn new(cc: &eframe::CreationContext<'_>) -> Result<NeckloadApp, crate::core::ModelError> {
-        let mut app = Self::with_model(cc, Model::builtin()?);
+        Self::new_at_quality(cc, None)
+    }
+
+    /// As [`NeckloadApp::new`], the 3D view at `quality` (`None`: as the
+    /// adapter suits, lighter on a software rasteriser).
+    pub fn new_at_quality(
+        cc: &eframe::CreationContext<'_>,
+        quality: Option<Quality>,
+    ) -> Result<NeckloadApp, crate::core::ModelError> {
+        let mut app = Self::build(
+            &cc.egui_ctx,
+            cc.wgpu_render_state.as_ref(),
+            Model::builtin()?,
+            quality,
+        );
         app.study = study::StudyPanel::new(Some(crate::core::model::ModelDraft::builtin()?));
         Ok(app)
     }
 
     /// Creates the app for a given model.
     pub fn with_model(cc: &eframe::CreationContext<'_>, model: Model) -> NeckloadApp {
-        Self::build(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), model)
+        Self::build(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), model, None)
     }
 
     /// Creates the app on an egui context and (optionally) a wgpu render
@@ -94,10 +109,16 @@ impl NeckloadApp {
         ctx: &egui::Context,
         render_state: Option<&egui_wgpu::RenderState>,
         model: Model,
+        quality: Option<Quality>,
     ) -> NeckloadApp {
         widgets::style(ctx);
         let bones = build_bones(&model);
-        let view = view3d::View3d::new(render_state, &bones);
+        let quality = quality.unwrap_or_else(|| {
+            render_state.map_or(Quality::Full, |rs| {
+                Quality::for_adapter(&rs.adapter.get_info())
+            })
+        });
+        let view = view3d::View3d::new(render_state, &bones, quality);
         let inputs = Inputs::defaults(&model);
         let solution = Solution::solve_with(
             &model,
@@ -140,6 +161,11 @@ impl NeckloadApp {
         app
     }
 
+    /// How finely the 3D view is drawn.
+    pub fn quality(&self) -> Quality {
+        self.view.quality()
+    }
+
     /// How many times the 3D view was rendered.
     pub fn renders(&self) -> u64 {
         self.view.renders
@@ -177,7 +203,11 @@ impl NeckloadApp {
                 egui::ScrollArea::vertical().show(ui, |ui| self.forces_panel(ui));
             });
         egui::Panel::bottom("status").show(ui, |ui| {
-            let text = self.hover_text.clone().unwrap_or_else(|| "Drag to orbit · right-drag or Shift-drag to pan · scroll or pinch to zoom · hover a bone or muscle to name it".into());
+            let mut text = self.hover_text.clone().unwrap_or_else(|| "Drag to orbit · right-drag or Shift-drag to pan · scroll or pinch to zoom · hover a bone or muscle to name it".into());
+            let note = self.view.quality().note();
+            if !note.is_empty() {
+                text = format!("{text} · {note}");
+            }
             ui.label(RichText::new(text).small());
         });
         self.receive_plot_png(ui.ctx());

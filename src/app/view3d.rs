@@ -8,7 +8,7 @@ use egui::{Sense, Vec2};
 use super::pick::Picker;
 use crate::core::{Model, Solution};
 use crate::render::offscreen;
-use crate::render::{Renderer, COLOR_FORMAT};
+use crate::render::{Quality, Renderer, COLOR_FORMAT};
 use crate::scene::anatomy::Bone;
 use crate::scene::{build_scene, Camera, Pick, Scene, SceneStyle};
 
@@ -30,6 +30,8 @@ struct Pending {
 
 /// The 3D view's GPU state and interaction.
 pub struct View3d {
+    /// How finely it is drawn (lighter on a software rasteriser).
+    quality: Quality,
     renderer: Option<Renderer>,
     picker: Picker,
     target: Option<Target>,
@@ -46,16 +48,18 @@ pub struct View3d {
 }
 
 impl View3d {
-    pub fn new(rs: Option<&egui_wgpu::RenderState>, bones: &[Bone]) -> View3d {
+    pub fn new(rs: Option<&egui_wgpu::RenderState>, bones: &[Bone], quality: Quality) -> View3d {
         let renderer = rs.map(|rs| {
-            Renderer::new(
+            Renderer::with_quality(
                 &rs.device,
                 COLOR_FORMAT,
-                offscreen::sample_count(&rs.adapter),
+                quality.sample_count(&rs.adapter),
                 bones,
+                quality,
             )
         });
         View3d {
+            quality,
             renderer,
             picker: Picker::new(bones),
             target: None,
@@ -68,6 +72,11 @@ impl View3d {
             finished: None,
             renders: 0,
         }
+    }
+
+    /// How finely the view is drawn.
+    pub fn quality(&self) -> Quality {
+        self.quality
     }
 
     pub fn mark_dirty(&mut self) {
@@ -121,7 +130,9 @@ impl View3d {
                 },
             );
         }
-        let ppp = ui.ctx().pixels_per_point();
+        // The texture's pixels: the view's, times the quality's scale (a
+        // software rasteriser fills a quarter of them; egui scales up).
+        let ppp = ui.ctx().pixels_per_point() * self.quality.render_scale();
         let px = [
             (rect.width() * ppp).round().max(1.0) as u32,
             (rect.height() * ppp).round().max(1.0) as u32,

@@ -3,7 +3,7 @@
 
 use wgpu::util::DeviceExt;
 
-use super::{GpuMesh, Units, Vertex};
+use super::{GpuMesh, Quality, Units, Vertex};
 use crate::scene::anatomy::Bone;
 use crate::scene::mesher::Mesh;
 
@@ -16,8 +16,10 @@ pub(super) struct Meshes {
 }
 
 impl Meshes {
-    /// Uploads the bones' meshes, then the unit meshes.
-    pub fn upload(device: &wgpu::Device, bones: &[Bone]) -> Meshes {
+    /// Uploads the bones' meshes, then the unit meshes (as fine as
+    /// `quality` asks).
+    pub fn upload(device: &wgpu::Device, bones: &[Bone], quality: Quality) -> Meshes {
+        let (round, (seg, rings)) = quality.segments();
         // All meshes in one vertex and one index buffer.
         let mut verts: Vec<Vertex> = Vec::new();
         let mut idx: Vec<u32> = Vec::new();
@@ -40,9 +42,9 @@ impl Meshes {
             add(&b.mesh);
         }
         let units = Units {
-            cylinder: add(&unit_cylinder(20)),
-            cone: add(&unit_cone(20)),
-            sphere: add(&unit_sphere(18, 12)),
+            cylinder: add(&unit_cylinder(round)),
+            cone: add(&unit_cone(round)),
+            sphere: add(&unit_sphere(seg, rings)),
         };
         let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("neckload vertices"),

@@ -11,8 +11,10 @@ mod batch;
 mod meshes;
 pub mod offscreen;
 mod pipeline;
+mod quality;
 
 pub use meshes::{unit_cone, unit_cylinder, unit_sphere};
+pub use quality::Quality;
 
 use std::ops::Range;
 
@@ -121,8 +123,19 @@ impl Renderer {
         sample_count: u32,
         bones: &[Bone],
     ) -> Renderer {
+        Renderer::with_quality(device, format, sample_count, bones, Quality::Full)
+    }
+
+    /// As [`Renderer::new`], with the unit meshes of `quality`.
+    pub fn with_quality(
+        device: &wgpu::Device,
+        format: wgpu::TextureFormat,
+        sample_count: u32,
+        bones: &[Bone],
+        quality: Quality,
+    ) -> Renderer {
         let p = Pipelines::new(device, format, sample_count);
-        let m = Meshes::upload(device, bones);
+        let m = Meshes::upload(device, bones, quality);
         let instance_capacity = 256;
         let instances = Self::instance_buffer(device, instance_capacity);
         Renderer {

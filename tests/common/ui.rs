@@ -14,12 +14,17 @@ pub fn snapshot_options() -> SnapshotOptions {
     SnapshotOptions::new().threshold(1.5).max_failed_pixels(400)
 }
 
-/// The whole app, rendered with wgpu (on the Vulkan software rasteriser in CI).
+/// The whole app, rendered with wgpu (on the Vulkan software rasteriser in
+/// CI) at full quality, as on a GPU (the snapshots show what most users see;
+/// `render::Quality` lightens the view on a software rasteriser otherwise).
 pub fn app_harness() -> Harness<'static, NeckloadApp> {
     Harness::builder()
         .with_size(egui::vec2(UI_SIZE[0], UI_SIZE[1]))
         .wgpu()
-        .build_eframe(|cc| NeckloadApp::new(cc).expect("the built-in model loads"))
+        .build_eframe(|cc| {
+            NeckloadApp::new_at_quality(cc, Some(neckload::render::Quality::Full))
+                .expect("the built-in model loads")
+        })
 }
 
 /// Sets the pose and lets the UI settle.

@@ -148,21 +148,32 @@ try {
   const frames = await page.evaluate(async () => {
     const next = () => new Promise((r) => requestAnimationFrame(() => r()));
     const times = [];
+    const cpu = [];
     for (let i = 0; i < 12; i++) {
       const t = performance.now();
       window.neckload.setPose(5 + i, 0, 0);
       await next();
       await next();
       times.push(performance.now() - t);
+      cpu.push(window.neckload.lastFrameCpuMs());
     }
+    cpu.sort((x, y) => x - y);
     times.sort((x, y) => x - y);
-    return { median: times[6], max: times[11], renderer: (() => {
-      const gl = document.createElement("canvas").getContext("webgl2");
-      const ext = gl && gl.getExtension("WEBGL_debug_renderer_info");
-      return ext ? gl.getParameter(ext.UNMASKED_RENDERER_WEBGL) : "unknown";
-    })() };
+    // The same without a new pose: a repaint of the panels only (the 3D
+    // view is not re-rendered when nothing in it changed).
+    const panel = [];
+    for (let i = 0; i < 12; i++) {
+      const t = performance.now();
+      window.neckload.showPlots(false);
+      await next();
+      await next();
+      panel.push(performance.now() - t);
+    }
+    panel.sort((x, y) => x - y);
+    return { median: times[6], max: times[11], panelMedian: panel[6], cpuMedian: cpu[6], renderer: window.neckload.adapterInfo() };
   });
-  report("a frame with a new pose at 1280×720", `median ${frames.median.toFixed(0)} ms, slowest ${frames.max.toFixed(0)} ms of 12 (${frames.renderer})`);
+  report("a frame with a new pose at 1280×720", `median ${frames.median.toFixed(0)} ms, slowest ${frames.max.toFixed(0)} ms of 12, of which CPU (update + tessellation) median ${frames.cpuMedian.toFixed(1)} ms (${frames.renderer})`);
+  report("a repaint without a new pose (panels only) at 1280×720", `median ${frames.panelMedian.toFixed(0)} ms of 12`);
 
   const set = await page.evaluate(() => window.neckload.setPose(-40, 5, -20));
   await page.waitForTimeout(300);

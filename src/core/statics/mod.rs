@@ -138,8 +138,8 @@ pub struct Solution {
     /// The criterion that shared the loads.
     pub criterion: Criterion,
     /// Each muscle's weight in the criterion (cross-section in cm² for
-    /// min-stress², capacity per N/cm² of stress for min-max-activation; 1
-    /// otherwise).
+    /// min-stress², capacity per N/cm² of stress for min-max-activation);
+    /// empty for the other criteria, whose weights are all 1.
     sizes: Vec<f64>,
 }
 

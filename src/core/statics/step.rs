@@ -7,7 +7,7 @@ use glam::{DMat3, DVec3};
 use super::{Chosen, Solution, StepSolution, MOMENT_SCALE_MM};
 use crate::core::criterion::{Criterion, StepProblem, UnitUnknown};
 use crate::core::error::InputError;
-use crate::core::model::{Model, Step, Unknown};
+use crate::core::model::{Model, Step, Unknown, MAX_UNKNOWNS_PER_STEP};
 use crate::core::options::SolveOptions;
 use crate::core::wrap::path::{neutral_lengths_mm, MusclePath};
 
@@ -51,12 +51,15 @@ impl Solution {
         let scale = fg.length() + mg.length() / MOMENT_SCALE_MM;
         // Force and moment (about the reaction point) of each unknown at
         // unit magnitude on this step's bodies.
-        let (dirs, moms): (Vec<DVec3>, Vec<DVec3>) = step
-            .unknowns
-            .iter()
-            .map(|&u| self.unit_load(model, si, u, contact_dir, m_pt))
-            .unzip();
-        let v = paper_vertex(step, &dirs, &moms, fg, mg, TENSION_REL * scale)?;
+        // On the stack: a step has at most MAX_UNKNOWNS_PER_STEP unknowns.
+        let n = step.unknowns.len();
+        let mut dirs = [DVec3::ZERO; MAX_UNKNOWNS_PER_STEP];
+        let mut moms = [DVec3::ZERO; MAX_UNKNOWNS_PER_STEP];
+        for (j, &u) in step.unknowns.iter().enumerate() {
+            (dirs[j], moms[j]) = self.unit_load(model, si, u, contact_dir, m_pt);
+        }
+        let (dirs, moms) = (&dirs[..n], &moms[..n]);
+        let v = paper_vertex(step, dirs, moms, fg, mg, TENSION_REL * scale)?;
         if self.criterion == Criterion::Paper {
             for (&j, kj) in v.subset.iter().zip(v.k) {
                 self.set_unknown(step.unknowns[j], kj);
@@ -78,8 +81,8 @@ impl Solution {
             si,
             self.criterion,
             &self.sizes,
-            &dirs,
-            &moms,
+            dirs,
+            moms,
             fg,
             mg,
             scale,
@@ -285,7 +288,9 @@ pub(super) fn criterion_sizes(
 ) -> Result<Vec<f64>, InputError> {
     let criterion = options.criterion;
     if !criterion.needs_pcsa() {
-        return Ok(vec![1.0; model.muscles.len()]);
+        // Every weight is 1: `step_problem_of` reads a missing one as 1,
+        // so nothing is allocated on the paper's path.
+        return Ok(Vec::new());
     }
     let neutral = match criterion {
         Criterion::MinMaxActivation => neutral_lengths_mm(model, options.paths),

@@ -158,8 +158,8 @@ impl<'a> Wrapping<'a> {
     pub(super) fn newly_engaged(&self, active: &[usize], arcs: &[Arc]) -> Option<usize> {
         let mut corners = vec![self.p];
         for (c, &k) in arcs.iter().zip(active) {
-            corners.push(self.frames[k].transform_point3(c.start));
-            corners.push(self.frames[k].transform_point3(c.end));
+            corners.push(self.frames[k].transform_point3(c.start_local_mm));
+            corners.push(self.frames[k].transform_point3(c.end_local_mm));
         }
         corners.push(self.q);
         let legs: Vec<(DVec3, DVec3)> = corners.chunks_exact(2).map(|ab| (ab[0], ab[1])).collect();
@@ -183,8 +183,8 @@ impl<'a> Wrapping<'a> {
             .map(|(c, &k)| Wrapped {
                 surface: self.surface(k),
                 arc: *c,
-                start_world_mm: self.frames[k].transform_point3(c.start),
-                end_world_mm: self.frames[k].transform_point3(c.end),
+                start_world_mm: self.frames[k].transform_point3(c.start_local_mm),
+                end_world_mm: self.frames[k].transform_point3(c.end_local_mm),
             })
             .collect()
     }

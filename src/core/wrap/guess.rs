@@ -45,7 +45,7 @@ fn guess(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> Geodesic {
                 .map(|c| {
                     let pts = geodesic::trace(
                         &Shape::Sphere { radius_mm: 1.0 },
-                        c.start,
+                        c.start_local_mm,
                         c.start_dir,
                         c.length_mm,
                         8,
@@ -54,7 +54,7 @@ fn guess(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> Geodesic {
                         .windows(2)
                         .map(|w| ((w[1] - w[0]) * radii_mm).length())
                         .sum();
-                    let start = c.start * radii_mm;
+                    let start = c.start_local_mm * radii_mm;
                     let nrm = shape.normal(start);
                     let t = c.start_dir * radii_mm;
                     let dir = (t - nrm * t.dot(nrm)).try_normalize().unwrap_or(DVec3::X);

@@ -77,7 +77,7 @@ impl MusclePath {
             let c = &w.arc;
             let n = if c.length_mm > 0.0 { per_arc } else { 1 };
             out.extend(
-                geodesic::trace(&s.shape, c.start, c.start_dir, c.length_mm, n)
+                geodesic::trace(&s.shape, c.start_local_mm, c.start_dir, c.length_mm, n)
                     .into_iter()
                     .map(|x| m.transform_point3(x)),
             );

@@ -20,7 +20,7 @@
 //! let c = cylinder::wrap(10.0, 50.0, DVec3::new(-20.0, 5.0, -10.0), DVec3::new(20.0, 5.0, 10.0), DVec3::Y)
 //!     .expect("ends outside")
 //!     .expect("the segment passes 5 mm from the axis");
-//! assert!((c.start.truncate().length() - 10.0).abs() < 1e-12);
+//! assert!((c.start_local_mm.truncate().length() - 10.0).abs() < 1e-12);
 //! ```
 
 use glam::DVec3;
@@ -100,8 +100,8 @@ fn z_beyond_caps(r: f64, h: f64, p: DVec3, q: DVec3, p2: DVec3, q2: DVec3, arc: 
 /// also wrap the side, which this closed form does not cover.
 fn checked(shape: &Shape, c: Arc, p: DVec3, q: DVec3) -> Result<Option<Arc>, WrapError> {
     const LEG_TOL_MM: f64 = 1e-6;
-    if clearance::enters(shape, p, c.start, LEG_TOL_MM)
-        || clearance::enters(shape, c.end, q, LEG_TOL_MM)
+    if clearance::enters(shape, p, c.start_local_mm, LEG_TOL_MM)
+        || clearance::enters(shape, c.end_local_mm, q, LEG_TOL_MM)
     {
         Err(WrapError::RimAndSide)
     } else {
@@ -136,10 +136,10 @@ fn over_rim(r: f64, zc: f64, p: DVec3, q: DVec3) -> Arc {
     let din = (x - p).try_normalize().unwrap_or(DVec3::Z);
     let dout = (q - x).try_normalize().unwrap_or(DVec3::Z);
     Arc {
-        start: x,
+        start_local_mm: x,
         start_dir: din,
         length_mm: 0.0,
-        end: x,
+        end_local_mm: x,
         end_dir: dout,
         on_edge: true,
     }

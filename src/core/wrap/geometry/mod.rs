@@ -101,14 +101,14 @@ impl Shape {
 /// and directions are in the surface's own frame (mm).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Arc {
-    /// Where the path meets the surface.
-    pub start: DVec3,
+    /// Where the path meets the surface, in the surface's frame (mm).
+    pub start_local_mm: DVec3,
     /// Unit direction of the path there (tangent to the surface).
     pub start_dir: DVec3,
     /// Length of the geodesic, mm (0 for an arc on a cylinder's rim).
     pub length_mm: f64,
-    /// Where the path leaves the surface.
-    pub end: DVec3,
+    /// Where the path leaves the surface, in the surface's frame (mm).
+    pub end_local_mm: DVec3,
     /// Unit direction of the path there.
     pub end_dir: DVec3,
     /// The path crosses a cylinder's rim (an edge, not a smooth contact).
@@ -121,10 +121,10 @@ impl Arc {
     pub fn along_geodesic(shape: &Shape, start: DVec3, start_dir: DVec3, length_mm: f64) -> Arc {
         let (end, end_dir) = geodesic::walk(shape, start, start_dir, length_mm);
         Arc {
-            start,
+            start_local_mm: start,
             start_dir,
             length_mm,
-            end,
+            end_local_mm: end,
             end_dir,
             on_edge: false,
         }

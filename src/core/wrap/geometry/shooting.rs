@@ -37,7 +37,7 @@ pub struct Geodesic {
 impl Geodesic {
     pub fn from_arc(c: &Arc) -> Geodesic {
         Geodesic {
-            start: c.start,
+            start: c.start_local_mm,
             dir: c.start_dir,
             length_mm: c.length_mm,
         }

@@ -20,7 +20,7 @@
 //! let c = sphere::wrap(10.0, DVec3::new(-20.0, 5.0, 0.0), DVec3::new(20.0, 5.0, 0.0), DVec3::Y)
 //!     .expect("ends outside")
 //!     .expect("the segment passes 5 mm from the centre");
-//! assert!((c.start.length() - 10.0).abs() < 1e-12);
+//! assert!((c.start_local_mm.length() - 10.0).abs() < 1e-12);
 //! ```
 
 use glam::DVec3;
