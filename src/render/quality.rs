@@ -83,9 +83,7 @@ impl Quality {
     pub fn note(self) -> &'static str {
         match self {
             Quality::Full => "",
-            Quality::Software => {
-                "software renderer: the 3D view is drawn at half resolution without anti-aliasing"
-            }
+            Quality::Software => "software renderer: 3D view at half resolution",
         }
     }
 }
