@@ -7,7 +7,7 @@ use glam::{DMat3, DVec3};
 use super::{Chosen, Solution, StepSolution, MOMENT_SCALE_MM};
 use crate::core::criterion::{Criterion, StepProblem, UnitUnknown};
 use crate::core::error::InputError;
-use crate::core::model::{Model, Step, Unknown, MAX_UNKNOWNS_PER_STEP};
+use crate::core::model::{Model, Step, Unknown};
 use crate::core::options::SolveOptions;
 use crate::core::wrap::path::{neutral_lengths_mm, MusclePath};
 
@@ -51,14 +51,14 @@ impl Solution {
         let scale = fg.length() + mg.length() / MOMENT_SCALE_MM;
         // Force and moment (about the reaction point) of each unknown at
         // unit magnitude on this step's bodies.
-        // On the stack: a step has at most MAX_UNKNOWNS_PER_STEP unknowns.
-        let n = step.unknowns.len();
-        let mut dirs = [DVec3::ZERO; MAX_UNKNOWNS_PER_STEP];
-        let mut moms = [DVec3::ZERO; MAX_UNKNOWNS_PER_STEP];
-        for (j, &u) in step.unknowns.iter().enumerate() {
-            (dirs[j], moms[j]) = self.unit_load(model, si, u, contact_dir, m_pt);
+        let mut dirs = Vec::with_capacity(step.unknowns.len());
+        let mut moms = Vec::with_capacity(step.unknowns.len());
+        for &u in &step.unknowns {
+            let (d, m) = self.unit_load(model, si, u, contact_dir, m_pt);
+            dirs.push(d);
+            moms.push(m);
         }
-        let (dirs, moms) = (&dirs[..n], &moms[..n]);
+        let (dirs, moms) = (&dirs[..], &moms[..]);
         let v = paper_vertex(step, dirs, moms, fg, mg, TENSION_REL * scale)?;
         if self.criterion == Criterion::Paper {
             for (&j, kj) in v.subset.iter().zip(v.k) {
@@ -186,6 +186,9 @@ impl Solution {
 /// unknowns, the 3×3 moment balance about the reaction point by Cramer's
 /// rule; subsets in which a muscle would push are rejected; of the rest,
 /// the one with the smallest joint reaction. `None` if none pulls only.
+// Inlined into `solve_step`, as it was before it was its own function: the
+// β sweep took 15–30 % longer in wall time without (same instruction count).
+#[inline(always)]
 fn paper_vertex(
     step: &Step,
     dirs: &[DVec3],
