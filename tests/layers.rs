@@ -5,7 +5,12 @@
 //! names the web shell (the shell knows the app, not the reverse).
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Path, PathBuf};
+#[path = "common/source.rs"]
+mod source;
+
+use std::path::Path;
+
+use source::rust_files;
 
 /// Module path prefix → layer, bottom (0) to top. The longest prefix wins.
 const LAYERS: &[(&str, usize, &str)] = &[
@@ -35,17 +40,6 @@ fn layer_of(module: &str) -> Option<(usize, &'static str, &'static str)> {
         .filter(|(p, _, _)| module == *p || module.starts_with(&format!("{p}::")))
         .max_by_key(|(p, _, _)| p.len())
         .map(|(p, l, n)| (*l, *n, *p))
-}
-
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for e in std::fs::read_dir(dir).expect("readable src dir").flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            rust_files(&p, out);
-        } else if p.extension().is_some_and(|x| x == "rs") {
-            out.push(p);
-        }
-    }
 }
 
 /// `src/core/wrap/path.rs` → `core::wrap::path`; `…/mod.rs` → its folder.
@@ -159,8 +153,7 @@ fn references(me: &str, code: &str) -> BTreeSet<String> {
 
 fn core_references() -> Vec<(String, String)> {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut files = Vec::new();
-    rust_files(&src.join("core"), &mut files);
+    let files = rust_files(&src.join("core"));
     let mut edges = Vec::new();
     for f in files {
         let me = module_of(&src, &f);
@@ -251,8 +244,7 @@ fn the_core_modules_import_each_other_without_a_circle() {
 #[test]
 fn the_app_never_names_the_web_shell() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut files = Vec::new();
-    rust_files(&src.join("app"), &mut files);
+    let files = rust_files(&src.join("app"));
     for f in files {
         let code = code_only(&std::fs::read_to_string(&f).expect("readable source"));
         assert!(

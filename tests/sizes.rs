@@ -1,7 +1,12 @@
 //! Small rooms: no file in `src/` over 500 lines and no function over 80
 //! lines, except the few listed here by name, each with its reason.
 
-use std::path::{Path, PathBuf};
+#[path = "common/source.rs"]
+mod source;
+
+use std::path::Path;
+
+use source::rust_files;
 
 const MAX_FILE_LINES: usize = 500;
 const MAX_FN_LINES: usize = 80;
@@ -12,23 +17,9 @@ const LONG_FILES: &[(&str, &str)] = &[];
 /// Functions allowed over 80 lines (`file::name`), and why.
 const LONG_FNS: &[(&str, &str)] = &[];
 
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for e in std::fs::read_dir(dir).expect("readable src dir").flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            rust_files(&p, out);
-        } else if p.extension().is_some_and(|x| x == "rs") {
-            out.push(p);
-        }
-    }
-}
-
 fn sources() -> Vec<(String, String)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut files = Vec::new();
-    rust_files(&root.join("src"), &mut files);
-    files.sort();
-    files
+    rust_files(&root.join("src"))
         .into_iter()
         .map(|f| {
             let rel = f

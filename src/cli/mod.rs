@@ -27,8 +27,9 @@ pub use sweep::SweepCommand;
 pub use table1::Table1Command;
 
 use crate::core::model::ModelDraft;
+use crate::core::wrap::path::PathCache;
 use crate::core::wrap::PathMode;
-use crate::core::{Criterion, Model, SolveOptions};
+use crate::core::{Criterion, Model, Solution, SolveOptions};
 
 /// Exit code for bad input (a wrong angle, a broken model file).
 pub const EXIT_BAD_INPUT: i32 = 2;
@@ -87,6 +88,20 @@ pub struct Context {
 }
 
 impl Context {
+    /// Solves the pose and loads of the command line with the global
+    /// options; the error is the message for the user.
+    pub fn solve(&self, pose: &PoseArgs, loads: &LoadArgs) -> Result<Solution, String> {
+        let loads = loads.loads(&self.model)?;
+        Solution::solve_with(
+            &self.model,
+            pose.pose(),
+            loads,
+            &self.options,
+            &mut PathCache::default(),
+        )
+        .map_err(|e| e.to_string())
+    }
+
     /// The model file named on the command line, or the built-in one,
     /// read but not built (for the sensitivity study's variants).
     pub fn draft(&self) -> Result<ModelDraft, String> {

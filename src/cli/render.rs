@@ -8,7 +8,6 @@ use clap::Args;
 
 use super::args::{LoadArgs, PoseArgs};
 use super::{io_error, Context};
-use crate::core::wrap::path::PathCache;
 use crate::core::{Model, Solution};
 
 /// The arguments of `neckload render`.
@@ -38,15 +37,7 @@ pub struct RenderCommand {
 impl RenderCommand {
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
         let model = &ctx.model;
-        let loads = self.loads.loads(model)?;
-        let sol = Solution::solve_with(
-            model,
-            self.pose.pose(),
-            loads,
-            &ctx.options,
-            &mut PathCache::default(),
-        )
-        .map_err(|e| e.to_string())?;
+        let sol = ctx.solve(&self.pose, &self.loads)?;
         let view = crate::scene::View::parse(&self.view).ok_or_else(|| {
             format!(
                 "--view '{}' is not a view: use oblique, lateral, frontal or dorsal",

@@ -7,8 +7,6 @@ use clap::Args;
 use super::args::{LoadArgs, PoseArgs};
 use super::{io_error, Context};
 use crate::core::report;
-use crate::core::wrap::path::PathCache;
-use crate::core::Solution;
 
 /// The arguments of `neckload solve`.
 #[derive(Args, Debug)]
@@ -25,15 +23,7 @@ pub struct SolveCommand {
 impl SolveCommand {
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
         let model = &ctx.model;
-        let loads = self.loads.loads(model)?;
-        let sol = Solution::solve_with(
-            model,
-            self.pose.pose(),
-            loads,
-            &ctx.options,
-            &mut PathCache::default(),
-        )
-        .map_err(|e| e.to_string())?;
+        let sol = ctx.solve(&self.pose, &self.loads)?;
         if self.json {
             let doc = report::to_json(model, &sol);
             let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;

@@ -121,7 +121,7 @@ try {
   await page.waitForFunction(() => document.body.dataset.neckloadReady === "1", null, { timeout: 60000 });
   const firstFrameMs = await page.evaluate(() => window.neckloadFirstFrameMs || performance.now());
   const wall = Date.now() - t0;
-  report("first frame", `${firstFrameMs.toFixed(0)} ms after navigation start (${wall} ms wall)`);
+  report("first frame, cold (a new browser, nothing cached)", `${firstFrameMs.toFixed(0)} ms after navigation start (${wall} ms wall)`);
   check(firstFrameMs < FIRST_FRAME_SMOKE_MS, "a first frame within 30 s of page load (smoke bound; the time is reported above)");
   check((await page.$("#loading")) === null, "the loading text is gone after the first frame");
   await page.waitForTimeout(500);
@@ -259,6 +259,12 @@ try {
   check(linked !== null && ["beta=10.3&", "gz=2.3&", "criterion=min-stress2", "paths=paper", "plots=1", "stress=46", "segments=1", "helmet_at=130,0,170"].every((k) => kept.includes(k)),
     "a link sets the pose and +Gz between the sliders' steps, the criterion, the lines of action, the stress, the segment weights and the helmet's centre of mass, and opens the plots", kept);
   check(errors.length === 0, "no page errors", errors.join("; "));
+  // Warm: the same page loaded again in this browser (its files cached).
+  const warmPage = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  await warmPage.goto(base, { waitUntil: "load" });
+  await warmPage.waitForFunction(() => document.body.dataset.neckloadReady === "1", null, { timeout: 60000 });
+  report("first frame, warm (the page again, files cached)", `${(await warmPage.evaluate(() => window.neckloadFirstFrameMs)).toFixed(0)} ms after navigation start`);
+  await warmPage.close();
 } finally {
   await browser.close();
 }
