@@ -101,7 +101,7 @@ fn every_body_moves_rigidly_at_random_combined_poses() {
         let k = Kinematics::new(&m, p).expect("in range");
         for b in 0..m.bodies.len() {
             let ids: Vec<usize> = (0..m.points.len())
-                .filter(|&i| m.points[i].body == b)
+                .filter(|&i| m.points[i].body.index() == b)
                 .collect();
             for (ai, &i) in ids.iter().enumerate() {
                 for &j in &ids[ai + 1..] {

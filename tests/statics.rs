@@ -115,10 +115,10 @@ fn each_muscle_pulls_its_two_bodies_towards_each_other() {
                 }
             }
         }
-        let ends: Vec<usize> = muscle
+        let ends: Vec<neckload::core::ids::PointId> = muscle
             .points
             .iter()
-            .filter(|p| m.points[**p].body != 0)
+            .filter(|p| m.points[**p].body != neckload::core::ids::BodyId::GROUND)
             .copied()
             .collect();
         assert_eq!(found.len(), ends.len(), "{}", muscle.name);

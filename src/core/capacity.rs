@@ -17,7 +17,7 @@
 use glam::DVec3;
 
 use super::kinematics::Pose;
-use super::model::Model;
+use super::model::{BodyId, Model};
 pub use super::muscle::{active_force_length, THELEN_SHAPE};
 pub use super::options::Stress;
 use super::statics::Solution;
@@ -128,7 +128,7 @@ pub fn max_moments_c7t1_nm(model: &Model, stress: Stress) -> Option<(f64, f64)> 
         let my: f64 = sol.paths[mi]
             .pulls
             .iter()
-            .filter(|p| p.body != 0)
+            .filter(|p| p.body != BodyId::GROUND)
             .map(|p| (p.point_mm - about).cross(p.dir).y)
             .sum();
         let moment_nm = f * my / 1000.0;

@@ -4,10 +4,64 @@
 //! nothing of the core. Indices into the model's lists are named for what
 //! they index, so that a signature says which list a number belongs to.
 
-/// Index of a body in `Model::bodies` (0 is the fixed ground, the thorax).
-pub type BodyId = usize;
-/// Index of a point in `Model::points`.
-pub type PointId = usize;
+/// Declares an index type: a `usize` named for the list it indexes, so
+/// that a signature says which list a number belongs to. Lists of the model
+/// and of a solution are indexed by it directly (`points[id]`).
+macro_rules! index_type {
+    ($(#[$doc:meta])* $name:ident) => {
+        $(#[$doc])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
+        pub struct $name(pub usize);
+
+        impl $name {
+            /// The index into its list.
+            pub const fn index(self) -> usize {
+                self.0
+            }
+        }
+
+        impl<T> std::ops::Index<$name> for [T] {
+            type Output = T;
+            fn index(&self, i: $name) -> &T {
+                &self[i.0]
+            }
+        }
+
+        impl<T> std::ops::IndexMut<$name> for [T] {
+            fn index_mut(&mut self, i: $name) -> &mut T {
+                &mut self[i.0]
+            }
+        }
+
+        impl<T> std::ops::Index<$name> for Vec<T> {
+            type Output = T;
+            fn index(&self, i: $name) -> &T {
+                &self[i.0]
+            }
+        }
+
+        impl<T> std::ops::IndexMut<$name> for Vec<T> {
+            fn index_mut(&mut self, i: $name) -> &mut T {
+                &mut self[i.0]
+            }
+        }
+    };
+}
+
+index_type!(
+    /// Index of a body in `Model::bodies` (0 is the fixed ground, the thorax).
+    BodyId
+);
+index_type!(
+    /// Index of a point in `Model::points`.
+    PointId
+);
+
+impl BodyId {
+    /// The fixed ground (the thorax), always the first body.
+    pub const GROUND: BodyId = BodyId(0);
+}
+
 /// Index of a muscle in `Model::muscles`.
 pub type MuscleId = usize;
 /// Index of a wrap surface in `Model::surfaces`.

@@ -10,7 +10,7 @@
 use glam::{DAffine3, DMat3, DQuat, DVec3};
 
 use super::error::InputError;
-use super::ids::Angle;
+use super::ids::{Angle, BodyId};
 use super::model::{Model, MotionKind};
 
 /// How far outside its range an angle may be and still count as the range
@@ -133,7 +133,7 @@ impl Kinematics {
             }
             let world_from_parent = b
                 .parent
-                .and_then(|p| world_from_body.get(p).copied())
+                .and_then(|p| world_from_body.get(p.index()).copied())
                 .unwrap_or(DAffine3::IDENTITY);
             world_from_body.push(world_from_parent * parent_from_body);
         }
@@ -152,7 +152,7 @@ impl Kinematics {
 
     /// The net rotation of a body from neutral, in radians (the angle of its
     /// axis–angle form).
-    pub fn net_rotation_rad(&self, body: usize) -> f64 {
+    pub fn net_rotation_rad(&self, body: BodyId) -> f64 {
         let m = self.world_from_body[body].matrix3;
         let q = DQuat::from_mat3(&DMat3::from_cols(m.x_axis, m.y_axis, m.z_axis));
         q.to_axis_angle()

@@ -8,7 +8,7 @@ pub mod sdf;
 
 use glam::{DVec3, Mat3, Mat4, Quat, Vec2, Vec3};
 
-use crate::core::model::{Model, Unknown};
+use crate::core::model::{BodyId, Model, PointId, Unknown};
 use crate::core::Solution;
 use anatomy::Bone;
 
@@ -276,7 +276,7 @@ fn push_surfaces(scene: &mut Scene, model: &Model, sol: &Solution) {
 /// The muscles' fixed attachment points on the thorax.
 fn push_anchors(scene: &mut Scene, model: &Model, sol: &Solution) {
     for (i, p) in model.points.iter().enumerate() {
-        if p.body == 0 && model.muscles.iter().any(|m| m.points.contains(&i)) {
+        if p.body == BodyId::GROUND && model.muscles.iter().any(|m| m.points.contains(&PointId(i))) {
             scene.markers.push(Marker {
                 centre_mm: sol.kin.points_mm[i].as_vec3(),
                 radius_mm: 2.6,

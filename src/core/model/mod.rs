@@ -294,12 +294,12 @@ impl Model {
 
     /// Index of the point with this name.
     pub fn point_id(&self, name: &str) -> Option<PointId> {
-        self.points.iter().position(|p| p.name == name)
+        self.points.iter().position(|p| p.name == name).map(PointId)
     }
 
     /// Index of the body with this name.
     pub fn body_id(&self, name: &str) -> Option<BodyId> {
-        self.bodies.iter().position(|b| b.name == name)
+        self.bodies.iter().position(|b| b.name == name).map(BodyId)
     }
 
     /// Index of the muscle with this name.

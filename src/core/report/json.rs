@@ -203,7 +203,7 @@ pub fn to_json_with_stress<'m>(
             .collect(),
         head_net_rotation_deg: model
             .points
-            .get(model.head_load_point)
+            .get(model.head_load_point.index())
             .map(|p| sol.kin.net_rotation_rad(p.body).to_degrees())
             .unwrap_or(0.0),
         steps,

@@ -61,7 +61,7 @@ pub fn build_bones(model: &Model) -> Vec<Bone> {
         "C2VR", "C2DL", "ATRL", "ASCL", "ALC", "ASPL", "ASL",
     ];
     let (Some(thorax), Some(oe), Some(c2b), Some(c1b), Some(c0b)) =
-        (Some(0), body("OE"), body("C2"), body("C1"), body("C0"))
+        (Some(BodyId::GROUND), body("OE"), body("C2"), body("C1"), body("C0"))
     else {
         return Vec::new();
     };

@@ -25,7 +25,7 @@ impl Checker<'_> {
             if b.name.is_empty() {
                 return Err(self.err(&span, "a body needs a non-empty name"));
             }
-            if body_ids.insert(b.name.as_str(), i).is_some() {
+            if body_ids.insert(b.name.as_str(), BodyId(i)).is_some() {
                 return Err(self.err(&span, format!("body '{}' is defined twice", b.name)));
             }
             match (&b.parent, i) {
@@ -101,7 +101,7 @@ impl Checker<'_> {
                     ),
                 ));
             }
-            if point_ids.insert(p.name.as_str(), points.len()).is_some() {
+            if point_ids.insert(p.name.as_str(), PointId(points.len())).is_some() {
                 return Err(self.err(&span, format!("point '{}' is defined twice", p.name)));
             }
             points.push(Point {

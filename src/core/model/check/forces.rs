@@ -10,7 +10,7 @@ use super::{unit_or, Checker, Names, Span};
 use crate::core::error::ModelError;
 use crate::core::model::file::{RawContact, RawLoads, RawMass, RawModel, RawMuscle};
 use crate::core::model::{
-    Body, Ligament, Muscle, Point, PointId, SegmentMass, Side, MAX_SEGMENT_MASS_KG,
+    Body, BodyId, Ligament, Muscle, Point, PointId, SegmentMass, Side, MAX_SEGMENT_MASS_KG,
 };
 use crate::core::options::{Criterion, PathMode, SolveOptions};
 
@@ -37,7 +37,7 @@ impl Checker<'_> {
         }
         let lp = &raw.head_load_point;
         let point = self.point(names, &lp.span(), &lp.get_ref().point, "head_load_point")?;
-        if points[point].body == 0 {
+        if points[point].body == BodyId::GROUND {
             return Err(self.err(
                 &lp.span(),
                 "head_load_point must be on a moving body, not the ground",
@@ -135,7 +135,7 @@ impl Checker<'_> {
             }
             let b = self.body(names, &span, &c.body, &ctx)?;
             let o = self.body(names, &span, &c.other, &ctx)?;
-            if b == o || b == 0 {
+            if b == o || b == BodyId::GROUND {
                 return Err(self.err(
                     &span,
                     format!("{ctx}: body and other must be two bodies, body not the ground"),

@@ -127,7 +127,7 @@ impl Checker<'_> {
         let mut sb = Vec::new();
         for n in raw {
             let b = self.body(names, span, n, ctx)?;
-            if b == 0 {
+            if b == BodyId::GROUND {
                 return Err(self.err(
                     span,
                     format!("{ctx}: the ground '{n}' cannot be a free body"),
@@ -186,7 +186,7 @@ impl Checker<'_> {
         step_of_body: &[Option<usize>],
     ) -> Result<(), ModelError> {
         let later_or_ground =
-            |b: BodyId, si: usize| b == 0 || step_of_body[b].is_some_and(|s| s > si);
+            |b: BodyId, si: usize| b == BodyId::GROUND || step_of_body[b].is_some_and(|s| s > si);
         for (mi, m) in muscles.iter().enumerate() {
             let [a, b] = m.points.map(|p| points[p].body);
             self.owner(

@@ -6,7 +6,7 @@ use glam::{DAffine3, DVec3};
 use super::{unit_or, Checker, Span};
 use crate::core::error::ModelError;
 use crate::core::model::file::{RawModel, RawSurface};
-use crate::core::model::{Body, Muscle, Point, Step, Surface, Unknown, WrapRef};
+use crate::core::model::{Body, BodyId, Muscle, Point, Step, Surface, Unknown, WrapRef};
 use crate::core::wrap::geometry::Shape;
 
 impl Checker<'_> {
@@ -31,7 +31,7 @@ impl Checker<'_> {
             if out.iter().any(|o| o.name == s.name) {
                 return Err(self.err(&span, format!("surface '{}' is defined twice", s.name)));
             }
-            let Some(body) = bodies.iter().position(|b| b.name == s.body) else {
+            let Some(body) = bodies.iter().position(|b| b.name == s.body).map(BodyId) else {
                 return Err(self.err(&span, format!("{ctx}: unknown body '{}'", s.body)));
             };
             let shape = self.shape(s, &span, &ctx)?;
@@ -187,7 +187,7 @@ impl Checker<'_> {
                 .iter()
                 .position(|st| st.unknowns.contains(&Unknown::Muscle(mi)));
             let ok =
-                body == 0 || matches!((owner, step_of_body[body]), (Some(o), Some(b)) if b >= o);
+                body == BodyId::GROUND || matches!((owner, step_of_body[body]), (Some(o), Some(b)) if b >= o);
             if !ok {
                 return Err(self.err(
                     &span,
@@ -222,7 +222,7 @@ impl Checker<'_> {
 /// A surface being attached: its index, body, shape and frame.
 struct Placed {
     index: usize,
-    body: usize,
+    body: BodyId,
     shape: Shape,
     body_from_surface: DAffine3,
 }
