@@ -18,7 +18,14 @@ const SWEEP_STEP_DEG: f64 = 0.05;
 /// The smallest clearance of any straight leg of muscle `mi`'s path from any
 /// of its surfaces, mm (∞ if it has none).
 fn worst_clearance(m: &Model, kin: &Kinematics, mi: usize, cache: &mut PathCache) -> f64 {
-    let path = muscle_path(m, kin, mi, PathMode::Wrapped, cache).expect("a path");
+    let path = muscle_path(
+        m,
+        kin,
+        neckload::core::ids::MuscleId(mi),
+        PathMode::Wrapped,
+        cache,
+    )
+    .expect("a path");
     let mut worst = f64::INFINITY;
     for w in &m.muscles[mi].wraps {
         let s = &m.surfaces[w.surface];
@@ -86,7 +93,14 @@ fn no_path_enters_its_surfaces_anywhere_on_a_grid() {
                 m.muscles[mi].name
             );
             worst = worst.min(c);
-            let path = muscle_path(&m, &kin, mi, PathMode::Wrapped, &mut cache).expect("path");
+            let path = muscle_path(
+                &m,
+                &kin,
+                neckload::core::ids::MuscleId(mi),
+                PathMode::Wrapped,
+                &mut cache,
+            )
+            .expect("path");
             for w in &path.wraps {
                 let zs = [w.arc.start_local_mm.z, w.arc.end_local_mm.z];
                 axial[w.surface].0 = axial[w.surface].0.min(zs[0].min(zs[1]));
@@ -122,7 +136,14 @@ fn sweep_lengths(m: &Model, angle: Angle, base: Pose) -> (Vec<f64>, Vec<Vec<f64>
         let kin = Kinematics::new(m, pose).expect("in range");
         xs.push(deg);
         for mi in 0..m.muscles.len() {
-            let p = muscle_path(m, &kin, mi, m.defaults.paths, &mut cache).expect("path");
+            let p = muscle_path(
+                m,
+                &kin,
+                neckload::core::ids::MuscleId(mi),
+                m.defaults.paths,
+                &mut cache,
+            )
+            .expect("path");
             lens[mi].push(p.length_mm);
             wraps[mi].push(p.is_wrapped());
         }
@@ -225,9 +246,22 @@ fn warm_and_cold_starts_give_the_same_paths() {
     while g <= r.max_deg {
         let kin = Kinematics::new(&m, Pose::from_deg(10.0, 5.0, g)).expect("in range");
         for mi in 0..m.muscles.len() {
-            let a = muscle_path(&m, &kin, mi, PathMode::Wrapped, &mut warm).expect("warm");
-            let b = muscle_path(&m, &kin, mi, PathMode::Wrapped, &mut PathCache::default())
-                .expect("cold");
+            let a = muscle_path(
+                &m,
+                &kin,
+                neckload::core::ids::MuscleId(mi),
+                PathMode::Wrapped,
+                &mut warm,
+            )
+            .expect("warm");
+            let b = muscle_path(
+                &m,
+                &kin,
+                neckload::core::ids::MuscleId(mi),
+                PathMode::Wrapped,
+                &mut PathCache::default(),
+            )
+            .expect("cold");
             assert_eq!(a.corners_mm.len(), b.corners_mm.len());
             for (x, y) in a.corners_mm.iter().zip(&b.corners_mm) {
                 worst = worst.max(x.distance(*y));

@@ -22,6 +22,7 @@ pub use super::muscle::{active_force_length, THELEN_SHAPE};
 pub use super::options::Stress;
 use super::statics::Solution;
 pub use super::wrap::path::neutral_lengths_mm;
+use crate::core::ids::MuscleId;
 
 /// One muscle's capacity in one pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,7 +85,7 @@ pub fn over_capacity(
 ) -> Vec<(usize, f64)> {
     caps.iter()
         .enumerate()
-        .filter(|(mi, _)| sol.solved(model, super::model::Unknown::Muscle(*mi)))
+        .filter(|(mi, _)| sol.solved(model, super::model::Unknown::Muscle(MuscleId(*mi))))
         .filter_map(|(mi, c)| c.map(|c| (mi, c.used(sol.muscle_n[mi]))))
         .filter(|(_, u)| *u > 1.0)
         .collect()

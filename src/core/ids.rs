@@ -62,12 +62,18 @@ impl BodyId {
     pub const GROUND: BodyId = BodyId(0);
 }
 
-/// Index of a muscle in `Model::muscles`.
-pub type MuscleId = usize;
-/// Index of a wrap surface in `Model::surfaces`.
-pub type SurfaceId = usize;
-/// Index of a static step in `Model::steps`.
-pub type StepId = usize;
+index_type!(
+    /// Index of a muscle in `Model::muscles`.
+    MuscleId
+);
+index_type!(
+    /// Index of a wrap surface in `Model::surfaces`.
+    SurfaceId
+);
+index_type!(
+    /// Index of a static step in `Model::steps`.
+    StepId
+);
 
 /// One of the three head angles.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]

@@ -7,6 +7,7 @@ use super::model::Model;
 use super::options::SolveOptions;
 use super::statics::{Loads, Solution};
 use super::wrap::path::PathCache;
+use crate::core::ids::MuscleId;
 
 /// The most poses one sweep may have.
 pub const MAX_SWEEP_POSES: usize = 1_000_000;
@@ -152,7 +153,10 @@ pub fn series(model: &Model, sols: &[Solution]) -> Vec<Series> {
             kind: ForceKind::Muscle,
             values: sols
                 .iter()
-                .map(|x| x.solved(model, Unknown::Muscle(mi)).then(|| x.muscle_n[mi]))
+                .map(|x| {
+                    x.solved(model, Unknown::Muscle(MuscleId(mi)))
+                        .then(|| x.muscle_n[mi])
+                })
                 .collect(),
         });
     }

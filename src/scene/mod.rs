@@ -8,6 +8,7 @@ pub mod sdf;
 
 use glam::{DVec3, Mat3, Mat4, Quat, Vec2, Vec3};
 
+use crate::core::ids::MuscleId;
 use crate::core::model::{BodyId, Model, PointId, Unknown};
 use crate::core::Solution;
 use anatomy::Bone;
@@ -165,7 +166,7 @@ fn mat4(a: &glam::DAffine3) -> Mat4 {
 
 /// Whether muscle `i`'s step was solved.
 pub fn muscle_solved(model: &Model, sol: &Solution, i: usize) -> bool {
-    sol.solved(model, Unknown::Muscle(i))
+    sol.solved(model, Unknown::Muscle(MuscleId(i)))
 }
 
 /// Builds the scene of a solution.
@@ -276,7 +277,8 @@ fn push_surfaces(scene: &mut Scene, model: &Model, sol: &Solution) {
 /// The muscles' fixed attachment points on the thorax.
 fn push_anchors(scene: &mut Scene, model: &Model, sol: &Solution) {
     for (i, p) in model.points.iter().enumerate() {
-        if p.body == BodyId::GROUND && model.muscles.iter().any(|m| m.points.contains(&PointId(i))) {
+        if p.body == BodyId::GROUND && model.muscles.iter().any(|m| m.points.contains(&PointId(i)))
+        {
             scene.markers.push(Marker {
                 centre_mm: sol.kin.points_mm[i].as_vec3(),
                 radius_mm: 2.6,

@@ -7,7 +7,7 @@ use egui::{Color32, RichText};
 use crate::app::widgets::{base_label, muscle_color, palette, warning, ForceBar};
 use crate::app::NeckloadApp;
 use crate::core::capacity::{over_capacity, over_capacity_message};
-use crate::core::model::{Side, Unknown};
+use crate::core::model::{MuscleId, Side, Unknown};
 use crate::core::report;
 use crate::core::Solution;
 use crate::scene::{muscle_solved, Pick};
@@ -109,7 +109,7 @@ impl NeckloadApp {
             .small(),
         );
         // Muscles, left and right side by side: one row per muscle name.
-        let mut rows: Vec<(String, Vec<usize>)> = Vec::new();
+        let mut rows: Vec<(String, Vec<MuscleId>)> = Vec::new();
         for u in &step.unknowns {
             if let Unknown::Muscle(i) = *u {
                 let base = base_label(&model.muscles[i].label);
@@ -136,7 +136,7 @@ impl NeckloadApp {
                         solved,
                         color: muscle_color(f, w),
                         width,
-                        capacity: self.capacity.get(i).copied().flatten(),
+                        capacity: self.capacity.get(i.index()).copied().flatten(),
                     }
                     .show(ui);
                 }

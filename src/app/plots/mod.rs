@@ -161,7 +161,7 @@ impl PlotPanel {
                 s.unknowns
                     .iter()
                     .filter_map(|u| match u {
-                        crate::core::model::Unknown::Muscle(i) => Some(*i),
+                        crate::core::model::Unknown::Muscle(i) => Some(i.index()),
                         _ => None,
                     })
                     .collect()
@@ -276,7 +276,7 @@ fn current_points(
                 pi == 1
                     && model
                         .muscle_id(&s.name)
-                        .is_some_and(|i| shown.get(i).copied().unwrap_or(false))
+                        .is_some_and(|i| shown.get(i.index()).copied().unwrap_or(false))
             }
             _ => pi == 0,
         })

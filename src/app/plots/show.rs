@@ -120,7 +120,7 @@ impl PlotPanel {
             for s in sweep::series(model, &c.sols) {
                 let to = match s.kind {
                     ForceKind::Muscle => {
-                        let i = model.muscle_id(&s.name).unwrap_or(usize::MAX);
+                        let i = model.muscle_id(&s.name).map_or(usize::MAX, |m| m.index());
                         if !self.shown.get(i).copied().unwrap_or(false) {
                             continue;
                         }
@@ -240,7 +240,7 @@ fn draw_curves(
     for (si, s) in sweep::series(model, &c.sols).into_iter().enumerate() {
         let (keep, color) = match s.kind {
             ForceKind::Muscle => {
-                let i = model.muscle_id(&s.name).unwrap_or(usize::MAX);
+                let i = model.muscle_id(&s.name).map_or(usize::MAX, |m| m.index());
                 (
                     pi == 1 && shown.get(i).copied().unwrap_or(false),
                     muscle_color(i),

@@ -143,7 +143,7 @@ pub struct Ligament {
 /// One unknown magnitude of a static step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Unknown {
-    Muscle(usize),
+    Muscle(MuscleId),
     Ligament(usize),
 }
 
@@ -303,8 +303,11 @@ impl Model {
     }
 
     /// Index of the muscle with this name.
-    pub fn muscle_id(&self, name: &str) -> Option<usize> {
-        self.muscles.iter().position(|m| m.name == name)
+    pub fn muscle_id(&self, name: &str) -> Option<MuscleId> {
+        self.muscles
+            .iter()
+            .position(|m| m.name == name)
+            .map(MuscleId)
     }
 
     /// Index of the coupled coordinate with this name.

@@ -2,6 +2,7 @@
 
 use super::{clean, round_deg};
 use crate::core::ids::Angle;
+use crate::core::ids::MuscleId;
 use crate::core::model::{Model, Unknown};
 use crate::core::statics::Solution;
 
@@ -44,7 +45,7 @@ pub fn csv_row(model: &Model, sol: &Solution) -> String {
     ];
     let solved_step = |u: Unknown| sol.solved(model, u);
     for (i, _) in model.muscles.iter().enumerate() {
-        cells.push(if solved_step(Unknown::Muscle(i)) {
+        cells.push(if solved_step(Unknown::Muscle(MuscleId(i))) {
             fmt_num(sol.muscle_n[i])
         } else {
             String::new()

@@ -7,6 +7,7 @@ use serde::Serialize;
 use super::{round_deg, status_message};
 use crate::core::capacity::{capacities, neutral_lengths_mm, Stress};
 use crate::core::ids::Angle;
+use crate::core::ids::MuscleId;
 use crate::core::model::{Model, Unknown};
 use crate::core::statics::{ForceKind, Solution, Status};
 
@@ -261,7 +262,7 @@ fn forces_json<'m>(model: &'m Model, sol: &Solution) -> Vec<ForceSummaryJson<'m>
         forces.push(ForceSummaryJson {
             name: &m.name,
             kind: ForceKind::Muscle,
-            value_n: solved(Unknown::Muscle(i)).then_some(sol.muscle_n[i]),
+            value_n: solved(Unknown::Muscle(MuscleId(i))).then_some(sol.muscle_n[i]),
         });
     }
     for (i, c) in model.ligaments.iter().enumerate() {
@@ -355,7 +356,7 @@ fn capacity_json<'m>(model: &'m Model, sol: &Solution, stress: Stress) -> Vec<Ca
                 force_length: c.force_length,
                 capacity_n: c.capacity_n,
                 used_fraction: sol
-                    .solved(model, Unknown::Muscle(i))
+                    .solved(model, Unknown::Muscle(MuscleId(i)))
                     .then(|| c.used(sol.muscle_n[i].max(0.0))),
             })
         })

@@ -25,6 +25,7 @@ use super::kinematics::{Kinematics, Pose};
 use super::model::{Model, Unknown, MAX_UNKNOWNS_PER_STEP};
 use super::options::SolveOptions;
 use super::wrap::path::{muscle_path, MusclePath, PathCache};
+use crate::core::ids::MuscleId;
 use forces::ligament_direction;
 use step::criterion_sizes;
 
@@ -68,7 +69,7 @@ pub struct Chosen {
 impl Chosen {
     fn new(list: impl IntoIterator<Item = Unknown>) -> Chosen {
         let mut c = Chosen {
-            items: [Unknown::Muscle(0); MAX_UNKNOWNS_PER_STEP],
+            items: [Unknown::Muscle(MuscleId(0)); MAX_UNKNOWNS_PER_STEP],
             len: 0,
         };
         for u in list.into_iter().take(MAX_UNKNOWNS_PER_STEP) {
@@ -183,13 +184,14 @@ impl Solution {
         let kin = Kinematics::new(model, pose)?;
         let mut paths = Vec::with_capacity(model.muscles.len());
         for mi in 0..model.muscles.len() {
-            let path = muscle_path(model, &kin, mi, options.paths, cache).map_err(|e| {
-                InputError::Wrap {
-                    muscle: model.muscles[mi].name.clone(),
-                    surface: model.surfaces[e.surface].name.clone(),
-                    problem: e.error,
-                }
-            })?;
+            let path =
+                muscle_path(model, &kin, MuscleId(mi), options.paths, cache).map_err(|e| {
+                    InputError::Wrap {
+                        muscle: model.muscles[mi].name.clone(),
+                        surface: model.surfaces[e.surface].name.clone(),
+                        problem: e.error,
+                    }
+                })?;
             paths.push(path);
         }
         let sizes = criterion_sizes(model, options, &paths)?;

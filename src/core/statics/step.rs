@@ -271,7 +271,7 @@ fn step_problem_of(
                 moment: moms[j],
                 muscle: matches!(u, Unknown::Muscle(_)),
                 size: match u {
-                    Unknown::Muscle(i) => sizes.get(i).copied().unwrap_or(1.0),
+                    Unknown::Muscle(i) => sizes.get(i.index()).copied().unwrap_or(1.0),
                     Unknown::Ligament(_) => 1.0,
                 },
             })

@@ -10,12 +10,12 @@ use super::guess::cold_start;
 use super::path::{PathCache, PathError, Wrapped};
 use super::{cylinder, geodesic, sphere, world_from_surface, Arc, Shape, WrapError};
 use crate::core::kinematics::Kinematics;
-use crate::core::model::Model;
+use crate::core::model::{Model, MuscleId};
 
 /// Muscle `mi`'s wrap surfaces in one pose.
 pub(super) struct Wrapping<'a> {
     model: &'a Model,
-    mi: usize,
+    mi: MuscleId,
     /// The muscle's two points, world (mm).
     p: DVec3,
     q: DVec3,
@@ -34,7 +34,7 @@ impl<'a> Wrapping<'a> {
     pub(super) fn new(
         model: &'a Model,
         kin: &Kinematics,
-        mi: usize,
+        mi: MuscleId,
     ) -> Result<Wrapping<'a>, PathError> {
         let m = &model.muscles[mi];
         let frames: Vec<DAffine3> = m
@@ -231,7 +231,7 @@ pub(super) fn iterate(
     active: &[usize],
     p: DVec3,
     q: DVec3,
-    mi: usize,
+    mi: MuscleId,
     cache: &mut PathCache,
     sides: Vec<DVec3>,
 ) -> Result<Vec<Arc>, WrapError> {

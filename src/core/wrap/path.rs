@@ -24,7 +24,7 @@ use super::geometry::shooting::Geodesic;
 pub use super::guess::cold_start;
 use super::{geodesic, world_from_surface, Arc, PathMode, WrapError};
 use crate::core::kinematics::{Kinematics, Pose};
-use crate::core::model::{BodyId, Model};
+use crate::core::model::{BodyId, Model, MuscleId};
 
 /// A geodesic shorter than this (mm) has lifted off.
 const LIFT_OFF_MM: f64 = 1e-9;
@@ -112,7 +112,7 @@ pub struct PathError {
 pub fn muscle_path(
     model: &Model,
     kin: &Kinematics,
-    mi: usize,
+    mi: MuscleId,
     mode: PathMode,
     cache: &mut PathCache,
 ) -> Result<MusclePath, PathError> {
@@ -246,7 +246,10 @@ pub fn neutral_lengths_mm(model: &Model, paths: PathMode) -> &[f64] {
         };
         let mut cache = PathCache::default();
         (0..model.muscles.len())
-            .map(|mi| muscle_path(model, &kin, mi, paths, &mut cache).map_or(0.0, |p| p.length_mm))
+            .map(|mi| {
+                muscle_path(model, &kin, MuscleId(mi), paths, &mut cache)
+                    .map_or(0.0, |p| p.length_mm)
+            })
             .collect()
     })
 }

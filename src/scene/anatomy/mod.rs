@@ -60,9 +60,13 @@ pub fn build_bones(model: &Model) -> Vec<Bone> {
         "O", "E", "D", "C", "B", "A", "TC", "PB", "PO", "SL", "SR", "C1V", "C1DL", "C2VM", "C2VL",
         "C2VR", "C2DL", "ATRL", "ASCL", "ALC", "ASPL", "ASL",
     ];
-    let (Some(thorax), Some(oe), Some(c2b), Some(c1b), Some(c0b)) =
-        (Some(BodyId::GROUND), body("OE"), body("C2"), body("C1"), body("C0"))
-    else {
+    let (Some(thorax), Some(oe), Some(c2b), Some(c1b), Some(c0b)) = (
+        Some(BodyId::GROUND),
+        body("OE"),
+        body("C2"),
+        body("C1"),
+        body("C0"),
+    ) else {
         return Vec::new();
     };
     if needed.iter().any(|n| pt(n).is_none()) {

@@ -101,7 +101,10 @@ impl Checker<'_> {
                     ),
                 ));
             }
-            if point_ids.insert(p.name.as_str(), PointId(points.len())).is_some() {
+            if point_ids
+                .insert(p.name.as_str(), PointId(points.len()))
+                .is_some()
+            {
                 return Err(self.err(&span, format!("point '{}' is defined twice", p.name)));
             }
             points.push(Point {

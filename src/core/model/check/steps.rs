@@ -7,6 +7,7 @@ use toml::Spanned;
 
 use super::{Checker, Names, Span};
 use crate::core::error::ModelError;
+use crate::core::ids::MuscleId;
 use crate::core::model::file::RawStep;
 use crate::core::model::{
     Body, BodyId, Ligament, Muscle, Point, Reaction, Step, Unknown, MAX_UNKNOWNS_PER_STEP,
@@ -157,7 +158,7 @@ impl Checker<'_> {
         let mut unknowns = Vec::new();
         for u in raw {
             let unknown = if let Some(i) = muscles.iter().position(|m| &m.name == u) {
-                Unknown::Muscle(i)
+                Unknown::Muscle(MuscleId(i))
             } else if let Some(i) = ligaments.iter().position(|c| &c.name == u) {
                 Unknown::Ligament(i)
             } else {
@@ -192,7 +193,7 @@ impl Checker<'_> {
             self.owner(
                 raw,
                 steps,
-                Unknown::Muscle(mi),
+                Unknown::Muscle(MuscleId(mi)),
                 "muscle",
                 &m.name,
                 |si| {

@@ -5,6 +5,7 @@ use glam::{DAffine3, DVec3};
 
 use super::{unit_or, Checker, Span};
 use crate::core::error::ModelError;
+use crate::core::ids::MuscleId;
 use crate::core::model::file::{RawModel, RawSurface};
 use crate::core::model::{Body, BodyId, Muscle, Point, Step, Surface, Unknown, WrapRef};
 use crate::core::wrap::geometry::Shape;
@@ -185,9 +186,9 @@ impl Checker<'_> {
             // muscle's step or later.
             let owner = steps
                 .iter()
-                .position(|st| st.unknowns.contains(&Unknown::Muscle(mi)));
-            let ok =
-                body == BodyId::GROUND || matches!((owner, step_of_body[body]), (Some(o), Some(b)) if b >= o);
+                .position(|st| st.unknowns.contains(&Unknown::Muscle(MuscleId(mi))));
+            let ok = body == BodyId::GROUND
+                || matches!((owner, step_of_body[body]), (Some(o), Some(b)) if b >= o);
             if !ok {
                 return Err(self.err(
                     &span,
