@@ -190,7 +190,12 @@ fn a_pose_without_tension_only_equilibrium_is_reported_not_nan() {
         ..Loads::default_for(&m)
     };
     let s = Solution::solve(&m, Pose::from_deg(0.0, 0.0, 98.0), loads).expect("valid input");
-    assert_eq!(s.status, Status::Infeasible { step: 2 });
+    assert_eq!(
+        s.status,
+        Status::Infeasible {
+            step: neckload::core::ids::StepId(2)
+        }
+    );
     assert!(s.steps[0].is_some() && s.steps[1].is_some() && s.steps[2].is_none());
     let msg = report::status_message(&m, &s).expect("message");
     assert!(msg.contains("C2-C7") && msg.contains("only pull"), "{msg}");
@@ -210,7 +215,12 @@ fn a_pose_without_tension_only_equilibrium_is_reported_not_nan() {
     assert!(report::to_text(&m, &s).contains("INFEASIBLE"));
     // Head step infeasible: later steps are "not_solved".
     let s = Solution::solve(&m, Pose::from_deg(-89.0, 0.0, 98.0), loads).expect("valid input");
-    assert_eq!(s.status, Status::Infeasible { step: 0 });
+    assert_eq!(
+        s.status,
+        Status::Infeasible {
+            step: neckload::core::ids::StepId(0)
+        }
+    );
     let json = serde_json::to_value(report::to_json(&m, &s)).expect("json");
     assert_eq!(json["steps"][1]["status"], "not_solved");
     assert_eq!(json["bodies"].as_array().map(Vec::len), Some(0));

@@ -113,7 +113,7 @@ pub struct Muscle {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WrapRef {
     /// Index into [`Model::surfaces`].
-    pub surface: usize,
+    pub surface: SurfaceId,
     /// In the surface's frame: the side the path bends to when its straight
     /// line runs exactly through the centre (towards the muscle's neutral
     /// mid-point; docs/model.md §Wrap surfaces).
@@ -225,7 +225,7 @@ pub struct Surface {
     pub body_from_surface: DAffine3,
     /// Indices into [`Model::muscles`] of the muscles that may
     /// wrap over it.
-    pub muscles: Vec<usize>,
+    pub muscles: Vec<MuscleId>,
     pub source: String,
 }
 

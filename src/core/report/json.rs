@@ -227,7 +227,7 @@ pub fn to_json_with_stress<'m>(
 fn steps_json<'m>(model: &'m Model, sol: &Solution) -> Vec<StepJson<'m>> {
     let failed = match sol.status {
         Status::Ok => usize::MAX,
-        Status::Infeasible { step } => step,
+        Status::Infeasible { step } => step.index(),
     };
     model
         .steps

@@ -25,7 +25,7 @@ use super::kinematics::{Kinematics, Pose};
 use super::model::{Model, Unknown, MAX_UNKNOWNS_PER_STEP};
 use super::options::SolveOptions;
 use super::wrap::path::{muscle_path, MusclePath, PathCache};
-use crate::core::ids::MuscleId;
+use crate::core::ids::{MuscleId, StepId};
 use forces::ligament_direction;
 use step::criterion_sizes;
 
@@ -115,7 +115,7 @@ pub enum Status {
     Ok,
     /// Step `step` (index into [`Model::steps`]) has no subset that balances
     /// the body with muscles that only pull; later steps are not solved.
-    Infeasible { step: usize },
+    Infeasible { step: StepId },
 }
 
 /// Forces and reactions of the whole model in one pose.
@@ -216,7 +216,7 @@ impl Solution {
             match sol.solve_step(model, si, &contact_dir) {
                 Some(s) => sol.steps[si] = Some(s),
                 None => {
-                    sol.status = Status::Infeasible { step: si };
+                    sol.status = Status::Infeasible { step: StepId(si) };
                     break;
                 }
             }

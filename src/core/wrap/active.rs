@@ -10,7 +10,7 @@ use super::guess::cold_start;
 use super::path::{PathCache, PathError, Wrapped};
 use super::{cylinder, geodesic, sphere, world_from_surface, Arc, Shape, WrapError};
 use crate::core::kinematics::Kinematics;
-use crate::core::model::{Model, MuscleId};
+use crate::core::model::{Model, MuscleId, SurfaceId};
 
 /// Muscle `mi`'s wrap surfaces in one pose.
 pub(super) struct Wrapping<'a> {
@@ -86,7 +86,7 @@ impl<'a> Wrapping<'a> {
         self.model.muscles[self.mi].wraps[k].side
     }
 
-    fn surface(&self, k: usize) -> usize {
+    fn surface(&self, k: usize) -> SurfaceId {
         self.model.muscles[self.mi].wraps[k].surface
     }
 

@@ -24,7 +24,7 @@ use super::geometry::shooting::Geodesic;
 pub use super::guess::cold_start;
 use super::{geodesic, world_from_surface, Arc, PathMode, WrapError};
 use crate::core::kinematics::{Kinematics, Pose};
-use crate::core::model::{BodyId, Model, MuscleId};
+use crate::core::model::{BodyId, Model, MuscleId, SurfaceId};
 
 /// A geodesic shorter than this (mm) has lifted off.
 const LIFT_OFF_MM: f64 = 1e-9;
@@ -41,7 +41,7 @@ pub struct Pull {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Wrapped {
     /// Index into [`Model::surfaces`].
-    pub surface: usize,
+    pub surface: SurfaceId,
     /// In the surface's own frame.
     pub arc: Arc,
     /// Where the path meets and leaves the surface, world (mm).
@@ -96,7 +96,7 @@ pub struct PathCache {
 /// Why a muscle has no path, with the surface concerned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct PathError {
-    pub surface: usize,
+    pub surface: SurfaceId,
     pub error: WrapError,
 }
 

@@ -5,9 +5,10 @@ use glam::{DAffine3, DVec3};
 
 use super::{unit_or, Checker, Span};
 use crate::core::error::ModelError;
-use crate::core::ids::MuscleId;
 use crate::core::model::file::{RawModel, RawSurface};
-use crate::core::model::{Body, BodyId, Muscle, Point, Step, Surface, Unknown, WrapRef};
+use crate::core::model::{
+    Body, BodyId, Muscle, MuscleId, Point, Step, Surface, SurfaceId, Unknown, WrapRef,
+};
 use crate::core::wrap::geometry::Shape;
 
 impl Checker<'_> {
@@ -164,7 +165,7 @@ impl Checker<'_> {
         step_of_body: &[Option<usize>],
         span: &Span,
         ctx: &str,
-    ) -> Result<Vec<usize>, ModelError> {
+    ) -> Result<Vec<MuscleId>, ModelError> {
         let span = span.clone();
         let Placed {
             index,
@@ -178,7 +179,7 @@ impl Checker<'_> {
             let Some(mi) = muscles.iter().position(|m| &m.name == mname) else {
                 return Err(self.err(&span, format!("{ctx}: unknown muscle '{mname}'")));
             };
-            if ids.contains(&mi) {
+            if ids.contains(&MuscleId(mi)) {
                 return Err(self.err(&span, format!("{ctx}: muscle '{mname}' is listed twice")));
             }
             // The force on the surface's body must be known when that
@@ -211,10 +212,10 @@ impl Checker<'_> {
             let mid = surface_from_body.transform_point3((ends[0] + ends[1]) * 0.5);
             let side = mid.try_normalize().unwrap_or(DVec3::X);
             muscles[mi].wraps.push(WrapRef {
-                surface: index,
+                surface: SurfaceId(index),
                 side,
             });
-            ids.push(mi);
+            ids.push(MuscleId(mi));
         }
         Ok(ids)
     }
