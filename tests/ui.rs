@@ -222,3 +222,45 @@ fn a_software_rasteriser_gets_the_lighter_3d_view_and_a_note() {
     assert_eq!(full.state().quality(), Quality::Full);
     assert!(full.query_by_label_contains("software renderer").is_none());
 }
+
+/// Every character the program can show (string literals in `src/`, the
+/// model file's labels and sources) is in the UI's fonts, so no text shows
+/// a missing glyph now that only Ubuntu-Light and egui's icons are embedded.
+#[test]
+fn the_ui_fonts_have_every_character_the_program_shows() {
+    #[path = "common/source.rs"]
+    mod source;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut shown = std::collections::BTreeSet::new();
+    let mut take = |line: &str| {
+        // The text between quotes of a line that is not a comment.
+        if line.trim_start().starts_with("//") {
+            return;
+        }
+        for (k, part) in line.split('"').enumerate() {
+            if k % 2 == 1 {
+                shown.extend(part.chars().filter(|c| !c.is_ascii()));
+            }
+        }
+    };
+    for f in source::rust_files(&root.join("src")) {
+        std::fs::read_to_string(f)
+            .expect("source")
+            .lines()
+            .for_each(&mut take);
+    }
+    std::fs::read_to_string(root.join("assets/models/snijders1991.toml"))
+        .expect("model file")
+        .lines()
+        .for_each(&mut take);
+    let ctx = egui::Context::default();
+    ctx.set_fonts(neckload::app::fonts());
+    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
+    out.textures_delta.clear();
+    let missing: String = shown
+        .iter()
+        .filter(|c| !ctx.fonts_mut(|f| f.has_glyph(&egui::FontId::proportional(12.0), **c)))
+        .collect();
+    assert!(shown.len() > 20, "found {} characters", shown.len());
+    assert!(missing.is_empty(), "no glyph for: {missing}");
+}

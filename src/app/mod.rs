@@ -24,7 +24,7 @@ mod widgets;
 use egui::RichText;
 
 pub use inputs::{Inputs, Pilot, Preset, PRESETS};
-pub use widgets::palette;
+pub use widgets::{fonts, palette};
 
 use crate::core::capacity::MuscleCapacity;
 use crate::core::wrap::path::PathCache;

@@ -430,7 +430,7 @@ fn tornado(ui: &mut egui::Ui, setup: &StudySetup, effects: &[Effect], pose: usiz
             Color32::from_gray(210),
         );
         resp.on_hover_text(format!(
-            "{} ({:.1} {}): −10 % → {}, +10 % → {}",
+            "{} ({:.1} {}): at −10 % {}, at +10 % {}",
             param.name,
             param.base,
             param.unit,

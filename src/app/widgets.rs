@@ -161,4 +161,34 @@ pub(super) fn warning(ui: &mut egui::Ui, text: &str) {
 
 pub(super) fn style(ctx: &egui::Context) {
     ctx.set_visuals(egui::Visuals::dark());
+    ctx.set_fonts(fonts());
+}
+
+/// The UI's fonts: Ubuntu-Light for all text (it has the Greek letters,
+/// degrees, ±, ², ≤ and the dashes the panels use) and egui's icons, tuned
+/// as egui's defaults tune them; the monospace family falls back to the
+/// same (no panel uses it), so Hack is not embedded.
+pub fn fonts() -> egui::FontDefinitions {
+    use egui::{FontData, FontFamily, FontTweak};
+    use std::sync::Arc;
+    let mut fonts = egui::FontDefinitions::empty();
+    fonts.font_data.insert(
+        "Ubuntu-Light".to_owned(),
+        Arc::new(FontData::from_static(epaint_default_fonts::UBUNTU_LIGHT)),
+    );
+    fonts.font_data.insert(
+        "egui-icons".to_owned(),
+        Arc::new(
+            FontData::from_static(epaint_default_fonts::EGUI_ICONS).tweak(FontTweak {
+                scale: 0.90,
+                ..Default::default()
+            }),
+        ),
+    );
+    let family = vec!["Ubuntu-Light".to_owned(), "egui-icons".to_owned()];
+    fonts
+        .families
+        .insert(FontFamily::Proportional, family.clone());
+    fonts.families.insert(FontFamily::Monospace, family);
+    fonts
 }
