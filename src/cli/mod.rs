@@ -1,6 +1,6 @@
 //! The command line: `neckload solve | sweep | table1 | render | sensitivity | bench`,
 //! one file per command (each a `struct …Command` with `run`), the shared
-//! arguments in [`args`].
+//! arguments in `args.rs`.
 //!
 //! Errors are printed once, here, to stderr with exit code 2.
 

@@ -132,7 +132,7 @@ pub struct Ligament {
     pub body: BodyId,
     /// The body the opposite force acts on.
     pub other: BodyId,
-    /// Direction = unit((along[1] − along[0]) × axis), with `axis` a vector
+    /// Direction = unit((`along[1]` − `along[0]`) × axis), with `axis` a vector
     /// fixed in `axis_body`.
     pub along: [PointId; 2],
     pub axis: DVec3,

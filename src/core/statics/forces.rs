@@ -16,7 +16,7 @@ impl Solution {
         model: &Model,
         si: usize,
         u: Unknown,
-        contact_dir: &[DVec3],
+        ligament_dir: &[DVec3],
         about: DVec3,
     ) -> (DVec3, DVec3) {
         let bodies = &model.steps[si].bodies;
@@ -29,7 +29,7 @@ impl Solution {
                     (f + p.dir, m + (p.point_mm - about).cross(p.dir))
                 }),
             Unknown::Ligament(i) => {
-                let d = contact_dir[i];
+                let d = ligament_dir[i];
                 let p = self.kin.points_mm[model.ligaments[i].point];
                 (d, (p - about).cross(d))
             }
@@ -37,7 +37,7 @@ impl Solution {
     }
 
     /// Calls `f` with every force acting on step `si`'s free body: loads,
-    /// every muscle and contact with a point on it (zero if not chosen), the
+    /// every muscle and ligament force with a point on it (zero if not chosen), the
     /// reversed reaction of the step before, and (if `with_reaction`) its own
     /// reaction.
     pub(super) fn for_each_force<'m>(
@@ -45,7 +45,7 @@ impl Solution {
         model: &'m Model,
         si: usize,
         with_reaction: bool,
-        contact_dir: &[DVec3],
+        ligament_dir: &[DVec3],
         mut f: impl FnMut(AppliedForce<'m>),
     ) {
         let bodies = &model.steps[si].bodies;
@@ -76,7 +76,7 @@ impl Solution {
             f(AppliedForce {
                 name: &c.name,
                 kind: ForceKind::Contact,
-                vector_n: contact_dir[i] * self.ligament_n[i] * sign,
+                vector_n: ligament_dir[i] * self.ligament_n[i] * sign,
                 point_mm: self.kin.points_mm[c.point],
                 value_n: self.ligament_n[i],
             });

@@ -53,7 +53,7 @@ pub struct AppliedForce<'m> {
     pub vector_n: DVec3,
     /// Its point of application (mm).
     pub point_mm: DVec3,
-    /// Signed magnitude: ≥ 0 for muscles, loads and reactions; for a contact,
+    /// Signed magnitude: ≥ 0 for muscles, loads and reactions; for the ligament,
     /// + along its direction on its own body.
     pub value_n: f64,
 }
@@ -131,7 +131,7 @@ pub struct Solution {
     /// Muscle magnitudes (N, ≥ 0 up to rounding), indexed as [`Model::muscles`].
     /// Zero for muscles not chosen and for steps not solved.
     pub muscle_n: Vec<f64>,
-    /// Signed contact magnitudes (N), indexed as [`Model::contacts`].
+    /// Signed ligament magnitudes (N), indexed as [`Model::ligaments`].
     pub ligament_n: Vec<f64>,
     /// One entry per step; `None` where the step was not solved.
     pub steps: Vec<Option<StepSolution>>,
@@ -195,7 +195,7 @@ impl Solution {
             paths.push(path);
         }
         let sizes = criterion_sizes(model, options, &paths)?;
-        let contact_dir: Vec<DVec3> = model
+        let ligament_dir: Vec<DVec3> = model
             .ligaments
             .iter()
             .map(|c| ligament_direction(&kin, c))
@@ -213,7 +213,7 @@ impl Solution {
             sizes,
         };
         for si in 0..model.steps.len() {
-            match sol.solve_step(model, si, &contact_dir) {
+            match sol.solve_step(model, si, &ligament_dir) {
                 Some(s) => sol.steps[si] = Some(s),
                 None => {
                     sol.status = Status::Infeasible { step: StepId(si) };
@@ -254,7 +254,7 @@ impl Solution {
         model.muscle_id(name).map(|i| self.muscle_n[i])
     }
 
-    /// A contact's signed magnitude by name.
+    /// A ligament force's signed magnitude by name.
     pub fn ligament_by_name(&self, model: &Model, name: &str) -> Option<f64> {
         model
             .ligaments

@@ -43,18 +43,18 @@ impl Solution {
         &mut self,
         model: &Model,
         si: usize,
-        contact_dir: &[DVec3],
+        ligament_dir: &[DVec3],
     ) -> Option<StepSolution> {
         let step = &model.steps[si];
         let m_pt = self.kin.points_mm[step.reaction.point];
-        let (fg, mg) = self.known_load(model, si, contact_dir, m_pt);
+        let (fg, mg) = self.known_load(model, si, ligament_dir, m_pt);
         let scale = fg.length() + mg.length() / MOMENT_SCALE_MM;
         // Force and moment (about the reaction point) of each unknown at
         // unit magnitude on this step's bodies.
         let mut dirs = Vec::with_capacity(step.unknowns.len());
         let mut moms = Vec::with_capacity(step.unknowns.len());
         for &u in &step.unknowns {
-            let (d, m) = self.unit_load(model, si, u, contact_dir, m_pt);
+            let (d, m) = self.unit_load(model, si, u, ligament_dir, m_pt);
             dirs.push(d);
             moms.push(m);
         }
@@ -131,12 +131,12 @@ impl Solution {
         &self,
         model: &Model,
         si: usize,
-        contact_dir: &[DVec3],
+        ligament_dir: &[DVec3],
         about: DVec3,
     ) -> (DVec3, DVec3) {
         let mut fg = DVec3::ZERO;
         let mut mg = DVec3::ZERO;
-        self.for_each_force(model, si, false, contact_dir, |f| {
+        self.for_each_force(model, si, false, ligament_dir, |f| {
             fg += f.vector_n;
             mg += (f.point_mm - about).cross(f.vector_n);
         });
@@ -155,14 +155,14 @@ impl Solution {
     ) -> Option<(StepProblem, Vec<f64>)> {
         self.steps.get(si)?.as_ref()?;
         let step = &model.steps[si];
-        let contact_dir = self.ligament_dirs(model);
+        let ligament_dir = self.ligament_dirs(model);
         let m_pt = self.kin.points_mm[step.reaction.point];
-        let (mut fg, mut mg) = self.known_load(model, si, &contact_dir, m_pt);
+        let (mut fg, mut mg) = self.known_load(model, si, &ligament_dir, m_pt);
         let mut dirs = Vec::new();
         let mut moms = Vec::new();
         let mut values = Vec::new();
         for &u in &step.unknowns {
-            let (d, m) = self.unit_load(model, si, u, &contact_dir, m_pt);
+            let (d, m) = self.unit_load(model, si, u, &ligament_dir, m_pt);
             let v = match u {
                 Unknown::Muscle(i) => self.muscle_n[i],
                 Unknown::Ligament(i) => self.ligament_n[i],

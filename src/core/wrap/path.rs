@@ -6,7 +6,7 @@
 //! the muscle's own side ([`crate::core::model::WrapRef::side`]): the
 //! surfaces the straight line enters or passes on the other side become
 //! active; one active sphere or cylinder is
-//! solved in closed form, anything else by [`shooting`] (warm-started from
+//! solved in closed form, anything else by [`super::shooting`] (warm-started from
 //! the last pose in a [`PathCache`], cold-started from closed-form guesses
 //! if that fails or lands on the other side). Surfaces whose geodesic
 //! shrinks to nothing are dropped and surfaces a straight leg enters are
