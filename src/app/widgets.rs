@@ -6,26 +6,23 @@ use egui::{Color32, RichText};
 use crate::core::capacity::MuscleCapacity;
 use crate::scene::View;
 
-/// The colours of the forces in the UI (sRGB), next to the 3D view's
-/// (linear RGBA in [`crate::scene`]). Bars and plots take them from here.
+/// The UI's colours of the forces, from the one palette
+/// ([`crate::scene::palette`]).
 pub mod palette {
+    use crate::scene::palette::{LIGAMENT_UI_SRGB, REACTIONS_UI_SRGB};
     use egui::Color32;
-
-    /// FN, FK, FR: the joint reactions, in step order.
-    pub const REACTIONS: [[u8; 3]; 3] = [[70, 130, 255], [40, 200, 220], [170, 90, 250]];
-    /// FT, the ligament force.
-    pub const LIGAMENT: [u8; 3] = [60, 200, 80];
 
     /// Step `si`'s reaction colour (grey past the third).
     pub fn reaction(si: usize) -> Color32 {
-        REACTIONS
+        REACTIONS_UI_SRGB
             .get(si)
             .map_or(Color32::GRAY, |c| Color32::from_rgb(c[0], c[1], c[2]))
     }
 
     /// The ligament's colour.
     pub fn ligament() -> Color32 {
-        Color32::from_rgb(LIGAMENT[0], LIGAMENT[1], LIGAMENT[2])
+        let c = LIGAMENT_UI_SRGB;
+        Color32::from_rgb(c[0], c[1], c[2])
     }
 }
 

@@ -4,6 +4,7 @@
 
 pub mod anatomy;
 pub mod mesher;
+pub mod palette;
 pub mod sdf;
 
 use glam::{DVec3, Mat3, Mat4, Quat, Vec2, Vec3};
@@ -13,20 +14,7 @@ use crate::core::model::{BodyId, Model, PointId, Unknown};
 use crate::core::Solution;
 use anatomy::Bone;
 
-/// Linear RGBA.
-pub type Rgba = [f32; 4];
-
-/// Bone colour (ivory), linear RGB.
-pub const BONE_RGBA: Rgba = [0.78, 0.72, 0.58, 1.0];
-/// An inactive muscle.
-pub const INACTIVE_RGBA: Rgba = [0.28, 0.29, 0.31, 1.0];
-/// Colours of the joint reactions and FT.
-pub const FN_RGBA: Rgba = [0.10, 0.35, 1.0, 1.0];
-pub const FK_RGBA: Rgba = [0.0, 0.75, 0.85, 1.0];
-pub const FR_RGBA: Rgba = [0.60, 0.20, 0.95, 1.0];
-pub const FT_RGBA: Rgba = [0.10, 0.80, 0.20, 1.0];
-/// Fixed thorax attachment points.
-pub const ANCHOR_RGBA: Rgba = [0.95, 0.95, 0.95, 1.0];
+pub use palette::*;
 
 /// Arrow length per newton, mm/N.
 pub const ARROW_MM_PER_N: f32 = 0.45;
@@ -131,11 +119,6 @@ impl Default for SceneStyle {
 
 /// Segments per wrapped arc when a path is drawn.
 const ARC_SEGMENTS: usize = 12;
-/// Colour of the wrap surfaces (translucent blue).
-pub const SURFACE_RGBA: Rgba = [0.35, 0.62, 0.95, 0.28];
-/// Colour of the tangent points where a path meets or leaves a surface.
-pub const TANGENT_RGBA: Rgba = [0.10, 0.45, 0.95, 1.0];
-
 /// A muscle's tube radius for a force.
 pub fn muscle_radius_mm(force_n: f64) -> f32 {
     if force_n <= 1e-6 {

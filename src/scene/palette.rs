@@ -1,0 +1,31 @@
+//! One palette for the whole picture: the 3D view's colours (linear RGBA,
+//! lit by the shader) and the UI's flat colours for the same forces (sRGB
+//! bytes, used by the force bars and the plots through
+//! `app::widgets::palette`). The two sets name the same forces with
+//! different numbers on purpose: a lit arrow and a flat bar of one colour
+//! do not look alike, and these are the values the snapshots hold.
+
+/// Linear RGBA.
+pub type Rgba = [f32; 4];
+
+/// Bone colour (ivory), linear RGB.
+pub const BONE_RGBA: Rgba = [0.78, 0.72, 0.58, 1.0];
+/// An inactive muscle.
+pub const INACTIVE_RGBA: Rgba = [0.28, 0.29, 0.31, 1.0];
+/// Colours of the joint reactions and FT.
+pub const FN_RGBA: Rgba = [0.10, 0.35, 1.0, 1.0];
+pub const FK_RGBA: Rgba = [0.0, 0.75, 0.85, 1.0];
+pub const FR_RGBA: Rgba = [0.60, 0.20, 0.95, 1.0];
+pub const FT_RGBA: Rgba = [0.10, 0.80, 0.20, 1.0];
+/// Fixed thorax attachment points.
+pub const ANCHOR_RGBA: Rgba = [0.95, 0.95, 0.95, 1.0];
+
+/// Colour of the wrap surfaces (translucent blue).
+pub const SURFACE_RGBA: Rgba = [0.35, 0.62, 0.95, 0.28];
+/// Colour of the tangent points where a path meets or leaves a surface.
+pub const TANGENT_RGBA: Rgba = [0.10, 0.45, 0.95, 1.0];
+
+/// FN, FK, FR in the UI (sRGB), in step order.
+pub const REACTIONS_UI_SRGB: [[u8; 3]; 3] = [[70, 130, 255], [40, 200, 220], [170, 90, 250]];
+/// FT, the ligament force, in the UI (sRGB).
+pub const LIGAMENT_UI_SRGB: [u8; 3] = [60, 200, 80];
