@@ -192,52 +192,91 @@ fn every_core_file_imports_only_its_layer_or_below() {
     assert!(upward.is_empty(), "upward imports:\n{}", upward.join("\n"));
 }
 
-#[test]
-fn the_core_modules_import_each_other_without_a_circle() {
-    // One node per layer entry (e.g. core::wrap::geometry, core::model).
-    let mut graph: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
-    for (from, to) in core_references() {
-        let (Some(a), Some(b)) = (layer_of(&from), layer_of(&to)) else {
-            continue;
-        };
-        if a.2 != b.2 {
-            graph.entry(a.2).or_default().insert(b.2);
-        }
-    }
-    // Depth-first search for a back edge.
-    fn visit<'a>(
-        n: &'a str,
-        g: &BTreeMap<&'a str, BTreeSet<&'a str>>,
-        state: &mut BTreeMap<&'a str, u8>,
-        path: &mut Vec<&'a str>,
-    ) -> Option<Vec<&'a str>> {
+/// A circle in `graph`, if it has one (depth-first search for a back edge).
+fn find_cycle(graph: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
+    fn visit(
+        n: &str,
+        g: &BTreeMap<String, BTreeSet<String>>,
+        state: &mut BTreeMap<String, u8>,
+        path: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
         match state.get(n) {
             Some(1) => {
-                let at = path.iter().position(|p| *p == n).unwrap_or(0);
+                let at = path.iter().position(|p| p == n).unwrap_or(0);
                 let mut c = path[at..].to_vec();
-                c.push(n);
+                c.push(n.to_string());
                 return Some(c);
             }
             Some(2) => return None,
             _ => {}
         }
-        state.insert(n, 1);
-        path.push(n);
+        state.insert(n.to_string(), 1);
+        path.push(n.to_string());
         for m in g.get(n).into_iter().flatten() {
             if let Some(c) = visit(m, g, state, path) {
                 return Some(c);
             }
         }
         path.pop();
-        state.insert(n, 2);
+        state.insert(n.to_string(), 2);
         None
     }
     let mut state = BTreeMap::new();
-    for n in graph.keys() {
-        let mut path = Vec::new();
-        if let Some(c) = visit(n, &graph, &mut state, &mut path) {
-            panic!("import circle: {}", c.join(" → "));
+    graph
+        .keys()
+        .find_map(|n| visit(n, graph, &mut state, &mut Vec::new()))
+}
+
+#[test]
+fn the_core_modules_import_each_other_without_a_circle() {
+    // Between layer entries (e.g. core::wrap::geometry, core::model).
+    let mut layers: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for (from, to) in core_references() {
+        let (Some(a), Some(b)) = (layer_of(&from), layer_of(&to)) else {
+            continue;
+        };
+        if a.2 != b.2 {
+            layers
+                .entry(a.2.to_string())
+                .or_default()
+                .insert(b.2.to_string());
         }
+    }
+    if let Some(c) = find_cycle(&layers) {
+        panic!("import circle: {}", c.join(" → "));
+    }
+}
+
+#[test]
+fn no_two_files_of_the_core_import_each_other() {
+    // Between files, a module and its own parent aside (a folder's mod.rs
+    // declares its files, which use its types).
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let modules: BTreeSet<String> = rust_files(&src.join("core"))
+        .iter()
+        .map(|f| module_of(&src, f))
+        .collect();
+    let file_of = |m: &str| {
+        let mut m = m.to_string();
+        while !modules.contains(&m) {
+            match m.rfind("::") {
+                Some(i) => m.truncate(i),
+                None => return None,
+            }
+        }
+        Some(m)
+    };
+    let nested =
+        |a: &str, b: &str| a.starts_with(&format!("{b}::")) || b.starts_with(&format!("{a}::"));
+    let mut files: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for (from, to) in core_references() {
+        let Some(to) = file_of(&to) else { continue };
+        if from != to && !nested(&from, &to) {
+            files.entry(from).or_default().insert(to);
+        }
+    }
+    if let Some(c) = find_cycle(&files) {
+        panic!("import circle between files: {}", c.join(" → "));
     }
 }
 

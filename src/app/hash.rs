@@ -42,8 +42,9 @@ pub fn parse_hash(model: &Model, hash: &str) -> (HashState, Vec<String>) {
     for part in hash.split('&').filter(|p| !p.is_empty()) {
         let (key, value) = part.split_once('=').unwrap_or((part, ""));
         let read = match st.read_setting(key, value) {
-            Some(r) => r,
-            None => st.read_number(model, part),
+            Ok(true) => Ok(()),
+            Ok(false) => st.read_number(model, part),
+            Err(e) => Err(e),
         };
         if let Err(n) = read {
             notices.push(n);
@@ -54,24 +55,9 @@ pub fn parse_hash(model: &Model, hash: &str) -> (HashState, Vec<String>) {
 
 impl HashState {
     /// Reads one of the settings that are words or lists (criterion, lines
-    /// of action, switches, stress, the helmet's place); `None` if `key` is
-    /// none of them. The error is the notice for the user.
-    fn read_setting(&mut self, key: &str, value: &str) -> Option<Result<(), String>> {
-        const SETTINGS: [&str; 6] = [
-            "criterion",
-            "paths",
-            "plots",
-            "segments",
-            "stress",
-            "helmet_at",
-        ];
-        SETTINGS
-            .contains(&key)
-            .then(|| self.set_setting(key, value))
-    }
-
-    /// Sets one of the settings of [`HashState::read_setting`].
-    fn set_setting(&mut self, key: &str, value: &str) -> Result<(), String> {
+    /// of action, switches, stress, the helmet's place): `Ok(false)` if `key`
+    /// is none of them. The error is the notice for the user.
+    fn read_setting(&mut self, key: &str, value: &str) -> Result<bool, String> {
         let st = self;
         match key {
             "criterion" => match Criterion::parse(value) {
@@ -129,9 +115,9 @@ impl HashState {
                     )),
                 }
             }
-            _ => {}
+            _ => return Ok(false),
         }
-        Ok(())
+        Ok(true)
     }
 
     /// Reads a number: an angle (within the model's range), an acceleration,

@@ -136,7 +136,8 @@ pub struct Solution {
     /// One entry per step; `None` where the step was not solved.
     pub steps: Vec<Option<StepSolution>>,
     pub status: Status,
-    /// The criterion that shared the loads.
+    /// The criterion that shared the loads (`options.criterion`, kept as
+    /// the field it has always been).
     pub criterion: Criterion,
     /// Each muscle's weight in the criterion (cross-section in cm² for
     /// min-stress², capacity per N/cm² of stress for min-max-activation);
@@ -195,11 +196,6 @@ impl Solution {
             paths.push(path);
         }
         let sizes = criterion_sizes(model, options, &paths)?;
-        let ligament_dir: Vec<DVec3> = model
-            .ligaments
-            .iter()
-            .map(|c| ligament_direction(&kin, c))
-            .collect();
         let mut sol = Solution {
             kin,
             loads,
@@ -212,6 +208,7 @@ impl Solution {
             criterion: options.criterion,
             sizes,
         };
+        let ligament_dir = sol.ligament_dirs(model);
         for si in 0..model.steps.len() {
             match sol.solve_step(model, si, &ligament_dir) {
                 Some(s) => sol.steps[si] = Some(s),

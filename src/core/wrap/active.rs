@@ -7,7 +7,7 @@ use glam::{DAffine3, DVec3};
 
 use super::geometry::shooting::{self, Geodesic, Placed};
 use super::guess::cold_start;
-use super::path::{PathCache, PathError, Wrapped};
+use super::types::{PathCache, PathError, Wrapped};
 use super::{cylinder, geodesic, sphere, world_from_surface, Arc, Shape, WrapError};
 use crate::core::kinematics::Kinematics;
 use crate::core::model::{Model, MuscleId, SurfaceId};

@@ -17,6 +17,7 @@ mod active;
 pub mod geometry;
 mod guess;
 pub mod path;
+mod types;
 
 pub use super::model::Surface;
 pub use super::options::PathMode;

@@ -109,51 +109,60 @@ impl Checker<'_> {
         span: &Span,
         ctx: &str,
     ) -> Result<MotionKind, ModelError> {
-        let span = span.clone();
         if unit != CouplingUnit::Degrees {
-            return Err(self.err(
-                &span,
-                format!("{ctx}: a rotation needs a coordinate in deg"),
-            ));
+            return Err(self.err(span, format!("{ctx}: a rotation needs a coordinate in deg")));
         }
-        let through = points[self.point(names, &span, &r.through, ctx)?].neutral_mm;
-        let dir = |d: &RawDir| -> Result<DVec3, ModelError> {
-            match d {
-                RawDir::Point(n) => {
-                    Ok(points[self.point(names, &span, n, ctx)?].neutral_mm - through)
-                }
-                RawDir::Vector(v) => {
-                    self.finite(&span, &format!("{ctx}: direction"), v)?;
-                    Ok(DVec3::from_array(*v))
-                }
-            }
+        let through = points[self.point(names, span, &r.through, ctx)?].neutral_mm;
+        let at = Place {
+            names,
+            points,
+            through,
+            span,
+            ctx,
         };
         let raw_axis = match (&r.direction, &r.toward, &r.bisector) {
-            (Some(d), None, None) => dir(&RawDir::Vector(*d))?,
-            (None, Some(t), None) => dir(&RawDir::Point(t.clone()))?,
-            (None, None, Some([a, b2])) => {
-                let a = unit_or(dir(a)?, || {
-                    self.err(&span, format!("{ctx}: bisector direction has zero length"))
-                })?;
-                let b2 = unit_or(dir(b2)?, || {
-                    self.err(&span, format!("{ctx}: bisector direction has zero length"))
-                })?;
-                a + b2
-            }
+            (Some(d), None, None) => self.direction(&at, &RawDir::Vector(*d))?,
+            (None, Some(t), None) => self.direction(&at, &RawDir::Point(t.clone()))?,
+            (None, None, Some([a, b])) => self.bisector(&at, a, b)?,
             _ => {
-                return Err(self.err(
-                    &span,
-                    format!("{ctx}: give exactly one of direction, toward or bisector"),
-                ))
+                let m = format!("{ctx}: give exactly one of direction, toward or bisector");
+                return Err(self.err(span, m));
             }
         };
         let axis = unit_or(raw_axis, || {
-            self.err(&span, format!("{ctx}: the rotation axis has zero length"))
+            self.err(span, format!("{ctx}: the rotation axis has zero length"))
         })?;
         Ok(MotionKind::Rotation {
             through_mm: through,
             axis: if r.flip { -axis } else { axis },
         })
+    }
+
+    /// A direction: a vector as given, or the way from the axis point to a
+    /// named point.
+    fn direction(&self, at: &Place, d: &RawDir) -> Result<DVec3, ModelError> {
+        match d {
+            RawDir::Point(n) => {
+                Ok(at.points[self.point(at.names, at.span, n, at.ctx)?].neutral_mm - at.through)
+            }
+            RawDir::Vector(v) => {
+                self.finite(at.span, &format!("{}: direction", at.ctx), v)?;
+                Ok(DVec3::from_array(*v))
+            }
+        }
+    }
+
+    /// The bisector of two directions (each made a unit vector first).
+    fn bisector(&self, at: &Place, a: &RawDir, b: &RawDir) -> Result<DVec3, ModelError> {
+        let unit = |d: &RawDir| {
+            unit_or(self.direction(at, d)?, || {
+                self.err(
+                    at.span,
+                    format!("{}: bisector direction has zero length", at.ctx),
+                )
+            })
+        };
+        Ok(unit(a)? + unit(b)?)
     }
 
     /// A translation from one point toward another.
@@ -190,4 +199,14 @@ impl Checker<'_> {
             reference_mm: t.reference_mm,
         })
     }
+}
+
+/// Where a rotation's directions are read: the names, the points, the
+/// axis point, and the place in the file for errors.
+struct Place<'a> {
+    names: &'a Names<'a>,
+    points: &'a [Point],
+    through: DVec3,
+    span: &'a Span,
+    ctx: &'a str,
 }
