@@ -1,4 +1,4 @@
-//! The command line: `neckload solve | sweep | table1 | render | sensitivity | bench`,
+//! The command line: `neckload solve | sweep | table1 | render | sensitivity | strength | bench`,
 //! one file per command (each a `struct …Command` with `run`), the shared
 //! arguments in `args.rs`.
 //!
@@ -9,6 +9,7 @@ mod bench;
 mod render;
 mod sensitivity;
 mod solve;
+mod strength;
 mod sweep;
 mod table1;
 
@@ -23,6 +24,7 @@ pub use bench::BenchCommand;
 pub use render::RenderCommand;
 pub use sensitivity::SensitivityCommand;
 pub use solve::SolveCommand;
+pub use strength::StrengthCommand;
 pub use sweep::SweepCommand;
 pub use table1::Table1Command;
 
@@ -75,6 +77,10 @@ pub enum Command {
     /// coordinates, φ₀, head weight) ±10 % alone at neutral and Table 1's
     /// extreme poses, then all at once at random within ±10 %.
     Sensitivity(SensitivityCommand),
+    /// Neck strength as a dynamometer measures it: the largest moment (or
+    /// pad force) the muscles can exert on the head in each direction, with
+    /// every joint in balance, against measured values.
+    Strength(StrengthCommand),
     /// Time one pose and a 1341-pose β sweep (build with --release).
     Bench(BenchCommand),
 }
@@ -186,6 +192,7 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
         Some(Command::Table1(cmd)) => cmd.run(&ctx, out),
         Some(Command::Render(cmd)) => cmd.run(&ctx, out),
         Some(Command::Sensitivity(cmd)) => cmd.run(&ctx, out),
+        Some(Command::Strength(cmd)) => cmd.run(&ctx, out),
         Some(Command::Bench(cmd)) => cmd.run(&ctx, out),
     }
 }

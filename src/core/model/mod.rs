@@ -310,6 +310,29 @@ impl Model {
             .map(MuscleId)
     }
 
+    /// The muscle on the other side: the one whose neutral points are this
+    /// one's mirrored in the mid-sagittal plane (y → −y), to 1e-9 mm;
+    /// `None` for a midline muscle.
+    pub fn mirror_muscle(&self, id: MuscleId) -> Option<MuscleId> {
+        let mirrored = |p: PointId| {
+            let v = self.points[p].neutral_mm;
+            glam::DVec3::new(v.x, -v.y, v.z)
+        };
+        let m = self.muscles.get(id.index())?;
+        let want = m.points.map(mirrored);
+        self.muscles
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| *i != id.index())
+            .find(|(_, o)| {
+                o.points
+                    .iter()
+                    .zip(&want)
+                    .all(|(p, w)| self.points[*p].neutral_mm.distance(*w) < 1e-9)
+            })
+            .map(|(i, _)| MuscleId(i))
+    }
+
     /// Index of the coupled coordinate with this name.
     pub fn coupling_id(&self, name: &str) -> Option<usize> {
         self.couplings.iter().position(|c| c.name == name)

@@ -6,6 +6,7 @@
 pub mod csv;
 pub mod json;
 pub mod markdown;
+pub mod strength;
 pub mod text;
 
 pub use csv::{csv_header, csv_row};
