@@ -17,6 +17,7 @@ mod logic;
 mod panels;
 pub mod pick;
 pub mod plots;
+pub mod strength;
 pub mod study;
 pub mod view3d;
 mod widgets;
@@ -58,6 +59,8 @@ pub struct NeckloadApp {
     pub plots: plots::PlotPanel,
     /// The sensitivity window.
     pub study: study::StudyPanel,
+    /// The strength window.
+    pub strength: strength::StrengthPanel,
     /// Where exports are saved.
     pub exports: export::Exports,
     /// The pilot preset's values.
@@ -146,6 +149,7 @@ impl NeckloadApp {
             notice: None,
             plots: plots::PlotPanel::new(&model_for_panels),
             study: study::StudyPanel::new(None),
+            strength: strength::StrengthPanel::default(),
             exports: export::Exports::default(),
             pilot: Pilot {
                 gz: 1.0,
@@ -214,6 +218,9 @@ impl NeckloadApp {
         if self.study.open {
             self.study_window(ui.ctx());
         }
+        if self.strength.open {
+            self.strength_window(ui.ctx());
+        }
         self.central_view(ui, render_state);
     }
 
@@ -252,6 +259,22 @@ impl NeckloadApp {
             });
         self.study.open = open;
         self.study.tick(ctx);
+    }
+
+    /// The strength window.
+    fn strength_window(&mut self, ctx: &egui::Context) {
+        let mut open = true;
+        egui::Window::new("Neck strength")
+            .open(&mut open)
+            .default_width(760.0)
+            .default_height(600.0)
+            .default_pos(egui::pos2(310.0, 40.0))
+            .show(ctx, |ui| {
+                egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| {
+                    self.strength.show(ui, &self.model, &self.inputs);
+                });
+            });
+        self.strength.open = open;
     }
 
     /// The 3D view in the centre, and the name of what the mouse is over.

@@ -9,7 +9,10 @@ use crate::scene::View;
 /// The UI's colours of the forces, from the one palette
 /// ([`crate::scene::palette`]).
 pub mod palette {
-    use crate::scene::palette::{LIGAMENT_UI_SRGB, REACTIONS_UI_SRGB};
+    use crate::scene::palette::{
+        LIGAMENT_UI_SRGB, REACTIONS_UI_SRGB, STRENGTH_GRID_UI_SRGB, STRENGTH_MEAN_UI_SRGB,
+        STRENGTH_MEASURED_UI_SRGB, STRENGTH_MODEL_UI_SRGB, WARNING_UI_SRGB,
+    };
     use egui::Color32;
 
     /// Step `si`'s reaction colour (grey past the third).
@@ -24,6 +27,16 @@ pub mod palette {
         let c = LIGAMENT_UI_SRGB;
         Color32::from_rgb(c[0], c[1], c[2])
     }
+
+    const fn rgb(c: [u8; 3]) -> Color32 {
+        Color32::from_rgb(c[0], c[1], c[2])
+    }
+    pub const MODEL: Color32 = rgb(STRENGTH_MODEL_UI_SRGB);
+    pub const MEASURED: Color32 = rgb(STRENGTH_MEASURED_UI_SRGB);
+    pub const MEASURED_MEAN: Color32 = rgb(STRENGTH_MEAN_UI_SRGB);
+    pub const GRID: Color32 = rgb(STRENGTH_GRID_UI_SRGB);
+    pub const GRID_LABEL: Color32 = Color32::from_gray(150);
+    pub const WARNING: Color32 = rgb(WARNING_UI_SRGB);
 }
 
 /// A horizontal bar: name, a bar to `scale_n`, and the value in N and in

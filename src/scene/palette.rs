@@ -29,3 +29,12 @@ pub const TANGENT_RGBA: Rgba = [0.10, 0.45, 0.95, 1.0];
 pub const REACTIONS_UI_SRGB: [[u8; 3]; 3] = [[70, 130, 255], [40, 200, 220], [170, 90, 250]];
 /// FT, the ligament force, in the UI (sRGB).
 pub const LIGAMENT_UI_SRGB: [u8; 3] = [60, 200, 80];
+
+/// The strength charts (sRGB): the model's envelope, the measured bands and
+/// their means, the rings.
+pub const STRENGTH_MODEL_UI_SRGB: [u8; 3] = [90, 160, 255];
+pub const STRENGTH_MEASURED_UI_SRGB: [u8; 3] = [150, 150, 150];
+pub const STRENGTH_MEAN_UI_SRGB: [u8; 3] = [230, 230, 230];
+pub const STRENGTH_GRID_UI_SRGB: [u8; 3] = [70, 70, 70];
+/// A warning's text in the UI (sRGB).
+pub const WARNING_UI_SRGB: [u8; 3] = [255, 120, 120];

@@ -36,6 +36,8 @@ impl NeckloadApp {
                     .on_hover_text("the paper's Figs. 7, 8 and 10: forces against β, γ and α");
                 ui.toggle_value(&mut self.study.open, "sensitivity")
                     .on_hover_text("the paper's §4: every parameter ±10 %");
+                ui.toggle_value(&mut self.strength.open, "strength")
+                    .on_hover_text("the largest moment the neck can exert on the head, per direction, against measured values");
                 ui.separator();
                 if ui
                     .button("screenshot")

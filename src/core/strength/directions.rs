@@ -44,6 +44,18 @@ impl Principal {
         }
     }
 
+    /// A word or two, for a chart's axis.
+    pub fn short_label(self) -> &'static str {
+        match self {
+            Principal::Flexion => "flexion",
+            Principal::Extension => "extension",
+            Principal::LeftBending => "left bend",
+            Principal::RightBending => "right bend",
+            Principal::LeftRotation => "left turn",
+            Principal::RightRotation => "right turn",
+        }
+    }
+
     pub fn label(self) -> &'static str {
         match self {
             Principal::Flexion => "flexion",

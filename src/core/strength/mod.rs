@@ -262,6 +262,15 @@ impl<'m> StrengthSetup<'m> {
         }
     }
 
+    /// The chain's strength along `u` alone (no ceilings, no probes): what
+    /// an envelope of many directions needs.
+    pub fn chain_only(&self, u: DVec3) -> Result<f64, LpError> {
+        let u = u.normalize_or_zero();
+        let lp = self.lp(u, &self.capacity_n).ok_or(LpError::NoPush)?;
+        let s = lp.solve()?;
+        Ok(self.hold(u, &s).about_o_nm)
+    }
+
     /// The strength in a principal direction.
     pub fn principal(&self, p: Principal) -> DirectionStrength {
         DirectionStrength {
