@@ -61,3 +61,35 @@ fn json_md_names_every_top_level_field() {
         );
     }
 }
+
+#[test]
+fn json_md_names_every_strength_field() {
+    use neckload::core::strength::{sphere, Push, StrengthSetup, Study};
+    let m = Model::builtin().expect("model");
+    let setup = StrengthSetup::new(
+        &m,
+        neckload::core::Pose::NEUTRAL,
+        neckload::core::Loads::default_for(&m),
+        &m.defaults,
+        Push::Pad {
+            head_mm: glam::DVec3::new(71.0, 0.0, 162.0),
+        },
+    )
+    .expect("valid");
+    let study = Study::run(&setup, &sphere(4));
+    let v = serde_json::to_value(neckload::core::report::strength::to_json(&study)).expect("json");
+    let doc = read("docs/json.md");
+    let mut keys: Vec<String> = v.as_object().expect("object").keys().cloned().collect();
+    for d in v["principal"].as_array().expect("principal") {
+        keys.extend(d.as_object().expect("direction").keys().cloned());
+        for j in d["joints"].as_array().expect("joints") {
+            keys.extend(j.as_object().expect("joint").keys().cloned());
+        }
+        for x in d["measured"].as_array().expect("measured") {
+            keys.extend(x.as_object().expect("measured").keys().cloned());
+        }
+    }
+    for k in keys {
+        assert!(doc.contains(&format!("`{k}`")), "docs/json.md does not document strength field `{k}`");
+    }
+}

@@ -118,9 +118,52 @@ pub struct Series {
     pub values: Vec<Option<f64>>,
 }
 
+/// How a joint reaction is read (docs/model.md §Joint frames).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum JointReading {
+    /// |reaction|, as the paper's figures.
+    #[default]
+    Magnitude,
+    /// Along the joint's axis (+ squeezes the joint).
+    Compression,
+    /// |shear| in the joint's plane.
+    Shear,
+}
+
+impl JointReading {
+    pub const ALL: [JointReading; 3] = [
+        JointReading::Magnitude,
+        JointReading::Compression,
+        JointReading::Shear,
+    ];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            JointReading::Magnitude => "magnitude",
+            JointReading::Compression => "compression",
+            JointReading::Shear => "shear",
+        }
+    }
+
+    /// Step `si`'s reaction in `sol` read this way; `None` if not solved
+    /// (or, for compression and shear, if the joint has no frame).
+    pub fn of(self, model: &Model, sol: &Solution, si: usize) -> Option<f64> {
+        match self {
+            JointReading::Magnitude => sol.steps[si].map(|r| r.reaction_n.length()),
+            JointReading::Compression => sol.joint_load(model, si).map(|j| j.compression_n),
+            JointReading::Shear => sol.joint_load(model, si).map(|j| j.shear_n()),
+        }
+    }
+}
+
 /// Every force of a sweep as a curve: the joint reactions, the contacts,
 /// then the muscles, in model order.
 pub fn series(model: &Model, sols: &[Solution]) -> Vec<Series> {
+    series_as(model, sols, JointReading::Magnitude)
+}
+
+/// As [`series`], the joint reactions read as `reading`.
+pub fn series_as(model: &Model, sols: &[Solution], reading: JointReading) -> Vec<Series> {
     use super::model::Unknown;
     use super::statics::ForceKind;
     let mut out = Vec::new();
@@ -128,10 +171,7 @@ pub fn series(model: &Model, sols: &[Solution]) -> Vec<Series> {
         out.push(Series {
             name: s.reaction.name.clone(),
             kind: ForceKind::Reaction,
-            values: sols
-                .iter()
-                .map(|x| x.steps[si].map(|r| r.reaction_n.length()))
-                .collect(),
+            values: sols.iter().map(|x| reading.of(model, x, si)).collect(),
         });
     }
     for (ci, c) in model.ligaments.iter().enumerate() {

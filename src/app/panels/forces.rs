@@ -162,6 +162,10 @@ impl NeckloadApp {
                 capacity: None,
             }
             .show(ui);
+            if let Some(j) = sol.joint_load(model, si) {
+                ui.label(RichText::new(joint_load_text(&j)).small())
+                    .on_hover_text("the reaction in the joint's own frame: compression along its axis, shear in its plane (docs/model.md §Joint frames)");
+            }
         }
         for (ci, c) in model.ligaments.iter().enumerate() {
             let v = sol.ligament_n[ci];
@@ -218,4 +222,16 @@ fn bar_scale_n(app: &NeckloadApp, sol: &Solution) -> f64 {
         scale = scale.max(r.reaction_n.length());
     }
     scale
+}
+
+/// "compression 69.9 N · shear 1.2 N anterior, 0.0 N lateral".
+pub(in crate::app) fn joint_load_text(j: &crate::core::statics::JointLoad) -> String {
+    let ap = if j.shear_ap_n >= 0.0 { "anterior" } else { "posterior" };
+    let lat = if j.shear_lateral_n >= 0.0 { "left" } else { "right" };
+    format!(
+        "compression {:.1} N · shear {:.1} N {ap}, {:.1} N {lat}",
+        j.compression_n,
+        j.shear_ap_n.abs(),
+        j.shear_lateral_n.abs()
+    )
 }

@@ -13,7 +13,7 @@ mod show;
 use super::Inputs;
 use crate::core::model::Model;
 use crate::core::statics::ForceKind;
-use crate::core::sweep::{self, SweepSpec};
+use crate::core::sweep::{self, JointReading, SweepSpec};
 use crate::core::{Angle, Criterion, Solution};
 
 /// Sweep step, degrees: fine enough for smooth curves, coarse enough to
@@ -126,6 +126,8 @@ pub struct PlotPanel {
     pub shown: Vec<bool>,
     /// A second criterion drawn dashed, if any.
     pub overlay: Option<Criterion>,
+    /// How the joint reactions are read: magnitude, compression or shear.
+    pub reading: JointReading,
     /// Per figure: the sweep with the app's criterion and the overlay's.
     main: [Option<Computed>; 3],
     second: [Option<Computed>; 3],
@@ -173,6 +175,7 @@ impl PlotPanel {
                 .map(|i| head.contains(&i))
                 .collect(),
             overlay: None,
+            reading: JointReading::default(),
             main: [None, None, None],
             second: [None, None, None],
             error: None,
@@ -268,8 +271,9 @@ fn current_points(
     pi: usize,
     shown: &[bool],
     x: f64,
+    reading: JointReading,
 ) -> Vec<[f64; 2]> {
-    sweep::series(model, std::slice::from_ref(sol))
+    sweep::series_as(model, std::slice::from_ref(sol), reading)
         .into_iter()
         .filter(|s| match s.kind {
             ForceKind::Muscle => {

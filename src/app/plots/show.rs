@@ -11,7 +11,7 @@ use super::{
 };
 use crate::app::Inputs;
 use crate::core::statics::ForceKind;
-use crate::core::sweep;
+use crate::core::sweep::{self, JointReading};
 use crate::core::{Angle, Criterion, Model, Solution};
 
 impl PlotPanel {
@@ -84,6 +84,12 @@ impl PlotPanel {
                 }
             }
             ui.separator();
+            ui.label(RichText::new("joints").small())
+                .on_hover_text("the joint reactions as magnitude, or in each joint's frame: compression along its axis, shear in its plane (docs/model.md §Joint frames)");
+            for r in JointReading::ALL {
+                ui.selectable_value(&mut self.reading, r, RichText::new(r.label()).small());
+            }
+            ui.separator();
             let l = ui.label(RichText::new("overlay").small());
             egui::ComboBox::from_id_salt("overlay")
                 .selected_text(self.overlay.map_or("none", |c| c.label()))
@@ -117,7 +123,7 @@ impl PlotPanel {
         let mut musc = Vec::new();
         for c in self.main.iter().chain(self.second.iter()).flatten() {
             let near = near_limit(&c.sols);
-            for s in sweep::series(model, &c.sols) {
+            for s in sweep::series_as(model, &c.sols, self.reading) {
                 let to = match s.kind {
                     ForceKind::Muscle => {
                         let i = model.muscle_id(&s.name).map_or(usize::MAX, |m| m.index());
@@ -163,7 +169,12 @@ impl PlotPanel {
             }
         });
         let current_deg = inputs.angles_deg[angle.index()];
-        for (pi, (what, range)) in [("reactions", react), ("muscles", musc)]
+        let reactions = match self.reading {
+            JointReading::Magnitude => "reactions",
+            JointReading::Compression => "compression",
+            JointReading::Shear => "shear",
+        };
+        for (pi, (what, range)) in [(reactions, react), ("muscles", musc)]
             .into_iter()
             .enumerate()
         {
@@ -172,10 +183,11 @@ impl PlotPanel {
             let main = self.main[fi].as_ref();
             let second = self.second[fi].as_ref();
             let shown = &self.shown;
+            let reading = self.reading;
             let resp = plot.show(ui, |pui| {
                 for (c, dashed) in [(main, false), (second, true)] {
                     if let Some(c) = c {
-                        draw_curves(pui, model, c, dashed, pi, shown);
+                        draw_curves(pui, model, c, dashed, pi, shown, reading);
                     }
                 }
                 pui.add(
@@ -184,7 +196,7 @@ impl PlotPanel {
                         .width(1.5),
                 );
                 if let Some(sol) = current {
-                    let points = current_points(model, sol, pi, shown, current_deg);
+                    let points = current_points(model, sol, pi, shown, current_deg, reading);
                     if !points.is_empty() {
                         pui.add(
                             egui_plot::Points::new("current pose", points)
@@ -228,6 +240,7 @@ fn draw_curves(
     dashed: bool,
     pi: usize,
     shown: &[bool],
+    reading: JointReading,
 ) {
     if !dashed {
         for (a, b) in sweep::infeasible_spans(&c.x_deg, &c.sols) {
@@ -237,7 +250,7 @@ fn draw_curves(
             );
         }
     }
-    for (si, s) in sweep::series(model, &c.sols).into_iter().enumerate() {
+    for (si, s) in sweep::series_as(model, &c.sols, reading).into_iter().enumerate() {
         let (keep, color) = match s.kind {
             ForceKind::Muscle => {
                 let i = model.muscle_id(&s.name).map_or(usize::MAX, |m| m.index());

@@ -252,4 +252,18 @@ pub(crate) struct RawReaction {
     pub(crate) point: String,
     #[serde(default)]
     pub(crate) label: String,
+    #[serde(default)]
+    pub(crate) frame: Option<RawJointFrame>,
+}
+
+/// `frame = { along = [P, Q] | plane = [P, Q, R], body = B, source = … }`.
+#[derive(Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawJointFrame {
+    #[serde(default)]
+    pub(crate) along: Option<Vec<String>>,
+    #[serde(default)]
+    pub(crate) plane: Option<Vec<String>>,
+    pub(crate) body: String,
+    pub(crate) source: String,
 }

@@ -153,6 +153,31 @@ pub struct Reaction {
     pub name: String,
     pub label: String,
     pub point: PointId,
+    /// The joint's own axes, for compression and shear; `None` if the
+    /// model file gives none (docs/model.md §Joint frames).
+    pub frame: Option<JointFrame>,
+}
+
+/// How a joint's compression axis is found in a pose: from points, so that
+/// it turns with the bones.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum JointNormal {
+    /// From the first point to the second.
+    Along([PointId; 2]),
+    /// Normal to the plane of three points, (p1 − p0) × (p2 − p0).
+    Plane([PointId; 3]),
+}
+
+/// A joint's frame: the compression axis (cranial, the normal), the
+/// anterior–posterior axis (the body's x turned with it, made
+/// perpendicular to the normal) and the lateral axis (normal × AP, to the
+/// left).
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointFrame {
+    pub normal: JointNormal,
+    /// The body above the joint, whose x-axis gives the AP direction.
+    pub body: BodyId,
+    pub source: String,
 }
 
 /// One free body of the sequential statics (§2.2, Appendix B).

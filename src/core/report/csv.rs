@@ -27,6 +27,15 @@ pub fn csv_header(model: &Model) -> String {
     }
     cols.extend(model.steps.iter().map(|s| format!("chosen_{}", s.name)));
     cols.push("criterion".into());
+    // Appended, so that the columns before keep their places.
+    for s in model.steps.iter().filter(|s| s.reaction.frame.is_some()) {
+        let r = &s.reaction.name;
+        cols.extend([
+            format!("{r}_compression_n"),
+            format!("{r}_shear_ap_n"),
+            format!("{r}_shear_lateral_n"),
+        ]);
+    }
     cols.join(",")
 }
 
@@ -82,6 +91,16 @@ pub fn csv_row(model: &Model, sol: &Solution) -> String {
         );
     }
     cells.push(sol.criterion.name().into());
+    for (si, _) in model.steps.iter().enumerate().filter(|(_, s)| s.reaction.frame.is_some()) {
+        match sol.joint_load(model, si) {
+            Some(j) => cells.extend([
+                fmt_num(j.compression_n),
+                fmt_num(j.shear_ap_n),
+                fmt_num(j.shear_lateral_n),
+            ]),
+            None => cells.extend(std::iter::repeat_n(String::new(), 3)),
+        }
+    }
     cells.join(",")
 }
 

@@ -99,6 +99,22 @@ pub struct StepJson<'m> {
     pub chosen: Option<Vec<&'m str>>,
     pub feasible_subsets: Option<usize>,
     pub subsets_tried: usize,
+    /// The reaction in the joint's own frame (docs/model.md §Joint frames):
+    /// absent if the model gives the joint no frame, null if not solved.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub joint_load: Option<Option<JointLoadJson>>,
+}
+
+/// A joint's load in its frame (N): compression + squeezes the joint,
+/// anterior shear + when the body above pushes the one below forward,
+/// lateral shear + to the left; the frame's axes in the pose.
+#[derive(Serialize)]
+pub struct JointLoadJson {
+    pub compression_n: f64,
+    pub shear_ap_n: f64,
+    pub shear_lateral_n: f64,
+    pub normal: [f64; 3],
+    pub anterior: [f64; 3],
 }
 
 #[derive(Serialize)]
@@ -250,6 +266,15 @@ fn steps_json<'m>(model: &'m Model, sol: &Solution) -> Vec<StepJson<'m>> {
                 chosen: r.map(|r| r.chosen.iter().map(|u| model.unknown_name(*u)).collect()),
                 feasible_subsets: r.map(|r| r.feasible_subsets),
                 subsets_tried: s.subsets.len(),
+                joint_load: s.reaction.frame.as_ref().map(|_| {
+                    sol.joint_load(model, i).map(|j| JointLoadJson {
+                        compression_n: j.compression_n,
+                        shear_ap_n: j.shear_ap_n,
+                        shear_lateral_n: j.shear_lateral_n,
+                        normal: j.normal.to_array(),
+                        anterior: j.anterior.to_array(),
+                    })
+                }),
             }
         })
         .collect()

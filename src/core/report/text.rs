@@ -145,6 +145,15 @@ fn write_step(
         clean(rn.y, 2),
         clean(rn.z, 2)
     );
+    if let Some(j) = sol.joint_load(model, i) {
+        let _ = writeln!(
+            s,
+            "         compression {:.2} N, shear {:+.2} N anterior, {:+.2} N left (the joint's own frame, docs/model.md §Joint frames)",
+            clean(j.compression_n, 2),
+            clean(j.shear_ap_n, 2),
+            clean(j.shear_lateral_n, 2)
+        );
+    }
 }
 
 fn times_head(v: f64, w: f64) -> String {

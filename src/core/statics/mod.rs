@@ -9,11 +9,13 @@
 //! rejected; of the rest, the one with the smallest joint reaction is kept.
 
 mod forces;
+mod joint;
 mod loads;
 mod step;
 
 use glam::DVec3;
 
+pub use joint::JointLoad;
 pub use loads::{
     Helmet, Loads, MAX_ACCELERATION_G, MAX_HEAD_WEIGHT_N, MAX_HELMET_MASS_KG, MAX_HELMET_OFFSET_MM,
     STANDARD_GRAVITY_M_S2,

@@ -25,7 +25,7 @@
 //!     upper: vec![2.0, 3.0],
 //! };
 //! let s = lp.solve().expect("feasible");
-//! assert!((s.t - 5.0).abs() < 1e-9);
+//! assert!((s.t - 5.0).abs() < 1e-6); // rows hold to microlp's 1e-7
 //! ```
 
 use microlp::{ComparisonOp, OptimizationDirection, Problem};

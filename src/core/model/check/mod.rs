@@ -111,8 +111,9 @@ impl Checker<'_> {
         let mut seen = HashMap::new();
         let mut muscles = self.muscles(&raw.muscle, &names, &points, &bodies, &mut seen)?;
         let ligaments = self.ligaments(&raw.contact, &names, &points, &mut seen)?;
-        let (steps, step_of_body) =
+        let (mut steps, step_of_body) =
             self.steps(&raw.step, &names, &bodies, &muscles, &ligaments, &mut seen)?;
+        self.joint_frames(&raw.step, &names, &points, &mut steps)?;
         self.owners(
             &raw.step,
             &points,

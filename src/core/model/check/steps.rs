@@ -8,10 +8,10 @@ use toml::Spanned;
 use super::{Checker, Names, Span};
 use crate::core::error::ModelError;
 use crate::core::ids::MuscleId;
-use crate::core::model::file::RawStep;
+use crate::core::model::file::{RawJointFrame, RawStep};
 use crate::core::model::{
-    Body, BodyId, Ligament, Muscle, Point, Reaction, Step, Unknown, MAX_UNKNOWNS_PER_STEP,
-    UNKNOWNS_PER_STEP,
+    Body, BodyId, JointFrame, JointNormal, Ligament, Muscle, Point, PointId, Reaction, Step,
+    Unknown, MAX_UNKNOWNS_PER_STEP, UNKNOWNS_PER_STEP,
 };
 
 impl Checker<'_> {
@@ -79,6 +79,8 @@ impl Checker<'_> {
                     name: s.reaction.name.clone(),
                     label: s.reaction.label.clone(),
                     point: rp,
+                    frame: None, // set by `joint_frames`
+
                 },
                 subsets: subsets3(unknowns.len()),
                 unknowns,
@@ -87,6 +89,73 @@ impl Checker<'_> {
         }
         self.coverage(&steps, &step_of_body, bodies)?;
         Ok((steps, step_of_body))
+    }
+
+    /// Every reaction's joint frame (after `steps`, which they complete).
+    pub(super) fn joint_frames(
+        &self,
+        raw: &[Spanned<RawStep>],
+        names: &Names,
+        points: &[Point],
+        steps: &mut [Step],
+    ) -> Result<(), ModelError> {
+        for (s, step) in raw.iter().zip(steps.iter_mut()) {
+            if let Some(f) = &s.get_ref().reaction.frame {
+                let ctx = format!("step '{}'", s.get_ref().name);
+                step.reaction.frame = Some(self.joint_frame(names, points, f, &s.span(), &ctx)?);
+            }
+        }
+        Ok(())
+    }
+
+    /// A reaction's joint frame: two points (`along`) or three (`plane`),
+    /// distinct, whose normal is not degenerate and points cranially (+z)
+    /// in the neutral pose.
+    fn joint_frame(
+        &self,
+        names: &Names,
+        points: &[Point],
+        f: &RawJointFrame,
+        span: &Span,
+        ctx: &str,
+    ) -> Result<JointFrame, ModelError> {
+        let ctx = format!("{ctx}, reaction frame");
+        let body = self.body(names, span, &f.body, &ctx)?;
+        let pts = |list: &[String]| -> Result<Vec<PointId>, ModelError> {
+            list.iter().map(|n| self.point(names, span, n, &ctx)).collect()
+        };
+        let neutral = |p: PointId| points[p].neutral_mm;
+        let (normal, n) = match (&f.along, &f.plane) {
+            (Some(a), None) if a.len() == 2 => {
+                let p = pts(a)?;
+                (JointNormal::Along([p[0], p[1]]), neutral(p[1]) - neutral(p[0]))
+            }
+            (None, Some(pl)) if pl.len() == 3 => {
+                let p = pts(pl)?;
+                let n = (neutral(p[1]) - neutral(p[0])).cross(neutral(p[2]) - neutral(p[0]));
+                (JointNormal::Plane([p[0], p[1], p[2]]), n)
+            }
+            _ => {
+                return Err(self.err(
+                    span,
+                    format!("{ctx}: give either along = [two points] or plane = [three points]"),
+                ))
+            }
+        };
+        if n.length() < 1e-6 {
+            return Err(self.err(span, format!("{ctx}: the points are not distinct (or lie on one line)")));
+        }
+        if n.z <= 0.0 {
+            return Err(self.err(
+                span,
+                format!("{ctx}: the normal points caudally in the neutral pose; list the points in the other order"),
+            ));
+        }
+        Ok(JointFrame {
+            normal,
+            body,
+            source: f.source.clone(),
+        })
     }
 
     /// At least one step, and every moving body in one.
