@@ -30,6 +30,7 @@ const LAYERS: &[(&str, usize, &str)] = &[
     ("core::capacity", 7, "analyses"),
     ("core::sweep", 7, "analyses"),
     ("core::strength", 7, "analyses"),
+    ("core::validity", 7, "analyses"),
     ("core::sensitivity", 7, "analyses"),
     ("core::table1", 7, "analyses"),
     ("core::report", 8, "report"),

@@ -88,6 +88,11 @@ impl NeckloadApp {
             ),
             Err(_) => Vec::new(),
         };
+        self.validity = self
+            .solution
+            .as_ref()
+            .ok()
+            .and_then(|s| crate::core::validity::assess(&self.model, s).ok());
     }
 
     /// The current solution as the JSON of `neckload solve --json`.

@@ -52,6 +52,8 @@ pub struct NeckloadApp {
     path_cache: PathCache,
     /// Each muscle's capacity in the current pose (empty if not solved).
     pub capacity: Vec<Option<MuscleCapacity>>,
+    /// What the current forces can be trusted as (docs/model.md §Validity).
+    pub validity: Option<crate::core::validity::Assessment>,
     view: view3d::View3d,
     /// A message shown at the top of the window (bad link, screenshot saved, …).
     pub notice: Option<String>,
@@ -145,6 +147,7 @@ impl NeckloadApp {
             style: SceneStyle::default(),
             path_cache: PathCache::default(),
             capacity: Vec::new(),
+            validity: None,
             view,
             notice: None,
             plots: plots::PlotPanel::new(&model_for_panels),
@@ -208,6 +211,9 @@ impl NeckloadApp {
             });
         egui::Panel::bottom("status").show(ui, |ui| {
             let mut text = self.hover_text.clone().unwrap_or_else(|| "Drag to orbit · right-drag or Shift-drag to pan · scroll or pinch to zoom · hover a bone or muscle to name it".into());
+            if let Some(a) = &self.validity {
+                text = format!("{} · {text}", a.validity.label());
+            }
             let note = self.view.quality().note();
             if !note.is_empty() {
                 text = format!("{text} · {note}");

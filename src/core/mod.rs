@@ -5,7 +5,7 @@
 //! bottom to top (ARCHITECTURE.md §Layers, checked by `tests/layers.rs`):
 //! ids, options and rng → wrap geometry → errors → model and couplings →
 //! kinematics → muscle paths → statics (criteria, QP) → analyses
-//! (capacity, strength, sweep, sensitivity, Table 1) → report.
+//! (capacity, strength, validity, sweep, sensitivity, Table 1) → report.
 
 pub mod capacity;
 pub mod coupling;
@@ -24,6 +24,7 @@ pub mod statics;
 pub mod strength;
 pub mod sweep;
 pub mod table1;
+pub mod validity;
 pub mod wrap;
 
 pub use error::{InputError, ModelError};

@@ -228,14 +228,21 @@ pub fn runs(x: &[f64], values: &[Option<f64>]) -> Vec<Vec<[f64; 2]>> {
 /// The intervals of x (from, to) where the sweep has no equilibrium, each
 /// widened by half a step on both sides so that it meets its neighbours.
 pub fn infeasible_spans(x: &[f64], sols: &[Solution]) -> Vec<(f64, f64)> {
+    let flags: Vec<bool> = sols.iter().map(|s| !s.is_ok()).collect();
+    spans_where(x, &flags)
+}
+
+/// The intervals of x (from, to) where `flags` is true, each widened by
+/// half a step on both sides so that it meets its neighbours.
+pub fn spans_where(x: &[f64], flags: &[bool]) -> Vec<(f64, f64)> {
     let half = if x.len() > 1 {
         0.5 * (x[1] - x[0]).abs()
     } else {
         0.0
     };
     let mut out: Vec<(f64, f64)> = Vec::new();
-    for (xi, s) in x.iter().zip(sols) {
-        if s.is_ok() {
+    for (xi, on) in x.iter().zip(flags) {
+        if !on {
             continue;
         }
         match out.last_mut() {

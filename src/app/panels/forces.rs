@@ -55,6 +55,14 @@ impl NeckloadApp {
                 );
             }
         }
+        if let Some(a) = &self.validity {
+            if a.validity.credible() {
+                ui.label(RichText::new(a.message(model)).small())
+                    .on_hover_text("docs/model.md §Validity");
+            } else {
+                warning(ui, &format!("Not a result: {}.", a.message(model)));
+            }
+        }
         if let Some(m) = over_capacity_message(model, &over_capacity(model, sol, &self.capacity)) {
             warning(ui, &format!("Warning: {m}."));
         }

@@ -14,6 +14,7 @@ use super::Inputs;
 use crate::core::model::Model;
 use crate::core::statics::ForceKind;
 use crate::core::sweep::{self, JointReading, SweepSpec};
+use crate::core::validity::{assess, Validity};
 use crate::core::{Angle, Criterion, Solution};
 
 /// Sweep step, degrees: fine enough for smooth curves, coarse enough to
@@ -117,6 +118,9 @@ pub struct Computed {
     pub angle: Angle,
     pub x_deg: Vec<f64>,
     pub sols: Vec<Solution>,
+    /// Each pose's label (docs/model.md §Validity); `None` where it cannot
+    /// be computed.
+    pub validity: Vec<Option<Validity>>,
 }
 
 /// The panel's state.
@@ -250,11 +254,16 @@ fn compute(model: &Model, inputs: &Inputs, angle: Angle, key: Key) -> Result<Com
     let base = inputs.pose().with(angle, 0.0);
     let sols =
         sweep::run(model, &options, base, inputs.loads(), spec).map_err(|e| e.to_string())?;
+    let validity = sols
+        .iter()
+        .map(|s| assess(model, s).ok().map(|a| a.validity))
+        .collect();
     Ok(Computed {
         key,
         angle,
         x_deg,
         sols,
+        validity,
     })
 }
 

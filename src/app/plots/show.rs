@@ -12,6 +12,7 @@ use super::{
 use crate::app::Inputs;
 use crate::core::statics::ForceKind;
 use crate::core::sweep::{self, JointReading};
+use crate::core::validity::Validity;
 use crate::core::{Angle, Criterion, Model, Solution};
 
 impl PlotPanel {
@@ -72,7 +73,7 @@ impl PlotPanel {
         let mut action = None;
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("Plots").strong())
-                .on_hover_text("click or drag on a plot to set its angle; the yellow line is the current pose; red bands have no tension-only equilibrium");
+                .on_hover_text("click or drag on a plot to set its angle; the yellow line is the current pose; red bands have no tension-only equilibrium; orange bands are beyond the model's muscles (they would need more than their capacity: docs/model.md §Validity)");
             for (i, name) in model.steps.iter().map(|s| s.reaction.name.as_str()).chain(model.ligaments.iter().map(|c| c.name.as_str())).enumerate() {
                 ui.label(RichText::new(name).small().strong().color(reaction_color(i)));
             }
@@ -83,6 +84,9 @@ impl PlotPanel {
                         .on_hover_text(format!("{}: show in the muscle plots", m.label));
                 }
             }
+            ui.label(RichText::new("no equilibrium").small().color(Color32::from_rgb(230, 90, 90)));
+            ui.label(RichText::new("beyond the muscles").small().color(Color32::from_rgb(235, 160, 60)))
+                .on_hover_text("the muscles would need more than their capacity to hold these poses (docs/model.md §Validity)");
             ui.separator();
             ui.label(RichText::new("joints").small())
                 .on_hover_text("the joint reactions as magnitude, or in each joint's frame: compression along its axis, shear in its plane (docs/model.md §Joint frames)");
@@ -243,6 +247,18 @@ fn draw_curves(
     reading: JointReading,
 ) {
     if !dashed {
+        let beyond: Vec<bool> = c
+            .validity
+            .iter()
+            .zip(&c.sols)
+            .map(|(v, s)| s.is_ok() && *v == Some(Validity::BeyondMuscles))
+            .collect();
+        for (a, b) in sweep::spans_where(&c.x_deg, &beyond) {
+            pui.add(
+                Span::new("beyond the model's muscles", a..=b)
+                    .fill(Color32::from_rgba_unmultiplied(230, 150, 40, 36)),
+            );
+        }
         for (a, b) in sweep::infeasible_spans(&c.x_deg, &c.sols) {
             pui.add(
                 Span::new("no equilibrium", a..=b)

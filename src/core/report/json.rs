@@ -10,6 +10,7 @@ use crate::core::ids::Angle;
 use crate::core::ids::MuscleId;
 use crate::core::model::{Model, Unknown};
 use crate::core::statics::{ForceKind, Solution, Status};
+use crate::core::validity::Validity;
 
 /// Version of the JSON schema (docs/json.md).
 pub const JSON_SCHEMA: u32 = 1;
@@ -24,6 +25,8 @@ pub struct SolutionJson<'m> {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub message: Option<String>,
     pub pose: PoseJson,
+    /// What these forces can be trusted as (docs/model.md §Validity).
+    pub validity: Option<ValidityJson<'m>>,
     pub loads: LoadsJson,
     pub joint_coordinates: Vec<CoordinateJson<'m>>,
     pub head_net_rotation_deg: f64,
@@ -86,6 +89,28 @@ pub struct CoordinateJson<'m> {
     pub label: &'m str,
     pub value: f64,
     pub unit: &'static str,
+}
+
+#[derive(Serialize)]
+pub struct ValidityJson<'m> {
+    /// `paper-pose`, `combined`, `beyond-muscles` or `no-equilibrium`.
+    pub label: Validity,
+    pub message: String,
+    /// The smallest multiple of their capacities the muscles need; null if
+    /// none is enough.
+    pub capacity_factor: Option<f64>,
+    /// The muscles at that multiple of their capacity.
+    pub limiting_muscles: Vec<&'m str>,
+}
+
+fn validity_json<'m>(model: &'m Model, sol: &Solution) -> Option<ValidityJson<'m>> {
+    let a = crate::core::validity::assess(model, sol).ok()?;
+    Some(ValidityJson {
+        label: a.validity,
+        message: a.message(model),
+        capacity_factor: a.capacity_factor,
+        limiting_muscles: a.limiting.iter().map(|m| model.muscles[*m].name.as_str()).collect(),
+    })
 }
 
 #[derive(Serialize)]
@@ -198,6 +223,7 @@ pub fn to_json_with_stress<'m>(
             alpha_deg: round_deg(pose.deg(Angle::Alpha)),
             gamma_deg: round_deg(pose.deg(Angle::Gamma)),
         },
+        validity: validity_json(model, sol),
         loads: LoadsJson {
             head_weight_n: sol.loads.head_weight_n,
             acceleration_g: sol.loads.acceleration_g.to_array(),

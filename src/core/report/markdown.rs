@@ -171,3 +171,30 @@ pub fn spread(setup: &StudySetup, spreads: &[Spread], samples: usize, invalid: u
     }
     s
 }
+
+/// The everyday grid of docs/model.md §Validity: per lines of action and
+/// criterion, how many poses each label gets and how the criterion's
+/// forces fare.
+pub fn validity_grid(rows: &[crate::core::validity::GridSummary]) -> String {
+    use std::fmt::Write;
+    let mut s = String::from(
+        "| lines | criterion | within the paper's poses | combined | beyond the muscles | no equilibrium | FR > 10 W | a muscle over capacity | unsolved |\n|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        let pct = |n: usize| format!("{n} ({:.0} %)", 100.0 * n as f64 / r.poses.max(1) as f64);
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            r.options.paths.name(),
+            r.options.criterion.name(),
+            pct(r.by_label[0]),
+            pct(r.by_label[1]),
+            pct(r.by_label[2]),
+            pct(r.by_label[3]),
+            pct(r.fr_over_10w),
+            pct(r.over_capacity),
+            pct(r.unsolved),
+        );
+    }
+    s
+}

@@ -261,3 +261,30 @@ pub fn to_text(study: &Study<'_, '_>) -> String {
     }
     out
 }
+
+/// The principal directions against the measured values, as
+/// docs/validation.md §Strength shows them (a test keeps it current).
+pub fn validation_table(study: &Study<'_, '_>) -> String {
+    let s = study.setup;
+    let model = s.model();
+    let joints: Vec<String> = model.steps.iter().map(|st| format!("{} alone", st.reaction.name)).collect();
+    let mut out = format!(
+        "| direction | model (N·m) | limited at | limiting muscle | {} | Fice 2014 | Vasavada 2001 | Mortensen 2018 (model) |\n",
+        joints.join(" | ")
+    );
+    let _ = writeln!(out, "{}|", "|---".repeat(7 + joints.len()));
+    for d in &study.principal {
+        let Some(p) = d.principal else { continue };
+        let cell = |src: &str| {
+            measured(p)
+                .find(|m| m.source.starts_with(src))
+                .map_or("—".to_string(), |m| match m.sd_nm {
+                    Some(sd) => format!("{:.0} ± {:.0}", m.mean_nm, sd),
+                    None => format!("{:.1}", m.mean_nm),
+                })
+        };
+        let line = row(s, d, p.label());
+        let _ = writeln!(out, "{} {} | {} | {} |", line, cell("Fice"), cell("Vasavada"), cell("Mortensen"));
+    }
+    out
+}

@@ -44,6 +44,10 @@ pub fn to_text(model: &Model, sol: &Solution) -> String {
     } else {
         let _ = writeln!(s, "status: ok");
     }
+    if let Ok(a) = crate::core::validity::assess(model, sol) {
+        let tag = if a.validity.credible() { "validity" } else { "VALIDITY" };
+        let _ = writeln!(s, "{tag}: {}", a.message(model));
+    }
     if sol.steps.iter().flatten().any(|r| r.criterion_fallback) {
         let _ = writeln!(s, "WARNING: the criterion's optimiser failed on a step; that step keeps the paper's subset");
     }

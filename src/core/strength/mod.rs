@@ -145,8 +145,18 @@ impl<'m> StrengthSetup<'m> {
         push: Push,
     ) -> Result<StrengthSetup<'m>, InputError> {
         let sol = Solution::solve_with(model, pose, loads, options, &mut PathCache::default())?;
-        let neutral = neutral_lengths_mm(model, options.paths);
-        let capacity_n = capacities(model, &sol, neutral, options.stress)
+        StrengthSetup::from_solution(model, sol, push)
+    }
+
+    /// As [`StrengthSetup::new`] from a solution already computed (its
+    /// pose, loads, paths and muscle stress; its forces are not used).
+    pub fn from_solution(
+        model: &'m Model,
+        sol: Solution,
+        push: Push,
+    ) -> Result<StrengthSetup<'m>, InputError> {
+        let neutral = neutral_lengths_mm(model, sol.options.paths);
+        let capacity_n = capacities(model, &sol, neutral, sol.options.stress)
             .iter()
             .enumerate()
             .map(|(mi, c)| {
@@ -233,6 +243,25 @@ impl<'m> StrengthSetup<'m> {
             lower,
             upper,
         })
+    }
+
+    /// The programme of holding the pose's own loads with the capacities
+    /// scaled by 1/t: the muscle forces are t·f with 0 ≤ f ≤ capacity, so
+    /// that A f − c t = 0; its largest t is 1/k, k the smallest multiple
+    /// of their capacities the muscles need ([`crate::core::validity`]).
+    pub fn holding_lp(&self) -> Lp {
+        let n_lig = self.model.ligaments.len();
+        let mut lower = vec![0.0; self.capacity_n.len()];
+        lower.extend(std::iter::repeat_n(f64::NEG_INFINITY, n_lig));
+        let mut upper = self.capacity_n.clone();
+        upper.extend(std::iter::repeat_n(f64::INFINITY, n_lig));
+        Lp {
+            a: self.a.clone(),
+            b: self.c.iter().map(|c| -c).collect(),
+            c: vec![0.0; self.c.len()],
+            lower,
+            upper,
+        }
     }
 
     /// The strength along `u` (normalised here).
