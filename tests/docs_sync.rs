@@ -90,6 +90,29 @@ fn json_md_names_every_strength_field() {
         }
     }
     for k in keys {
-        assert!(doc.contains(&format!("`{k}`")), "docs/json.md does not document strength field `{k}`");
+        assert!(
+            doc.contains(&format!("`{k}`")),
+            "docs/json.md does not document strength field `{k}`"
+        );
     }
+}
+
+#[test]
+fn validation_md_holds_the_strength_table() {
+    use neckload::core::strength::{Push, StrengthSetup, Study};
+    let m = Model::builtin().expect("model");
+    let setup = StrengthSetup::new(
+        &m,
+        neckload::core::Pose::NEUTRAL,
+        neckload::core::Loads::default_for(&m),
+        &m.defaults,
+        Push::Moment,
+    )
+    .expect("valid");
+    let table = neckload::core::report::strength::validation_table(&Study::run(&setup, &[]));
+    let doc = read("docs/validation.md");
+    assert!(
+        doc.contains(table.trim()),
+        "docs/validation.md §Strength is out of date; paste:\n{table}"
+    );
 }

@@ -61,7 +61,11 @@ fn equilibrium_residual_nmm(setup: &StrengthSetup<'_>, u: DVec3, x: &[f64], t: f
             let d = sol.ligament_direction(model, ci);
             add(d * x[n_m + ci] * sign, sol.kin.points_mm[l.point]);
         }
-        for load in sol.forces_on_step(model, k).iter().filter(|a| a.kind == ForceKind::Load) {
+        for load in sol
+            .forces_on_step(model, k)
+            .iter()
+            .filter(|a| a.kind == ForceKind::Load)
+        {
             add(load.vector_n, load.point_mm);
         }
         if step.bodies.contains(&head) {
@@ -93,28 +97,59 @@ fn optimum_is_in_equilibrium_body_by_body_and_holds_every_bound() {
     let mut rng = Rng::new(12);
     let mut checked = 0;
     for case in 0..12 {
-        let paths = if case % 2 == 0 { PathMode::Paper } else { PathMode::Wrapped };
-        let pose = if case < 2 { Pose::NEUTRAL } else { rng.pose(&model) };
+        let paths = if case % 2 == 0 {
+            PathMode::Paper
+        } else {
+            PathMode::Wrapped
+        };
+        let pose = if case < 2 {
+            Pose::NEUTRAL
+        } else {
+            rng.pose(&model)
+        };
         let push = if case % 3 == 2 {
-            Push::Pad { head_mm: DVec3::new(71.0, 0.0, 162.0) }
+            Push::Pad {
+                head_mm: DVec3::new(71.0, 0.0, 162.0),
+            }
         } else {
             Push::Moment
         };
-        let Ok(setup) = StrengthSetup::new(&model, pose, Loads::default_for(&model), &options(paths, Stress::Table003), push) else {
+        let Ok(setup) = StrengthSetup::new(
+            &model,
+            pose,
+            Loads::default_for(&model),
+            &options(paths, Stress::Table003),
+            push,
+        ) else {
             continue; // a pose where a path cannot be wrapped: not this test's
         };
-        for u in sphere(26).into_iter().chain(Principal::ALL.map(|p| p.moment_dir())) {
+        for u in sphere(26)
+            .into_iter()
+            .chain(Principal::ALL.map(|p| p.moment_dir()))
+        {
             let d = setup.along(u);
             let Ok(hold) = &d.chain else { continue };
-            let lp = setup.lp(d.direction, &setup.capacity_n).expect("a programme");
+            let lp = setup
+                .lp(d.direction, &setup.capacity_n)
+                .expect("a programme");
             let mut x = hold.muscle_n.clone();
             x.extend(&hold.ligament_n);
-            assert!(lp.residual(&x, hold.push) < 1e-6, "LP rows off by {}", lp.residual(&x, hold.push));
+            assert!(
+                lp.residual(&x, hold.push) < 1e-6,
+                "LP rows off by {}",
+                lp.residual(&x, hold.push)
+            );
             for (j, v) in x.iter().enumerate() {
-                assert!(*v >= lp.lower[j] - 1e-9 && *v <= lp.upper[j] * (1.0 + 1e-9) + 1e-9, "bound {j}: {v}");
+                assert!(
+                    *v >= lp.lower[j] - 1e-9 && *v <= lp.upper[j] * (1.0 + 1e-9) + 1e-9,
+                    "bound {j}: {v}"
+                );
             }
             let r = equilibrium_residual_nmm(&setup, d.direction, &x, hold.push);
-            assert!(r < 1e-6, "pose {pose:?} u {u}: body balance off by {r} N·mm");
+            assert!(
+                r < 1e-6,
+                "pose {pose:?} u {u}: body balance off by {r} N·mm"
+            );
             checked += 1;
         }
     }
@@ -127,11 +162,22 @@ fn optimum_is_in_equilibrium_body_by_body_and_holds_every_bound() {
 /// (free x_j), bᵀ y ≥ 1, w ≥ 0. Returns (y, w, objective).
 fn dual(lp: &Lp) -> (Vec<f64>, Vec<f64>, f64) {
     let mut p = Problem::new(OptimizationDirection::Minimize);
-    let y: Vec<_> = lp.c.iter().map(|c| p.add_var(*c, (f64::NEG_INFINITY, f64::INFINITY))).collect();
+    let y: Vec<_> =
+        lp.c.iter()
+            .map(|c| p.add_var(*c, (f64::NEG_INFINITY, f64::INFINITY)))
+            .collect();
     let w: Vec<_> = (0..lp.columns())
         .map(|j| {
-            let cost = if lp.upper[j].is_finite() { lp.upper[j] } else { 0.0 };
-            let max = if lp.upper[j].is_finite() { f64::INFINITY } else { 0.0 };
+            let cost = if lp.upper[j].is_finite() {
+                lp.upper[j]
+            } else {
+                0.0
+            };
+            let max = if lp.upper[j].is_finite() {
+                f64::INFINITY
+            } else {
+                0.0
+            };
             p.add_var(cost, (0.0, max))
         })
         .collect();
@@ -147,11 +193,18 @@ fn dual(lp: &Lp) -> (Vec<f64>, Vec<f64>, f64) {
     }
     let e: Vec<_> = y.iter().zip(&lp.b).map(|(v, b)| (*v, *b)).collect();
     p.add_constraint(&e[..], ComparisonOp::Ge, 1.0);
-    let s = p.solve().expect("dual solvable").into_solution().unwrap_or_else(|_| panic!("interrupted"));
+    let s = p
+        .solve()
+        .expect("dual solvable")
+        .into_solution()
+        .unwrap_or_else(|_| panic!("interrupted"));
     let yv: Vec<f64> = y.iter().map(|v| s.var_value(*v)).collect();
     let wv: Vec<f64> = w.iter().map(|v| s.var_value(*v)).collect();
     let obj = lp.c.iter().zip(&yv).map(|(c, y)| c * y).sum::<f64>()
-        + (0..lp.columns()).filter(|j| lp.upper[*j].is_finite()).map(|j| lp.upper[j] * wv[j]).sum::<f64>();
+        + (0..lp.columns())
+            .filter(|j| lp.upper[*j].is_finite())
+            .map(|j| lp.upper[j] * wv[j])
+            .sum::<f64>();
     (yv, wv, obj)
 }
 
@@ -161,14 +214,26 @@ fn optimum_has_a_dual_certificate() {
     let mut rng = Rng::new(5);
     let mut checked = 0;
     for case in 0..8 {
-        let pose = if case == 0 { Pose::NEUTRAL } else { rng.pose(&model) };
-        let Ok(setup) = StrengthSetup::new(&model, pose, Loads::default_for(&model), &options(PathMode::Paper, Stress::Table003), Push::Moment) else {
+        let pose = if case == 0 {
+            Pose::NEUTRAL
+        } else {
+            rng.pose(&model)
+        };
+        let Ok(setup) = StrengthSetup::new(
+            &model,
+            pose,
+            Loads::default_for(&model),
+            &options(PathMode::Paper, Stress::Table003),
+            Push::Moment,
+        ) else {
             continue;
         };
         for u in sphere(26) {
             let d = setup.along(u);
             let Ok(hold) = &d.chain else { continue };
-            let lp = setup.lp(d.direction, &setup.capacity_n).expect("a programme");
+            let lp = setup
+                .lp(d.direction, &setup.capacity_n)
+                .expect("a programme");
             let (y, w, obj) = dual(&lp);
             // Dual feasibility, checked here in our own arithmetic.
             let scale = lp.a.iter().flatten().fold(1.0_f64, |m, v| m.max(v.abs()));
@@ -176,7 +241,11 @@ fn optimum_has_a_dual_certificate() {
             for j in 0..lp.columns() {
                 let aty: f64 = lp.a.iter().zip(&y).map(|(row, y)| row[j] * y).sum();
                 if lp.lower[j].is_finite() {
-                    assert!(aty + w[j] >= -1e-7 * scale * ymax, "column {j}: {}", aty + w[j]);
+                    assert!(
+                        aty + w[j] >= -1e-7 * scale * ymax,
+                        "column {j}: {}",
+                        aty + w[j]
+                    );
                     assert!(w[j] >= -1e-12);
                 } else {
                     assert!(aty.abs() <= 1e-7 * scale * ymax, "free column {j}: {aty}");
@@ -185,7 +254,11 @@ fn optimum_has_a_dual_certificate() {
             let bty: f64 = lp.b.iter().zip(&y).map(|(b, y)| b * y).sum();
             assert!(bty >= 1.0 - 1e-7, "bᵀy = {bty}");
             // Weak duality makes obj an upper bound; equal to the primal's t.
-            assert!((obj - hold.push).abs() <= 1e-6 * hold.push.abs().max(1.0), "dual {obj} vs primal {}", hold.push);
+            assert!(
+                (obj - hold.push).abs() <= 1e-6 * hold.push.abs().max(1.0),
+                "dual {obj} vs primal {}",
+                hold.push
+            );
             checked += 1;
         }
     }
@@ -197,7 +270,9 @@ fn optimum_has_a_dual_certificate() {
 fn brute_force_max(lp: &Lp) -> Option<f64> {
     let n = lp.columns();
     // The columns that act on these rows, then the push (index n).
-    let mut vars: Vec<usize> = (0..n).filter(|j| lp.a.iter().any(|r| r[*j] != 0.0)).collect();
+    let mut vars: Vec<usize> = (0..n)
+        .filter(|j| lp.a.iter().any(|r| r[*j] != 0.0))
+        .collect();
     vars.push(n);
     let col = |j: usize| -> DVec3 {
         if j == n {
@@ -207,14 +282,24 @@ fn brute_force_max(lp: &Lp) -> Option<f64> {
         }
     };
     let c = DVec3::new(lp.c[0], lp.c[1], lp.c[2]);
-    let bounds = |j: usize| if j == n { (0.0, f64::INFINITY) } else { (lp.lower[j], lp.upper[j]) };
+    let bounds = |j: usize| {
+        if j == n {
+            (0.0, f64::INFINITY)
+        } else {
+            (lp.lower[j], lp.upper[j])
+        }
+    };
     let mut best: Option<f64> = None;
     let k = vars.len();
     for a in 0..k {
         for b in a + 1..k {
             for cc in b + 1..k {
                 let basic = [vars[a], vars[b], vars[cc]];
-                let others: Vec<usize> = vars.iter().copied().filter(|v| !basic.contains(v)).collect();
+                let others: Vec<usize> = vars
+                    .iter()
+                    .copied()
+                    .filter(|v| !basic.contains(v))
+                    .collect();
                 for mask in 0..(1u32 << others.len()) {
                     let mut rhs = c;
                     let mut t = 0.0;
@@ -261,16 +346,32 @@ fn the_heads_own_programme_matches_brute_force_over_its_vertices() {
     let mut rng = Rng::new(9);
     let mut checked = 0;
     for case in 0..6 {
-        let pose = if case == 0 { Pose::NEUTRAL } else { rng.pose(&model) };
-        let Ok(setup) = StrengthSetup::new(&model, pose, Loads::default_for(&model), &options(PathMode::Paper, Stress::Table003), Push::Moment) else {
+        let pose = if case == 0 {
+            Pose::NEUTRAL
+        } else {
+            rng.pose(&model)
+        };
+        let Ok(setup) = StrengthSetup::new(
+            &model,
+            pose,
+            Loads::default_for(&model),
+            &options(PathMode::Paper, Stress::Table003),
+            Push::Moment,
+        ) else {
             continue;
         };
         for u in sphere(12) {
-            let lp = setup.lp(u, &setup.capacity_n).expect("a programme").rows(0..3);
+            let lp = setup
+                .lp(u, &setup.capacity_n)
+                .expect("a programme")
+                .rows(0..3);
             let simplex = lp.solve().ok().map(|s| s.t);
             let brute = brute_force_max(&lp);
             match (simplex, brute) {
-                (Some(a), Some(b)) => assert!((a - b).abs() <= 1e-6 * b.abs().max(1.0), "simplex {a} vs vertices {b}"),
+                (Some(a), Some(b)) => assert!(
+                    (a - b).abs() <= 1e-6 * b.abs().max(1.0),
+                    "simplex {a} vs vertices {b}"
+                ),
                 (None, None) => {}
                 other => panic!("simplex and brute force disagree on feasibility: {other:?}"),
             }
@@ -286,8 +387,22 @@ fn strength_without_loads_scales_with_the_muscle_stress() {
     let mut loads = Loads::default_for(&model);
     loads.acceleration_g = DVec3::ZERO;
     for paths in [PathMode::Paper, PathMode::Wrapped] {
-        let s50 = StrengthSetup::new(&model, Pose::from_deg(10.0, 5.0, -20.0), loads, &options(paths, Stress::Table003), Push::Moment).expect("valid");
-        let s46 = StrengthSetup::new(&model, Pose::from_deg(10.0, 5.0, -20.0), loads, &options(paths, Stress::Specific002), Push::Moment).expect("valid");
+        let s50 = StrengthSetup::new(
+            &model,
+            Pose::from_deg(10.0, 5.0, -20.0),
+            loads,
+            &options(paths, Stress::Table003),
+            Push::Moment,
+        )
+        .expect("valid");
+        let s46 = StrengthSetup::new(
+            &model,
+            Pose::from_deg(10.0, 5.0, -20.0),
+            loads,
+            &options(paths, Stress::Specific002),
+            Push::Moment,
+        )
+        .expect("valid");
         for u in sphere(26) {
             let (a, b) = (s50.along(u), s46.along(u));
             let a = a.chain_nm().unwrap_or_else(|| panic!("{u}: {:?}", a.chain));
@@ -301,10 +416,25 @@ fn strength_without_loads_scales_with_the_muscle_stress() {
 fn mirror_directions_are_equally_strong_in_neutral() {
     let model = builtin();
     for paths in [PathMode::Paper, PathMode::Wrapped] {
-        let s = StrengthSetup::new(&model, Pose::NEUTRAL, Loads::default_for(&model), &options(paths, Stress::Table003), Push::Moment).expect("valid");
+        let s = StrengthSetup::new(
+            &model,
+            Pose::NEUTRAL,
+            Loads::default_for(&model),
+            &options(paths, Stress::Table003),
+            Push::Moment,
+        )
+        .expect("valid");
         let v = |p| s.principal(p).chain_nm().expect("holds in neutral");
-        for (l, r) in [(Principal::LeftBending, Principal::RightBending), (Principal::LeftRotation, Principal::RightRotation)] {
-            assert!((v(l) - v(r)).abs() < 1e-9 * v(l), "{l:?} {} vs {r:?} {}", v(l), v(r));
+        for (l, r) in [
+            (Principal::LeftBending, Principal::RightBending),
+            (Principal::LeftRotation, Principal::RightRotation),
+        ] {
+            assert!(
+                (v(l) - v(r)).abs() < 1e-9 * v(l),
+                "{l:?} {} vs {r:?} {}",
+                v(l),
+                v(r)
+            );
         }
         // A direction and its mirror image (y → −y turns a moment (x, y, z)
         // into (−x, y, −z)) over the sphere.

@@ -15,7 +15,14 @@ fn builtin() -> Model {
 }
 
 fn solve(model: &Model, pose: Pose, options: &SolveOptions) -> Solution {
-    Solution::solve_with(model, pose, Loads::default_for(model), options, &mut Default::default()).expect("valid")
+    Solution::solve_with(
+        model,
+        pose,
+        Loads::default_for(model),
+        options,
+        &mut Default::default(),
+    )
+    .expect("valid")
 }
 
 #[test]
@@ -27,20 +34,36 @@ fn no_criterion_holds_a_pose_with_less_than_the_capacity_factor() {
         let pose = rng.pose(&model);
         for c in Criterion::ALL {
             let options = model.defaults.with_paths(PathMode::Paper).with_criterion(c);
-            let Ok(sol) = Solution::solve_with(&model, pose, Loads::default_for(&model), &options, &mut Default::default()) else { continue };
+            let Ok(sol) = Solution::solve_with(
+                &model,
+                pose,
+                Loads::default_for(&model),
+                &options,
+                &mut Default::default(),
+            ) else {
+                continue;
+            };
             let a = assess(&model, &sol).expect("assessable");
             if !sol.is_ok() {
                 continue;
             }
             // The criterion's own largest force / capacity is at least k.
-            let caps = capacities(&model, &sol, neutral_lengths_mm(&model, options.paths), options.stress);
+            let caps = capacities(
+                &model,
+                &sol,
+                neutral_lengths_mm(&model, options.paths),
+                options.stress,
+            );
             let used = caps
                 .iter()
                 .enumerate()
                 .filter_map(|(i, c)| c.map(|c| c.used(sol.muscle_n[i])))
                 .fold(0.0, f64::max);
             let k = a.capacity_factor.expect("a solved pose has a factor");
-            assert!(used >= k * (1.0 - 1e-6) - 1e-9, "{c:?} at {pose:?}: uses {used}, k = {k}");
+            assert!(
+                used >= k * (1.0 - 1e-6) - 1e-9,
+                "{c:?} at {pose:?}: uses {used}, k = {k}"
+            );
             checked += 1;
         }
     }
@@ -52,8 +75,14 @@ fn the_capacity_factor_scales_inversely_with_the_muscle_stress() {
     let model = builtin();
     let pose = Pose::from_deg(30.0, 15.0, -40.0);
     let k = |stress| {
-        let options = SolveOptions { stress, ..model.defaults };
-        assess(&model, &solve(&model, pose, &options)).expect("ok").capacity_factor.expect("holds")
+        let options = SolveOptions {
+            stress,
+            ..model.defaults
+        };
+        assess(&model, &solve(&model, pose, &options))
+            .expect("ok")
+            .capacity_factor
+            .expect("holds")
     };
     let (k50, k46) = (k(Stress::Table003), k(Stress::Specific002));
     assert!((k46 / k50 - 50.0 / 46.0).abs() < 1e-6, "{k50} {k46}");
@@ -86,10 +115,19 @@ fn model_md_holds_the_everyday_grid_as_measured() {
     for p in [PathMode::Paper, PathMode::Wrapped] {
         for c in Criterion::ALL {
             let o = model.defaults.with_paths(p).with_criterion(c);
-            rows.push(grid_summary(&model, &o, Loads::default_for(&model), &everyday_grid()).expect("valid"));
+            rows.push(
+                grid_summary(&model, &o, Loads::default_for(&model), &everyday_grid())
+                    .expect("valid"),
+            );
         }
     }
     let table = neckload::core::report::markdown::validity_grid(&rows);
-    let doc = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/model.md")).expect("doc");
-    assert!(doc.contains(table.trim()), "docs/model.md §Validity is out of date; paste:\n{table}");
+    let doc = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/model.md"),
+    )
+    .expect("doc");
+    assert!(
+        doc.contains(table.trim()),
+        "docs/model.md §Validity is out of date; paste:\n{table}"
+    );
 }

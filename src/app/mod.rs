@@ -276,9 +276,11 @@ impl NeckloadApp {
             .default_height(600.0)
             .default_pos(egui::pos2(310.0, 40.0))
             .show(ctx, |ui| {
-                egui::ScrollArea::vertical().auto_shrink([false, true]).show(ui, |ui| {
-                    self.strength.show(ui, &self.model, &self.inputs);
-                });
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, true])
+                    .show(ui, |ui| {
+                        self.strength.show(ui, &self.model, &self.inputs);
+                    });
             });
         self.strength.open = open;
     }

@@ -33,10 +33,20 @@ pub struct StrengthPanel {
 impl StrengthPanel {
     /// Recomputes if the inputs changed since the last time.
     fn update(&mut self, model: &Model, inputs: &Inputs) {
-        if self.computed.as_ref().is_some_and(|c| c.for_inputs == *inputs) {
+        if self
+            .computed
+            .as_ref()
+            .is_some_and(|c| c.for_inputs == *inputs)
+        {
             return;
         }
-        let setup = StrengthSetup::new(model, inputs.pose(), inputs.loads(), &inputs.options, Push::Moment);
+        let setup = StrengthSetup::new(
+            model,
+            inputs.pose(),
+            inputs.loads(),
+            &inputs.options,
+            Push::Moment,
+        );
         self.computed = Some(match setup {
             Ok(s) => Computed {
                 for_inputs: *inputs,
@@ -44,7 +54,11 @@ impl StrengthPanel {
                 planes: Plane::ALL
                     .iter()
                     .map(|pl| {
-                        let v = pl.directions(PER_PLANE).iter().map(|u| s.chain_only(*u).ok()).collect();
+                        let v = pl
+                            .directions(PER_PLANE)
+                            .iter()
+                            .map(|u| s.chain_only(*u).ok())
+                            .collect();
                         (*pl, v)
                     })
                     .collect(),
@@ -87,33 +101,49 @@ impl StrengthPanel {
 
 /// The six principal directions: strength, where it is limited, measured.
 fn principal_table(ui: &mut egui::Ui, model: &Model, rows: &[DirectionStrength]) {
-    egui::Grid::new("strength table").striped(true).show(ui, |ui| {
-        for h in ["direction", "model (N·m)", "measured (N·m)", "limited at", "by"] {
-            ui.label(RichText::new(h).strong());
-        }
-        ui.end_row();
-        for d in rows {
-            let Some(p) = d.principal else { continue };
-            ui.label(p.label());
-            match d.chain_nm() {
-                Some(v) => ui.label(format!("{v:.1}")),
-                None => ui.colored_label(palette::WARNING, "cannot hold the pose"),
-            };
-            let m: Vec<String> = measured(p)
-                .filter(|m| m.sd_nm.is_some())
-                .map(|m| format!("{:.0} ± {:.0}", m.mean_nm, m.sd_nm.unwrap_or(0.0)))
-                .collect();
-            ui.label(m.join(", "));
-            ui.label(match (&d.chain, d.limiting_joint) {
-                (Err(_), _) => "—".to_string(),
-                (Ok(_), Some(k)) => model.steps[k].reaction.label.clone(),
-                (Ok(_), None) => "several joints".to_string(),
-            });
-            let by: Vec<&str> = d.limiting_muscles.iter().map(|m| model.muscles[*m].label.as_str()).collect();
-            ui.label(if by.is_empty() { "—".to_string() } else { by.join(" + ") });
+    egui::Grid::new("strength table")
+        .striped(true)
+        .show(ui, |ui| {
+            for h in [
+                "direction",
+                "model (N·m)",
+                "measured (N·m)",
+                "limited at",
+                "by",
+            ] {
+                ui.label(RichText::new(h).strong());
+            }
             ui.end_row();
-        }
-    });
+            for d in rows {
+                let Some(p) = d.principal else { continue };
+                ui.label(p.label());
+                match d.chain_nm() {
+                    Some(v) => ui.label(format!("{v:.1}")),
+                    None => ui.colored_label(palette::WARNING, "cannot hold the pose"),
+                };
+                let m: Vec<String> = measured(p)
+                    .filter(|m| m.sd_nm.is_some())
+                    .map(|m| format!("{:.0} ± {:.0}", m.mean_nm, m.sd_nm.unwrap_or(0.0)))
+                    .collect();
+                ui.label(m.join(", "));
+                ui.label(match (&d.chain, d.limiting_joint) {
+                    (Err(_), _) => "—".to_string(),
+                    (Ok(_), Some(k)) => model.steps[k].reaction.label.clone(),
+                    (Ok(_), None) => "several joints".to_string(),
+                });
+                let by: Vec<&str> = d
+                    .limiting_muscles
+                    .iter()
+                    .map(|m| model.muscles[*m].label.as_str())
+                    .collect();
+                ui.label(if by.is_empty() {
+                    "—".to_string()
+                } else {
+                    by.join(" + ")
+                });
+                ui.end_row();
+            }
+        });
 }
 
 /// One plane's envelope against the measured bands.
@@ -124,7 +154,11 @@ fn polar_chart(ui: &mut egui::Ui, plane: Plane, values: &[Option<f64>]) {
         let th = std::f64::consts::TAU * i as f64 / n as f64;
         [r * th.cos(), r * th.sin()]
     };
-    let mut envelope: Vec<[f64; 2]> = values.iter().enumerate().filter_map(|(i, v)| v.map(|r| point(i, r))).collect();
+    let mut envelope: Vec<[f64; 2]> = values
+        .iter()
+        .enumerate()
+        .filter_map(|(i, v)| v.map(|r| point(i, r)))
+        .collect();
     if let Some(first) = envelope.first().copied() {
         envelope.push(first);
     }
@@ -151,16 +185,43 @@ fn polar_chart(ui: &mut egui::Ui, plane: Plane, values: &[Option<f64>]) {
                         [ring * th.cos(), ring * th.sin()]
                     })
                     .collect();
-                plot.line(Line::new("rings", PlotPoints::from(pts)).color(palette::GRID).width(0.8));
+                plot.line(
+                    Line::new("rings", PlotPoints::from(pts))
+                        .color(palette::GRID)
+                        .width(0.8),
+                );
                 let at = ring * std::f64::consts::FRAC_1_SQRT_2;
-                plot.text(Text::new("rings", PlotPoint::new(at, at), RichText::new(format!("{ring:.0} N·m")).small()).color(palette::GRID_LABEL));
+                plot.text(
+                    Text::new(
+                        "rings",
+                        PlotPoint::new(at, at),
+                        RichText::new(format!("{ring:.0} N·m")).small(),
+                    )
+                    .color(palette::GRID_LABEL),
+                );
             }
             for (x, y, p) in [(1.0, 0.0, a), (0.0, 1.0, b)] {
-                plot.line(Line::new("axes", PlotPoints::from(vec![[-70.0 * x, -70.0 * y], [70.0 * x, 70.0 * y]])).color(palette::GRID).width(0.8));
-                let opposite = Principal::ALL.into_iter().find(|q| q.moment_dir() == -p.moment_dir()).unwrap_or(p);
+                plot.line(
+                    Line::new(
+                        "axes",
+                        PlotPoints::from(vec![[-70.0 * x, -70.0 * y], [70.0 * x, 70.0 * y]]),
+                    )
+                    .color(palette::GRID)
+                    .width(0.8),
+                );
+                let opposite = Principal::ALL
+                    .into_iter()
+                    .find(|q| q.moment_dir() == -p.moment_dir())
+                    .unwrap_or(p);
                 for (sign, q) in [(1.0, p), (-1.0, opposite)] {
-                    let pos = PlotPoint::new(sign * x * 62.0, sign * y * 70.0 + if y == 0.0 { 6.0 } else { 0.0 });
-                    plot.text(Text::new("axes", pos, RichText::new(q.short_label()).small()).color(palette::GRID_LABEL));
+                    let pos = PlotPoint::new(
+                        sign * x * 62.0,
+                        sign * y * 70.0 + if y == 0.0 { 6.0 } else { 0.0 },
+                    );
+                    plot.text(
+                        Text::new("axes", pos, RichText::new(q.short_label()).small())
+                            .color(palette::GRID_LABEL),
+                    );
                 }
             }
             for p in Principal::ALL {
@@ -171,11 +232,26 @@ fn polar_chart(ui: &mut egui::Ui, plane: Plane, values: &[Option<f64>]) {
                 }
                 for m in measured(p) {
                     let Some(sd) = m.sd_nm else { continue };
-                    let seg = vec![[ca * (m.mean_nm - sd), cb * (m.mean_nm - sd)], [ca * (m.mean_nm + sd), cb * (m.mean_nm + sd)]];
-                    plot.line(Line::new("measured", PlotPoints::from(seg)).color(palette::MEASURED).width(6.0));
-                    plot.points(Points::new("measured mean", vec![[ca * m.mean_nm, cb * m.mean_nm]]).color(palette::MEASURED_MEAN).radius(3.0));
+                    let seg = vec![
+                        [ca * (m.mean_nm - sd), cb * (m.mean_nm - sd)],
+                        [ca * (m.mean_nm + sd), cb * (m.mean_nm + sd)],
+                    ];
+                    plot.line(
+                        Line::new("measured", PlotPoints::from(seg))
+                            .color(palette::MEASURED)
+                            .width(6.0),
+                    );
+                    plot.points(
+                        Points::new("measured mean", vec![[ca * m.mean_nm, cb * m.mean_nm]])
+                            .color(palette::MEASURED_MEAN)
+                            .radius(3.0),
+                    );
                 }
             }
-            plot.line(Line::new("model", PlotPoints::from(envelope)).color(palette::MODEL).width(2.0));
+            plot.line(
+                Line::new("model", PlotPoints::from(envelope))
+                    .color(palette::MODEL)
+                    .width(2.0),
+            );
         });
 }

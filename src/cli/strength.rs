@@ -8,8 +8,8 @@ use clap::Args;
 
 use super::args::{parse_vec3, LoadArgs};
 use super::{io_error, Context};
-use crate::core::report::strength as report;
 use crate::core::options::Stress;
+use crate::core::report::strength as report;
 use crate::core::strength::{sphere, Push, StrengthSetup, Study};
 use crate::core::Pose;
 
@@ -53,24 +53,38 @@ impl StrengthCommand {
             None => Push::Moment,
             Some(s) => Push::Pad {
                 head_mm: parse_vec3(s).ok_or_else(|| {
-                    format!("--pad '{s}' is not three numbers: write it as X,Y,Z in mm, e.g. 71,0,162")
+                    format!(
+                        "--pad '{s}' is not three numbers: write it as X,Y,Z in mm, e.g. 71,0,162"
+                    )
                 })?,
             },
         };
         let stress = match self.stress {
             50 => Stress::Table003,
             46 => Stress::Specific002,
-            v => return Err(format!("--stress {v}: give 50 (0.5 MPa, 003 Table B2) or 46 (002 §4.2) N/cm²")),
+            v => {
+                return Err(format!(
+                    "--stress {v}: give 50 (0.5 MPa, 003 Table B2) or 46 (002 §4.2) N/cm²"
+                ))
+            }
         };
         if self.directions > 10_000 {
-            return Err(format!("--directions {}: give at most 10000", self.directions));
+            return Err(format!(
+                "--directions {}: give at most 10000",
+                self.directions
+            ));
         }
-        let options = crate::core::SolveOptions { stress, ..ctx.options };
+        let options = crate::core::SolveOptions {
+            stress,
+            ..ctx.options
+        };
         let loads = self.loads.loads(model)?;
-        let setup = StrengthSetup::new(model, pose, loads, &options, push).map_err(|e| e.to_string())?;
+        let setup =
+            StrengthSetup::new(model, pose, loads, &options, push).map_err(|e| e.to_string())?;
         let study = Study::run(&setup, &sphere(self.directions));
         if self.json {
-            let text = serde_json::to_string_pretty(&report::to_json(&study)).map_err(|e| e.to_string())?;
+            let text = serde_json::to_string_pretty(&report::to_json(&study))
+                .map_err(|e| e.to_string())?;
             writeln!(out, "{text}").map_err(io_error)
         } else {
             write!(out, "{}", report::to_text(&study)).map_err(io_error)

@@ -89,7 +89,11 @@ impl Validity {
 impl Assessment {
     /// One sentence for the user.
     pub fn message(&self, model: &Model) -> String {
-        let names: Vec<&str> = self.limiting.iter().map(|m| model.muscles[*m].name.as_str()).collect();
+        let names: Vec<&str> = self
+            .limiting
+            .iter()
+            .map(|m| model.muscles[*m].name.as_str())
+            .collect();
         let k = self.capacity_factor.unwrap_or(f64::INFINITY);
         match self.validity {
             Validity::PaperPose => format!(
@@ -133,7 +137,10 @@ pub fn assess(model: &Model, sol: &Solution) -> Result<Assessment, InputError> {
         _ => (None, Vec::new()),
     };
     let pose = sol.kin.pose;
-    let planes = Angle::ALL.iter().filter(|a| pose.deg(**a).abs() > ZERO_ANGLE_DEG).count();
+    let planes = Angle::ALL
+        .iter()
+        .filter(|a| pose.deg(**a).abs() > ZERO_ANGLE_DEG)
+        .count();
     let validity = match capacity_factor {
         None => Validity::NoEquilibrium,
         Some(k) if k > CAPACITY_LIMIT => Validity::BeyondMuscles,
@@ -203,7 +210,12 @@ pub fn grid_summary(
             g.unsolved += 1;
             continue;
         }
-        let fr = sol.steps.last().copied().flatten().map_or(0.0, |s| s.reaction_n.length());
+        let fr = sol
+            .steps
+            .last()
+            .copied()
+            .flatten()
+            .map_or(0.0, |s| s.reaction_n.length());
         if fr > 10.0 * loads.head_weight_n {
             g.fr_over_10w += 1;
         }

@@ -234,8 +234,16 @@ fn bar_scale_n(app: &NeckloadApp, sol: &Solution) -> f64 {
 
 /// "compression 69.9 N · shear 1.2 N anterior, 0.0 N lateral".
 pub(in crate::app) fn joint_load_text(j: &crate::core::statics::JointLoad) -> String {
-    let ap = if j.shear_ap_n >= 0.0 { "anterior" } else { "posterior" };
-    let lat = if j.shear_lateral_n >= 0.0 { "left" } else { "right" };
+    let ap = if j.shear_ap_n >= 0.0 {
+        "anterior"
+    } else {
+        "posterior"
+    };
+    let lat = if j.shear_lateral_n >= 0.0 {
+        "left"
+    } else {
+        "right"
+    };
     format!(
         "compression {:.1} N · shear {:.1} N {ap}, {:.1} N {lat}",
         j.compression_n,

@@ -49,9 +49,39 @@ impl NeckloadApp {
             for p in &PRESETS {
                 if ui.small_button(p.label).clicked() {
                     self.inputs.angles_deg = [p.beta_deg, p.alpha_deg, p.gamma_deg];
+                    self.notice = self.preset_notice(p.label);
                 }
             }
         });
+    }
+
+    /// Why a preset has no solution with the current settings, and what
+    /// would solve it (docs/model.md §Validity: the shoulder check at γ 75°
+    /// has no tension-only equilibrium with wrapped lines).
+    fn preset_notice(&self, label: &str) -> Option<String> {
+        use crate::core::options::PathMode;
+        use crate::core::Solution;
+        let solves = |options: &crate::core::SolveOptions| {
+            Solution::solve_with(
+                &self.model,
+                self.inputs.pose(),
+                self.inputs.loads(),
+                options,
+                &mut Default::default(),
+            )
+            .is_ok_and(|s| s.is_ok())
+        };
+        if solves(&self.inputs.options) {
+            return None;
+        }
+        let paper = self.inputs.options.with_paths(PathMode::Paper);
+        Some(
+            if self.inputs.options.paths == PathMode::Wrapped && solves(&paper) {
+                format!("{label}: with wrapped lines no combination of the muscles balances the head in this pose; with the paper's straight lines one does — choose \"paper\" under Lines of action to see the paper's Table 1 row")
+            } else {
+                format!("{label}: no tension-only equilibrium with these settings")
+            },
+        )
     }
 
     pub(in crate::app) fn coupling_table(&mut self, ui: &mut egui::Ui) {

@@ -266,7 +266,10 @@ fn draw_curves(
             );
         }
     }
-    for (si, s) in sweep::series_as(model, &c.sols, reading).into_iter().enumerate() {
+    for (si, s) in sweep::series_as(model, &c.sols, reading)
+        .into_iter()
+        .enumerate()
+    {
         let (keep, color) = match s.kind {
             ForceKind::Muscle => {
                 let i = model.muscle_id(&s.name).map_or(usize::MAX, |m| m.index());

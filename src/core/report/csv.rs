@@ -91,7 +91,12 @@ pub fn csv_row(model: &Model, sol: &Solution) -> String {
         );
     }
     cells.push(sol.criterion.name().into());
-    for (si, _) in model.steps.iter().enumerate().filter(|(_, s)| s.reaction.frame.is_some()) {
+    for (si, _) in model
+        .steps
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.reaction.frame.is_some())
+    {
         match sol.joint_load(model, si) {
             Some(j) => cells.extend([
                 fmt_num(j.compression_n),

@@ -109,7 +109,11 @@ fn validity_json<'m>(model: &'m Model, sol: &Solution) -> Option<ValidityJson<'m
         label: a.validity,
         message: a.message(model),
         capacity_factor: a.capacity_factor,
-        limiting_muscles: a.limiting.iter().map(|m| model.muscles[*m].name.as_str()).collect(),
+        limiting_muscles: a
+            .limiting
+            .iter()
+            .map(|m| model.muscles[*m].name.as_str())
+            .collect(),
     })
 }
 

@@ -99,7 +99,9 @@ fn direction_json<'m>(setup: &StrengthSetup<'m>, d: &DirectionStrength) -> Direc
                 note: c.as_ref().err().map(|e| e.to_string()),
             })
             .collect(),
-        limited_at: d.limiting_joint.map(|k| model.steps[k].reaction.name.as_str()),
+        limited_at: d
+            .limiting_joint
+            .map(|k| model.steps[k].reaction.name.as_str()),
         limiting_muscles: d
             .limiting_muscles
             .iter()
@@ -146,7 +148,11 @@ pub fn to_json<'m>(study: &Study<'_, 'm>) -> StrengthJson<'m> {
         stress_n_per_cm2: s.sol.options.stress.n_per_cm2(),
         head_weight_n: loads.head_weight_n,
         acceleration_g: loads.acceleration_g.to_array(),
-        principal: study.principal.iter().map(|d| direction_json(s, d)).collect(),
+        principal: study
+            .principal
+            .iter()
+            .map(|d| direction_json(s, d))
+            .collect(),
         sphere: study.others.iter().map(|d| direction_json(s, d)).collect(),
     }
 }
@@ -174,8 +180,16 @@ fn row(setup: &StrengthSetup<'_>, d: &DirectionStrength, name: &str) -> String {
         (Ok(_), Some(k)) => model.steps[k].reaction.label.clone(),
         (Ok(_), None) => "the chain (no one joint)".to_string(),
     };
-    let by: Vec<&str> = d.limiting_muscles.iter().map(|m| model.muscles[*m].name.as_str()).collect();
-    let by = if by.is_empty() { "—".to_string() } else { by.join(" + ") };
+    let by: Vec<&str> = d
+        .limiting_muscles
+        .iter()
+        .map(|m| model.muscles[*m].name.as_str())
+        .collect();
+    let by = if by.is_empty() {
+        "—".to_string()
+    } else {
+        by.join(" + ")
+    };
     let _ = write!(line, " {at} | {by} |");
     for c in &d.ceilings {
         let cell = match c {
@@ -233,7 +247,11 @@ pub fn to_text(study: &Study<'_, '_>) -> String {
     if pad {
         head.push_str(" about C7–T1 (N·m) | about C0–C1 (N·m) |");
     }
-    let _ = writeln!(out, "{head} limited at | limiting muscle | {} | measured (N·m) |", ceilings.join(" | "));
+    let _ = writeln!(
+        out,
+        "{head} limited at | limiting muscle | {} | measured (N·m) |",
+        ceilings.join(" | ")
+    );
     let cols = head.matches('|').count() + 3 + ceilings.len();
     let _ = writeln!(out, "{}|", "|---".repeat(cols - 1));
     for d in &study.principal {
@@ -251,7 +269,12 @@ pub fn to_text(study: &Study<'_, '_>) -> String {
     }
     if !study.others.is_empty() {
         let _ = writeln!(out, "\n{} more directions (the muscles' moment on the head, x ventral, y left, z cranial):\n", study.others.len());
-        let _ = writeln!(out, "{} limited at | limiting muscle | {} |", head.replace("direction", "direction (x, y, z)"), ceilings.join(" | "));
+        let _ = writeln!(
+            out,
+            "{} limited at | limiting muscle | {} |",
+            head.replace("direction", "direction (x, y, z)"),
+            ceilings.join(" | ")
+        );
         let _ = writeln!(out, "{}|", "|---".repeat(cols - 2));
         for d in &study.others {
             let u = d.direction;
@@ -267,7 +290,11 @@ pub fn to_text(study: &Study<'_, '_>) -> String {
 pub fn validation_table(study: &Study<'_, '_>) -> String {
     let s = study.setup;
     let model = s.model();
-    let joints: Vec<String> = model.steps.iter().map(|st| format!("{} alone", st.reaction.name)).collect();
+    let joints: Vec<String> = model
+        .steps
+        .iter()
+        .map(|st| format!("{} alone", st.reaction.name))
+        .collect();
     let mut out = format!(
         "| direction | model (N·m) | limited at | limiting muscle | {} | Fice 2014 | Vasavada 2001 | Mortensen 2018 (model) |\n",
         joints.join(" | ")
@@ -284,7 +311,14 @@ pub fn validation_table(study: &Study<'_, '_>) -> String {
                 })
         };
         let line = row(s, d, p.label());
-        let _ = writeln!(out, "{} {} | {} | {} |", line, cell("Fice"), cell("Vasavada"), cell("Mortensen"));
+        let _ = writeln!(
+            out,
+            "{} {} | {} | {} |",
+            line,
+            cell("Fice"),
+            cell("Vasavada"),
+            cell("Mortensen")
+        );
     }
     out
 }

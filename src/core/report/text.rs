@@ -45,7 +45,11 @@ pub fn to_text(model: &Model, sol: &Solution) -> String {
         let _ = writeln!(s, "status: ok");
     }
     if let Ok(a) = crate::core::validity::assess(model, sol) {
-        let tag = if a.validity.credible() { "validity" } else { "VALIDITY" };
+        let tag = if a.validity.credible() {
+            "validity"
+        } else {
+            "VALIDITY"
+        };
         let _ = writeln!(s, "{tag}: {}", a.message(model));
     }
     if sol.steps.iter().flatten().any(|r| r.criterion_fallback) {

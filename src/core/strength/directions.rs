@@ -81,7 +81,11 @@ pub enum Plane {
 }
 
 impl Plane {
-    pub const ALL: [Plane; 3] = [Plane::Bending, Plane::SagittalRotation, Plane::FrontalRotation];
+    pub const ALL: [Plane; 3] = [
+        Plane::Bending,
+        Plane::SagittalRotation,
+        Plane::FrontalRotation,
+    ];
 
     /// The plane's two axes: the direction at 0° and at 90° of the chart.
     pub fn axes(self) -> (Principal, Principal) {

@@ -32,7 +32,12 @@ pub const MEASURED: [Measured; 10] = [
     m(MORTENSEN, Principal::Extension, 44.3, None),
 ];
 
-const fn m(source: &'static str, direction: Principal, mean_nm: f64, sd_nm: Option<f64>) -> Measured {
+const fn m(
+    source: &'static str,
+    direction: Principal,
+    mean_nm: f64,
+    sd_nm: Option<f64>,
+) -> Measured {
     Measured {
         source,
         direction,

@@ -35,8 +35,8 @@ mod measured;
 use glam::DVec3;
 
 pub use directions::{sphere, Plane, Principal};
-pub use measured::{measured, Measured, MEASURED};
 use lp::{Lp, LpError, LpSolution};
+pub use measured::{measured, Measured, MEASURED};
 
 use super::capacity::{capacities, neutral_lengths_mm};
 use super::error::InputError;
@@ -160,10 +160,11 @@ impl<'m> StrengthSetup<'m> {
             .iter()
             .enumerate()
             .map(|(mi, c)| {
-                c.map(|c| c.capacity_n).ok_or_else(|| InputError::Criterion {
-                    criterion: "strength",
-                    muscle: model.muscles[mi].name.clone(),
-                })
+                c.map(|c| c.capacity_n)
+                    .ok_or_else(|| InputError::Criterion {
+                        criterion: "strength",
+                        muscle: model.muscles[mi].name.clone(),
+                    })
             })
             .collect::<Result<Vec<_>, _>>()?;
         let joint_mm: Vec<DVec3> = model
@@ -225,7 +226,12 @@ impl<'m> StrengthSetup<'m> {
                 self.joint_mm.iter().map(|j| (p - *j).cross(-d)).collect()
             }
         };
-        Some(per_joint.iter().flat_map(|m| m.to_array().map(clean)).collect())
+        Some(
+            per_joint
+                .iter()
+                .flat_map(|m| m.to_array().map(clean))
+                .collect(),
+        )
     }
 
     /// The programme for direction `u` with muscle capacities `capacity_n`.
@@ -371,7 +377,9 @@ impl<'m> StrengthSetup<'m> {
                 best = Some((gain, g));
             }
         }
-        best.map_or_else(Vec::new, |(_, g)| g.iter().map(|&mi| MuscleId(mi)).collect())
+        best.map_or_else(Vec::new, |(_, g)| {
+            g.iter().map(|&mi| MuscleId(mi)).collect()
+        })
     }
 }
 

@@ -80,7 +80,6 @@ impl Checker<'_> {
                     label: s.reaction.label.clone(),
                     point: rp,
                     frame: None, // set by `joint_frames`
-
                 },
                 subsets: subsets3(unknowns.len()),
                 unknowns,
@@ -122,13 +121,18 @@ impl Checker<'_> {
         let ctx = format!("{ctx}, reaction frame");
         let body = self.body(names, span, &f.body, &ctx)?;
         let pts = |list: &[String]| -> Result<Vec<PointId>, ModelError> {
-            list.iter().map(|n| self.point(names, span, n, &ctx)).collect()
+            list.iter()
+                .map(|n| self.point(names, span, n, &ctx))
+                .collect()
         };
         let neutral = |p: PointId| points[p].neutral_mm;
         let (normal, n) = match (&f.along, &f.plane) {
             (Some(a), None) if a.len() == 2 => {
                 let p = pts(a)?;
-                (JointNormal::Along([p[0], p[1]]), neutral(p[1]) - neutral(p[0]))
+                (
+                    JointNormal::Along([p[0], p[1]]),
+                    neutral(p[1]) - neutral(p[0]),
+                )
             }
             (None, Some(pl)) if pl.len() == 3 => {
                 let p = pts(pl)?;
@@ -143,7 +147,10 @@ impl Checker<'_> {
             }
         };
         if n.length() < 1e-6 {
-            return Err(self.err(span, format!("{ctx}: the points are not distinct (or lie on one line)")));
+            return Err(self.err(
+                span,
+                format!("{ctx}: the points are not distinct (or lie on one line)"),
+            ));
         }
         if n.z <= 0.0 {
             return Err(self.err(
