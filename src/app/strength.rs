@@ -148,16 +148,14 @@ fn principal_table(ui: &mut egui::Ui, model: &Model, rows: &[DirectionStrength])
 
 /// One plane's envelope against the measured bands.
 fn polar_chart(ui: &mut egui::Ui, plane: Plane, values: &[Option<f64>]) {
-    let (a, b) = plane.axes();
     let n = values.len().max(1);
-    let point = |i: usize, r: f64| {
-        let th = std::f64::consts::TAU * i as f64 / n as f64;
-        [r * th.cos(), r * th.sin()]
-    };
     let mut envelope: Vec<[f64; 2]> = values
         .iter()
         .enumerate()
-        .filter_map(|(i, v)| v.map(|r| point(i, r)))
+        .filter_map(|(i, v)| {
+            let th = std::f64::consts::TAU * i as f64 / n as f64;
+            v.map(|r| [r * th.cos(), r * th.sin()])
+        })
         .collect();
     if let Some(first) = envelope.first().copied() {
         envelope.push(first);
@@ -178,80 +176,92 @@ fn polar_chart(ui: &mut egui::Ui, plane: Plane, values: &[Option<f64>]) {
         .include_y(-75.0)
         .include_y(75.0)
         .show(ui, |plot| {
-            for ring in [20.0, 40.0, 60.0] {
-                let pts: Vec<[f64; 2]> = (0..=72)
-                    .map(|i| {
-                        let th = std::f64::consts::TAU * i as f64 / 72.0;
-                        [ring * th.cos(), ring * th.sin()]
-                    })
-                    .collect();
-                plot.line(
-                    Line::new("rings", PlotPoints::from(pts))
-                        .color(palette::GRID)
-                        .width(0.8),
-                );
-                let at = ring * std::f64::consts::FRAC_1_SQRT_2;
-                plot.text(
-                    Text::new(
-                        "rings",
-                        PlotPoint::new(at, at),
-                        RichText::new(format!("{ring:.0} N·m")).small(),
-                    )
-                    .color(palette::GRID_LABEL),
-                );
-            }
-            for (x, y, p) in [(1.0, 0.0, a), (0.0, 1.0, b)] {
-                plot.line(
-                    Line::new(
-                        "axes",
-                        PlotPoints::from(vec![[-70.0 * x, -70.0 * y], [70.0 * x, 70.0 * y]]),
-                    )
-                    .color(palette::GRID)
-                    .width(0.8),
-                );
-                let opposite = Principal::ALL
-                    .into_iter()
-                    .find(|q| q.moment_dir() == -p.moment_dir())
-                    .unwrap_or(p);
-                for (sign, q) in [(1.0, p), (-1.0, opposite)] {
-                    let pos = PlotPoint::new(
-                        sign * x * 62.0,
-                        sign * y * 70.0 + if y == 0.0 { 6.0 } else { 0.0 },
-                    );
-                    plot.text(
-                        Text::new("axes", pos, RichText::new(q.short_label()).small())
-                            .color(palette::GRID_LABEL),
-                    );
-                }
-            }
-            for p in Principal::ALL {
-                let u = p.moment_dir();
-                let (ca, cb) = (u.dot(a.moment_dir()), u.dot(b.moment_dir()));
-                if ca.abs() + cb.abs() < 0.5 {
-                    continue;
-                }
-                for m in measured(p) {
-                    let Some(sd) = m.sd_nm else { continue };
-                    let seg = vec![
-                        [ca * (m.mean_nm - sd), cb * (m.mean_nm - sd)],
-                        [ca * (m.mean_nm + sd), cb * (m.mean_nm + sd)],
-                    ];
-                    plot.line(
-                        Line::new("measured", PlotPoints::from(seg))
-                            .color(palette::MEASURED)
-                            .width(6.0),
-                    );
-                    plot.points(
-                        Points::new("measured mean", vec![[ca * m.mean_nm, cb * m.mean_nm]])
-                            .color(palette::MEASURED_MEAN)
-                            .radius(3.0),
-                    );
-                }
-            }
+            rings_and_axes(plot, plane);
+            measured_bands(plot, plane);
             plot.line(
                 Line::new("model", PlotPoints::from(envelope))
                     .color(palette::MODEL)
                     .width(2.0),
             );
         });
+}
+
+/// Rings at 20, 40, 60 N·m and the plane's two axes, named at both ends.
+fn rings_and_axes(plot: &mut egui_plot::PlotUi, plane: Plane) {
+    for ring in [20.0, 40.0, 60.0] {
+        let pts: Vec<[f64; 2]> = (0..=72)
+            .map(|i| {
+                let th = std::f64::consts::TAU * i as f64 / 72.0;
+                [ring * th.cos(), ring * th.sin()]
+            })
+            .collect();
+        plot.line(
+            Line::new("rings", PlotPoints::from(pts))
+                .color(palette::GRID)
+                .width(0.8),
+        );
+        let at = ring * std::f64::consts::FRAC_1_SQRT_2;
+        plot.text(
+            Text::new(
+                "rings",
+                PlotPoint::new(at, at),
+                RichText::new(format!("{ring:.0} N·m")).small(),
+            )
+            .color(palette::GRID_LABEL),
+        );
+    }
+    let (a, b) = plane.axes();
+    for (x, y, p) in [(1.0, 0.0, a), (0.0, 1.0, b)] {
+        plot.line(
+            Line::new(
+                "axes",
+                PlotPoints::from(vec![[-70.0 * x, -70.0 * y], [70.0 * x, 70.0 * y]]),
+            )
+            .color(palette::GRID)
+            .width(0.8),
+        );
+        let opposite = Principal::ALL
+            .into_iter()
+            .find(|q| q.moment_dir() == -p.moment_dir())
+            .unwrap_or(p);
+        for (sign, q) in [(1.0, p), (-1.0, opposite)] {
+            let pos = PlotPoint::new(
+                sign * x * 62.0,
+                sign * y * 70.0 + if y == 0.0 { 6.0 } else { 0.0 },
+            );
+            plot.text(
+                Text::new("axes", pos, RichText::new(q.short_label()).small())
+                    .color(palette::GRID_LABEL),
+            );
+        }
+    }
+}
+
+/// The measured mean ± SD of each principal direction in the plane.
+fn measured_bands(plot: &mut egui_plot::PlotUi, plane: Plane) {
+    let (a, b) = plane.axes();
+    for p in Principal::ALL {
+        let u = p.moment_dir();
+        let (ca, cb) = (u.dot(a.moment_dir()), u.dot(b.moment_dir()));
+        if ca.abs() + cb.abs() < 0.5 {
+            continue;
+        }
+        for m in measured(p) {
+            let Some(sd) = m.sd_nm else { continue };
+            let seg = vec![
+                [ca * (m.mean_nm - sd), cb * (m.mean_nm - sd)],
+                [ca * (m.mean_nm + sd), cb * (m.mean_nm + sd)],
+            ];
+            plot.line(
+                Line::new("measured", PlotPoints::from(seg))
+                    .color(palette::MEASURED)
+                    .width(6.0),
+            );
+            plot.points(
+                Points::new("measured mean", vec![[ca * m.mean_nm, cb * m.mean_nm]])
+                    .color(palette::MEASURED_MEAN)
+                    .radius(3.0),
+            );
+        }
+    }
 }
