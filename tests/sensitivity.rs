@@ -37,7 +37,8 @@ fn parameters_are_every_nonzero_coordinate_phi0_and_the_head_weight() {
     let phi = params
         .iter()
         .find(|p| p.kind == ParamKind::Phi0)
-        .expect("φ₀");
+        .expect("φ₀ (E alone)");
+    assert!(params.iter().any(|p| p.kind == ParamKind::Phi0Joint));
     // Table 2: E = (35, 0, 98) → atan(98/35) = 70.35°.
     assert!((phi.base - 70.346).abs() < 0.01, "φ₀ = {}", phi.base);
     assert!(params.iter().any(|p| p.kind == ParamKind::HeadWeight));
@@ -176,4 +177,71 @@ fn wrapped_variants_that_break_a_surface_check_are_counted_not_solved() {
     let e = effects.iter().find(|e| e.param == po_x).expect("effect");
     assert_eq!(e.low[0], Change::InvalidModel);
     assert!(matches!(e.high[0], Change::Relative(_)));
+}
+
+#[test]
+fn phi0_as_a_joint_angle_turns_everything_above_o() {
+    use neckload::core::sensitivity::PHI0_JOINT;
+    let s = setup();
+    let k = s
+        .params
+        .iter()
+        .position(|p| p.name == PHI0_JOINT)
+        .expect("φ₀ (joint)");
+    assert_eq!(s.params[k].kind, ParamKind::Phi0Joint);
+    let base = s.draft.build().expect("valid");
+    let mut d = s.draft.clone();
+    let o = d.point_mm("O").expect("O");
+    let turn = (s.params[k].base * 0.1).to_radians();
+    d.turn_moving_bodies(o, turn);
+    let turned = d.build().expect("valid");
+    let ground = base
+        .bodies
+        .iter()
+        .position(|b| b.parent.is_none())
+        .expect("ground");
+    for (p, q) in base.points.iter().zip(&turned.points) {
+        let (a, b) = (p.neutral_mm, q.neutral_mm);
+        if p.body.index() == ground {
+            assert_eq!(a, b, "{} stays", p.name);
+        } else {
+            // Same distance from O, turned by the same angle in the x–z plane.
+            assert!((a.length() - b.length()).abs() < 1e-9, "{}", p.name);
+            assert!((a.y - b.y).abs() < 1e-12);
+            let da = a.z.atan2(a.x);
+            let db = b.z.atan2(b.x);
+            assert!(
+                ((db - da) - turn).abs() < 1e-9 || a.x.hypot(a.z) < 1e-9,
+                "{}: {da} → {db}",
+                p.name
+            );
+        }
+    }
+    // The relative positions above O are unchanged: E–D, B–TC.
+    let dist = |m: &neckload::core::Model, a: &str, b: &str| {
+        m.point(a)
+            .expect("a")
+            .neutral_mm
+            .distance(m.point(b).expect("b").neutral_mm)
+    };
+    for (a, b) in [("E", "D"), ("B", "TC"), ("C1V", "PB")] {
+        assert!((dist(&base, a, b) - dist(&turned, a, b)).abs() < 1e-9);
+    }
+    // The paper's "FR up to 25 %" is this reading (docs/model.md
+    // §Sensitivity): 23.1 % in neutral, 25.0 % at β = −80°.
+    let effects = one_at_a_time(&s);
+    let fr = s.outputs.iter().position(|o| o == "FR").expect("FR");
+    let size = |pose: &str| {
+        effects
+            .iter()
+            .find(|e| e.param == k && s.poses[e.pose].0 == pose)
+            .map(|e| e.finite_size(fr))
+            .expect("effect")
+    };
+    assert!(
+        (size("neutral") - 0.231).abs() < 0.001,
+        "{}",
+        size("neutral")
+    );
+    assert!((size("β −80°") - 0.250).abs() < 0.001, "{}", size("β −80°"));
 }

@@ -9,7 +9,9 @@ use super::args::{parse_vec3, LoadArgs};
 use super::{io_error, Context};
 use crate::core::model::ModelDraft;
 use crate::core::report::markdown;
-use crate::core::sensitivity::{one_at_a_time, spread, RandomStudy, StudySetup};
+use crate::core::sensitivity::{
+    one_at_a_time, spread, Effect, RandomStudy, StudySetup, PHI0_E_ALONE, PHI0_JOINT,
+};
 use crate::core::{Loads, Pose};
 
 /// The arguments of `neckload sensitivity`.
@@ -107,32 +109,56 @@ fn one_at_a_time_section(
     )?;
     write!(out, "{}", markdown::one_at_a_time(setup, &effects))?;
     let fr = setup.outputs.iter().position(|o| o == "FR");
-    let phi = setup.params.iter().position(|p| p.name == "φ₀");
-    if let (Some(fr), Some(phi)) = (fr, phi) {
-        if let Some(e) = effects
-            .iter()
-            .filter(|e| e.param == phi)
-            .max_by(|a, b| a.finite_size(fr).total_cmp(&b.finite_size(fr)))
-        {
-            let missing: Vec<&str> = effects
-                .iter()
-                .filter(|e| e.param == phi && !e.size(fr).is_finite())
-                .map(|e| setup.poses[e.pose].0.as_str())
-                .collect();
+    if let Some(fr) = fr {
+        let parts: Vec<String> = [
+            (
+                PHI0_JOINT,
+                "as a joint angle (E, C2, C1 and the head turned about O)",
+            ),
+            (PHI0_E_ALONE, "with E alone turned about O"),
+        ]
+        .iter()
+        .filter_map(|(name, how)| {
+            phi0_effect(setup, &effects, fr, name).map(|t| format!("{how}, {t}"))
+        })
+        .collect();
+        if !parts.is_empty() {
             writeln!(
                 out,
-                "\nThe paper: varying φ₀ moved FR by up to 25 %. Here: φ₀ ±10 % moves FR by up to {:.1} % ({}){}.",
-                100.0 * e.finite_size(fr),
-                setup.poses[e.pose].0,
-                if missing.is_empty() {
-                    String::new()
-                } else {
-                    format!("; at {} one of the two variants has no equilibrium", missing.join(", "))
-                }
+                "\nThe paper: varying φ₀ moved FR by up to 25 %. Here, φ₀ ±10 %: {}.",
+                parts.join("; ")
             )?;
         }
     }
     Ok(fr)
+}
+
+/// "FR moves by up to X % (pose)" for parameter `name`, noting the poses
+/// where a variant has no equilibrium.
+fn phi0_effect(setup: &StudySetup, effects: &[Effect], fr: usize, name: &str) -> Option<String> {
+    let phi = setup.params.iter().position(|p| p.name == name)?;
+    let e = effects
+        .iter()
+        .filter(|e| e.param == phi)
+        .max_by(|a, b| a.finite_size(fr).total_cmp(&b.finite_size(fr)))?;
+    let missing: Vec<&str> = effects
+        .iter()
+        .filter(|e| e.param == phi && !e.size(fr).is_finite())
+        .map(|e| setup.poses[e.pose].0.as_str())
+        .collect();
+    Some(format!(
+        "FR moves by up to {:.1} % ({}){}",
+        100.0 * e.finite_size(fr),
+        setup.poses[e.pose].0,
+        if missing.is_empty() {
+            String::new()
+        } else {
+            format!(
+                ", and at {} one of the two variants has no equilibrium",
+                missing.join(", ")
+            )
+        }
+    ))
 }
 
 /// The random study (all parameters at once) as Markdown, with its time.

@@ -88,6 +88,45 @@ impl ModelDraft {
         }
     }
 
+    /// Turns everything the moving bodies carry — their points, wrap
+    /// surfaces and segment centres of mass — by `angle_rad` about the
+    /// y-axis through `pivot_mm`, in the sense that raises a point ventral
+    /// of the pivot (x → z). The ground body's points stay. This is a
+    /// change of the neutral posture at the joint at `pivot_mm`: the
+    /// sensitivity study's "φ₀ (joint)".
+    pub fn turn_moving_bodies(&mut self, pivot_mm: [f64; 3], angle_rad: f64) {
+        let ground: Vec<String> = self
+            .raw
+            .body
+            .iter()
+            .filter(|b| b.get_ref().parent.is_none())
+            .map(|b| b.get_ref().name.clone())
+            .collect();
+        let (s, c) = angle_rad.sin_cos();
+        let turn = |v: [f64; 3], about: [f64; 3]| {
+            let (dx, dz) = (v[0] - about[0], v[2] - about[2]);
+            [about[0] + c * dx - s * dz, v[1], about[2] + s * dx + c * dz]
+        };
+        let moving = |body: &str| !ground.iter().any(|g| g == body);
+        for p in self.raw.points.iter_mut().map(|p| p.get_mut()) {
+            if moving(&p.body) {
+                p.xyz_mm = turn(p.xyz_mm, pivot_mm);
+            }
+        }
+        for sf in self.raw.surface.iter_mut().map(|x| x.get_mut()) {
+            if moving(&sf.body) {
+                sf.centre_mm = turn(sf.centre_mm, pivot_mm);
+                sf.axis = turn(sf.axis, [0.0; 3]);
+                sf.x_axis = sf.x_axis.map(|x| turn(x, [0.0; 3]));
+            }
+        }
+        for m in self.raw.segment.iter_mut().map(|x| x.get_mut()) {
+            if moving(&m.body) {
+                m.com_mm = turn(m.com_mm, pivot_mm);
+            }
+        }
+    }
+
     /// This draft without its wrap surfaces (for straight lines of action,
     /// where they are not used and need not be checked).
     pub fn without_surfaces(mut self) -> ModelDraft {

@@ -19,7 +19,7 @@
 //! use neckload::core::sensitivity::{parameters, RandomStudy, StudySetup};
 //! let draft = ModelDraft::builtin().expect("built-in model");
 //! let setup = StudySetup::paper(&draft).expect("solvable");
-//! assert!(parameters(&draft).iter().any(|p| p.name == "φ₀"));
+//! assert!(parameters(&draft).iter().any(|p| p.name == "φ₀ (joint)"));
 //! let study = RandomStudy::new(setup, 1);
 //! let s = study.sample(0);
 //! assert_eq!(s.outputs.len(), study.setup.poses.len());
@@ -39,6 +39,10 @@ mod random;
 pub use one_at_a_time::{one_at_a_time, Change, Effect};
 pub use random::{spread, RandomStudy, Sample, Spread};
 
+/// The two readings of φ₀ (docs/model.md §Sensitivity).
+pub const PHI0_E_ALONE: &str = "φ₀ (E alone)";
+pub const PHI0_JOINT: &str = "φ₀ (joint)";
+
 /// The relative change of a parameter (±10 %, §4).
 pub const VARIATION: f64 = 0.10;
 /// A result moving more than this fraction is "critical" (§4).
@@ -49,8 +53,12 @@ pub const CRITICAL: f64 = 0.10;
 pub enum ParamKind {
     /// One neutral coordinate (0 = x, 1 = y, 2 = z) of a point.
     Coordinate { point: String, axis: usize },
-    /// The inclination of OE at neutral: E turned about O in the x–z plane.
+    /// The inclination of OE at neutral, E alone turned about O in the x–z
+    /// plane ("φ₀ (E alone)").
     Phi0,
+    /// The inclination of OE at neutral as a joint angle: E, C2, C1 and the
+    /// head (every moving body) turned about O ("φ₀ (joint)").
+    Phi0Joint,
     /// The head weight (a load).
     HeadWeight,
 }
@@ -91,7 +99,7 @@ pub fn parameters(draft: &ModelDraft) -> Vec<Param> {
     }
     if let Some(phi) = phi0_deg(draft) {
         out.push(Param {
-            name: "φ₀".into(),
+            name: PHI0_E_ALONE.into(),
             kind: ParamKind::Phi0,
             base: phi,
             unit: "°",
@@ -103,6 +111,16 @@ pub fn parameters(draft: &ModelDraft) -> Vec<Param> {
         base: draft.head_weight_n(),
         unit: "N",
     });
+    // Last, so that the random study's factors of the others keep their
+    // seeds (it does not vary this reading: φ₀ would be varied twice).
+    if let Some(phi) = phi0_deg(draft) {
+        out.push(Param {
+            name: PHI0_JOINT.into(),
+            kind: ParamKind::Phi0Joint,
+            base: phi,
+            unit: "°",
+        });
+    }
     out
 }
 
@@ -113,7 +131,8 @@ fn phi0_deg(draft: &ModelDraft) -> Option<f64> {
 }
 
 /// The draft and loads with each parameter multiplied by its factor
-/// (coordinates first, then φ₀ turns E).
+/// (coordinates first, then φ₀ (E alone) turns E, then φ₀ (joint) turns
+/// every moving body about O).
 fn varied(
     draft: &ModelDraft,
     loads: Loads,
@@ -123,6 +142,7 @@ fn varied(
     let mut d = draft.clone();
     let mut l = loads;
     let mut phi_factor = None;
+    let mut joint_factor = None;
     for (p, &k) in params.iter().zip(factors) {
         match &p.kind {
             ParamKind::Coordinate { point, axis } => {
@@ -132,6 +152,7 @@ fn varied(
                 }
             }
             ParamKind::Phi0 => phi_factor = Some(k),
+            ParamKind::Phi0Joint => joint_factor = Some(k),
             ParamKind::HeadWeight => l.head_weight_n *= k,
         }
     }
@@ -140,6 +161,9 @@ fn varied(
         let r = dx.hypot(dz);
         let phi = dz.atan2(dx) * k;
         d.set_point_mm("E", [o[0] + r * phi.cos(), e[1], o[2] + r * phi.sin()]);
+    }
+    if let (Some(k), Some(o), Some(phi)) = (joint_factor, d.point_mm("O"), phi0_deg(&d)) {
+        d.turn_moving_bodies(o, (phi * (k - 1.0)).to_radians());
     }
     (d, l)
 }

@@ -35,10 +35,18 @@ impl RandomStudy {
         RandomStudy { setup, seed }
     }
 
-    /// The factors of sample `index`: each uniform in 0.9 … 1.1.
+    /// The factors of sample `index`: each uniform in 0.9 … 1.1, except
+    /// φ₀ (joint), which stays 1: φ₀ is varied once, by its E-alone
+    /// reading (docs/model.md §Sensitivity).
     pub fn factors(&self, index: u64) -> Vec<f64> {
-        (0..self.setup.params.len() as u64)
-            .map(|k| 1.0 + VARIATION * (2.0 * uniform(self.seed, index, k) - 1.0))
+        self.setup
+            .params
+            .iter()
+            .enumerate()
+            .map(|(k, p)| match p.kind {
+                super::ParamKind::Phi0Joint => 1.0,
+                _ => 1.0 + VARIATION * (2.0 * uniform(self.seed, index, k as u64) - 1.0),
+            })
             .collect()
     }
 
