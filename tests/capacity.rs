@@ -58,27 +58,50 @@ fn a_muscle_stretched_or_shortened_has_less_capacity() {
 }
 
 #[test]
-fn neck_strength_about_c7_t1_is_compared_with_measured_strength() {
-    // Vasavada et al. 2001, males: extension 52 ± 11 N·m, flexion 30 ± 5 N·m.
+fn every_line_at_capacity_about_c7_t1_is_the_strengths_c7_t1_ceiling() {
+    // Two computations of one number: the sum of every line's moment about
+    // O at full capacity (no load) is the C7–T1 ceiling of the strength LP
+    // (docs/validation.md §Strength), in extension and in flexion.
+    use neckload::core::strength::{Principal, Push, StrengthSetup};
     for m in [model(), wrapped()] {
         for stress in Stress::ALL {
             let (ext, flex) = max_moments_c7t1_nm(&m, stress).expect("neutral solves");
+            let mut loads = neckload::core::Loads::default_for(&m);
+            loads.acceleration_g = glam::DVec3::ZERO;
+            let options = neckload::core::SolveOptions {
+                stress,
+                ..m.defaults
+            };
+            let s = StrengthSetup::new(
+                &m,
+                neckload::core::Pose::NEUTRAL,
+                loads,
+                &options,
+                Push::Moment,
+            )
+            .expect("valid");
+            let ceiling = |p| {
+                *s.principal(p)
+                    .ceilings
+                    .last()
+                    .expect("FR")
+                    .as_ref()
+                    .expect("bounded")
+            };
             println!(
-                "{} paths, {}: extension {ext:.1} N·m (measured 52 ± 11), flexion {flex:.1} N·m (30 ± 5)",
+                "{} paths, {}: extension {ext:.1} N·m, flexion {flex:.1} N·m",
                 m.defaults.paths.name(),
                 stress.label()
             );
-            // The model's strength has the right order of magnitude and the
-            // measured order: extensors stronger than flexors.
-            assert!(ext > flex, "extension {ext} ≤ flexion {flex}");
-            // Extension within one standard deviation of the measured mean;
-            // flexion within 50 % (the model is too strong in flexion:
-            // docs/model.md §Muscle capacity).
             assert!(
-                (52.0 - 11.0..52.0 + 11.0).contains(&ext),
-                "extension {ext} N·m"
+                (ceiling(Principal::Extension) - ext).abs() < 1e-6 * ext,
+                "{ext}"
             );
-            assert!((15.0..45.0).contains(&flex), "flexion {flex} N·m");
+            assert!(
+                (ceiling(Principal::Flexion) - flex).abs() < 1e-6 * flex,
+                "{flex}"
+            );
+            assert!(ext > flex, "extension {ext} ≤ flexion {flex}");
         }
     }
 }

@@ -308,11 +308,11 @@ fn min_max_activation_spreads_the_load_and_min_stress_uses_more_muscles() {
 
 #[test]
 fn a_criterion_that_needs_a_missing_cross_section_says_which_muscle() {
-    let text = neckload::core::model::BUILTIN_MODEL_TOML.replacen(
-        "pcsa = { cm2 = 4.58, source = \"003 Table B3: trapezius 13.73 cm²; the line carries its descending (occipital) third; docs/model.md §Muscle capacity\" }\n",
-        "",
-        1,
-    );
+    // The first muscle's (FTRL's) cross-section line taken out.
+    let full = neckload::core::model::BUILTIN_MODEL_TOML;
+    let start = full.find("\npcsa = {").expect("a pcsa line") + 1;
+    let end = start + full[start..].find('\n').expect("its end") + 1;
+    let text = format!("{}{}", &full[..start], &full[end..]);
     assert_ne!(
         text,
         neckload::core::model::BUILTIN_MODEL_TOML,

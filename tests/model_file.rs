@@ -306,10 +306,10 @@ fn a_model_without_surfaces_or_paths_is_the_paper_model() {
 fn a_bad_cross_section_names_the_muscle() {
     let l = line_of("[[muscle]]\nname = \"FTRL\"");
     expect_err(
-        load_edited("pcsa = { cm2 = 4.58", "pcsa = { cm2 = -1.0"),
+        load_edited("pcsa = { cm2 = 14.17", "pcsa = { cm2 = -1.0"),
         l,
         &["muscle 'FTRL'", "pcsa.cm2", "positive"],
     );
-    let r = load_edited("pcsa = { cm2 = 4.58,", "pcsa = { cm2 = 4.58, tons = 2,");
+    let r = load_edited("pcsa = { cm2 = 14.17,", "pcsa = { cm2 = 14.17, tons = 2,");
     assert!(r.expect_err("rejected").message.contains("tons"));
 }

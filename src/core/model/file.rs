@@ -27,6 +27,21 @@ pub(crate) struct RawModel {
     pub(crate) criterion: Option<Spanned<String>>,
     #[serde(default)]
     pub(crate) segment: Vec<Spanned<RawMass>>,
+    #[serde(default)]
+    pub(crate) unrepresented: Vec<Spanned<RawPart>>,
+}
+
+/// A real muscle (or part of one) a line stands for, or that no line
+/// stands for (`[[unrepresented]]`, with its `reason`).
+#[derive(Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawPart {
+    pub(crate) muscle: String,
+    /// Its name in 003 Table B3.
+    pub(crate) b3: String,
+    pub(crate) cm2: f64,
+    #[serde(default)]
+    pub(crate) reason: Option<String>,
 }
 
 #[derive(Deserialize, Clone)]
@@ -187,6 +202,8 @@ pub(crate) struct RawPcsa {
     pub(crate) cm2: f64,
     #[allow(dead_code)]
     pub(crate) source: String,
+    #[serde(default)]
+    pub(crate) represents: Vec<RawPart>,
 }
 
 #[derive(Deserialize, Clone)]

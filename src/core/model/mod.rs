@@ -107,6 +107,22 @@ pub struct Muscle {
     /// The wrap surfaces this muscle may wrap over, in the order the path
     /// meets them from its first point (the order of `[[surface]]`).
     pub wraps: Vec<WrapRef>,
+    /// The real muscles (003 Table B3) this line stands for; their
+    /// cross-sections sum to `pcsa_cm2` (docs/model.md §Muscle capacity).
+    pub represents: Vec<MusclePart>,
+}
+
+/// A real muscle, or a part of one, with its cross-section (cm², one side
+/// for a line of one side, both sides for a midline line or an
+/// unrepresented muscle).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MusclePart {
+    pub muscle: String,
+    /// Its name in 003 Table B3.
+    pub b3: String,
+    pub cm2: f64,
+    /// Why no line stands for it (only for [`Model::unrepresented`]).
+    pub reason: Option<String>,
 }
 
 /// A muscle's use of a wrap surface.
@@ -221,6 +237,9 @@ pub struct Model {
     /// Masses of the segments below the head (`[[segment]]`), used when
     /// [`crate::core::Loads::segment_weights`] is on.
     pub segments: Vec<SegmentMass>,
+    /// The muscles of 003 Table B3 (or parts of them) no line stands for,
+    /// with the reason (`[[unrepresented]]`).
+    pub unrepresented: Vec<MusclePart>,
     /// Constants derived from the model, each computed once (on first use,
     /// by the layer that knows how: e.g. the neutral path lengths by the
     /// muscle paths).

@@ -198,3 +198,48 @@ pub fn validity_grid(rows: &[crate::core::validity::GridSummary]) -> String {
     }
     s
 }
+
+/// Which real muscles (003 Table B3) each line stands for, and those no
+/// line stands for: the table of docs/model.md §Muscle capacity, made
+/// from the model file.
+pub fn muscle_mapping(model: &crate::core::Model) -> String {
+    use std::fmt::Write;
+    let mut s =
+        String::from("| line | cm² | stands for (003 Table B3, cm²) |\n| --- | ---: | --- |\n");
+    let mut seen: Vec<&str> = Vec::new();
+    for m in &model.muscles {
+        let parts: Vec<String> = m
+            .represents
+            .iter()
+            .map(|p| format!("{} {:.2}", p.muscle, p.cm2))
+            .collect();
+        let key = parts.join(" + ");
+        // Mirror pairs share a row.
+        let name = match model.mirror_muscle(model.muscle_id(&m.name).unwrap_or_default()) {
+            Some(o) if m.represents == model.muscles[o].represents => {
+                if seen.contains(&model.muscles[o].name.as_str()) {
+                    continue;
+                }
+                format!("{}, {}", m.name, model.muscles[o].name)
+            }
+            _ => m.name.clone(),
+        };
+        seen.push(&m.name);
+        let cm2 = m.pcsa_cm2.map_or("—".to_string(), |v| format!("{v:.2}"));
+        let _ = writeln!(
+            s,
+            "| {name} | {cm2} | {} |",
+            if key.is_empty() { "—".into() } else { key }
+        );
+    }
+    for p in &model.unrepresented {
+        let _ = writeln!(
+            s,
+            "| not represented | {:.2} | {}: {} |",
+            p.cm2,
+            p.muscle,
+            p.reason.as_deref().unwrap_or("")
+        );
+    }
+    s
+}

@@ -8,9 +8,10 @@ use toml::Spanned;
 
 use super::{unit_or, Checker, Names, Span};
 use crate::core::error::ModelError;
-use crate::core::model::file::{RawContact, RawLoads, RawMass, RawModel, RawMuscle};
+use crate::core::model::file::{RawContact, RawLoads, RawMass, RawModel, RawMuscle, RawPart};
 use crate::core::model::{
-    Body, BodyId, Ligament, Muscle, Point, PointId, SegmentMass, Side, MAX_SEGMENT_MASS_KG,
+    Body, BodyId, Ligament, Muscle, MusclePart, Point, PointId, SegmentMass, Side,
+    MAX_SEGMENT_MASS_KG,
 };
 use crate::core::options::{Criterion, PathMode, SolveOptions};
 
@@ -110,10 +111,74 @@ impl Checker<'_> {
                     }
                 },
                 wraps: Vec::new(),
+                represents: match &m.pcsa {
+                    Some(pc) => self.parts(&pc.represents, Some(pc.cm2), &span, &ctx)?,
+                    None => Vec::new(),
+                },
             });
         }
 
         Ok(muscles)
+    }
+
+    /// The real muscles a line stands for (their cross-sections summing to
+    /// the line's, to 0.015 cm² of rounding), or those no line stands for
+    /// (`total` `None`; each with a reason).
+    pub(super) fn parts(
+        &self,
+        raw: &[RawPart],
+        total: Option<f64>,
+        span: &Span,
+        ctx: &str,
+    ) -> Result<Vec<MusclePart>, ModelError> {
+        let mut out = Vec::with_capacity(raw.len());
+        for p in raw {
+            if !(p.cm2.is_finite() && p.cm2 > 0.0) {
+                return Err(self.err(
+                    span,
+                    format!(
+                        "{ctx}: '{}' needs a positive cross-section (got {})",
+                        p.muscle, p.cm2
+                    ),
+                ));
+            }
+            if total.is_none() && p.reason.as_deref().is_none_or(str::is_empty) {
+                return Err(self.err(
+                    span,
+                    format!("{ctx}: '{}' is not represented: give the reason", p.muscle),
+                ));
+            }
+            out.push(MusclePart {
+                muscle: p.muscle.clone(),
+                b3: p.b3.clone(),
+                cm2: p.cm2,
+                reason: p.reason.clone(),
+            });
+        }
+        if let Some(t) = total.filter(|_| !out.is_empty()) {
+            let sum: f64 = out.iter().map(|p| p.cm2).sum();
+            if (sum - t).abs() > 0.015 {
+                return Err(self.err(span, format!("{ctx}: the muscles it represents sum to {sum:.2} cm², not its pcsa {t:.2} cm²")));
+            }
+        }
+        Ok(out)
+    }
+
+    /// `[[unrepresented]]`: the real muscles no line stands for.
+    pub(super) fn unrepresented(
+        &self,
+        raw: &[Spanned<RawPart>],
+    ) -> Result<Vec<MusclePart>, ModelError> {
+        let mut out = Vec::with_capacity(raw.len());
+        for r in raw {
+            out.extend(self.parts(
+                std::slice::from_ref(r.get_ref()),
+                None,
+                &r.span(),
+                "[[unrepresented]]",
+            )?);
+        }
+        Ok(out)
     }
 
     /// Every contact force (FT): a unique name, its bodies, a direction

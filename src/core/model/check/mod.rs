@@ -132,6 +132,7 @@ impl Checker<'_> {
             self.surfaces(&raw, &bodies, &points, &mut muscles, &steps, &step_of_body)?;
         let defaults = self.defaults(&raw)?;
         let segments = self.segments(&raw.segment, &names, &step_of_body)?;
+        let unrepresented = self.unrepresented(&raw.unrepresented)?;
         Ok(Model {
             name: raw.name,
             source: raw.source,
@@ -148,6 +149,7 @@ impl Checker<'_> {
             surfaces,
             defaults,
             segments,
+            unrepresented,
             constants: Default::default(),
         })
     }
