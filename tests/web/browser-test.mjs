@@ -192,9 +192,9 @@ try {
 
   // Screenshot button: a PNG download.
   const dl = page.waitForEvent("download", { timeout: 10000 }).catch(() => null);
-  const box = await page.evaluate(() => null);
-  void box;
-  await page.mouse.click(1066, 12);
+  // The button's place in the top bar at 1280×720 (as in
+  // tests/snapshots/ui_neutral.png: after "plots", "sensitivity", "strength").
+  await page.mouse.click(1119, 12);
   const download = await dl;
   check(download !== null && /^neckload-b.*\.png$/.test(download.suggestedFilename()), "the screenshot button downloads a PNG", download ? download.suggestedFilename() : "no download");
 
