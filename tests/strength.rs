@@ -208,26 +208,34 @@ fn dual(lp: &Lp) -> (Vec<f64>, Vec<f64>, f64) {
     (yv, wv, obj)
 }
 
+/// Strength set-ups at neutral then seeded random poses (straight lines,
+/// pure moment, 0.5 MPa): those whose paths exist.
+fn seeded_setups(model: &Model, seed: u64, cases: usize) -> Vec<StrengthSetup<'_>> {
+    let mut rng = Rng::new(seed);
+    (0..cases)
+        .filter_map(|case| {
+            let pose = if case == 0 {
+                Pose::NEUTRAL
+            } else {
+                rng.pose(model)
+            };
+            StrengthSetup::new(
+                model,
+                pose,
+                Loads::default_for(model),
+                &options(PathMode::Paper, Stress::Table003),
+                Push::Moment,
+            )
+            .ok()
+        })
+        .collect()
+}
+
 #[test]
 fn optimum_has_a_dual_certificate() {
     let model = builtin();
-    let mut rng = Rng::new(5);
     let mut checked = 0;
-    for case in 0..8 {
-        let pose = if case == 0 {
-            Pose::NEUTRAL
-        } else {
-            rng.pose(&model)
-        };
-        let Ok(setup) = StrengthSetup::new(
-            &model,
-            pose,
-            Loads::default_for(&model),
-            &options(PathMode::Paper, Stress::Table003),
-            Push::Moment,
-        ) else {
-            continue;
-        };
+    for setup in seeded_setups(&model, 5, 8) {
         for u in sphere(26) {
             let d = setup.along(u);
             let Ok(hold) = &d.chain else { continue };
@@ -343,23 +351,8 @@ fn brute_force_max(lp: &Lp) -> Option<f64> {
 #[test]
 fn the_heads_own_programme_matches_brute_force_over_its_vertices() {
     let model = builtin();
-    let mut rng = Rng::new(9);
     let mut checked = 0;
-    for case in 0..6 {
-        let pose = if case == 0 {
-            Pose::NEUTRAL
-        } else {
-            rng.pose(&model)
-        };
-        let Ok(setup) = StrengthSetup::new(
-            &model,
-            pose,
-            Loads::default_for(&model),
-            &options(PathMode::Paper, Stress::Table003),
-            Push::Moment,
-        ) else {
-            continue;
-        };
+    for setup in seeded_setups(&model, 9, 6) {
         for u in sphere(12) {
             let lp = setup
                 .lp(u, &setup.capacity_n)
