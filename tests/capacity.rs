@@ -1,6 +1,6 @@
 //! Muscle capacity: cross-sections from 003 Table B3, maximum stress,
-//! Thelen's force–length curve, and the model's neck strength against
-//! measured strength (Vasavada et al. 2001).
+//! Thelen's force–length curve or 003 Table B2's (optimum and passive
+//! element), and the every-line moment about C7–T1.
 
 mod common;
 
@@ -104,4 +104,45 @@ fn every_line_at_capacity_about_c7_t1_is_the_strengths_c7_t1_ceiling() {
             assert!(ext > flex, "extension {ext} ≤ flexion {flex}");
         }
     }
+}
+
+#[test]
+fn the_003_curve_is_optimal_at_1_05_and_adds_the_passive_force() {
+    use neckload::core::muscle::{capacity_factors, passive_force_length_003};
+    use neckload::core::options::ForceLength;
+    // 003 Table B2: Lopt = 1.05 rest lengths, Ksh = 3, Lmax = 0.6.
+    let (a, p) = capacity_factors(ForceLength::Table003, 1.05);
+    assert!((a - 1.0).abs() < 1e-12);
+    assert!((p - ((0.25f64).exp() - 1.0) / (3f64.exp() - 1.0)).abs() < 1e-12);
+    assert_eq!(passive_force_length_003(1.0), 0.0);
+    assert_eq!(passive_force_length_003(0.8), 0.0);
+    // At Lmax beyond rest the passive element gives the full isometric force.
+    assert!((passive_force_length_003(1.6) - 1.0).abs() < 1e-12);
+    // Thelen's curve has no passive part.
+    assert_eq!(capacity_factors(ForceLength::Thelen, 1.3).1, 0.0);
+    // In a solution: capacity = isometric × (active + passive), and the JSON
+    // names the curve.
+    let m = wrapped();
+    let mut options = m.defaults;
+    options.force_length = ForceLength::Table003;
+    let sol = Solution::solve_with(
+        &m,
+        Pose::from_deg(40.0, 0.0, 0.0),
+        Loads::default_for(&m),
+        &options,
+        &mut Default::default(),
+    )
+    .expect("valid");
+    let caps = capacities(
+        &m,
+        &sol,
+        neutral_lengths_mm(&m, options.paths),
+        options.stress,
+    );
+    let ftrl = caps[m.muscle_id("FTRL").expect("FTRL").index()].expect("capacity");
+    assert!(ftrl.length_norm > 1.2 && ftrl.passive > 0.1, "{ftrl:?}");
+    assert!((ftrl.capacity_n - ftrl.isometric_n * (ftrl.force_length + ftrl.passive)).abs() < 1e-9);
+    let json = serde_json::to_value(neckload::core::report::to_json(&m, &sol)).expect("json");
+    assert_eq!(json["muscle_curve"], "003");
+    assert!(json["capacity"][0]["passive"].as_f64().expect("passive") > 0.1);
 }

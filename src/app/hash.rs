@@ -24,6 +24,8 @@ pub struct HashState {
     pub paths: Option<PathMode>,
     /// The maximum muscle stress, by its N/cm² (`50` or `46`).
     pub stress: Option<Stress>,
+    /// The muscles' force–length curve (`thelen` or `003`).
+    pub curve: Option<crate::core::options::ForceLength>,
     /// Whether the weights of C1–C7 act.
     pub segment_weights: Option<bool>,
     /// Whether the plot panel is open.
@@ -100,6 +102,15 @@ impl HashState {
                     )),
                 }
             }
+            "curve" => match crate::core::options::ForceLength::parse(value) {
+                Some(c) => st.curve = Some(c),
+                None => {
+                    return Err(format!(
+                        "ignored curve={value} in the link: give the muscles' force–length curve, one of {}",
+                        crate::core::options::ForceLength::ALL.map(|c| c.name()).join(", ")
+                    ))
+                }
+            },
             "helmet_at" => {
                 let xyz: Vec<f64> = value
                     .split(',')
@@ -225,6 +236,9 @@ pub fn to_hash(inputs: &Inputs, defaults: &Inputs, plots: bool) -> String {
             fmt(inputs.options.stress.n_per_cm2())
         ));
     }
+    if inputs.options.force_length != defaults.options.force_length {
+        s.push_str(&format!("&curve={}", inputs.options.force_length.name()));
+    }
     if inputs.segment_weights != defaults.segment_weights {
         s.push_str(&format!("&segments={}", u8::from(inputs.segment_weights)));
     }
@@ -264,6 +278,9 @@ pub fn apply(st: &HashState, inputs: &mut Inputs, plots: &mut bool) {
     }
     if let Some(s) = st.stress {
         inputs.options.stress = s;
+    }
+    if let Some(c) = st.curve {
+        inputs.options.force_length = c;
     }
     if let Some(s) = st.segment_weights {
         inputs.segment_weights = s;
@@ -308,6 +325,7 @@ mod tests {
         }
         .apply(&m, &mut j);
         j.options.stress = Stress::Specific002;
+        j.options.force_length = crate::core::options::ForceLength::Table003;
         j.segment_weights = true;
         let hj = to_hash(&j, &defaults, false);
         let c = j.helmet_com_mm;
@@ -320,7 +338,7 @@ mod tests {
             )),
             "{hj}"
         );
-        assert!(hj.ends_with("&stress=46&segments=1"), "{hj}");
+        assert!(hj.ends_with("&stress=46&curve=003&segments=1"), "{hj}");
         let (sj, notes) = parse_hash(&m, &hj);
         assert!(notes.is_empty(), "{notes:?}");
         let mut back = defaults;
@@ -338,15 +356,16 @@ mod tests {
         assert!(plots);
         let (st, notes) = parse_hash(
             &m,
-            "#criterion=best&paths=curly&plots=yes&stress=0.5&segments=on&helmet_at=1,2&helmet_at=0,0,2000&helmet_at=1,nan,3",
+            "#criterion=best&paths=curly&plots=yes&stress=0.5&segments=on&curve=hill&helmet_at=1,2&helmet_at=0,0,2000&helmet_at=1,nan,3",
         );
         assert_eq!(st, HashState::default());
-        assert_eq!(notes.len(), 8, "{notes:?}");
+        assert_eq!(notes.len(), 9, "{notes:?}");
         assert!(notes[0].contains("min-max-activation"), "{notes:?}");
         assert!(notes[3].contains("one of 50, 46"), "{notes:?}");
         assert!(notes[4].contains("segments=on"), "{notes:?}");
+        assert!(notes[5].contains("one of thelen, 003"), "{notes:?}");
         assert!(
-            notes[5..].iter().all(|n| n.contains("x,y,z in mm")),
+            notes[6..].iter().all(|n| n.contains("x,y,z in mm")),
             "{notes:?}"
         );
         let (st, notes) = parse_hash(&m, "#beta=abc&alpha=99&gamma=nan&zap=1&gamma2");

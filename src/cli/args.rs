@@ -65,6 +65,15 @@ impl ValueEnum for Criterion {
     }
 }
 
+impl ValueEnum for crate::core::options::ForceLength {
+    fn value_variants<'a>() -> &'a [Self] {
+        &crate::core::options::ForceLength::ALL
+    }
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.name()))
+    }
+}
+
 impl ValueEnum for Angle {
     fn value_variants<'a>() -> &'a [Self] {
         &Angle::ALL

@@ -59,6 +59,11 @@ pub struct Cli {
     /// (smallest largest F/capacity, as AnyBody).
     #[arg(long, global = true, value_enum)]
     pub criterion: Option<Criterion>,
+    /// The muscle's force–length curve of the capacities: thelen (002 eq.
+    /// 3.1, optimal at the neutral length; the default) or 003 (003 Table
+    /// B2: optimal at 1.05 × the neutral length, plus the passive force).
+    #[arg(long, global = true, value_enum)]
+    pub muscle_curve: Option<crate::core::options::ForceLength>,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -173,6 +178,9 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
     }
     if let Some(c) = cli.criterion {
         options.criterion = c;
+    }
+    if let Some(c) = cli.muscle_curve {
+        options.force_length = c;
     }
     let ctx = Context {
         model,

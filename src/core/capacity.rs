@@ -5,7 +5,9 @@
 //! capacity) times a maximum stress — 0.5 MPa = 50 N/cm² (003 Table B2) or
 //! the specific tension 46 N/cm² (002 §4.2) — scaled by Thelen's active
 //! force–length curve f(L̃) = exp(−(L̃ − 1)²/γ), γ = 0.45 (002 §3.2,
-//! eq. 3.1), with L̃ the path length over its length in the neutral pose.
+//! eq. 3.1), with L̃ the path length over its length in the neutral pose —
+//! or, with [`crate::core::options::ForceLength::Table003`], 003 Table B2's
+//! muscle: that curve optimal at L̃ = 1.05 plus the passive element.
 //!
 //! # Example
 //! ```
@@ -31,9 +33,11 @@ pub struct MuscleCapacity {
     pub isometric_n: f64,
     /// Path length over neutral path length.
     pub length_norm: f64,
-    /// Thelen factor at that length.
+    /// The active force–length factor at that length (the options' curve).
     pub force_length: f64,
-    /// isometric_n × force_length, N.
+    /// The passive factor (0 with Thelen's curve).
+    pub passive: f64,
+    /// isometric_n × (force_length + passive), N.
     pub capacity_n: f64,
 }
 
@@ -65,12 +69,14 @@ pub fn capacities(
             let l0 = neutral_mm.get(mi).copied().filter(|l| *l > 0.0)?;
             let length_norm = sol.paths[mi].length_mm / l0;
             let isometric_n = pcsa * stress.n_per_cm2();
-            let force_length = active_force_length(length_norm);
+            let (force_length, passive) =
+                super::muscle::capacity_factors(sol.options.force_length, length_norm);
             Some(MuscleCapacity {
                 isometric_n,
                 length_norm,
                 force_length,
-                capacity_n: isometric_n * force_length,
+                passive,
+                capacity_n: isometric_n * (force_length + passive),
             })
         })
         .collect()

@@ -23,6 +23,8 @@ pub struct SolveOptions {
     pub criterion: Criterion,
     /// The maximum stress of muscle for the capacities.
     pub stress: Stress,
+    /// The muscle's force–length curve of the capacities.
+    pub force_length: ForceLength,
 }
 
 impl SolveOptions {
@@ -126,6 +128,52 @@ impl Criterion {
     /// Whether the criterion needs every muscle's cross-section.
     pub fn needs_pcsa(self) -> bool {
         matches!(self, Criterion::MinStress2 | Criterion::MinMaxActivation)
+    }
+}
+
+/// The force–length curve of a muscle's capacity (docs/model.md §Muscle
+/// capacity).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ForceLength {
+    /// Thelen's active curve (002 eq. 3.1), optimal at the neutral length,
+    /// no passive force.
+    #[default]
+    Thelen,
+    /// 003 Table B2's Hill muscle: optimal at 1.05 × the neutral (rest)
+    /// length, plus the passive element (003 eq. B6, of 002 eq. 3.2's form)
+    /// beyond the rest length.
+    Table003,
+}
+
+impl ForceLength {
+    pub const ALL: [ForceLength; 2] = [ForceLength::Thelen, ForceLength::Table003];
+
+    /// The name on the command line, in links and in the JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            ForceLength::Thelen => "thelen",
+            ForceLength::Table003 => "003",
+        }
+    }
+
+    /// A short name for a button.
+    pub fn short_label(self) -> &'static str {
+        match self {
+            ForceLength::Thelen => "Thelen",
+            ForceLength::Table003 => "003 + passive",
+        }
+    }
+
+    /// One sentence on what it is.
+    pub fn description(self) -> &'static str {
+        match self {
+            ForceLength::Thelen => "Thelen's active force–length curve (002 eq. 3.1), optimal at the neutral length, no passive force",
+            ForceLength::Table003 => "003 Table B2: optimal at 1.05 × the neutral length, plus the passive force of a stretched muscle (003 eq. B6 / 002 eq. 3.2, Ksh = 3, Lmax = 0.6)",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<ForceLength> {
+        ForceLength::ALL.into_iter().find(|c| c.name() == s.trim())
     }
 }
 

@@ -245,7 +245,7 @@ pub(in crate::app) fn joint_load_text(j: &crate::core::statics::JointLoad) -> St
         "right"
     };
     format!(
-        "compression {:.1} N · shear {:.1} N {ap}, {:.1} N {lat}",
+        "compression {:.1} N · shear {:.1} N{ap}, {:.1} N{lat}",
         j.compression_n,
         j.shear_ap_n.abs(),
         j.shear_lateral_n.abs()

@@ -27,7 +27,14 @@ impl NeckloadApp {
             ui.label(RichText::new("Muscle stress").strong());
             for st in Stress::ALL {
                 ui.selectable_value(&mut self.inputs.options.stress, st, st.short_label())
-                    .on_hover_text(format!("{}: maximum stress × cross-section (003 Table B3) × Thelen force–length = capacity; bars show the % used", st.label()));
+                    .on_hover_text(format!("{}: maximum stress × cross-section (003 Table B3) × force–length = capacity; bars show the % used", st.label()));
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label(RichText::new("Muscle curve").strong());
+            for c in crate::core::options::ForceLength::ALL {
+                ui.selectable_value(&mut self.inputs.options.force_length, c, c.short_label())
+                    .on_hover_text(c.description());
             }
         });
         if !self.model.surfaces.is_empty() {

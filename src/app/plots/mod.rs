@@ -205,7 +205,6 @@ impl PlotPanel {
         for (fi, (angle, _, _)) in FIGURES.iter().enumerate() {
             let mut key_inputs = *inputs;
             key_inputs.angles_deg[angle.index()] = 0.0;
-            key_inputs.options.stress = Default::default();
             let main_key = Key {
                 inputs: key_inputs,
                 criterion: inputs.options.criterion,

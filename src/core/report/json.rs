@@ -42,6 +42,8 @@ pub struct SolutionJson<'m> {
     pub criterion: &'static str,
     /// The maximum muscle stress of the capacities (N/cm²).
     pub muscle_stress_n_per_cm2: f64,
+    /// The force–length curve of the capacities: `thelen` or `003`.
+    pub muscle_curve: &'static str,
     /// Each muscle's capacity in this pose (muscles with a cross-section).
     pub capacity: Vec<CapacityJson<'m>>,
 }
@@ -54,8 +56,10 @@ pub struct CapacityJson<'m> {
     pub isometric_n: f64,
     /// Path length over its neutral length.
     pub length_norm: f64,
-    /// Thelen's active force–length factor.
+    /// The active force–length factor of `muscle_curve`.
     pub force_length: f64,
+    /// The passive factor (0 with Thelen's curve).
+    pub passive: f64,
     pub capacity_n: f64,
     /// Force over capacity; `null` if the muscle's step was not solved.
     pub used_fraction: Option<f64>,
@@ -266,6 +270,7 @@ pub fn to_json_with_stress<'m>(
         muscle_paths: muscle_paths_json(model, sol),
         criterion: sol.criterion.name(),
         muscle_stress_n_per_cm2: stress.n_per_cm2(),
+        muscle_curve: sol.options.force_length.name(),
         capacity: capacity_json(model, sol, stress),
     }
 }
@@ -409,6 +414,7 @@ fn capacity_json<'m>(model: &'m Model, sol: &Solution, stress: Stress) -> Vec<Ca
                 isometric_n: c.isometric_n,
                 length_norm: c.length_norm,
                 force_length: c.force_length,
+                passive: c.passive,
                 capacity_n: c.capacity_n,
                 used_fraction: sol
                     .solved(model, Unknown::Muscle(MuscleId(i)))

@@ -314,7 +314,11 @@ pub(super) fn criterion_sizes(
             Ok(match criterion {
                 Criterion::MinMaxActivation => {
                     let l0 = neutral.get(i).copied().filter(|l| *l > 0.0).unwrap_or(1.0);
-                    pcsa * crate::core::muscle::active_force_length(paths[i].length_mm / l0)
+                    let (active, passive) = crate::core::muscle::capacity_factors(
+                        options.force_length,
+                        paths[i].length_mm / l0,
+                    );
+                    pcsa * (active + passive)
                 }
                 _ => pcsa,
             })
