@@ -131,3 +131,33 @@ fn model_md_holds_the_everyday_grid_as_measured() {
         "docs/model.md §Validity is out of date; paste:\n{table}"
     );
 }
+
+#[test]
+fn the_quick_label_is_the_assessments_label() {
+    let model = builtin();
+    let mut rng = Rng::new(44);
+    for k in 0..300 {
+        let paths = if k % 2 == 0 {
+            PathMode::Paper
+        } else {
+            PathMode::Wrapped
+        };
+        let options = model.defaults.with_paths(paths);
+        let Ok(sol) = Solution::solve_with(
+            &model,
+            rng.pose(&model),
+            Loads::default_for(&model),
+            &options,
+            &mut Default::default(),
+        ) else {
+            continue;
+        };
+        let quick = neckload::core::validity::label(&model, &sol).expect("label");
+        assert_eq!(
+            quick,
+            assess(&model, &sol).expect("assess").validity,
+            "{:?}",
+            sol.kin.pose
+        );
+    }
+}

@@ -154,6 +154,39 @@ pub fn assess(model: &Model, sol: &Solution) -> Result<Assessment, InputError> {
     })
 }
 
+/// The label alone, as [`assess`] gives it, but without the programme
+/// where the solution itself settles it: a solved pose whose own forces are
+/// all within capacity has k ≤ 1 (those forces are a way of holding it),
+/// so only its number of angles decides. For sweeps (the plots' bands):
+/// most poses need no programme.
+pub fn label(model: &Model, sol: &Solution) -> Result<Validity, InputError> {
+    if sol.is_ok() {
+        let neutral = super::capacity::neutral_lengths_mm(model, sol.options.paths);
+        let caps = super::capacity::capacities(model, sol, neutral, sol.options.stress);
+        let within = caps
+            .iter()
+            .zip(&sol.muscle_n)
+            .all(|(c, f)| c.is_some_and(|c| c.used(*f) <= CAPACITY_LIMIT));
+        if within {
+            return Ok(if angles_set(sol) > 1 {
+                Validity::Combined
+            } else {
+                Validity::PaperPose
+            });
+        }
+    }
+    assess(model, sol).map(|a| a.validity)
+}
+
+/// How many of β, α, γ are not zero.
+fn angles_set(sol: &Solution) -> usize {
+    let pose = sol.kin.pose;
+    Angle::ALL
+        .iter()
+        .filter(|a| pose.deg(**a).abs() > ZERO_ANGLE_DEG)
+        .count()
+}
+
 /// The everyday poses of docs/model.md §Validity: |β| ≤ 40°, |α| ≤ 20°,
 /// |γ| ≤ 50°, five values each (125 poses).
 pub fn everyday_grid() -> Vec<super::kinematics::Pose> {

@@ -14,7 +14,7 @@ use super::Inputs;
 use crate::core::model::Model;
 use crate::core::statics::ForceKind;
 use crate::core::sweep::{self, JointReading, SweepSpec};
-use crate::core::validity::{assess, Validity};
+use crate::core::validity::{label, Validity};
 use crate::core::{Angle, Criterion, Solution};
 
 /// Sweep step, degrees: fine enough for smooth curves, coarse enough to
@@ -253,10 +253,7 @@ fn compute(model: &Model, inputs: &Inputs, angle: Angle, key: Key) -> Result<Com
     let base = inputs.pose().with(angle, 0.0);
     let sols =
         sweep::run(model, &options, base, inputs.loads(), spec).map_err(|e| e.to_string())?;
-    let validity = sols
-        .iter()
-        .map(|s| assess(model, s).ok().map(|a| a.validity))
-        .collect();
+    let validity = sols.iter().map(|s| label(model, s).ok()).collect();
     Ok(Computed {
         key,
         angle,
