@@ -21,6 +21,12 @@ pub struct BenchReport {
     pub gamma_sweep_median_ms: f64,
     /// Median time to solve one pose with each criterion, µs.
     pub criteria_pose_us: Vec<(Criterion, f64)>,
+    /// Median time of one strength study at neutral (the six principal
+    /// directions with their ceilings and limiting muscles, and 26 more
+    /// directions), ms.
+    pub strength_study_ms: f64,
+    /// Median time to label one pose (the capacity factor's programme), µs.
+    pub validity_us: f64,
     /// How many timed repeats each median is over.
     pub repeats: usize,
     /// The options timed.
@@ -36,7 +42,7 @@ impl BenchReport {
             .map(|(c, t)| format!("\none pose with criterion {}: median {t:.2} µs", c.name()))
             .collect();
         format!(
-            "paths: {}, criterion: {}\none pose (kinematics + paths + 3 steps): median {:.2} µs\n{}-pose β sweep: median {:.3} ms\n{}-pose γ sweep (−98…98°): median {:.3} ms{criteria}\n(medians of {} repeats)",
+            "paths: {}, criterion: {}\none pose (kinematics + paths + 3 steps): median {:.2} µs\n{}-pose β sweep: median {:.3} ms\n{}-pose γ sweep (−98…98°): median {:.3} ms{criteria}\nstrength study (6 principal + 26 directions, neutral): median {:.2} ms\nvalidity of one pose (capacity factor): median {:.1} µs\n(medians of {} repeats)",
             self.options.paths.name(),
             self.options.criterion.name(),
             self.pose_median_us,
@@ -44,6 +50,8 @@ impl BenchReport {
             self.sweep_median_ms,
             self.sweep_poses,
             self.gamma_sweep_median_ms,
+            self.strength_study_ms,
+            self.validity_us,
             self.repeats
         )
     }
@@ -100,6 +108,41 @@ fn time_poses(
     Ok(median(per_pose))
 }
 
+/// The median times of one strength study at neutral (ms) and of one
+/// pose's validity label over `poses` (µs).
+fn time_analyses(
+    model: &Model,
+    options: &SolveOptions,
+    poses: &[Pose],
+    repeats: usize,
+    sink: &mut f64,
+) -> Result<(f64, f64), InputError> {
+    use crate::core::strength::{sphere, Push, StrengthSetup, Study};
+    let loads = Loads::default_for(model);
+    let dirs = sphere(26);
+    let sols: Vec<Solution> = poses
+        .iter()
+        .map(|p| Solution::solve_with(model, *p, loads, options, &mut PathCache::default()))
+        .collect::<Result<_, _>>()?;
+    let (mut study, mut label) = (Vec::new(), Vec::new());
+    for _ in 0..repeats + 1 {
+        let t0 = Instant::now();
+        let setup = StrengthSetup::new(model, Pose::NEUTRAL, loads, options, Push::Moment)?;
+        let s = Study::run(&setup, &dirs);
+        *sink += s.principal[0].chain_nm().unwrap_or(0.0);
+        study.push(t0.elapsed().as_secs_f64() * 1e3);
+        let t0 = Instant::now();
+        for sol in &sols {
+            let a = crate::core::validity::assess(model, sol)?;
+            *sink += a.capacity_factor.unwrap_or(0.0);
+        }
+        label.push(t0.elapsed().as_secs_f64() * 1e6 / sols.len().max(1) as f64);
+    }
+    study.remove(0);
+    label.remove(0);
+    Ok((median(study), median(label)))
+}
+
 /// Runs the benchmark. `repeats` timed rounds of each (at least 3).
 pub fn run(
     model: &Model,
@@ -154,8 +197,12 @@ pub fn run(
         sink += sols.last().map(|s| s.muscle_n[0]).unwrap_or(0.0);
     }
     per_gamma.remove(0);
+    let (strength_study_ms, validity_us) =
+        time_analyses(model, options, &poses, repeats, &mut sink)?;
     std::hint::black_box(sink);
     Ok(BenchReport {
+        strength_study_ms,
+        validity_us,
         pose_median_us,
         criteria_pose_us,
         sweep_median_ms: median(per_sweep),
