@@ -26,6 +26,8 @@ pub struct HashState {
     pub stress: Option<Stress>,
     /// The muscles' force–length curve (`thelen` or `003`).
     pub curve: Option<crate::core::options::ForceLength>,
+    /// Capacity-bounded (`bounded=1`).
+    pub bounded: Option<bool>,
     /// Whether the weights of C1–C7 act.
     pub segment_weights: Option<bool>,
     /// Whether the plot panel is open.
@@ -79,7 +81,7 @@ impl HashState {
                     ))
                 }
             },
-            "plots" | "segments" => {
+            "plots" | "segments" | "bounded" => {
                 let on = match value {
                     "1" => true,
                     "0" => false,
@@ -87,10 +89,10 @@ impl HashState {
                         return Err(format!("ignored {key}={value} in the link: use 1 or 0"));
                     }
                 };
-                if key == "plots" {
-                    st.plots = Some(on);
-                } else {
-                    st.segment_weights = Some(on);
+                match key {
+                    "plots" => st.plots = Some(on),
+                    "bounded" => st.bounded = Some(on),
+                    _ => st.segment_weights = Some(on),
                 }
             }
             "stress" => {
@@ -239,6 +241,9 @@ pub fn to_hash(inputs: &Inputs, defaults: &Inputs, plots: bool) -> String {
     if inputs.options.force_length != defaults.options.force_length {
         s.push_str(&format!("&curve={}", inputs.options.force_length.name()));
     }
+    if inputs.options.bounded != defaults.options.bounded {
+        s.push_str(&format!("&bounded={}", u8::from(inputs.options.bounded)));
+    }
     if inputs.segment_weights != defaults.segment_weights {
         s.push_str(&format!("&segments={}", u8::from(inputs.segment_weights)));
     }
@@ -281,6 +286,9 @@ pub fn apply(st: &HashState, inputs: &mut Inputs, plots: &mut bool) {
     }
     if let Some(c) = st.curve {
         inputs.options.force_length = c;
+    }
+    if let Some(b) = st.bounded {
+        inputs.options.bounded = b;
     }
     if let Some(s) = st.segment_weights {
         inputs.segment_weights = s;
@@ -326,6 +334,7 @@ mod tests {
         .apply(&m, &mut j);
         j.options.stress = Stress::Specific002;
         j.options.force_length = crate::core::options::ForceLength::Table003;
+        j.options.bounded = true;
         j.segment_weights = true;
         let hj = to_hash(&j, &defaults, false);
         let c = j.helmet_com_mm;
@@ -338,7 +347,10 @@ mod tests {
             )),
             "{hj}"
         );
-        assert!(hj.ends_with("&stress=46&curve=003&segments=1"), "{hj}");
+        assert!(
+            hj.ends_with("&stress=46&curve=003&bounded=1&segments=1"),
+            "{hj}"
+        );
         let (sj, notes) = parse_hash(&m, &hj);
         assert!(notes.is_empty(), "{notes:?}");
         let mut back = defaults;
@@ -354,6 +366,11 @@ mod tests {
         apply(&st, &mut back, &mut plots);
         assert_eq!(back, i);
         assert!(plots);
+    }
+
+    #[test]
+    fn bad_values_are_ignored_with_a_notice_each() {
+        let m = Model::builtin().expect("model");
         let (st, notes) = parse_hash(
             &m,
             "#criterion=best&paths=curly&plots=yes&stress=0.5&segments=on&curve=hill&helmet_at=1,2&helmet_at=0,0,2000&helmet_at=1,nan,3",

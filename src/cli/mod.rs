@@ -64,6 +64,11 @@ pub struct Cli {
     /// B2: optimal at 1.05 × the neutral length, plus the passive force).
     #[arg(long, global = true, value_enum)]
     pub muscle_curve: Option<crate::core::options::ForceLength>,
+    /// Keep every muscle between 0 and its capacity, whatever the criterion;
+    /// a pose that needs more is "beyond the model's muscles" instead of a
+    /// solution (docs/model.md §Validity).
+    #[arg(long, global = true)]
+    pub bounded: bool,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -182,6 +187,7 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
     if let Some(c) = cli.muscle_curve {
         options.force_length = c;
     }
+    options.bounded |= cli.bounded;
     let ctx = Context {
         model,
         options,

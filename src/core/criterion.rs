@@ -48,6 +48,9 @@ pub struct UnitUnknown {
     /// For a muscle: its weight in the criterion — the cross-section (cm²)
     /// for `min-stress²`, the capacity (N) for `min-max-activation`.
     pub size: f64,
+    /// The largest magnitude allowed (N): the muscle's capacity with the
+    /// capacity-bounded option, else infinite.
+    pub upper_n: f64,
 }
 
 /// One step's optimisation problem.
@@ -113,7 +116,56 @@ impl StepProblem {
             Criterion::MinStress2 => self.stress2_objective(&mut qp),
             Criterion::MinMaxActivation => self.min_max_objective(&mut qp, &muscles),
         }
-        qp
+        self.upper_bounds(qp)
+    }
+
+    /// The unknowns with a finite upper bound.
+    fn bounded_above(&self) -> impl Iterator<Item = (usize, &UnitUnknown)> {
+        self.unknowns
+            .iter()
+            .enumerate()
+            .filter(|(_, u)| u.upper_n.is_finite())
+    }
+
+    /// `qp` with x_j ≤ upper_j for every unknown bounded above: one slack
+    /// s_j ≥ 0 per bound, appended after the other variables, and the row
+    /// x_j + s_j = upper_j / scale (the slack's ridge keeps H definite).
+    fn upper_bounds(&self, qp: Qp) -> Qp {
+        let ups: Vec<(usize, f64)> = self
+            .bounded_above()
+            .map(|(j, u)| (j, u.upper_n / self.scale_n))
+            .collect();
+        if ups.is_empty() {
+            return qp;
+        }
+        let (nv, nv2) = (qp.n, qp.n + ups.len());
+        let rows = qp.b.len();
+        let mut h = vec![0.0; nv2 * nv2];
+        for i in 0..nv {
+            h[i * nv2..i * nv2 + nv].copy_from_slice(&qp.h[i * nv..(i + 1) * nv]);
+        }
+        let mut a = vec![0.0; (rows + ups.len()) * nv2];
+        for r in 0..rows {
+            a[r * nv2..r * nv2 + nv].copy_from_slice(&qp.a[r * nv..(r + 1) * nv]);
+        }
+        let (mut b, mut c, mut bounded) = (qp.b, qp.c, qp.bounded);
+        for (k, &(j, up)) in ups.iter().enumerate() {
+            let (s, r) = (nv + k, rows + k);
+            h[s * nv2 + s] = 2.0 * RIDGE;
+            a[r * nv2 + j] = 1.0;
+            a[r * nv2 + s] = 1.0;
+            b.push(up);
+            c.push(0.0);
+            bounded.push(true);
+        }
+        Qp {
+            n: nv2,
+            h,
+            c,
+            a,
+            b,
+            bounded,
+        }
     }
 
     /// |f̂ + D x|² + ridge |x|², f̂ = known force / scale.
@@ -183,6 +235,11 @@ impl StepProblem {
             x.push(t);
             x.extend(act.iter().map(|a| t - a));
         }
+        let slacks: Vec<f64> = self
+            .bounded_above()
+            .map(|(j, u)| u.upper_n / self.scale_n - forces_n[j] / self.scale_n)
+            .collect();
+        x.extend(slacks);
         x
     }
 
@@ -218,7 +275,15 @@ impl StepProblem {
                 }
             })
             .collect();
+        let before = forces.clone();
         self.polish(&mut forces);
+        // The polish may not push a force past its bound.
+        if self
+            .bounded_above()
+            .any(|(j, u)| forces[j] > u.upper_n * (1.0 + 1e-9))
+        {
+            forces = before;
+        }
         // The moment balance must hold, whatever the QP and the polish did.
         let size = self.known_moment_nmm.length()
             + self

@@ -25,6 +25,10 @@ pub struct SolveOptions {
     pub stress: Stress,
     /// The muscle's force–length curve of the capacities.
     pub force_length: ForceLength,
+    /// Capacity-bounded: every criterion keeps each muscle between 0 and
+    /// its capacity; a step that cannot is without a solution ("beyond the
+    /// model's muscles", docs/model.md §Validity).
+    pub bounded: bool,
 }
 
 impl SolveOptions {

@@ -30,6 +30,8 @@ impl NeckloadApp {
                     .on_hover_text(format!("{}: maximum stress × cross-section (003 Table B3) × force–length = capacity; bars show the % used", st.label()));
             }
         });
+        ui.checkbox(&mut self.inputs.options.bounded, "muscles within capacity")
+            .on_hover_text("capacity-bounded: every criterion keeps each muscle between 0 and its capacity; a body that cannot be balanced so is shown without a solution (docs/model.md §Validity)");
         ui.horizontal(|ui| {
             ui.label(RichText::new("Muscle curve").strong());
             for c in crate::core::options::ForceLength::ALL {

@@ -44,6 +44,8 @@ pub struct SolutionJson<'m> {
     pub muscle_stress_n_per_cm2: f64,
     /// The force–length curve of the capacities: `thelen` or `003`.
     pub muscle_curve: &'static str,
+    /// Whether every muscle was kept within its capacity.
+    pub bounded: bool,
     /// Each muscle's capacity in this pose (muscles with a cross-section).
     pub capacity: Vec<CapacityJson<'m>>,
 }
@@ -271,6 +273,7 @@ pub fn to_json_with_stress<'m>(
         criterion: sol.criterion.name(),
         muscle_stress_n_per_cm2: stress.n_per_cm2(),
         muscle_curve: sol.options.force_length.name(),
+        bounded: sol.options.bounded,
         capacity: capacity_json(model, sol, stress),
     }
 }

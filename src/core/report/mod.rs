@@ -20,6 +20,15 @@ use super::statics::{Solution, Status};
 pub fn status_message(model: &Model, sol: &Solution) -> Option<String> {
     match sol.status {
         Status::Ok => None,
+        Status::Infeasible { step } if sol.options.bounded => {
+            let s = &model.steps[step];
+            Some(format!(
+                "capacity-bounded: with every muscle within its capacity, no combination of {} balances the {} ({}) when the bodies are solved one after another, as the paper does (the validity line says whether all bodies at once could be held)",
+                s.unknowns.iter().map(|u| model.unknown_name(*u)).collect::<Vec<_>>().join(", "),
+                s.label,
+                s.name
+            ))
+        }
         Status::Infeasible { step } => {
             let s = &model.steps[step];
             Some(format!(

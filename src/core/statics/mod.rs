@@ -29,7 +29,7 @@ use super::options::SolveOptions;
 use super::wrap::path::{muscle_path, MusclePath, PathCache};
 use crate::core::ids::{MuscleId, StepId};
 use forces::ligament_direction;
-use step::criterion_sizes;
+use step::{capacity_bounds, criterion_sizes};
 
 /// Length (mm) that turns a moment into a force scale for the tolerances.
 const MOMENT_SCALE_MM: f64 = 100.0;
@@ -145,6 +145,9 @@ pub struct Solution {
     /// min-stress², capacity per N/cm² of stress for min-max-activation);
     /// empty for the other criteria, whose weights are all 1.
     sizes: Vec<f64>,
+    /// Each muscle's capacity (N) with the capacity-bounded option; empty
+    /// without it.
+    upper_n: Vec<f64>,
 }
 
 impl Solution {
@@ -198,6 +201,11 @@ impl Solution {
             paths.push(path);
         }
         let sizes = criterion_sizes(model, options, &paths)?;
+        let upper_n = if options.bounded {
+            capacity_bounds(model, options, &paths)?
+        } else {
+            Vec::new()
+        };
         let mut sol = Solution {
             kin,
             loads,
@@ -209,6 +217,7 @@ impl Solution {
             status: Status::Ok,
             criterion: options.criterion,
             sizes,
+            upper_n,
         };
         let ligament_dir = sol.ligament_dirs(model);
         for si in 0..model.steps.len() {

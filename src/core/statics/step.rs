@@ -59,8 +59,10 @@ impl Solution {
             moms.push(m);
         }
         let (dirs, moms) = (&dirs[..], &moms[..]);
-        let v = paper_vertex(step, dirs, moms, fg, mg, TENSION_REL * scale)?;
+        let upper: Vec<f64> = step.unknowns.iter().map(|u| self.upper_of(*u)).collect();
+        let vertex = paper_vertex(step, dirs, moms, fg, mg, TENSION_REL * scale, &upper);
         if self.criterion == Criterion::Paper {
+            let v = vertex?;
             for (&j, kj) in v.subset.iter().zip(v.k) {
                 self.set_unknown(step.unknowns[j], kj);
             }
@@ -71,16 +73,24 @@ impl Solution {
                 criterion_fallback: false,
             });
         }
-        // An optimisation criterion, from the paper's vertex.
-        let mut start = vec![0.0; step.unknowns.len()];
-        for (&j, kj) in v.subset.iter().zip(v.k) {
-            start[j] = kj;
-        }
+        // An optimisation criterion, from the paper's vertex, or (capacity-
+        // bounded, when no 3-subset is within the capacities) from any
+        // balance within them.
+        let (start, feasible_subsets) = match vertex {
+            Some(v) => {
+                let mut start = vec![0.0; step.unknowns.len()];
+                for (&j, kj) in v.subset.iter().zip(v.k) {
+                    start[j] = kj;
+                }
+                (start, v.feasible)
+            }
+            None => (bounded_start(step, moms, mg, &upper)?, 0),
+        };
         let problem = step_problem_of(
             model,
             si,
             self.criterion,
-            &self.sizes,
+            (&self.sizes, &self.upper_n),
             dirs,
             moms,
             fg,
@@ -95,6 +105,25 @@ impl Solution {
         } else {
             (start, false)
         };
+        let (reaction, active) = self.apply_forces(step, dirs, fg, &forces, scale);
+        Some(StepSolution {
+            chosen: Chosen::new(active),
+            reaction_n: reaction,
+            feasible_subsets,
+            criterion_fallback: fallback,
+        })
+    }
+
+    /// Sets the step's unknowns to `forces`: returns its reaction and the
+    /// unknowns active (above rounding).
+    fn apply_forces(
+        &mut self,
+        step: &Step,
+        dirs: &[DVec3],
+        fg: DVec3,
+        forces: &[f64],
+        scale: f64,
+    ) -> (DVec3, Vec<Unknown>) {
         let mut reaction = -fg;
         let mut active = Vec::new();
         for (j, &u) in step.unknowns.iter().enumerate() {
@@ -109,12 +138,20 @@ impl Solution {
                 active.push(u);
             }
         }
-        Some(StepSolution {
-            chosen: Chosen::new(active),
-            reaction_n: reaction,
-            feasible_subsets: v.feasible,
-            criterion_fallback: fallback,
-        })
+        (reaction, active)
+    }
+
+    /// Unknown `u`'s largest magnitude (N): its capacity with the
+    /// capacity-bounded option, else infinite.
+    fn upper_of(&self, u: Unknown) -> f64 {
+        match u {
+            Unknown::Muscle(i) => self
+                .upper_n
+                .get(i.index())
+                .copied()
+                .unwrap_or(f64::INFINITY),
+            Unknown::Ligament(_) => f64::INFINITY,
+        }
     }
 
     /// Sets unknown `u`'s magnitude (N).
@@ -177,7 +214,17 @@ impl Solution {
         let scale = fg.length() + mg.length() / MOMENT_SCALE_MM;
         let options = self.options.with_criterion(criterion);
         let sizes = criterion_sizes(model, &options, &self.paths).ok()?;
-        let p = step_problem_of(model, si, criterion, &sizes, &dirs, &moms, fg, mg, scale);
+        let p = step_problem_of(
+            model,
+            si,
+            criterion,
+            (&sizes, &self.upper_n),
+            &dirs,
+            &moms,
+            fg,
+            mg,
+            scale,
+        );
         Some((p, values))
     }
 }
@@ -196,6 +243,7 @@ fn paper_vertex(
     fg: DVec3,
     mg: DVec3,
     tension_tol: f64,
+    upper: &[f64],
 ) -> Option<Vertex> {
     let mut best: Option<(f64, Vertex)> = None;
     let mut feasible = 0;
@@ -217,7 +265,7 @@ fn paper_vertex(
             DMat3::from_cols(moms[a], moms[b], rhs).determinant() / det,
         ];
         let pulls = sub.iter().zip(k).all(|(&j, kj)| match step.unknowns[j] {
-            Unknown::Muscle(_) => kj >= -tension_tol,
+            Unknown::Muscle(_) => kj >= -tension_tol && kj <= upper[j] * (1.0 + 1e-9),
             Unknown::Ligament(_) => true,
         });
         if !pulls || !k.iter().all(|v| v.is_finite()) {
@@ -245,15 +293,43 @@ fn paper_vertex(
     best.map(|(_, v)| Vertex { feasible, ..v })
 }
 
+/// A balance of the step's moments with every muscle between 0 and its
+/// upper bound (an LP feasibility problem), for a criterion to start from
+/// when no 3-subset is within the capacities; `None` if there is none or no
+/// bound is finite (then the 3-subsets were the whole story).
+fn bounded_start(step: &Step, moms: &[DVec3], mg: DVec3, upper: &[f64]) -> Option<Vec<f64>> {
+    use microlp::{ComparisonOp, OptimizationDirection, Problem};
+    if upper.iter().all(|u| u.is_infinite()) {
+        return None;
+    }
+    let mut p = Problem::new(OptimizationDirection::Minimize);
+    let vars: Vec<_> = step
+        .unknowns
+        .iter()
+        .zip(upper)
+        .map(|(u, up)| match u {
+            Unknown::Muscle(_) => p.add_var(1.0, (0.0, *up)),
+            Unknown::Ligament(_) => p.add_var(0.0, (f64::NEG_INFINITY, f64::INFINITY)),
+        })
+        .collect();
+    for axis in 0..3 {
+        let row: Vec<_> = vars.iter().zip(moms).map(|(v, m)| (*v, m[axis])).collect();
+        p.add_constraint(&row[..], ComparisonOp::Eq, -mg[axis]);
+    }
+    let s = p.solve().ok()?.into_solution().ok()?;
+    Some(vars.iter().map(|v| s.var_value(*v)).collect())
+}
+
 /// Step `si`'s optimisation problem for `criterion`: each
-/// unknown at unit magnitude (`dirs`, `moms`), the known loads and the
-/// muscles' weights `sizes`.
+/// unknown at unit magnitude (`dirs`, `moms`), the known loads, the
+/// muscles' weights `sizes` and their upper bounds (capacities; empty:
+/// none).
 #[allow(clippy::too_many_arguments)]
 fn step_problem_of(
     model: &Model,
     si: usize,
     criterion: Criterion,
-    sizes: &[f64],
+    (sizes, upper_n): (&[f64], &[f64]),
     dirs: &[DVec3],
     moms: &[DVec3],
     fg: DVec3,
@@ -274,6 +350,10 @@ fn step_problem_of(
                     Unknown::Muscle(i) => sizes.get(i.index()).copied().unwrap_or(1.0),
                     Unknown::Ligament(_) => 1.0,
                 },
+                upper_n: match u {
+                    Unknown::Muscle(i) => upper_n.get(i.index()).copied().unwrap_or(f64::INFINITY),
+                    Unknown::Ligament(_) => f64::INFINITY,
+                },
             })
             .collect(),
         known_force_n: fg,
@@ -281,6 +361,36 @@ fn step_problem_of(
         scale_n: scale,
         moment_scale_mm: MOMENT_SCALE_MM,
     }
+}
+
+/// Each muscle's capacity (N) for the capacity-bounded option: cross-section
+/// × stress × the options' force–length factors at its path length.
+pub(super) fn capacity_bounds(
+    model: &Model,
+    options: &SolveOptions,
+    paths: &[MusclePath],
+) -> Result<Vec<f64>, InputError> {
+    let neutral = neutral_lengths_mm(model, options.paths);
+    model
+        .muscles
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            let pcsa = m
+                .pcsa_cm2
+                .filter(|a| *a > 0.0)
+                .ok_or_else(|| InputError::Criterion {
+                    criterion: "capacity-bounded",
+                    muscle: m.name.clone(),
+                })?;
+            let l0 = neutral.get(i).copied().filter(|l| *l > 0.0).unwrap_or(1.0);
+            let (a, p) = crate::core::muscle::capacity_factors(
+                options.force_length,
+                paths[i].length_mm / l0,
+            );
+            Ok(pcsa * options.stress.n_per_cm2() * (a + p))
+        })
+        .collect()
 }
 
 /// Each muscle's weight in the options' criterion (see `Solution::sizes`).
