@@ -106,6 +106,28 @@ fn labels_follow_their_rules() {
     assert!(a.message(&model).contains("× their capacity"));
     // γ = 75° with wrapped lines: the head has no tension-only balance.
     assert_eq!(label(0.0, 0.0, 75.0).validity, Validity::NoEquilibrium);
+    // γ = 98° under −1 G: all at once the muscles could hold it, but the
+    // bodies one after another cannot: not a result, and the message says
+    // what all at once would need.
+    let mut loads = Loads::default_for(&model);
+    loads.acceleration_g = glam::DVec3::new(0.0, 0.0, -1.0);
+    let sol = Solution::solve_with(
+        &model,
+        Pose::from_deg(0.0, 0.0, 98.0),
+        loads,
+        &o,
+        &mut Default::default(),
+    )
+    .expect("valid");
+    assert!(!sol.is_ok());
+    let a = assess(&model, &sol).expect("ok");
+    assert_eq!(a.validity, Validity::NoEquilibrium);
+    assert!(a.capacity_factor.is_some_and(|k| k < 1.0));
+    assert!(
+        a.message(&model).contains("one after another"),
+        "{}",
+        a.message(&model)
+    );
 }
 
 #[test]

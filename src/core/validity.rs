@@ -8,7 +8,8 @@
 //! ([`StrengthSetup::holding_lp`]). It does not depend on the criterion:
 //! no way of sharing the load does better. The label is, first that
 //! applies:
-//! - no equilibrium: no combination of the muscles balances the pose;
+//! - no equilibrium: no combination of the muscles balances the pose, or
+//!   the statics in use (the bodies one after another) found none;
 //! - beyond the muscles: k > 1 (the capacity is defined as the most a muscle
 //!   gives, docs/model.md §Muscle capacity, so k > 1 asks the impossible);
 //! - combined: two or three angles non-zero — the paper gives only
@@ -108,9 +109,13 @@ impl Assessment {
                 "beyond the model: its 14 lines would need {k:.1} × their capacity ({} at the limit) — people hold such poses; the model has too few muscles for them",
                 names.join(", ")
             ),
-            Validity::NoEquilibrium => {
-                "beyond the model: no combination of its muscles balances this pose".to_string()
-            }
+            Validity::NoEquilibrium => match self.capacity_factor {
+                Some(k) => format!(
+                    "beyond the model: the bodies solved one after another, as the paper does, have no balance here (all at once the muscles could hold it at {:.0} % of their capacity)",
+                    k * 100.0
+                ),
+                None => "beyond the model: no combination of its muscles balances this pose".to_string(),
+            },
         }
     }
 }
@@ -143,6 +148,9 @@ pub fn assess(model: &Model, sol: &Solution) -> Result<Assessment, InputError> {
         .count();
     let validity = match capacity_factor {
         None => Validity::NoEquilibrium,
+        // The statics in use found none (the bodies one after another), even
+        // if all at once the muscles could hold it: not a result either.
+        Some(_) if !sol.is_ok() => Validity::NoEquilibrium,
         Some(k) if k > CAPACITY_LIMIT => Validity::BeyondMuscles,
         Some(_) if planes > 1 => Validity::Combined,
         Some(_) => Validity::PaperPose,

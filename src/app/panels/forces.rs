@@ -232,22 +232,24 @@ fn bar_scale_n(app: &NeckloadApp, sol: &Solution) -> f64 {
     scale
 }
 
-/// "compression 69.9 N · shear 1.2 N anterior, 0.0 N lateral".
+/// "compression 69.9 N · shear 1.2 N anterior, 0.0 N".
 pub(in crate::app) fn joint_load_text(j: &crate::core::statics::JointLoad) -> String {
-    let ap = if j.shear_ap_n >= 0.0 {
-        "anterior"
-    } else {
-        "posterior"
-    };
-    let lat = if j.shear_lateral_n >= 0.0 {
-        "left"
-    } else {
-        "right"
+    // A shear that prints as 0.0 has no side.
+    let side = |v: f64, plus: &'static str, minus: &'static str| {
+        if v.abs() < 0.05 {
+            ""
+        } else if v > 0.0 {
+            plus
+        } else {
+            minus
+        }
     };
     format!(
-        "compression {:.1} N · shear {:.1} N{ap}, {:.1} N{lat}",
+        "compression {:.1} N · shear {:.1} N{}, {:.1} N{}",
         j.compression_n,
         j.shear_ap_n.abs(),
-        j.shear_lateral_n.abs()
+        side(j.shear_ap_n, " anterior", " posterior"),
+        j.shear_lateral_n.abs(),
+        side(j.shear_lateral_n, " left", " right"),
     )
 }
