@@ -363,12 +363,15 @@ fn step_problem_of(
     }
 }
 
-/// Each muscle's capacity (N) for the capacity-bounded option: cross-section
-/// × stress × the options' force–length factors at its path length.
-pub(super) fn capacity_bounds(
+/// Each muscle's capacity per N/cm² of stress: cross-section × the
+/// options' force–length factors at its path length (over its neutral
+/// length). `for_what` names the option that needs it in the error for a
+/// muscle without a cross-section.
+fn capacity_per_stress(
     model: &Model,
     options: &SolveOptions,
     paths: &[MusclePath],
+    for_what: &'static str,
 ) -> Result<Vec<f64>, InputError> {
     let neutral = neutral_lengths_mm(model, options.paths);
     model
@@ -380,7 +383,7 @@ pub(super) fn capacity_bounds(
                 .pcsa_cm2
                 .filter(|a| *a > 0.0)
                 .ok_or_else(|| InputError::Criterion {
-                    criterion: "capacity-bounded",
+                    criterion: for_what,
                     muscle: m.name.clone(),
                 })?;
             let l0 = neutral.get(i).copied().filter(|l| *l > 0.0).unwrap_or(1.0);
@@ -388,50 +391,46 @@ pub(super) fn capacity_bounds(
                 options.force_length,
                 paths[i].length_mm / l0,
             );
-            Ok(pcsa * options.stress.n_per_cm2() * (a + p))
+            Ok(pcsa * (a + p))
         })
         .collect()
 }
 
-/// Each muscle's weight in the options' criterion (see `Solution::sizes`).
+/// Each muscle's capacity (N) for the capacity-bounded option.
+pub(super) fn capacity_bounds(
+    model: &Model,
+    options: &SolveOptions,
+    paths: &[MusclePath],
+) -> Result<Vec<f64>, InputError> {
+    let per = capacity_per_stress(model, options, paths, "capacity-bounded")?;
+    Ok(per.iter().map(|c| c * options.stress.n_per_cm2()).collect())
+}
+
+/// Each muscle's weight in the options' criterion (see `Solution::sizes`):
+/// the cross-section for min-stress², the capacity per N/cm² for
+/// min-max-activation.
 pub(super) fn criterion_sizes(
     model: &Model,
     options: &SolveOptions,
     paths: &[MusclePath],
 ) -> Result<Vec<f64>, InputError> {
     let criterion = options.criterion;
-    if !criterion.needs_pcsa() {
+    match criterion {
+        Criterion::MinMaxActivation => capacity_per_stress(model, options, paths, criterion.name()),
+        Criterion::MinStress2 => model
+            .muscles
+            .iter()
+            .map(|m| {
+                m.pcsa_cm2
+                    .filter(|a| *a > 0.0)
+                    .ok_or_else(|| InputError::Criterion {
+                        criterion: criterion.name(),
+                        muscle: m.name.clone(),
+                    })
+            })
+            .collect(),
         // Every weight is 1: `step_problem_of` reads a missing one as 1,
         // so nothing is allocated on the paper's path.
-        return Ok(Vec::new());
+        _ => Ok(Vec::new()),
     }
-    let neutral = match criterion {
-        Criterion::MinMaxActivation => neutral_lengths_mm(model, options.paths),
-        _ => &[],
-    };
-    model
-        .muscles
-        .iter()
-        .enumerate()
-        .map(|(i, m)| {
-            let pcsa = m
-                .pcsa_cm2
-                .filter(|a| *a > 0.0)
-                .ok_or_else(|| InputError::Criterion {
-                    criterion: criterion.name(),
-                    muscle: m.name.clone(),
-                })?;
-            Ok(match criterion {
-                Criterion::MinMaxActivation => {
-                    let l0 = neutral.get(i).copied().filter(|l| *l > 0.0).unwrap_or(1.0);
-                    let (active, passive) = crate::core::muscle::capacity_factors(
-                        options.force_length,
-                        paths[i].length_mm / l0,
-                    );
-                    pcsa * (active + passive)
-                }
-                _ => pcsa,
-            })
-        })
-        .collect()
 }
