@@ -8,10 +8,11 @@
 //! ([`StrengthSetup::holding_lp`]). It does not depend on the criterion:
 //! no way of sharing the load does better. The label is, first that
 //! applies:
-//! - no equilibrium: no combination of the muscles balances the pose, or
-//!   the statics in use (the bodies one after another) found none;
+//! - no equilibrium: no combination of the muscles balances the pose;
 //! - beyond the muscles: k > 1 (the capacity is defined as the most a muscle
 //!   gives, docs/model.md §Muscle capacity, so k > 1 asks the impossible);
+//! - no equilibrium, too: k ≤ 1 but the statics in use (the bodies one
+//!   after another) found none;
 //! - combined: two or three angles non-zero — the paper gives only
 //!   single-plane laws and Table 1 only single-plane poses; the composition
 //!   is neckload's choice (docs/model.md §Composition);
@@ -148,10 +149,10 @@ pub fn assess(model: &Model, sol: &Solution) -> Result<Assessment, InputError> {
         .count();
     let validity = match capacity_factor {
         None => Validity::NoEquilibrium,
-        // The statics in use found none (the bodies one after another), even
-        // if all at once the muscles could hold it: not a result either.
-        Some(_) if !sol.is_ok() => Validity::NoEquilibrium,
         Some(k) if k > CAPACITY_LIMIT => Validity::BeyondMuscles,
+        // The statics in use found none (the bodies one after another), even
+        // though all at once the muscles could hold it: not a result either.
+        Some(_) if !sol.is_ok() => Validity::NoEquilibrium,
         Some(_) if planes > 1 => Validity::Combined,
         Some(_) => Validity::PaperPose,
     };
