@@ -38,26 +38,17 @@ fn json_md_names_every_top_level_field() {
     .expect("solves");
     let v = serde_json::to_value(neckload::core::report::to_json(&m, &s)).expect("json");
     let doc = read("docs/json.md");
-    for k in v.as_object().expect("object").keys() {
+    assert_documented(&doc, "", &v);
+    assert_documented(&doc, "force ", &v["bodies"][0]["forces"][0]);
+    assert_documented(&doc, "step ", &v["steps"][0]);
+}
+
+/// Every key of the JSON object `v` appears in `doc` as `key`.
+fn assert_documented(doc: &str, what: &str, v: &serde_json::Value) {
+    for k in v.as_object().expect("an object").keys() {
         assert!(
             doc.contains(&format!("`{k}`")),
-            "docs/json.md does not document `{k}`"
-        );
-    }
-    for k in v["bodies"][0]["forces"][0]
-        .as_object()
-        .expect("force")
-        .keys()
-    {
-        assert!(
-            doc.contains(&format!("`{k}`")),
-            "docs/json.md does not document force field `{k}`"
-        );
-    }
-    for k in v["steps"][0].as_object().expect("step").keys() {
-        assert!(
-            doc.contains(&format!("`{k}`")),
-            "docs/json.md does not document step field `{k}`"
+            "docs/json.md does not document {what}field `{k}`"
         );
     }
 }
@@ -79,21 +70,15 @@ fn json_md_names_every_strength_field() {
     let study = Study::run(&setup, &sphere(4));
     let v = serde_json::to_value(neckload::core::report::strength::to_json(&study)).expect("json");
     let doc = read("docs/json.md");
-    let mut keys: Vec<String> = v.as_object().expect("object").keys().cloned().collect();
+    assert_documented(&doc, "strength ", &v);
     for d in v["principal"].as_array().expect("principal") {
-        keys.extend(d.as_object().expect("direction").keys().cloned());
+        assert_documented(&doc, "strength ", d);
         for j in d["joints"].as_array().expect("joints") {
-            keys.extend(j.as_object().expect("joint").keys().cloned());
+            assert_documented(&doc, "strength ", j);
         }
         for x in d["measured"].as_array().expect("measured") {
-            keys.extend(x.as_object().expect("measured").keys().cloned());
+            assert_documented(&doc, "strength ", x);
         }
-    }
-    for k in keys {
-        assert!(
-            doc.contains(&format!("`{k}`")),
-            "docs/json.md does not document strength field `{k}`"
-        );
     }
 }
 

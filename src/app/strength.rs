@@ -123,7 +123,7 @@ fn principal_table(ui: &mut egui::Ui, model: &Model, rows: &[DirectionStrength])
                 };
                 let m: Vec<String> = measured(p)
                     .filter(|m| m.sd_nm.is_some())
-                    .map(|m| format!("{:.0} ± {:.0}", m.mean_nm, m.sd_nm.unwrap_or(0.0)))
+                    .map(|m| m.value_label())
                     .collect();
                 ui.label(m.join(", "));
                 ui.label(match (&d.chain, d.limiting_joint) {

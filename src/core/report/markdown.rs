@@ -207,7 +207,7 @@ pub fn muscle_mapping(model: &crate::core::Model) -> String {
     let mut s =
         String::from("| line | cm² | stands for (003 Table B3, cm²) |\n| --- | ---: | --- |\n");
     let mut seen: Vec<&str> = Vec::new();
-    for m in &model.muscles {
+    for (mi, m) in model.muscles.iter().enumerate() {
         let parts: Vec<String> = m
             .represents
             .iter()
@@ -215,7 +215,7 @@ pub fn muscle_mapping(model: &crate::core::Model) -> String {
             .collect();
         let key = parts.join(" + ");
         // Mirror pairs share a row.
-        let name = match model.mirror_muscle(model.muscle_id(&m.name).unwrap_or_default()) {
+        let name = match model.mirror_muscle(crate::core::ids::MuscleId(mi)) {
             Some(o) if m.represents == model.muscles[o].represents => {
                 if seen.contains(&model.muscles[o].name.as_str()) {
                     continue;

@@ -260,10 +260,7 @@ pub fn to_text(study: &Study<'_, '_>) -> String {
             .principal
             .into_iter()
             .flat_map(measured)
-            .map(|m| match m.sd_nm {
-                Some(sd) => format!("{:.0} ± {:.0} ({})", m.mean_nm, sd, m.source),
-                None => format!("{:.1} ({})", m.mean_nm, m.source),
-            })
+            .map(|m| format!("{} ({})", m.value_label(), m.source))
             .collect();
         let _ = writeln!(out, "{} {} |", row(s, d, p), m.join("; "));
     }
@@ -305,10 +302,7 @@ pub fn validation_table(study: &Study<'_, '_>) -> String {
         let cell = |src: &str| {
             measured(p)
                 .find(|m| m.source.starts_with(src))
-                .map_or("—".to_string(), |m| match m.sd_nm {
-                    Some(sd) => format!("{:.0} ± {:.0}", m.mean_nm, sd),
-                    None => format!("{:.1}", m.mean_nm),
-                })
+                .map_or("—".to_string(), |m| m.value_label())
         };
         let line = row(s, d, p.label());
         let _ = writeln!(

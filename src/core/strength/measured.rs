@@ -12,6 +12,16 @@ pub struct Measured {
     pub sd_nm: Option<f64>,
 }
 
+impl Measured {
+    /// "30 ± 6" for a measurement, "29.4" for a model's value (N·m).
+    pub fn value_label(&self) -> String {
+        match self.sd_nm {
+            Some(sd) => format!("{:.0} ± {:.0}", self.mean_nm, sd),
+            None => format!("{:.1}", self.mean_nm),
+        }
+    }
+}
+
 const FICE: &str = "Fice et al. 2014 (9 men)";
 const VASAVADA: &str = "Vasavada et al. 2001";
 const MORTENSEN: &str = "Mortensen et al. 2018 (HYOID model)";
