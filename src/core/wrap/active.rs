@@ -5,10 +5,10 @@
 
 use glam::{DAffine3, DVec3};
 
-use super::geometry::shooting::{self, Geodesic, Placed};
-use super::guess::cold_start;
+use super::geometry::shooting::Placed;
+use super::guess::shortest;
 use super::types::{PathCache, PathError, Wrapped};
-use super::{cylinder, geodesic, sphere, world_from_surface, Arc, Shape, WrapError};
+use super::{cylinder, sphere, world_from_surface, Arc, Shape, WrapError};
 use crate::core::kinematics::Kinematics;
 use crate::core::model::{Model, MuscleId, SurfaceId};
 
@@ -223,9 +223,9 @@ pub(super) fn engaged(shape: &Shape, a: DVec3, b: DVec3, side: DVec3) -> bool {
     }
 }
 
-/// The iterative solution for the chain of `active` wraps: warm from the
-/// cache if it holds the same chain, else (or if that fails or ends on the
-/// other side) cold from closed-form guesses.
+/// The iterative solution for the chain of `active` wraps: the shortest
+/// path on the muscle's side from the warm start (the cache, if it holds
+/// the same chain) and every cold start ([`shortest`]).
 pub(super) fn iterate(
     chain: &[Placed],
     active: &[usize],
@@ -235,23 +235,11 @@ pub(super) fn iterate(
     cache: &mut PathCache,
     sides: Vec<DVec3>,
 ) -> Result<Vec<Arc>, WrapError> {
-    let cold = cold_start(chain, p, q, &sides);
     let warm = match &cache.warm[mi] {
         Some((set, g)) if set == active => Some(g.clone()),
         _ => None,
     };
-    let mut result = Err(WrapError::NoConvergence);
-    if let Some(w) = warm {
-        if let Ok(g) = shooting::solve(chain, p, q, &w) {
-            if same_side(chain, &g, &cold) {
-                result = Ok(g);
-            }
-        }
-    }
-    if result.is_err() {
-        result = shooting::solve(chain, p, q, &cold);
-    }
-    match result {
+    match shortest(chain, p, q, &sides, warm) {
         Ok(g) => {
             cache.warm[mi] = Some((active.to_vec(), g.clone()));
             Ok(g.iter()
@@ -264,16 +252,4 @@ pub(super) fn iterate(
             Err(e)
         }
     }
-}
-
-/// Whether each geodesic of `g` lies on the same side of its surface as the
-/// cold-start guess (its mid-point normals point the same way).
-fn same_side(chain: &[Placed], g: &[Geodesic], cold: &[Geodesic]) -> bool {
-    chain.iter().zip(g.iter().zip(cold)).all(|(pl, (a, b))| {
-        let mid = |x: &Geodesic| {
-            let (y, _) = geodesic::walk(&pl.shape, x.start, x.dir, x.length_mm / 2.0);
-            pl.shape.normal(y)
-        };
-        mid(a).dot(mid(b)) > 0.0
-    })
 }

@@ -21,7 +21,9 @@ mod types;
 
 pub use super::model::Surface;
 pub use super::options::PathMode;
-pub use geometry::{clearance, cylinder, geodesic, shooting, sphere, Arc, Shape, WrapError};
+pub use geometry::{
+    clearance, cylinder, geodesic, horizon, shooting, sphere, Arc, Shape, WrapError,
+};
 
 use glam::DAffine3;
 

@@ -20,7 +20,7 @@
 use glam::DVec3;
 
 use super::active::Wrapping;
-pub use super::guess::cold_start;
+pub use super::guess::{cold_start, shortest};
 pub use super::types::{MusclePath, PathCache, PathError, Pull, Wrapped};
 use super::{PathMode, WrapError};
 use crate::core::kinematics::{Kinematics, Pose};

@@ -51,23 +51,9 @@ pub fn walk(shape: &Shape, x: DVec3, t: DVec3, length_mm: f64) -> (DVec3, DVec3)
             let h_max = RK4_STEP_REL * radii_mm.min_element();
             let n = ((length_mm.abs() / h_max).ceil() as usize).clamp(4, 100_000);
             let h = length_mm / n as f64;
-            let a = shape.quadric();
-            let acc = |x: DVec3, v: DVec3| {
-                let ax = a * x;
-                -ax * (v.dot(a * v) / ax.length_squared())
-            };
             let (mut x, mut v) = (x, t);
             for _ in 0..n {
-                let k1x = v;
-                let k1v = acc(x, v);
-                let k2x = v + k1v * (h / 2.0);
-                let k2v = acc(x + k1x * (h / 2.0), k2x);
-                let k3x = v + k2v * (h / 2.0);
-                let k3v = acc(x + k2x * (h / 2.0), k3x);
-                let k4x = v + k3v * h;
-                let k4v = acc(x + k3x * h, k4x);
-                x += (k1x + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0);
-                v += (k1v + k2v * 2.0 + k3v * 2.0 + k4v) * (h / 6.0);
+                (x, v) = rk4_step(shape, x, v, h);
             }
             let x = shape.project_along(x, shape.normal(x));
             let n = shape.normal(x);
@@ -75,6 +61,62 @@ pub fn walk(shape: &Shape, x: DVec3, t: DVec3, length_mm: f64) -> (DVec3, DVec3)
             (x, v)
         }
     }
+}
+
+/// One fourth-order Runge–Kutta step of length `h` of the geodesic
+/// equation on a quadric (not put back on the surface).
+fn rk4_step(shape: &Shape, x: DVec3, v: DVec3, h: f64) -> (DVec3, DVec3) {
+    let a = shape.quadric();
+    let acc = |x: DVec3, v: DVec3| {
+        let ax = a * x;
+        -ax * (v.dot(a * v) / ax.length_squared())
+    };
+    let k1x = v;
+    let k1v = acc(x, v);
+    let k2x = v + k1v * (h / 2.0);
+    let k2v = acc(x + k1x * (h / 2.0), k2x);
+    let k3x = v + k2v * (h / 2.0);
+    let k3v = acc(x + k2x * (h / 2.0), k3x);
+    let k4x = v + k3v * h;
+    let k4v = acc(x + k3x * h, k4x);
+    (
+        x + (k1x + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0),
+        v + (k1v + k2v * 2.0 + k3v * 2.0 + k4v) * (h / 6.0),
+    )
+}
+
+/// Walks the geodesic from `x` along the unit tangent `t` in steps of
+/// `step_mm` until `stop` (a function of the point) turns from negative to
+/// zero or positive, giving up once `give_up(point, length so far)`.
+///
+/// Returns: the length at the crossing (linear between the two steps) and
+/// the point reached there, or `None` if it gave up first.
+pub fn walk_until(
+    shape: &Shape,
+    x: DVec3,
+    t: DVec3,
+    step_mm: f64,
+    stop: impl Fn(DVec3) -> f64,
+    give_up: impl Fn(DVec3, f64) -> bool,
+) -> Option<(f64, DVec3)> {
+    let (mut x, mut v, mut len) = (x, t, 0.0);
+    let mut f = stop(x);
+    if f >= 0.0 {
+        return Some((0.0, x));
+    }
+    while !give_up(x, len) {
+        let (x2, v2) = match shape {
+            Shape::Ellipsoid { .. } => rk4_step(shape, x, v, step_mm),
+            _ => walk(shape, x, v, step_mm),
+        };
+        let f2 = stop(x2);
+        if f2 >= 0.0 {
+            let s = f / (f - f2);
+            return Some((len + step_mm * s, x + (x2 - x) * s));
+        }
+        (x, v, f, len) = (x2, v2, f2, len + step_mm);
+    }
+    None
 }
 
 /// `n + 1` points along the geodesic, both ends included (for drawing).

@@ -7,6 +7,8 @@
 //!   cylinders, RK4 on ellipsoids);
 //! - [`shooting`]: the iterative method (geodesic shooting with Newton's
 //!   method) for ellipsoids and for paths over several surfaces;
+//! - [`horizon`]: starts for the shooting from every way round an
+//!   ellipsoid;
 //! - [`clearance`]: how far a straight leg stays outside a surface.
 //!
 //! Every surface is described in its own frame: centre at the origin; a
@@ -15,6 +17,7 @@
 pub mod clearance;
 pub mod cylinder;
 pub mod geodesic;
+pub mod horizon;
 pub mod shooting;
 pub mod sphere;
 
@@ -84,6 +87,22 @@ impl Shape {
         match *self {
             Shape::Cylinder { half_length_mm, .. } => half_length_mm,
             _ => f64::INFINITY,
+        }
+    }
+
+    /// A bound on the length of a wrap arc: once round the surface's
+    /// largest circumference (and along a cylinder's whole length). The
+    /// iterative method rejects a step beyond it (Newton far from a
+    /// solution may otherwise lengthen a geodesic without end).
+    pub fn longest_arc_mm(&self) -> f64 {
+        use std::f64::consts::TAU;
+        match *self {
+            Shape::Sphere { radius_mm } => TAU * radius_mm,
+            Shape::Cylinder {
+                radius_mm,
+                half_length_mm,
+            } => TAU * radius_mm + 2.0 * half_length_mm,
+            Shape::Ellipsoid { radii_mm } => TAU * radii_mm.max_element(),
         }
     }
 

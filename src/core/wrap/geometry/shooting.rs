@@ -14,6 +14,8 @@
 //! pose's solution, or a closed-form guess).
 //!
 //! Returns: the converged geodesics, or [`WrapError::NoConvergence`].
+//! [`shortest`] runs it from several starts and keeps the shortest path on
+//! the side of a reference.
 
 use glam::{DAffine3, DVec3};
 
@@ -204,6 +206,14 @@ pub fn solve(
                     gi.stepped(&chain[leg].shape, d)
                 })
                 .collect();
+            let too_long = trial
+                .iter()
+                .zip(chain)
+                .any(|(gi, pl)| gi.length_mm.abs() > pl.shape.longest_arc_mm());
+            if too_long {
+                lambda *= 0.5;
+                continue;
+            }
             residuals(chain, p, q, &trial, &mut rp);
             let tn = max_abs(&rp);
             if tn < norm {
@@ -224,4 +234,98 @@ pub fn solve(
     } else {
         Err(WrapError::NoConvergence)
     }
+}
+
+/// The length of the path from `p` over the chain's geodesics `g` to `q`
+/// (legs and arcs, mm).
+pub fn path_length(chain: &[Placed], p: DVec3, q: DVec3, g: &[Geodesic]) -> f64 {
+    let mut prev = p;
+    let mut total = 0.0;
+    for (pl, gi) in chain.iter().zip(g) {
+        let (end, _) = geodesic::walk(&pl.shape, gi.start, gi.dir, gi.length_mm);
+        let m = &pl.world_from_surface;
+        total += (m.transform_point3(gi.start) - prev).length() + gi.length_mm;
+        prev = m.transform_point3(end);
+    }
+    total + (q - prev).length()
+}
+
+/// Whether each geodesic of `g` lies on the same side of its surface as
+/// `reference` (their mid-point normals point the same way).
+pub fn same_side(chain: &[Placed], g: &[Geodesic], reference: &[Geodesic]) -> bool {
+    chain
+        .iter()
+        .zip(g.iter().zip(reference))
+        .all(|(pl, (a, b))| {
+            let mid = |x: &Geodesic| {
+                let (y, _) = geodesic::walk(&pl.shape, x.start, x.dir, x.length_mm / 2.0);
+                pl.shape.normal(y)
+            };
+            mid(a).dot(mid(b)) > 0.0
+        })
+}
+
+/// Whether every leg runs on in the direction of the geodesics it joins.
+/// The tangency conditions only ask the legs to be parallel to them: a
+/// root where a leg turns back (a cusp, the path doubling back over its
+/// own arc) satisfies them too, and is no path a muscle takes.
+pub fn runs_on(chain: &[Placed], p: DVec3, q: DVec3, g: &[Geodesic]) -> bool {
+    let mut prev = p;
+    for (i, (pl, gi)) in chain.iter().zip(g).enumerate() {
+        let m = &pl.world_from_surface;
+        let (end, end_dir) = geodesic::walk(&pl.shape, gi.start, gi.dir, gi.length_mm);
+        let start = m.transform_point3(gi.start);
+        let end = m.transform_point3(end);
+        let next = match g.get(i + 1) {
+            Some(gn) => chain[i + 1].world_from_surface.transform_point3(gn.start),
+            None => q,
+        };
+        let arrives = (start - prev).dot(m.transform_vector3(gi.dir));
+        let leaves = (next - end).dot(m.transform_vector3(end_dir));
+        if arrives < 0.0 || leaves < 0.0 {
+            return false;
+        }
+        prev = end;
+    }
+    true
+}
+
+/// Newton's method from each of `starts`; of the converged paths on the
+/// side of `reference` ([`same_side`]) that run on ([`runs_on`]), the shortest whose geodesics all
+/// have a positive length (else the first converged one, whose lifted-off
+/// geodesic the caller drops).
+///
+/// Behavior: a geodesic path is only stationary, so from one start Newton
+/// may settle on a longer geodesic or on a saddle of the length; several
+/// starts and the shortest result make it the shortest path on that side
+/// that any start reaches (tests/wrap_oracle.rs measures it against an
+/// independent minimiser).
+pub fn shortest(
+    chain: &[Placed],
+    p: DVec3,
+    q: DVec3,
+    starts: &[Vec<Geodesic>],
+    reference: &[Geodesic],
+) -> Result<Vec<Geodesic>, WrapError> {
+    let mut first: Option<Vec<Geodesic>> = None;
+    let mut best: Option<(f64, Vec<Geodesic>)> = None;
+    for start in starts {
+        let Ok(g) = solve(chain, p, q, start) else {
+            continue;
+        };
+        if !same_side(chain, &g, reference) || !runs_on(chain, p, q, &g) {
+            continue;
+        }
+        if g.iter().all(|gi| gi.length_mm > 0.0) {
+            let len = path_length(chain, p, q, &g);
+            if best.as_ref().is_none_or(|(l, _)| len < *l) {
+                best = Some((len, g));
+            }
+        } else if first.is_none() {
+            first = Some(g);
+        }
+    }
+    best.map(|(_, g)| g)
+        .or(first)
+        .ok_or(WrapError::NoConvergence)
 }
