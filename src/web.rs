@@ -65,7 +65,7 @@ fn location_hash() -> String {
         .unwrap_or_default()
 }
 
-/// Shows a message in place of the app (no WebGPU/WebGL, a failed start).
+/// Shows a message in place of the app (no WebGL2, a failed start).
 fn show_error(message: &str) {
     let Some(doc) = window().and_then(|w| w.document()) else {
         return;
@@ -379,7 +379,7 @@ pub fn start() {
             Err(e) => {
                 let text = e.as_string().unwrap_or_else(|| format!("{e:?}"));
                 show_error(&format!(
-                    "neckload needs WebGPU or WebGL2 to draw the neck, and could not start either in this browser. Use a current Chrome, Firefox, Safari or Edge, and check that hardware acceleration is switched on.<br><small>Details: {}</small>",
+                    "neckload needs WebGL2 to draw the neck, and could not start it in this browser. Use a current Chrome, Firefox, Safari or Edge, and check that hardware acceleration is switched on.<br><small>Details: {}</small>",
                     text.replace('<', "&lt;")
                 ));
             }

@@ -174,6 +174,10 @@ pub(super) fn style(ctx: &egui::Context) {
     ctx.set_fonts(fonts());
 }
 
+/// Ubuntu-Light cut to Latin, Greek, punctuation and the mathematical
+/// symbols (assets/fonts/README.md): 157 KB of the 362 KB font.
+const UBUNTU_LIGHT_SUBSET: &[u8] = include_bytes!("../../assets/fonts/Ubuntu-Light-subset.ttf");
+
 /// The UI's fonts: Ubuntu-Light for all text (it has the Greek letters,
 /// degrees, ±, ², ≤ and the dashes the panels use) and egui's icons, tuned
 /// as egui's defaults tune them; the monospace family falls back to the
@@ -184,7 +188,7 @@ pub fn fonts() -> egui::FontDefinitions {
     let mut fonts = egui::FontDefinitions::empty();
     fonts.font_data.insert(
         "Ubuntu-Light".to_owned(),
-        Arc::new(FontData::from_static(epaint_default_fonts::UBUNTU_LIGHT)),
+        Arc::new(FontData::from_static(UBUNTU_LIGHT_SUBSET)),
     );
     fonts.font_data.insert(
         "egui-icons".to_owned(),

@@ -4,7 +4,7 @@
 //  - a #beta=… link sets the pose and changes the picture;
 //  - window.neckload.solution() equals the native `neckload solve --json`;
 //  - window.neckload.setPose() works, a bad hash is ignored with a notice;
-//  - a browser without WebGL/WebGPU gets a readable message, not a blank page.
+//  - a browser without WebGL gets a readable message, not a blank page.
 // Usage: node browser-test.mjs [DIST_DIR] [NECKLOAD_BIN]
 // Timings (first frame, frame times) are printed as "time" lines and never
 // fail the test: this machine is shared and noisy, and a software rasteriser
@@ -269,14 +269,14 @@ try {
   await browser.close();
 }
 
-// A browser with neither WebGL nor WebGPU.
+// A browser without WebGL.
 const bare = await launch(["--disable-3d-apis", "--disable-webgl"]);
 try {
   const page = await bare.newPage();
   await page.goto(base, { waitUntil: "load" });
   await page.waitForTimeout(1500);
   const text = await page.evaluate(() => document.body.innerText);
-  check(/WebGPU or WebGL2/.test(text), "without WebGL/WebGPU the page says what is needed", text.trim().slice(0, 120));
+  check(/needs WebGL2/.test(text), "without WebGL the page says what is needed", text.trim().slice(0, 120));
 } finally {
   await bare.close();
 }
