@@ -250,19 +250,26 @@ pub fn path_length(chain: &[Placed], p: DVec3, q: DVec3, g: &[Geodesic]) -> f64 
     total + (q - prev).length()
 }
 
+/// Each geodesic's normal at its mid-point (the side it lies on).
+fn mid_normals(chain: &[Placed], g: &[Geodesic]) -> Vec<DVec3> {
+    chain
+        .iter()
+        .zip(g)
+        .map(|(pl, x)| {
+            let (y, _) = geodesic::walk(&pl.shape, x.start, x.dir, x.length_mm / 2.0);
+            pl.shape.normal(y)
+        })
+        .collect()
+}
+
 /// Whether each geodesic of `g` lies on the same side of its surface as
 /// `reference` (their mid-point normals point the same way).
 pub fn same_side(chain: &[Placed], g: &[Geodesic], reference: &[Geodesic]) -> bool {
-    chain
-        .iter()
-        .zip(g.iter().zip(reference))
-        .all(|(pl, (a, b))| {
-            let mid = |x: &Geodesic| {
-                let (y, _) = geodesic::walk(&pl.shape, x.start, x.dir, x.length_mm / 2.0);
-                pl.shape.normal(y)
-            };
-            mid(a).dot(mid(b)) > 0.0
-        })
+    on_side(&mid_normals(chain, g), &mid_normals(chain, reference))
+}
+
+fn on_side(normals: &[DVec3], reference: &[DVec3]) -> bool {
+    normals.iter().zip(reference).all(|(a, b)| a.dot(*b) > 0.0)
 }
 
 /// Whether every leg runs on in the direction of the geodesics it joins.
@@ -270,7 +277,14 @@ pub fn same_side(chain: &[Placed], g: &[Geodesic], reference: &[Geodesic]) -> bo
 /// root where a leg turns back (a cusp, the path doubling back over its
 /// own arc) satisfies them too, and is no path a muscle takes.
 pub fn runs_on(chain: &[Placed], p: DVec3, q: DVec3, g: &[Geodesic]) -> bool {
+    length_if_it_runs_on(chain, p, q, g).is_some()
+}
+
+/// The path's length ([`path_length`]) if it runs on ([`runs_on`]); each
+/// geodesic walked once.
+fn length_if_it_runs_on(chain: &[Placed], p: DVec3, q: DVec3, g: &[Geodesic]) -> Option<f64> {
     let mut prev = p;
+    let mut total = 0.0;
     for (i, (pl, gi)) in chain.iter().zip(g).enumerate() {
         let m = &pl.world_from_surface;
         let (end, end_dir) = geodesic::walk(&pl.shape, gi.start, gi.dir, gi.length_mm);
@@ -283,16 +297,17 @@ pub fn runs_on(chain: &[Placed], p: DVec3, q: DVec3, g: &[Geodesic]) -> bool {
         let arrives = (start - prev).dot(m.transform_vector3(gi.dir));
         let leaves = (next - end).dot(m.transform_vector3(end_dir));
         if arrives < 0.0 || leaves < 0.0 {
-            return false;
+            return None;
         }
+        total += (start - prev).length() + gi.length_mm;
         prev = end;
     }
-    true
+    Some(total + (q - prev).length())
 }
 
 /// Newton's method from each of `starts`; of the converged paths on the
-/// side of `reference` ([`same_side`]) that run on ([`runs_on`]), the shortest whose geodesics all
-/// have a positive length (else the first converged one, whose lifted-off
+/// side of `reference` ([`same_side`]) that run on ([`runs_on`]), the
+/// shortest whose geodesics all have a positive length (else the first converged one, whose lifted-off
 /// geodesic the caller drops).
 ///
 /// Behavior: a geodesic path is only stationary, so from one start Newton
@@ -307,17 +322,20 @@ pub fn shortest(
     starts: &[Vec<Geodesic>],
     reference: &[Geodesic],
 ) -> Result<Vec<Geodesic>, WrapError> {
+    let side = mid_normals(chain, reference);
     let mut first: Option<Vec<Geodesic>> = None;
     let mut best: Option<(f64, Vec<Geodesic>)> = None;
     for start in starts {
         let Ok(g) = solve(chain, p, q, start) else {
             continue;
         };
-        if !same_side(chain, &g, reference) || !runs_on(chain, p, q, &g) {
+        if !on_side(&mid_normals(chain, &g), &side) {
             continue;
         }
+        let Some(len) = length_if_it_runs_on(chain, p, q, &g) else {
+            continue;
+        };
         if g.iter().all(|gi| gi.length_mm > 0.0) {
-            let len = path_length(chain, p, q, &g);
             if best.as_ref().is_none_or(|(l, _)| len < *l) {
                 best = Some((len, g));
             }
