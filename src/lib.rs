@@ -10,6 +10,8 @@ pub mod bench;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod core;
+#[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+pub mod import;
 #[cfg(feature = "app")]
 pub mod render;
 pub mod scene;

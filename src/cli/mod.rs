@@ -1,4 +1,4 @@
-//! The command line: `neckload solve | sweep | table1 | render | sensitivity | strength | bench`,
+//! The command line: `neckload solve | sweep | table1 | render | sensitivity | strength | bench | import-bones`,
 //! one file per command (each a `struct …Command` with `run`), the shared
 //! arguments in `args.rs`.
 //!
@@ -6,6 +6,7 @@
 
 mod args;
 mod bench;
+mod import_bones;
 mod render;
 mod sensitivity;
 mod solve;
@@ -21,6 +22,7 @@ use clap::{Parser, Subcommand};
 
 pub use args::{LoadArgs, PoseArgs};
 pub use bench::BenchCommand;
+pub use import_bones::ImportBonesCommand;
 pub use render::RenderCommand;
 pub use sensitivity::SensitivityCommand;
 pub use solve::SolveCommand;
@@ -93,6 +95,8 @@ pub enum Command {
     Strength(StrengthCommand),
     /// Time one pose and a 1341-pose β sweep (build with --release).
     Bench(BenchCommand),
+    /// Regenerate assets/bones/ from the HYOID 1.2 meshes (docs/model.md §Bones).
+    ImportBones(ImportBonesCommand),
 }
 
 /// What every command gets: the model, the solve options the global flags
@@ -208,5 +212,6 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
         Some(Command::Sensitivity(cmd)) => cmd.run(&ctx, out),
         Some(Command::Strength(cmd)) => cmd.run(&ctx, out),
         Some(Command::Bench(cmd)) => cmd.run(&ctx, out),
+        Some(Command::ImportBones(cmd)) => cmd.run(&ctx, out),
     }
 }

@@ -5,7 +5,7 @@ use wgpu::util::DeviceExt;
 
 use super::{GpuMesh, Quality, Units, Vertex};
 use crate::scene::anatomy::Bone;
-use crate::scene::mesher::Mesh;
+use crate::scene::mesh::Mesh;
 
 /// The uploaded meshes.
 pub(super) struct Meshes {
@@ -28,10 +28,17 @@ impl Meshes {
         let mut add = |m: &Mesh| {
             let base = verts.len() as u32;
             let start = idx.len() as u32;
-            verts.extend(m.positions.iter().zip(&m.normals).map(|(p, n)| Vertex {
-                position: *p,
-                normal: *n,
-            }));
+            verts.extend(
+                m.positions
+                    .iter()
+                    .zip(&m.normals)
+                    .enumerate()
+                    .map(|(i, (p, n))| Vertex {
+                        position: *p,
+                        normal: *n,
+                        ao: m.ao.get(i).copied().unwrap_or(1.0),
+                    }),
+            );
             idx.extend(m.indices.iter().map(|i| i + base));
             meshes.push(GpuMesh {
                 indices: start..idx.len() as u32,

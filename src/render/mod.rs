@@ -45,6 +45,8 @@ pub const BACKGROUND: wgpu::Color = wgpu::Color {
 struct Vertex {
     position: [f32; 3],
     normal: [f32; 3],
+    /// Baked ambient occlusion, 0 (dark) to 1 (open).
+    ao: f32,
 }
 
 #[repr(C)]

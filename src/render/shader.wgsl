@@ -17,6 +17,7 @@ struct VertexIn {
     @location(4) m2: vec4<f32>,
     @location(5) m3: vec4<f32>,
     @location(6) color: vec4<f32>,
+    @location(7) ao: f32,
 };
 
 struct VertexOut {
@@ -24,6 +25,7 @@ struct VertexOut {
     @location(0) world: vec3<f32>,
     @location(1) normal: vec3<f32>,
     @location(2) color: vec4<f32>,
+    @location(3) ao: f32,
 };
 
 @vertex
@@ -41,6 +43,7 @@ fn vs_main(v: VertexIn) -> VertexOut {
     out.world = world.xyz;
     out.normal = cof * v.normal;
     out.color = v.color;
+    out.ao = v.ao;
     return out;
 }
 
@@ -57,6 +60,10 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     let h = normalize(l + to_eye);
     let spec = pow(max(dot(n, h), 0.0), 48.0) * 0.18;
     let rim = pow(1.0 - max(dot(n, to_eye), 0.0), 3.0) * 0.10;
-    let rgb = in.color.rgb * (0.18 + 0.22 * hemi + 0.72 * diffuse) + vec3<f32>(spec + rim);
+    // Baked ambient occlusion (1 for tubes and arrows) darkens the ambient
+    // fully and the direct light partly: creases and foramina of the bones.
+    let ao = in.ao;
+    let light = ao * (0.18 + 0.22 * hemi) + (0.45 + 0.55 * ao) * 0.72 * diffuse;
+    let rgb = in.color.rgb * light + vec3<f32>((spec + rim) * (0.5 + 0.5 * ao));
     return vec4<f32>(rgb, in.color.a);
 }

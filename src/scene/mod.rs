@@ -3,9 +3,8 @@
 //! and the orbit camera. No GPU here; the renderer draws a [`Scene`].
 
 pub mod anatomy;
-pub mod mesher;
+pub mod mesh;
 pub mod palette;
-pub mod sdf;
 
 use glam::{DVec3, Mat3, Mat4, Quat, Vec2, Vec3};
 

@@ -1,110 +1,82 @@
-//! Procedural bones: each bone a smooth union of ellipsoids, capsules and
-//! rounded boxes, placed from the model's own points (so a model file with
-//! other coordinates moves the bones with them) and meshed once.
-//!
-//! Dimensions are those of an average adult (vertebral bodies about 15 mm
-//! deep and 20 mm wide, the atlas ring about 45 mm across, a skull about
-//! 190 mm long); they are drawing aids, not model data.
+//! The bones: anatomical meshes of the HYOID 1.2 model (Mortensen et al.
+//! 2018, MIT licence; `assets/bones/`), registered to this model's points
+//! by `neckload import-bones` (docs/model.md §Bones) and embedded in the
+//! binary. Loading decodes them, subdivides the coarse ones (Loop) and
+//! computes smooth normals: no meshing at start-up.
 
-use glam::{Mat3, Vec3};
+pub mod asset;
 
-use super::mesher::{mesh_shape, Mesh};
-use super::sdf::Shape;
+use crate::core::error::ModelError;
 use crate::core::model::{BodyId, Model};
+use crate::scene::mesh::Mesh;
 
-/// A meshed bone (or bone group) fixed in one body.
+/// The embedded manifest and its name in messages.
+pub const BONES_TOML: &str = include_str!("../../../assets/bones/bones.toml");
+pub const BONES_TOML_NAME: &str = "assets/bones/bones.toml";
+/// The embedded meshes.
+pub const BONES_BIN: &[u8] = include_bytes!("../../../assets/bones/bones.bin");
+
+/// A bone fixed in one body, meshed for drawing.
 #[derive(Debug, Clone)]
 pub struct Bone {
     /// Short name shown on hover.
-    pub name: &'static str,
+    pub name: String,
     /// Anatomical label.
-    pub label: &'static str,
+    pub label: String,
     pub body: BodyId,
-    pub shape: Shape,
     /// Mesh in neutral model coordinates (mm).
     pub mesh: Mesh,
 }
 
-/// Grid cell of the bone meshes, mm.
-pub const BONE_CELL_MM: f32 = 1.6;
-/// Grid cell for the large skull, mm.
-pub const SKULL_CELL_MM: f32 = 2.6;
-
-fn v(p: glam::DVec3) -> Vec3 {
-    p.as_vec3()
-}
-
-/// A rotation whose z-axis is `up` and whose x-axis is as close to `fwd` as
-/// possible.
-fn frame(up: Vec3, fwd: Vec3) -> Mat3 {
-    let z = up.try_normalize().unwrap_or(Vec3::Z);
-    let y = z.cross(fwd).try_normalize().unwrap_or(Vec3::Y);
-    let x = y.cross(z);
-    Mat3::from_cols(x, y, z)
-}
-
-mod atlas;
-mod axis;
-mod skull;
-mod thorax;
-mod vertebra;
-
-/// Builds every bone of the built-in anatomy from the model's points.
+/// The built-in bones for `model`.
 ///
-/// Returns: an empty list if the model lacks the points the anatomy is
-/// placed by (a different model file); the physics does not depend on it.
-pub fn build_bones(model: &Model) -> Vec<Bone> {
-    let pt = |n: &str| model.point(n).map(|p| v(p.neutral_mm));
-    let body = |n: &str| model.body_id(n);
-    let needed = [
-        "O", "E", "D", "C", "B", "A", "TC", "PB", "PO", "SL", "SR", "C1V", "C1DL", "C2VM", "C2VL",
-        "C2VR", "C2DL", "ATRL", "ASCL", "ALC", "ASPL", "ASL",
-    ];
-    let (Some(thorax), Some(oe), Some(c2b), Some(c1b), Some(c0b)) = (
-        Some(BodyId::GROUND),
-        body("OE"),
-        body("C2"),
-        body("C1"),
-        body("C0"),
-    ) else {
-        return Vec::new();
-    };
-    if needed.iter().any(|n| pt(n).is_none()) {
-        return Vec::new();
-    }
-    let p = |n: &str| pt(n).unwrap_or(Vec3::ZERO);
-    let mut bones = Vec::new();
-    let mut push = |name, label, body, shape: Shape, cell| {
-        let mesh = mesh_shape(&shape, cell);
+/// Returns: no bones if the model lacks a body they are fixed in (another
+/// model file: the physics does not depend on them), or an error if the
+/// embedded assets are broken (a build defect, reported with its place).
+pub fn load_bones(model: &Model) -> Result<Vec<Bone>, ModelError> {
+    load_from(model, BONES_TOML, BONES_TOML_NAME, BONES_BIN)
+}
+
+/// [`load_bones`] from a given manifest and blob.
+pub fn load_from(
+    model: &Model,
+    toml: &str,
+    file: &str,
+    blob: &[u8],
+) -> Result<Vec<Bone>, ModelError> {
+    let manifest = asset::parse_manifest(toml, file)?;
+    let mut bones = Vec::with_capacity(manifest.bones.len());
+    for e in &manifest.bones {
+        let Some(body) = model.body_id(&e.body) else {
+            return Ok(Vec::new());
+        };
+        let mut mesh = asset::decode(e, blob).map_err(|message| ModelError {
+            file: file.to_string(),
+            line: None,
+            column: None,
+            message,
+        })?;
+        for _ in 0..e.subdivide.min(3) {
+            mesh = mesh.loop_subdivide();
+        }
         bones.push(Bone {
-            name,
-            label,
+            name: e.name.clone(),
+            label: e.label.clone(),
             body,
-            shape,
             mesh,
         });
-    };
+    }
+    Ok(bones)
+}
 
-    for (name, label, shape) in vertebra::lower_cervical(&p) {
-        push(name, label, oe, shape, BONE_CELL_MM);
+/// The built-in bones, or none (with the reason logged once) if the
+/// embedded assets cannot be read.
+pub fn build_bones(model: &Model) -> Vec<Bone> {
+    match load_bones(model) {
+        Ok(b) => b,
+        Err(e) => {
+            eprintln!("neckload: no bones drawn: {e}");
+            Vec::new()
+        }
     }
-    push(
-        "C2",
-        "axis C2 with the dens",
-        c2b,
-        axis::axis(&p),
-        BONE_CELL_MM,
-    );
-    push("C1", "atlas C1", c1b, atlas::atlas(&p), BONE_CELL_MM);
-    push(
-        "skull",
-        "skull C0 (cranium and mandible)",
-        c0b,
-        skull::skull(&p),
-        SKULL_CELL_MM,
-    );
-    for (name, label, shape) in thorax::thorax(&p) {
-        push(name, label, thorax, shape, BONE_CELL_MM);
-    }
-    bones
 }
