@@ -27,6 +27,9 @@ pub struct BenchReport {
     pub strength_study_ms: f64,
     /// Median time to label one pose (the capacity factor's programme), µs.
     pub validity_us: f64,
+    /// Median time to load the embedded bones (decode, subdivide, smooth
+    /// normals: what start-up does instead of meshing), ms.
+    pub bones_load_ms: f64,
     /// How many timed repeats each median is over.
     pub repeats: usize,
     /// The options timed.
@@ -42,7 +45,7 @@ impl BenchReport {
             .map(|(c, t)| format!("\none pose with criterion {}: median {t:.2} µs", c.name()))
             .collect();
         format!(
-            "paths: {}, criterion: {}\none pose (kinematics + paths + 3 steps): median {:.2} µs\n{}-pose β sweep: median {:.3} ms\n{}-pose γ sweep (−98…98°): median {:.3} ms{criteria}\nstrength study (6 principal + 26 directions, neutral): median {:.2} ms\nvalidity of one pose (capacity factor): median {:.1} µs\n(medians of {} repeats)",
+            "paths: {}, criterion: {}\none pose (kinematics + paths + 3 steps): median {:.2} µs\n{}-pose β sweep: median {:.3} ms\n{}-pose γ sweep (−98…98°): median {:.3} ms{criteria}\nstrength study (6 principal + 26 directions, neutral): median {:.2} ms\nvalidity of one pose (capacity factor): median {:.1} µs\nbones loaded (decode + subdivide + normals): median {:.1} ms\n(medians of {} repeats)",
             self.options.paths.name(),
             self.options.criterion.name(),
             self.pose_median_us,
@@ -52,6 +55,7 @@ impl BenchReport {
             self.gamma_sweep_median_ms,
             self.strength_study_ms,
             self.validity_us,
+            self.bones_load_ms,
             self.repeats
         )
     }
@@ -199,8 +203,17 @@ pub fn run(
     per_gamma.remove(0);
     let (strength_study_ms, validity_us) =
         time_analyses(model, options, &poses, repeats, &mut sink)?;
+    let mut per_load = Vec::with_capacity(repeats);
+    for _ in 0..repeats + 1 {
+        let t0 = Instant::now();
+        let bones = crate::scene::anatomy::build_bones(model);
+        per_load.push(t0.elapsed().as_secs_f64() * 1e3);
+        sink += bones.len() as f64;
+    }
+    per_load.remove(0);
     std::hint::black_box(sink);
     Ok(BenchReport {
+        bones_load_ms: median(per_load),
         strength_study_ms,
         validity_us,
         pose_median_us,

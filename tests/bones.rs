@@ -263,9 +263,8 @@ fn the_mesh_reader_is_deterministic_and_welds_an_stl_soup() {
 /// centres put them deeper (the bound is the measured depth rounded up).
 fn overlap_bound_mm(a: &str, b: &str) -> f64 {
     match (a, b) {
-        ("C1", "C2") => 6.5,
-        ("C2", "C3") => 8.0,
-        ("C7", "thoracic spine") => 7.0,
+        ("C2", "C3") => 3.5,
+        ("C7", "thoracic spine") => 6.5,
         _ => OVERLAP_TOL_MM,
     }
 }
@@ -275,14 +274,15 @@ fn overlap_bound_mm(a: &str, b: &str) -> f64 {
 /// bound is the measured distance rounded up; issue 15 stays open on them).
 fn on_bone_bound_mm(point: &str) -> f64 {
     match point {
-        "C2VL" => 15.0,
-        "C2VR" => 14.0,
-        "C1DL" => 10.5,
-        "C1DR" | "C" | "C2VM" => 10.0,
-        "C2DR" => 9.0,
+        "C2VL" => 12.5,
+        "C2VR" => 12.0,
+        "C1DL" | "C" => 10.5,
+        "C1DR" => 10.0,
+        "C2VM" => 9.5,
         "B" => 7.0,
-        "C2DL" => 5.5,
-        "TC" => 4.5,
+        "E" => 5.5,
+        "TC" | "C2DL" => 4.5,
+        "D" => 4.0,
         _ => ON_BONE_TOL_MM,
     }
 }

@@ -15,11 +15,7 @@ const MAX_FN_LINES: usize = 80;
 const LONG_FILES: &[(&str, &str)] = &[];
 
 /// Functions allowed over 80 lines (`file::name`), and why.
-const LONG_FNS: &[(&str, &str)] = &[
-    ("src/import/osim.rs::read_osim", "one pass over the .osim document: bodies, joints and their frames read in the order the placement needs them (to be split with issue 13's importer, which reads the same file)"),
-    ("src/import/write.rs::registrations", "the five groups' registration rules side by side, so that docs/model.md §Bones can be checked against one place"),
-    ("src/scene/mesh.rs::loop_subdivide", "Loop subdivision's three stages (topology, vertex points, edge points) share the edge map; split, they would pass it around"),
-];
+const LONG_FNS: &[(&str, &str)] = &[];
 
 fn sources() -> Vec<(String, String)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));

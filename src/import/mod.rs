@@ -8,6 +8,7 @@ pub mod ao;
 pub mod fit;
 pub mod meshfile;
 pub mod osim;
+pub mod register;
 pub mod table;
 pub mod write;
 

@@ -42,7 +42,6 @@ pub fn read_osim(path: &Path) -> Result<OsimPlacement, ImportError> {
         let p = doc.text_pos_at(n.range().start);
         ImportError::at(path, format!("{}:{}: {m}", p.row, p.col))
     };
-    let defaults = coordinate_defaults(&doc);
     let mut out = OsimPlacement::default();
     for b in doc.descendants().filter(|n| n.has_tag_name("Body")) {
         let name = b.attribute("name").unwrap_or("").to_string();
@@ -56,65 +55,13 @@ pub fn read_osim(path: &Path) -> Result<OsimPlacement, ImportError> {
         }
         out.meshes.insert(name, files);
     }
-    // (joint, parent body, parent_from_joint_frame, child body, child_from_joint_frame, motion)
-    let mut joints = Vec::new();
-    for j in doc
+    let defaults = coordinate_defaults(&doc);
+    let joints = doc
         .descendants()
         .filter(|n| n.has_tag_name("CustomJoint") || n.has_tag_name("WeldJoint"))
-    {
-        let jname = j.attribute("name").unwrap_or("").to_string();
-        let mut frames = BTreeMap::new();
-        for f in j
-            .descendants()
-            .filter(|n| n.has_tag_name("PhysicalOffsetFrame"))
-        {
-            let body = child_text(f, "socket_parent").unwrap_or_default();
-            let body = body.rsplit('/').next().unwrap_or("").to_string();
-            let t = vec3(f, "translation")
-                .map_err(|e| err(f, e))?
-                .unwrap_or(DVec3::ZERO);
-            let o = vec3(f, "orientation")
-                .map_err(|e| err(f, e))?
-                .unwrap_or(DVec3::ZERO);
-            frames.insert(
-                f.attribute("name").unwrap_or("").to_string(),
-                (body, DAffine3::from_mat3_translation(xyz_body_fixed(o), t)),
-            );
-        }
-        let pick = |tag: &str| {
-            let n = child_text(j, tag).unwrap_or_default();
-            frames
-                .get(&n)
-                .cloned()
-                .ok_or_else(|| err(j, format!("joint {jname}: no frame {n:?} for {tag}")))
-        };
-        let (pb, pt) = pick("socket_parent_frame")?;
-        let (cb, ct) = pick("socket_child_frame")?;
-        let motion = match j.children().find(|n| n.has_tag_name("SpatialTransform")) {
-            Some(st) => spatial_transform(st, &defaults)
-                .map_err(|m| err(st, format!("joint {jname}: {m}")))?,
-            None => DAffine3::IDENTITY,
-        };
-        joints.push((jname, pb, pt, cb, ct, motion));
-    }
-    out.ground_from_body
-        .insert("ground".into(), DAffine3::IDENTITY);
-    let mut grew = true;
-    while grew {
-        grew = false;
-        for (jname, pb, pt, cb, ct, motion) in &joints {
-            if let (Some(&g), false) = (
-                out.ground_from_body.get(pb),
-                out.ground_from_body.contains_key(cb),
-            ) {
-                let frame = g * *pt;
-                out.joint_centre_m.insert(jname.clone(), frame.translation);
-                out.ground_from_body
-                    .insert(cb.clone(), frame * *motion * ct.inverse());
-                grew = true;
-            }
-        }
-    }
+        .map(|j| read_joint(j, &defaults, &err))
+        .collect::<Result<Vec<_>, _>>()?;
+    place(&mut out, &joints);
     if let Some(b) = out
         .meshes
         .keys()
@@ -126,6 +73,84 @@ pub fn read_osim(path: &Path) -> Result<OsimPlacement, ImportError> {
         ));
     }
     Ok(out)
+}
+
+/// One joint: its name, the parent body with parent_from_frame, the child
+/// body with child_from_frame, and its motion at the default coordinates.
+struct JointRead {
+    name: String,
+    parent: (String, DAffine3),
+    child: (String, DAffine3),
+    motion: DAffine3,
+}
+
+fn read_joint(
+    j: Node,
+    defaults: &BTreeMap<String, f64>,
+    err: &dyn Fn(Node, String) -> ImportError,
+) -> Result<JointRead, ImportError> {
+    let name = j.attribute("name").unwrap_or("").to_string();
+    let mut frames = BTreeMap::new();
+    for f in j
+        .descendants()
+        .filter(|n| n.has_tag_name("PhysicalOffsetFrame"))
+    {
+        let body = child_text(f, "socket_parent").unwrap_or_default();
+        let body = body.rsplit('/').next().unwrap_or("").to_string();
+        let t = vec3(f, "translation")
+            .map_err(|e| err(f, e))?
+            .unwrap_or(DVec3::ZERO);
+        let o = vec3(f, "orientation")
+            .map_err(|e| err(f, e))?
+            .unwrap_or(DVec3::ZERO);
+        let frame = DAffine3::from_mat3_translation(xyz_body_fixed(o), t);
+        frames.insert(f.attribute("name").unwrap_or("").to_string(), (body, frame));
+    }
+    let pick = |tag: &str| {
+        let n = child_text(j, tag).unwrap_or_default();
+        frames
+            .get(&n)
+            .cloned()
+            .ok_or_else(|| err(j, format!("joint {name}: no frame {n:?} for {tag}")))
+    };
+    let (parent, child) = (pick("socket_parent_frame")?, pick("socket_child_frame")?);
+    let motion = match j.children().find(|n| n.has_tag_name("SpatialTransform")) {
+        Some(st) => {
+            spatial_transform(st, defaults).map_err(|m| err(st, format!("joint {name}: {m}")))?
+        }
+        None => DAffine3::IDENTITY,
+    };
+    Ok(JointRead {
+        name,
+        parent,
+        child,
+        motion,
+    })
+}
+
+/// Places every body reached from ground through `joints`, and each
+/// joint's centre (its parent frame's origin).
+fn place(out: &mut OsimPlacement, joints: &[JointRead]) {
+    out.ground_from_body
+        .insert("ground".into(), DAffine3::IDENTITY);
+    let mut grew = true;
+    while grew {
+        grew = false;
+        for j in joints {
+            let (pb, pt) = &j.parent;
+            let (cb, ct) = &j.child;
+            if let (Some(&g), false) = (
+                out.ground_from_body.get(pb),
+                out.ground_from_body.contains_key(cb),
+            ) {
+                let frame = g * *pt;
+                out.joint_centre_m.insert(j.name.clone(), frame.translation);
+                out.ground_from_body
+                    .insert(cb.clone(), frame * j.motion * ct.inverse());
+                grew = true;
+            }
+        }
+    }
 }
 
 /// Every `<Coordinate>`'s default value by name.

@@ -10,17 +10,15 @@ pub enum Group {
     /// The atlas C1: B and C on HYOID's C0–C1 and C1–C2 joint centres; C1V,
     /// C1M, C1DL and C1DR on the surface.
     Atlas,
-    /// The axis C2: C on HYOID's C1–C2 joint centre; the C2V and C2D
-    /// points on the surface; D within. (HYOID's C2–C3 centre lies in the
-    /// top of C3's body, about 13 mm below the C2 body's front lip, where
-    /// the model's E lies 4 mm above its C2V points: not the same point.)
+    /// The axis C2: C on HYOID's C1–C2 joint centre, E on its C2–C3 disc;
+    /// the C2V and C2D points on the surface; D within.
     Axis,
-    /// C3–C7 on the link OE: HYOID's C7–T1 and C2–C3 joint centres onto O
+    /// C3–C7 on the link OE: HYOID's C7–T1 centre and C2–C3 disc onto O
     /// and E (a sagittal rotation and a length scale for the positions),
-    /// each vertebra at C2's size about its lower joint centre.
+    /// each vertebra at the skull's scale about its lower joint centre.
     Column,
     /// The thorax (T1 and below, ribs, shoulder girdle): HYOID's C7–T1
-    /// joint centre onto O, at C2's size, unrotated.
+    /// joint centre onto O, at the skull's scale, unrotated.
     Thorax,
 }
 
@@ -225,8 +223,8 @@ pub const C2_C3: &str = "aux3jnt";
 pub const C7_T1: &str = "auxt1jnt";
 
 /// What each model point asks of its body's fit: (point, role), role one of
-/// "pair:JOINT" (a HYOID joint centre), "surface", "inside", "none" (not a
-/// bony point).
+/// "pair:LANDMARK" (a HYOID joint centre, or the C2–C3 disc of
+/// `register::DISC_C2_C3`), "surface", "inside", "none" (not a bony point).
 pub const POINT_ROLES: [(&str, &str); 29] = [
     ("O", "pair:auxt1jnt"),
     ("ATRL", "none"),
@@ -238,7 +236,7 @@ pub const POINT_ROLES: [(&str, &str); 29] = [
     ("ASPR", "none"),
     ("ASL", "none"),
     ("ASR", "none"),
-    ("E", "pair:aux3jnt"),
+    ("E", "pair:disc:C2-C3"),
     ("D", "inside"),
     ("C", "pair:aux2jnt"),
     ("C2VL", "surface"),

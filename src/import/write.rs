@@ -5,12 +5,13 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
-use glam::{DMat3, DVec3};
+use glam::DVec3;
 
-use super::fit::{fit, fit_scaled, Similarity, Surface, Target};
+use super::fit::{Similarity, Surface};
 use super::meshfile::{read_mesh, RawMesh};
 use super::osim::{read_osim, OsimPlacement};
-use super::table::{Group, C2_C3, C7_T1, POINT_ROLES};
+use super::register::Registrar;
+use super::table::{Group, POINT_ROLES};
 use super::{model_from_osim, BoneSpec, ImportError, BONES};
 use crate::core::model::{BodyId, Model};
 use crate::scene::anatomy::asset::{
@@ -95,19 +96,12 @@ pub fn import_meshes(
     model: &Model,
 ) -> Result<Imported, ImportError> {
     let here = Path::new("<import>");
-    let joint = |j: &str| {
-        osim.joint_centre_m
-            .get(j)
-            .map(|&p| model_from_osim(p))
-            .ok_or_else(|| ImportError::at(here, format!("the .osim file has no joint {j}")))
-    };
-    let point = |n: &str| {
-        model
-            .point(n)
-            .map(|p| p.neutral_mm)
-            .ok_or_else(|| ImportError::at(here, format!("the model has no point {n}")))
-    };
-    let sims = registrations(&meshes, &joint, &point, model)?;
+    let (sims, column) = Registrar {
+        meshes: &meshes,
+        osim,
+        model,
+    }
+    .all()?;
     let mut base: Vec<Mesh> = meshes
         .iter()
         .zip(&sims)
@@ -128,7 +122,7 @@ pub fn import_meshes(
             subdivide: spec.subdivide,
             lo_mm: lo,
             hi_mm: hi,
-            registration: registration(spec.group, sim),
+            registration: registration(spec.group, sim, &column),
         });
         blob.extend(asset::encode(mesh, lo, hi));
     }
@@ -149,111 +143,6 @@ pub fn import_meshes(
         blob,
         manifest,
     })
-}
-
-/// The similarity of each bone, by its group's rule (docs/model.md §Bones).
-fn registrations(
-    meshes: &[RawMesh],
-    joint: &dyn Fn(&str) -> Result<DVec3, ImportError>,
-    point: &dyn Fn(&str) -> Result<DVec3, ImportError>,
-    model: &Model,
-) -> Result<Vec<Similarity>, ImportError> {
-    let surface_of = |g: Group| Surface {
-        triangles: BONES
-            .iter()
-            .zip(meshes)
-            .filter(|(s, _)| s.group == g)
-            .flat_map(|(_, m)| {
-                m.triangles
-                    .iter()
-                    .map(|t| t.map(|i| m.positions[i as usize]))
-            })
-            .collect(),
-    };
-    let targets = |body: &str, extra: &[&str]| -> Result<Vec<(DVec3, Target)>, ImportError> {
-        let mut names: Vec<&str> = POINT_ROLES
-            .iter()
-            .filter(|(n, _)| {
-                model
-                    .point(n)
-                    .is_some_and(|p| model.bodies[p.body].name == body)
-            })
-            .map(|(n, _)| *n)
-            .collect();
-        for e in extra {
-            if !names.contains(e) {
-                names.push(e);
-            }
-        }
-        names
-            .iter()
-            .filter_map(|n| POINT_ROLES.iter().find(|(m, _)| m == n))
-            .map(|(n, role)| {
-                let t = match *role {
-                    "surface" => Some(Target::OnSurface),
-                    "inside" => Some(Target::Inside),
-                    r => match r.strip_prefix("pair:") {
-                        Some(j) => Some(Target::Pair {
-                            mesh: joint(j)?,
-                            weight: 4.0,
-                        }),
-                        None => None,
-                    },
-                };
-                Ok(t.map(|t| Ok((point(n)?, t))))
-            })
-            .filter_map(|r: Result<Option<Result<_, ImportError>>, ImportError>| r.transpose())
-            .map(|r| r.and_then(|x| x))
-            .collect()
-    };
-    let skull = fit(&surface_of(Group::Skull), &targets("C0", &[])?);
-    // One person: the skull's scale for every bone (the vertebrae alone
-    // would take 0.84 (C1) and 1.78 (C2) from the model's points).
-    let size = Some(skull.scale);
-    let atlas = fit_scaled(
-        &surface_of(Group::Atlas),
-        &targets("C1", &["B", "C"])?,
-        size,
-    );
-    let axis = fit_scaled(&surface_of(Group::Axis), &targets("C2", &[])?, size);
-    // The column: O and E from HYOID's C7–T1 and C2–C3 centres.
-    let (jt1, jc23) = (joint(C7_T1)?, joint(C2_C3)?);
-    let (o, e) = (point("O")?, point("E")?);
-    let (dh, dm) = (jc23 - jt1, e - o);
-    let tilt = dm.x.atan2(dm.z) - dh.x.atan2(dh.z);
-    let length = Similarity {
-        scale: dm.length() / dh.length(),
-        rotation: DMat3::from_rotation_y(tilt),
-        translation_mm: DVec3::ZERO,
-    };
-    let length = Similarity {
-        translation_mm: o - length.apply(jt1),
-        ..length
-    };
-    BONES
-        .iter()
-        .map(|spec| {
-            Ok(match spec.group {
-                Group::Skull => skull,
-                Group::Atlas => atlas,
-                Group::Axis => axis,
-                Group::Column => {
-                    let j = joint(spec.lower_joint)?;
-                    let rot = length.rotation;
-                    Similarity {
-                        scale: axis.scale,
-                        rotation: rot,
-                        translation_mm: length.apply(j) - axis.scale * (rot * j),
-                    }
-                }
-                Group::Thorax => Similarity {
-                    scale: axis.scale,
-                    rotation: DMat3::IDENTITY,
-                    translation_mm: o - axis.scale * jt1,
-                },
-            })
-        })
-        .collect()
 }
 
 /// A placed mesh as a drawing mesh (f32, smooth normals).
@@ -302,17 +191,20 @@ fn bounds(m: &Mesh) -> ([f32; 3], [f32; 3]) {
     )
 }
 
-fn registration(g: Group, s: &Similarity) -> Registration {
+fn registration(g: Group, s: &Similarity, column: &Similarity) -> Registration {
     let method = match g {
-        Group::Skull => "closest points: B on HYOID's C0–C1 centre; PO, SL, SR, PB on the surface; TC, A within",
-        Group::Atlas => "closest points: B, C on HYOID's C0–C1, C1–C2 centres; C1V, C1M, C1DL, C1DR on the surface",
-        Group::Axis => "closest points: C on HYOID’s C1–C2 centre; C2VL, C2VR, C2VM, C2DL, C2DR on the surface; D within",
-        Group::Column => "along OE: HYOID's C7–T1, C2–C3 centres onto O, E; sized as C2 about its lower joint centre",
-        Group::Thorax => "HYOID's C7–T1 centre onto O, sized as C2, unrotated",
+        Group::Skull => "closest points: B on HYOID's C0–C1 centre; PO, SL, SR, PB on the surface; TC, A within; scale free".to_string(),
+        Group::Atlas => "closest points: B, C on HYOID's C0–C1, C1–C2 centres; C1V, C1M, C1DL, C1DR on the surface; the skull's scale".to_string(),
+        Group::Axis => "closest points: C on HYOID's C1–C2 centre, E on its C2–C3 disc; C2VL, C2VR, C2VM, C2DL, C2DR on the surface; D within; the skull's scale".to_string(),
+        Group::Column => format!(
+            "along OE: HYOID's C7–T1 centre and C2–C3 disc onto O and E (positions scaled {:.4}), each vertebra at the skull's scale about its lower joint centre",
+            column.scale
+        ),
+        Group::Thorax => "HYOID's C7–T1 centre onto O, the skull's scale, unrotated".to_string(),
     };
     let r4 = |x: f64| (x * 1e4).round() / 1e4;
     Registration {
-        method: method.into(),
+        method,
         scale: r4(s.scale),
         rotation_deg: r4(s.angle_deg()),
         translation_mm: s.translation_mm.to_array().map(r4),
