@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use super::{io_error, Context};
+use super::Context;
 
 /// The arguments of `neckload import-bones`.
 #[derive(Args, Debug)]
@@ -27,6 +27,7 @@ impl ImportBonesCommand {
 
 #[cfg(feature = "app")]
 fn run_import(cmd: &ImportBonesCommand, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
+    use super::io_error;
     let imported =
         crate::import::write::import_hyoid(&cmd.hyoid, &ctx.model).map_err(|e| e.to_string())?;
     std::fs::create_dir_all(&cmd.out).map_err(io_error)?;
