@@ -45,8 +45,14 @@ impl Meshes {
             });
             meshes.len() - 1
         };
+        // A software rasteriser draws the bones before subdivision (29,929
+        // triangles instead of 114,982).
         for b in bones {
-            add(&b.mesh);
+            add(if quality == Quality::Software {
+                &b.coarse
+            } else {
+                &b.mesh
+            });
         }
         let units = Units {
             cylinder: add(&unit_cylinder(round)),

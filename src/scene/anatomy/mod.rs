@@ -24,8 +24,11 @@ pub struct Bone {
     /// Anatomical label.
     pub label: String,
     pub body: BodyId,
-    /// Mesh in neutral model coordinates (mm).
+    /// Mesh in neutral model coordinates (mm), subdivided for drawing.
     pub mesh: Mesh,
+    /// The same before subdivision (a quarter or a sixteenth of the
+    /// triangles), for software renderers.
+    pub coarse: Mesh,
 }
 
 /// The built-in bones for `model`.
@@ -56,6 +59,7 @@ pub fn load_from(
             column: None,
             message,
         })?;
+        let coarse = mesh.clone();
         for _ in 0..e.subdivide.min(3) {
             mesh = mesh.loop_subdivide();
         }
@@ -64,6 +68,7 @@ pub fn load_from(
             label: e.label.clone(),
             body,
             mesh,
+            coarse,
         });
     }
     Ok(bones)
