@@ -113,12 +113,7 @@ fn placed(b: &Bone, world_from_body: &DAffine3) -> (Vec<glam::Vec3>, parry3d::sh
                 .as_vec3()
         })
         .collect();
-    let i: Vec<[u32; 3]> = b
-        .mesh
-        .indices
-        .chunks_exact(3)
-        .map(|t| [t[0], t[1], t[2]])
-        .collect();
+    let i = b.mesh.triangles();
     let flags = parry3d::shape::TriMeshFlags::ORIENTED
         | parry3d::shape::TriMeshFlags::MERGE_DUPLICATE_VERTICES;
     let mesh = parry3d::shape::TriMesh::with_flags(v.clone(), i, flags).expect("a valid mesh");

@@ -20,21 +20,7 @@ impl Picker {
     pub fn new(bones: &[Bone]) -> Picker {
         let meshes = bones
             .iter()
-            .map(|b| {
-                let v: Vec<Vec3> = b
-                    .mesh
-                    .positions
-                    .iter()
-                    .map(|p| Vec3::from_array(*p))
-                    .collect();
-                let i: Vec<[u32; 3]> = b
-                    .mesh
-                    .indices
-                    .chunks_exact(3)
-                    .map(|t| [t[0], t[1], t[2]])
-                    .collect();
-                TriMesh::new(v, i).ok()
-            })
+            .map(|b| TriMesh::new(b.mesh.points(), b.mesh.triangles()).ok())
             .collect();
         Picker { meshes }
     }

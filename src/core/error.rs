@@ -35,6 +35,24 @@ impl fmt::Display for ModelError {
 
 impl std::error::Error for ModelError {}
 
+/// A TOML file's parse error as a [`ModelError`] at its line and column
+/// (the model, lessons and bone manifests share this one conversion).
+pub(crate) fn toml_error(text: &str, file: &str, e: &toml::de::Error) -> ModelError {
+    let (line, column) = match e.span() {
+        Some(span) => {
+            let (l, c) = line_col(text, span.start);
+            (Some(l), Some(c))
+        }
+        None => (None, None),
+    };
+    ModelError {
+        file: file.to_string(),
+        line,
+        column,
+        message: e.message().trim().to_string(),
+    }
+}
+
 /// Converts a byte offset into a 1-based (line, column) pair, counting
 /// columns in characters.
 pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {

@@ -21,6 +21,22 @@ impl Mesh {
         self.indices.len() / 3
     }
 
+    /// The positions as vectors (for parry3d's triangle meshes).
+    pub fn points(&self) -> Vec<Vec3> {
+        self.positions
+            .iter()
+            .map(|p| Vec3::from_array(*p))
+            .collect()
+    }
+
+    /// The triangles as index triples.
+    pub fn triangles(&self) -> Vec<[u32; 3]> {
+        self.indices
+            .chunks_exact(3)
+            .map(|t| [t[0], t[1], t[2]])
+            .collect()
+    }
+
     /// Area-weighted vertex normals of the welded mesh (smooth shading).
     pub fn compute_normals(&mut self) {
         let mut n = vec![Vec3::ZERO; self.positions.len()];

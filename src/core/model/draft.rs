@@ -3,7 +3,7 @@
 use super::check::Checker;
 use super::file::RawModel;
 use super::{Model, BUILTIN_MODEL_NAME, BUILTIN_MODEL_TOML};
-use crate::core::error::{line_col, ModelError};
+use crate::core::error::{toml_error, ModelError};
 
 /// A model file read but not yet checked: the base from which varied
 /// models are built (the sensitivity analysis changes its numbers and builds
@@ -18,21 +18,7 @@ pub struct ModelDraft {
 impl ModelDraft {
     /// Parses `text` (TOML) without checking it.
     pub fn parse(text: &str, file_name: &str) -> Result<ModelDraft, ModelError> {
-        let raw: RawModel = toml::from_str(text).map_err(|e| {
-            let (line, column) = match e.span() {
-                Some(span) => {
-                    let (l, c) = line_col(text, span.start);
-                    (Some(l), Some(c))
-                }
-                None => (None, None),
-            };
-            ModelError {
-                file: file_name.to_string(),
-                line,
-                column,
-                message: e.message().trim().to_string(),
-            }
-        })?;
+        let raw: RawModel = toml::from_str(text).map_err(|e| toml_error(text, file_name, &e))?;
         Ok(ModelDraft {
             raw,
             text: text.into(),

@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::core::error::{line_col, ModelError};
+use crate::core::error::{toml_error, ModelError};
 use crate::scene::mesh::Mesh;
 
 /// The manifest's schema version.
@@ -82,21 +82,7 @@ pub struct PointResidual {
 
 /// Reads the manifest; a bad one is a `FILE:LINE:COL` error.
 pub fn parse_manifest(text: &str, file: &str) -> Result<Manifest, ModelError> {
-    let m: Manifest = toml::from_str(text).map_err(|e| {
-        let (line, column) = match e.span() {
-            Some(s) => {
-                let (l, c) = line_col(text, s.start);
-                (Some(l), Some(c))
-            }
-            None => (None, None),
-        };
-        ModelError {
-            file: file.to_string(),
-            line,
-            column,
-            message: e.message().trim().to_string(),
-        }
-    })?;
+    let m: Manifest = toml::from_str(text).map_err(|e| toml_error(text, file, &e))?;
     if m.schema != BONES_SCHEMA {
         return Err(ModelError {
             file: file.to_string(),
