@@ -383,10 +383,12 @@ impl Camera {
             View::Dorsal => (180.0, 4.0),
         };
         Camera {
-            target_mm: Vec3::new(25.0, 0.0, 105.0),
+            // Framed for the HYOID bones: the skull's crown (z ≈ 320 mm) to the
+            // upper ribs, with a margin above.
+            target_mm: Vec3::new(25.0, 0.0, 130.0),
             yaw_rad: yaw_deg.to_radians(),
             pitch_rad: pitch_deg.to_radians(),
-            distance_mm: 820.0,
+            distance_mm: 860.0,
             fov_y_rad: 30f32.to_radians(),
         }
     }
