@@ -25,19 +25,7 @@ fn model() -> Model {
 }
 
 fn surface(b: &Bone, world_from_body: &DAffine3) -> Surface {
-    let m = &b.mesh;
-    Surface {
-        triangles: m
-            .indices
-            .chunks_exact(3)
-            .map(|t| {
-                [t[0], t[1], t[2]].map(|i| {
-                    world_from_body
-                        .transform_point3(DVec3::from_array(m.positions[i as usize].map(f64::from)))
-                })
-            })
-            .collect(),
-    }
+    Surface::from_mesh(&b.mesh, world_from_body)
 }
 
 #[test]

@@ -197,6 +197,17 @@ pub struct Surface {
 }
 
 impl Surface {
+    /// The triangles of a drawing mesh, placed by `world_from_mesh`.
+    pub fn from_mesh(m: &crate::scene::mesh::Mesh, world_from_mesh: &glam::DAffine3) -> Surface {
+        let at = |i: u32| {
+            world_from_mesh
+                .transform_point3(DVec3::from_array(m.positions[i as usize].map(f64::from)))
+        };
+        Surface {
+            triangles: m.triangles().into_iter().map(|t| t.map(at)).collect(),
+        }
+    }
+
     /// The closest surface point to `p`.
     pub fn closest(&self, p: DVec3) -> Option<DVec3> {
         self.triangles

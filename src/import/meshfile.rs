@@ -132,8 +132,11 @@ fn read_stl(bytes: &[u8]) -> Result<Soup, String> {
         return Err("neither binary nor ASCII STL".into());
     }
     let mut words = text.split_ascii_whitespace();
+    let mut loop_start = 0u32;
     while let Some(w) = words.next() {
-        if w == "vertex" {
+        if w == "outer" {
+            loop_start = positions.len() as u32;
+        } else if w == "vertex" {
             let mut c = [0.0; 3];
             for x in &mut c {
                 let t = words.next().ok_or("a vertex with fewer than 3 numbers")?;
@@ -141,12 +144,7 @@ fn read_stl(bytes: &[u8]) -> Result<Soup, String> {
             }
             positions.push(DVec3::from_array(c));
         } else if w == "endloop" {
-            let n = positions.len() as u32;
-            let start = polygons
-                .iter()
-                .map(|p: &Vec<u32>| p.len() as u32)
-                .sum::<u32>();
-            polygons.push((start..n).collect());
+            polygons.push((loop_start..positions.len() as u32).collect());
         }
     }
     Ok(Soup {

@@ -134,7 +134,7 @@ pub fn import_meshes(
         points: Vec::new(),
     };
     let toml = manifest_text(&manifest);
-    let bones = load_from(model, &toml, "<import>", &blob)
+    let bones = load_from(model, &toml, "bones.toml", &blob)
         .map_err(|e| ImportError::at(here, e.to_string()))?;
     manifest.points = residuals(model, &bones);
     let manifest_toml = manifest_text(&manifest);
@@ -213,23 +213,15 @@ fn registration(g: Group, s: &Similarity, column: &Similarity) -> Registration {
 
 /// Every model point of [`POINT_ROLES`] against the loaded bones of its body.
 pub fn residuals(model: &Model, bones: &[Bone]) -> Vec<PointResidual> {
-    let mut surfaces: BTreeMap<&str, Surface> = BTreeMap::new();
-    for b in bones {
-        let m = &b.mesh;
-        surfaces.insert(
-            b.name.as_str(),
-            Surface {
-                triangles: m
-                    .indices
-                    .chunks_exact(3)
-                    .map(|t| {
-                        [t[0], t[1], t[2]]
-                            .map(|i| DVec3::from_array(m.positions[i as usize].map(f64::from)))
-                    })
-                    .collect(),
-            },
-        );
-    }
+    let surfaces: BTreeMap<&str, Surface> = bones
+        .iter()
+        .map(|b| {
+            (
+                b.name.as_str(),
+                Surface::from_mesh(&b.mesh, &glam::DAffine3::IDENTITY),
+            )
+        })
+        .collect();
     POINT_ROLES
         .iter()
         .filter_map(|(name, role)| {
