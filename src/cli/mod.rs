@@ -1,4 +1,4 @@
-//! The command line: `neckload solve | sweep | table1 | render | sensitivity | strength | bench | import-bones`,
+//! The command line: `neckload solve | sweep | table1 | render | sensitivity | strength | bench | import-bones | import-osim`,
 //! one file per command (each a `struct …Command` with `run`), the shared
 //! arguments in `args.rs`.
 //!
@@ -7,6 +7,7 @@
 mod args;
 mod bench;
 mod import_bones;
+mod import_osim;
 mod render;
 mod sensitivity;
 mod solve;
@@ -23,6 +24,7 @@ use clap::{Parser, Subcommand};
 pub use args::{LoadArgs, PoseArgs};
 pub use bench::BenchCommand;
 pub use import_bones::ImportBonesCommand;
+pub use import_osim::ImportOsimCommand;
 pub use render::RenderCommand;
 pub use sensitivity::SensitivityCommand;
 pub use solve::SolveCommand;
@@ -97,6 +99,9 @@ pub enum Command {
     Bench(BenchCommand),
     /// Regenerate assets/bones/ from the HYOID 1.2 meshes (docs/model.md §Bones).
     ImportBones(ImportBonesCommand),
+    /// Regenerate a chain model file (assets/models/hyoid12.toml) from an
+    /// OpenSim model (docs/model.md §HYOID).
+    ImportOsim(ImportOsimCommand),
 }
 
 /// What every command gets: the model, the solve options the global flags
@@ -213,5 +218,6 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
         Some(Command::Strength(cmd)) => cmd.run(&ctx, out),
         Some(Command::Bench(cmd)) => cmd.run(&ctx, out),
         Some(Command::ImportBones(cmd)) => cmd.run(&ctx, out),
+        Some(Command::ImportOsim(cmd)) => cmd.run(&ctx, out),
     }
 }

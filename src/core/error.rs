@@ -96,6 +96,9 @@ pub enum InputError {
         surface: String,
         problem: WrapError,
     },
+    /// Coordinates a chain model cannot take (a wrong count, a value
+    /// outside its range), in words that name them.
+    Coordinates { message: String },
     /// The criterion needs a cross-section the model file does not give.
     Criterion {
         criterion: &'static str,
@@ -125,6 +128,7 @@ impl fmt::Display for InputError {
                 write!(f, "{what} is not a finite number: give a plain number")
             }
             InputError::LoadOutOfRange { what, message } => write!(f, "{what}: {message}"),
+            InputError::Coordinates { message } => write!(f, "{message}"),
             InputError::Criterion { criterion, muscle } => write!(
                 f,
                 "criterion {criterion} needs every muscle's cross-section, and muscle {muscle} has none: add `pcsa = {{ cm2 = …, source = \"…\" }}` to it in the model file, or use --criterion paper"

@@ -8,6 +8,7 @@
 //! (capacity, strength, validity, sweep, sensitivity, Table 1) → report.
 
 pub mod capacity;
+pub mod chain;
 pub mod coupling;
 pub mod criterion;
 pub mod error;

@@ -1,3 +1,7 @@
+//! The importers. `neckload import-osim`: an OpenSim model's mechanics
+//! (`osim_model.rs`) written as a chain model file (`chain_toml.rs`,
+//! `chain_muscles.rs`; docs/model.md §HYOID).
+//!
 //! `neckload import-bones`: HYOID 1.2's bone meshes (`Geometry/*.vtp`,
 //! placed by its `.osim` file) converted to this model's frame, registered
 //! to its Table 2 points, with ambient occlusion baked, written to
@@ -5,9 +9,12 @@
 //! gives the same bytes.
 
 pub mod ao;
+pub mod chain_muscles;
+pub mod chain_toml;
 pub mod fit;
 pub mod meshfile;
 pub mod osim;
+pub mod osim_model;
 pub mod register;
 pub mod table;
 pub mod write;
@@ -55,3 +62,22 @@ pub const MODEL_FROM_OSIM_AXES: DMat3 = DMat3::from_cols(
     DVec3::new(0.0, 0.0, 1.0),
     DVec3::new(0.0, -1.0, 0.0),
 );
+
+/// The chain model file's text for the OpenSim model at `path`
+/// (`neckload import-osim`).
+///
+/// Returns: the text, or an [`ImportError`] naming the file, and the line
+/// and column where the `.osim` holds what the chain format cannot.
+pub fn import_osim(path: &Path) -> Result<String, ImportError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| ImportError::at(path, format!("cannot read: {e}")))?;
+    let doc = roxmltree::Document::parse(&text)
+        .map_err(|e| ImportError::at(path, format!("XML: {e}")))?;
+    let model = osim_model::read_model(&doc)
+        .map_err(|(p, m)| ImportError::at(path, format!("{}:{}: {m}", p.row, p.col)))?;
+    let file_name = path
+        .file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    chain_toml::chain_toml(&model, &file_name).map_err(|m| ImportError::at(path, m))
+}

@@ -194,6 +194,15 @@ fn spatial_transform(st: Node, defaults: &BTreeMap<String, f64>) -> Result<DAffi
 
 /// The functions HYOID's joints use, evaluated at `q`.
 fn function_value(f: Node, q: f64) -> Result<f64, String> {
+    let (slope, offset) = linear_function(f)?;
+    Ok(slope * q + offset)
+}
+
+/// A transform or coupler function that is linear, as `(slope, offset)`:
+/// a Constant, a LinearFunction, or a spline through two points (OpenSim's
+/// SimmSpline, NaturalCubicSpline and PiecewiseLinearFunction are straight
+/// lines through two points).
+pub(super) fn linear_function(f: Node) -> Result<(f64, f64), String> {
     let nums = |tag: &str| -> Vec<f64> {
         child_text(f, tag)
             .unwrap_or_default()
@@ -202,15 +211,22 @@ fn function_value(f: Node, q: f64) -> Result<f64, String> {
             .collect()
     };
     match f.tag_name().name() {
-        "Constant" => Ok(nums("value").first().copied().unwrap_or(0.0)),
+        "Constant" => Ok((0.0, nums("value").first().copied().unwrap_or(0.0))),
         "LinearFunction" => {
             let c = nums("coefficients");
-            Ok(c.first().copied().unwrap_or(0.0) * q + c.get(1).copied().unwrap_or(0.0))
+            Ok((
+                c.first().copied().unwrap_or(0.0),
+                c.get(1).copied().unwrap_or(0.0),
+            ))
         }
         "SimmSpline" | "NaturalCubicSpline" | "PiecewiseLinearFunction" => {
             let (x, y) = (nums("x"), nums("y"));
             match (x.as_slice(), y.as_slice()) {
-                ([x0, x1], [y0, y1]) if x1 != x0 => Ok(y0 + (y1 - y0) * (q - x0) / (x1 - x0)),
+                ([x0, x1], [y0, y1]) if x1 != x0 => {
+                    // The offset as one quotient, so that a spline through
+                    // (−a, −b) and (a, b) has offset 0 exactly.
+                    Ok(((y1 - y0) / (x1 - x0), (y0 * x1 - y1 * x0) / (x1 - x0)))
+                }
                 _ => Err(format!(
                     "a {} with other than two points is not read",
                     f.tag_name().name()
@@ -222,18 +238,18 @@ fn function_value(f: Node, q: f64) -> Result<f64, String> {
 }
 
 /// A body-fixed x-y-z rotation sequence.
-fn xyz_body_fixed(o: DVec3) -> DMat3 {
+pub(super) fn xyz_body_fixed(o: DVec3) -> DMat3 {
     DMat3::from_rotation_x(o.x) * DMat3::from_rotation_y(o.y) * DMat3::from_rotation_z(o.z)
 }
 
-fn child_text(n: Node, tag: &str) -> Option<String> {
+pub(super) fn child_text(n: Node, tag: &str) -> Option<String> {
     n.children()
         .find(|c| c.has_tag_name(tag))
         .and_then(|c| c.text())
         .map(str::to_string)
 }
 
-fn vec3(n: Node, tag: &str) -> Result<Option<DVec3>, String> {
+pub(super) fn vec3(n: Node, tag: &str) -> Result<Option<DVec3>, String> {
     let Some(t) = child_text(n, tag) else {
         return Ok(None);
     };

@@ -1,0 +1,13 @@
+//! Chain models: HYOID 1.2 (Mortensen, Vasavada and Merryweather 2018) and
+//! any OpenSim neck of its kind, imported by `neckload import-osim`
+//! (docs/model.md §HYOID). Bodies in a chain, rotations driven by a few
+//! independent coordinates through linear couplers, muscles along path
+//! points that may cross several joints.
+//!
+//! Layers, as the lumped model's: `file` and `model` (3) → `kinematics`
+//! (4) → `paths` (5) (tests/layers.rs).
+
+pub mod file;
+pub mod kinematics;
+pub mod model;
+pub mod paths;
