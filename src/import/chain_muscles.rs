@@ -90,7 +90,7 @@ pub(super) fn muscle_table(
         s,
         "\n[[muscle]]\nname = \"{}\"\nlabel = \"{label}\"\ngroup = \"{group}\"\nside = \"{side}\"\n\
          max_isometric_force_n = {:?}\noptimal_fibre_length_mm = {:?}\ntendon_slack_length_mm = {:?}\n\
-         pennation_at_optimal_rad = {:?}\n\
+         pennation_at_optimal_rad = {:?}\nminimum_activation = {:?}\n\
          # ActiveForceLengthCurve: min, transition and max normalised fibre length,\n\
          # shallow ascending slope, minimum value.\n\
          active_force_length = [{:?}, {:?}, {:?}, {:?}, {:?}]\npath = [\n",
@@ -99,6 +99,7 @@ pub(super) fn muscle_table(
         mu.optimal_fiber_length_m * 1000.0,
         mu.tendon_slack_length_m * 1000.0,
         mu.pennation_at_optimal_rad,
+        mu.minimum_activation,
         a[0],
         a[1],
         a[2],

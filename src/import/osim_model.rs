@@ -78,6 +78,8 @@ pub struct OsimMuscle {
     pub optimal_fiber_length_m: f64,
     pub tendon_slack_length_m: f64,
     pub pennation_at_optimal_rad: f64,
+    /// The lowest activation (OpenSim's static optimisation bound).
+    pub minimum_activation: f64,
     /// min, transition, max normalised active fibre length, shallow
     /// ascending slope, minimum value (ActiveForceLengthCurve).
     pub active_force_length: [f64; 5],
@@ -359,6 +361,7 @@ fn read_muscle(m: Node) -> Result<OsimMuscle, String> {
         optimal_fiber_length_m: number(m, "optimal_fiber_length")?,
         tendon_slack_length_m: number(m, "tendon_slack_length")?,
         pennation_at_optimal_rad: number(m, "pennation_angle_at_optimal")?,
+        minimum_activation: number(m, "minimum_activation").unwrap_or(0.0),
         active_force_length: [
             number(afl, "min_norm_active_fiber_length")?,
             number(afl, "transition_norm_fiber_length")?,

@@ -110,6 +110,8 @@ pub(crate) struct RawMuscle {
     pub(crate) optimal_fibre_length_mm: f64,
     pub(crate) tendon_slack_length_mm: f64,
     pub(crate) pennation_at_optimal_rad: f64,
+    #[serde(default)]
+    pub(crate) minimum_activation: f64,
     pub(crate) active_force_length: [f64; 5],
     pub(crate) path: Vec<RawPathPoint>,
     #[allow(dead_code)]

@@ -7,7 +7,10 @@
 //! Layers, as the lumped model's: `file` and `model` (3) → `kinematics`
 //! (4) → `paths` (5) (tests/layers.rs).
 
+pub mod boxqp;
 pub mod file;
 pub mod kinematics;
+pub mod millard;
 pub mod model;
 pub mod paths;
+pub mod statics;

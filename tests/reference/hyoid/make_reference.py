@@ -8,13 +8,23 @@ Run once, by hand, with OpenSim 4.6 from PyPI (Python 3.11):
     /tmp/osimenv/bin/python tests/reference/hyoid/make_reference.py \
         ../shared/models/hyoid-1.2/HYOID_1.2_ScaledStrenght_UpdatedInertia.osim
 
-It writes tests/reference/hyoid/kinematics.json (committed), so that
-`cargo test` needs no Python: at seeded poses of the six independent
-coordinates, OpenSim's placement of every body in ground, every muscle's
-length and its moment arm about each independent coordinate, and the
-generalised forces of gravity and of the bushings on every mobility.
+It writes, committed, so that `cargo test` needs no Python:
+
+- tests/reference/hyoid/kinematics.json: at seeded poses of the six
+  independent coordinates, OpenSim's placement of every body in ground,
+  every muscle's length and its moment arm about each independent
+  coordinate, and the generalised forces of gravity and of the bushings
+  on every mobility;
+- tests/reference/hyoid/static_optimisation.json: the active
+  force-length curve sampled, and at a few poses OpenSim's
+  StaticOptimization (sum of squared activations, muscle physiology on)
+  and JointReaction analyses, with each muscle's force at full
+  activation.
+
 Units are OpenSim's: metres, radians, newtons, newton-metres.
 """
+import os
+import tempfile
 import json
 import random
 import sys
@@ -140,11 +150,127 @@ def main(path):
         "opensim_seconds_per_pose": t_kin / len(records),
     }
     with open("tests/reference/hyoid/kinematics.json", "w") as f:
-        json.dump(out, f, indent=1)
+        json.dump(out, f, indent=0)
         f.write("\n")
     print("%d poses; OpenSim took %.2f ms per pose (placements, lengths, moment arms)"
           % (len(records), 1e3 * t_kin / len(records)))
 
 
+# Poses for static optimisation: neutral, flexed, extended, bent, turned,
+# and two combined (radians).
+SO_POSES = [
+    {},
+    {"pitch2": -0.35, "pitch1": -0.1},
+    {"pitch2": 0.4, "pitch1": 0.2},
+    {"roll2": 0.3},
+    {"yaw1": 0.4, "yaw2": 0.2},
+    {"pitch2": -0.2, "roll2": 0.15, "yaw1": -0.3, "pitch1": 0.05},
+    {"pitch2": 0.25, "roll2": -0.2, "yaw2": 0.3, "roll1": 0.05},
+]
+
+
+def write_motion(model, state, pose, path):
+    """A motion that holds `pose` for a second (every coordinate, the
+    dependent ones from their couplers)."""
+    set_pose(model, state, dict(dict.fromkeys(INDEPENDENT, 0.0), **pose))
+    cs = model.getCoordinateSet()
+    names = [cs.get(i).getName() for i in range(cs.getSize())]
+    values = [cs.get(n).getValue(state) for n in names]
+    with open(path, "w") as f:
+        f.write("pose\nversion=1\nnRows=11\nnColumns=%d\ninDegrees=no\nendheader\n" % (len(names) + 1))
+        f.write("time\t" + "\t".join(names) + "\n")
+        for i in range(11):
+            f.write("%g\t" % (i * 0.1) + "\t".join("%.17g" % v for v in values) + "\n")
+    return dict(zip(names, values))
+
+
+def read_sto(path):
+    """The middle row of an OpenSim storage file, by column."""
+    lines = open(path).read().split("endheader\n", 1)[1].strip().split("\n")
+    header = lines[0].split("\t")
+    rows = [[float(x) for x in l.split()] for l in lines[1:]]
+    row = rows[len(rows) // 2]
+    return {h.strip(): v for h, v in zip(header, row)}
+
+
+def static_optimisation(path):
+    model = osim.Model(path)
+    state = model.initSystem()
+    muscles = model.getMuscles()
+    curve = osim.Millard2012EquilibriumMuscle.safeDownCast(muscles.get(0)).getActiveForceLengthCurve()
+    samples = [0.3 + 0.01 * i for i in range(171)]
+    out = {
+        "source": "OpenSim %s, %s" % (osim.GetVersionAndDate(), path.split("/")[-1]),
+        "script": "tests/reference/hyoid/make_reference.py",
+        "active_force_length": {"x": samples, "y": [curve.calcValue(x) for x in samples]},
+        "min_control": muscles.get(0).getMinControl(),
+        "poses": [],
+    }
+    seconds = 0.0
+    for pose in SO_POSES:
+        d = tempfile.mkdtemp()
+        coords = write_motion(model, state, pose, d + "/pose.mot")
+        full_force = {}
+        for i in range(muscles.getSize()):
+            mu = muscles.get(i)
+            full_force[mu.getName()] = mu.calcInextensibleTendonActiveFiberForce(state, 1.0)
+        tool = osim.AnalyzeTool()
+        tool.setName("so")
+        tool.setModelFilename(os.path.abspath(path))
+        tool.setCoordinatesFileName(d + "/pose.mot")
+        tool.setLowpassCutoffFrequency(-1)
+        tool.setInitialTime(0.4)
+        tool.setFinalTime(0.6)
+        tool.setResultsDir(d)
+        so = osim.StaticOptimization()
+        so.setStartTime(0.4)
+        so.setEndTime(0.6)
+        so.setUseModelForceSet(True)
+        so.setActivationExponent(2)
+        so.setUseMusclePhysiology(True)
+        so.setConvergenceCriterion(1e-10)
+        so.setMaxIterations(1000)
+        tool.getAnalysisSet().cloneAndAppend(so)
+        tool.printToXML(d + "/setup.xml")
+        t0 = time.perf_counter()
+        osim.AnalyzeTool(d + "/setup.xml").run()
+        seconds += time.perf_counter() - t0
+        jr_tool = osim.AnalyzeTool(d + "/setup.xml")
+        jr_tool.getAnalysisSet().clearAndDestroy()
+        jr = osim.JointReaction()
+        jr.setName("JointReaction")
+        jr.setStartTime(0.4)
+        jr.setEndTime(0.6)
+        jr.setForcesFileName(d + "/so_StaticOptimization_force.sto")
+        names = osim.ArrayStr()
+        names.append("all")
+        jr.setJointNames(names)
+        onb = osim.ArrayStr()
+        onb.append("child")
+        jr.setOnBody(onb)
+        inf = osim.ArrayStr()
+        inf.append("ground")
+        jr.setInFrame(inf)
+        jr_tool.getAnalysisSet().cloneAndAppend(jr)
+        jr_tool.setName("jr")
+        jr_tool.printToXML(d + "/jr.xml")
+        osim.AnalyzeTool(d + "/jr.xml").run()
+        reactions = [f for f in os.listdir(d) if "ReactionLoads" in f]
+        out["poses"].append({
+            "coordinates": coords,
+            "full_activation_force_n": full_force,
+            "activations": read_sto(d + "/so_StaticOptimization_activation.sto"),
+            "forces_n": read_sto(d + "/so_StaticOptimization_force.sto"),
+            "joint_reactions": read_sto(d + "/" + reactions[0]) if reactions else {},
+        })
+    out["opensim_seconds_per_pose"] = seconds / len(SO_POSES)
+    with open("tests/reference/hyoid/static_optimisation.json", "w") as f:
+        json.dump(out, f, indent=1)
+        f.write("\n")
+    print("static optimisation: %d poses; OpenSim took %.0f ms per pose"
+          % (len(SO_POSES), 1e3 * seconds / len(SO_POSES)))
+
+
 if __name__ == "__main__":
     main(sys.argv[1])
+    static_optimisation(sys.argv[1])

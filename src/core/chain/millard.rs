@@ -1,0 +1,134 @@
+//! Millard et al. (2013)'s active force–length curve, as OpenSim's
+//! `ActiveForceLengthCurve` builds it: five quintic Bézier "corners"
+//! joined with matching slopes, from the muscle's minimum, transition and
+//! maximum normalised fibre lengths, the shallow ascending slope and the
+//! minimum value (Millard M, Uchida T, Seth A, Delp SL, J Biomech Eng
+//! 135(2): 021005, 2013, appendix). Built once per muscle; evaluated by
+//! solving x(u) = l̃ for the Bézier parameter u (Newton, bisection-guarded).
+//! tests/hyoid_statics.rs checks it against OpenSim's own curve.
+
+/// The curviness OpenSim's ActiveForceLengthCurve uses (not a property
+/// of the file), scaled as OpenSim scales every curviness: 0.1 + 0.8 c.
+const CURVINESS: f64 = 0.1 + 0.8 * 1.0;
+
+/// One quintic Bézier segment: six control points in x and in y.
+#[derive(Debug, Clone, Copy)]
+struct Segment {
+    x: [f64; 6],
+    y: [f64; 6],
+}
+
+/// An active force–length curve: f(l̃), l̃ the fibre length over the
+/// optimal fibre length.
+#[derive(Debug, Clone)]
+pub struct ActiveForceLength {
+    segments: Vec<Segment>,
+    x_min: f64,
+    x_max: f64,
+    y_low: f64,
+}
+
+/// The corner from (x0, y0) with slope dydx0 to (x1, y1) with slope
+/// dydx1: both ends' control points on their tangent lines, towards where
+/// the two lines meet (zero curvature at the ends).
+fn corner(p0: (f64, f64, f64), p1: (f64, f64, f64), c: f64) -> Segment {
+    let ((x0, y0, d0), (x1, y1, d1)) = (p0, p1);
+    let xc = if (d0 - d1).abs() > 1e-12 {
+        (y1 - y0 - x1 * d1 + x0 * d0) / (d0 - d1)
+    } else {
+        0.5 * (x0 + x1)
+    };
+    let yc = (xc - x1) * d1 + y1;
+    let (xm0, ym0) = (x0 + c * (xc - x0), y0 + c * (yc - y0));
+    let (xm1, ym1) = (x1 + c * (xc - x1), y1 + c * (yc - y1));
+    Segment {
+        x: [x0, xm0, xm0, xm1, xm1, x1],
+        y: [y0, ym0, ym0, ym1, ym1, y1],
+    }
+}
+
+/// A quintic Bézier and its derivative at u.
+fn bezier(p: &[f64; 6], u: f64) -> (f64, f64) {
+    const B: [f64; 6] = [1.0, 5.0, 10.0, 10.0, 5.0, 1.0];
+    let v = 1.0 - u;
+    let mut value = 0.0;
+    for (i, pi) in p.iter().enumerate() {
+        value += B[i] * u.powi(i as i32) * v.powi(5 - i as i32) * pi;
+    }
+    let mut slope = 0.0;
+    for i in 0..5 {
+        let w = 5.0 * [1.0, 4.0, 6.0, 4.0, 1.0][i] * u.powi(i as i32) * v.powi(4 - i as i32);
+        slope += w * (p[i + 1] - p[i]);
+    }
+    (value, slope)
+}
+
+impl ActiveForceLength {
+    /// The curve of `[min, transition, max, shallow_slope, minimum]`
+    /// (the file's `active_force_length`); optimal length 1.
+    pub fn new(p: [f64; 5]) -> ActiveForceLength {
+        let [x0, x1, x3, dydx, ylow] = p;
+        let x2 = 1.0;
+        let c = CURVINESS;
+        // The half-width of the plateau, and the joins of the five
+        // corners (OpenSim 4.6's construction, matched to its curve to
+        // 1e-14 in tests/hyoid_statics.rs).
+        let dx = 0.05 * x2;
+        let xs = x2 - dx;
+        let y1 = 1.0 - dydx * (xs - x1);
+        let dydx01 = 1.25 * y1 / (x1 - x0);
+        let (x01, y01) = (x0 + 0.5 * (x1 - x0), 0.5 * y1);
+        let (x1s, y1s) = (x1 + 0.5 * (xs - x1), y1 + 0.5 * (1.0 - y1));
+        let x23 = (x2 + dx) + 0.5 * (x3 - (x2 + dx));
+        let dydx23 = -1.0 / ((x3 - dx) - (x2 + dx));
+        let segments = vec![
+            corner((x0, ylow, 0.0), (x01, y01, dydx01), c),
+            corner((x01, y01, dydx01), (x1s, y1s, dydx), c),
+            corner((x1s, y1s, dydx), (x2, 1.0, 0.0), c),
+            corner((x2, 1.0, 0.0), (x23, 0.5, dydx23), c),
+            corner((x23, 0.5, dydx23), (x3, ylow, 0.0), c),
+        ];
+        ActiveForceLength {
+            segments,
+            x_min: x0,
+            x_max: x3,
+            y_low: ylow,
+        }
+    }
+
+    /// f at the normalised fibre length `l`: `minimum` outside the
+    /// curve's span, 1 at l = 1.
+    pub fn value(&self, l: f64) -> f64 {
+        if !(l > self.x_min && l < self.x_max) {
+            return self.y_low;
+        }
+        let Some(s) = self
+            .segments
+            .iter()
+            .find(|s| l >= s.x[0] && l <= s.x[5])
+        else {
+            return self.y_low;
+        };
+        let (mut lo, mut hi) = (0.0, 1.0);
+        let mut u = (l - s.x[0]) / (s.x[5] - s.x[0]);
+        for _ in 0..60 {
+            let (x, dx) = bezier(&s.x, u);
+            let f = x - l;
+            if f.abs() < 1e-15 {
+                break;
+            }
+            if f > 0.0 {
+                hi = u;
+            } else {
+                lo = u;
+            }
+            let next = u - f / dx;
+            u = if dx > 0.0 && next > lo && next < hi {
+                next
+            } else {
+                0.5 * (lo + hi)
+            };
+        }
+        bezier(&s.y, u).0
+    }
+}

@@ -1,0 +1,176 @@
+//! A chain model's statics, as OpenSim's StaticOptimization computes
+//! them (docs/model.md §HYOID statics): in a pose at rest, the generalised
+//! forces about the independent coordinates balance — each muscle's
+//! moment arm times its force, gravity on every body, the bushings — with
+//! each muscle's activation between its minimum and 1 and its force the
+//! activation times its force at full activation (active force–length
+//! at the rigid-tendon fibre length; passive fibre force is not applied, as
+//! in OpenSim's static optimisation), minimising Σ activation².
+
+use glam::{DMat3, DVec3};
+
+use super::boxqp::{BoxQp, BoxQpError};
+use super::kinematics::ChainKinematics;
+use super::model::{ChainModel, Muscle};
+use super::paths::{chain_paths, ChainPaths};
+
+/// What loads the chain besides its muscles.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChainLoads {
+    /// Gravity as a multiple of the model's (1 = 1 G; +Gz in a pilot's
+    /// seat is more).
+    pub gravity_g: f64,
+}
+
+impl Default for ChainLoads {
+    fn default() -> Self {
+        ChainLoads { gravity_g: 1.0 }
+    }
+}
+
+/// The force a muscle of path length `length_mm` exerts at full
+/// activation, at rest, as OpenSim 4.6's static optimisation takes it
+/// (`calcInextensibleTendonActiveFiberForce(s, 1)`): the maximum
+/// isometric force times the active force–length factor at the fibre
+/// length a rigid tendon allows (constant fibre height). Zero when the
+/// path is no longer than the tendon.
+///
+/// OpenSim's value agrees with this to 1.2e-3 of the maximum force at
+/// every reference pose, and not with the same times cos(pennation),
+/// which is up to 3 % lower (tests/hyoid_statics.rs; docs/model.md
+/// §HYOID statics).
+pub fn full_activation_force_n(m: &Muscle, length_mm: f64) -> f64 {
+    let along = length_mm - m.tendon_slack_length_mm;
+    if along <= 0.0 {
+        return 0.0;
+    }
+    let height = m.optimal_fibre_length_mm * m.pennation_at_optimal_rad.sin();
+    let fibre = (along * along + height * height).sqrt();
+    m.max_isometric_force_n * m.curve.value(fibre / m.optimal_fibre_length_mm)
+}
+
+/// The generalised force of gravity about each independent coordinate
+/// (N·m per radian).
+pub fn gravity_generalised_nm(model: &ChainModel, kin: &ChainKinematics, loads: &ChainLoads) -> Vec<f64> {
+    let g = model.gravity_m_s2 * loads.gravity_g;
+    let mut tau = vec![0.0; model.coordinates.len()];
+    for (b, body) in model.bodies.iter().enumerate() {
+        if body.mass_kg == 0.0 || body.parent.is_none() {
+            continue;
+        }
+        let c = kin.point_mm(b, body.com_mm);
+        for (k, t) in tau.iter_mut().enumerate() {
+            *t += body.mass_kg * g.dot(kin.twists[b][k].velocity_of(c)) / 1000.0;
+        }
+    }
+    tau
+}
+
+/// Body-fixed x-y-z angles of a rotation matrix, and the matrix E whose
+/// columns are the angles' axes, so that ω = E θ̇ (in the first frame).
+fn xyz_angles(r: DMat3) -> (DVec3, DMat3) {
+    let t2 = r.z_axis.x.clamp(-1.0, 1.0).asin();
+    let t1 = (-r.z_axis.y).atan2(r.z_axis.z);
+    let t3 = (-r.y_axis.x).atan2(r.x_axis.x);
+    let e1 = DVec3::X;
+    let e2 = DMat3::from_rotation_x(t1) * DVec3::Y;
+    let e3 = DMat3::from_rotation_x(t1) * DMat3::from_rotation_y(t2) * DVec3::Z;
+    (DVec3::new(t1, t2, t3), DMat3::from_cols(e1, e2, e3))
+}
+
+/// The generalised force of the bushings about each independent
+/// coordinate (N·m per radian): each resists the body-fixed x-y-z angles
+/// of its child's frame in its parent's, `−K θ`, a potential's gradient.
+pub fn bushing_generalised_nm(model: &ChainModel, kin: &ChainKinematics) -> Vec<f64> {
+    let mut tau = vec![0.0; model.coordinates.len()];
+    for b in &model.bushings {
+        let (wp, wc) = (kin.world_from_body[b.parent].matrix3, kin.world_from_body[b.child].matrix3);
+        let frame1 = wp * b.axes;
+        let rel = frame1.transpose() * wc * b.axes;
+        let (theta, e) = xyz_angles(rel);
+        let torque = -(b.stiffness_nm_per_rad * theta);
+        let e_inv = e.inverse();
+        for (k, t) in tau.iter_mut().enumerate() {
+            let omega = kin.twists[b.child][k].angular - kin.twists[b.parent][k].angular;
+            let theta_rate = e_inv * (frame1.transpose() * omega);
+            *t += torque.dot(theta_rate);
+        }
+    }
+    tau
+}
+
+/// One pose solved.
+#[derive(Debug, Clone)]
+pub struct ChainSolution {
+    pub kinematics: ChainKinematics,
+    pub paths: ChainPaths,
+    /// Each muscle's force at full activation (N).
+    pub full_force_n: Vec<f64>,
+    pub activation: Vec<f64>,
+    pub force_n: Vec<f64>,
+    /// Gravity's and the bushings' generalised forces (N·m).
+    pub gravity_nm: Vec<f64>,
+    pub bushing_nm: Vec<f64>,
+}
+
+/// Why a pose has no static optimum.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ChainStaticsError {
+    /// No activations within their bounds hold the pose: it is beyond the
+    /// model's strength; the least imbalance reached (N·m).
+    BeyondStrength { imbalance_nm: f64 },
+}
+
+impl std::fmt::Display for ChainStaticsError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ChainStaticsError::BeyondStrength { imbalance_nm } => write!(
+                f,
+                "this pose and load are beyond the model's strength: no activations of at most 1 hold it (an imbalance of {imbalance_nm:.2} N·m remains)"
+            ),
+        }
+    }
+}
+
+/// Static optimisation at `kin`: min Σ a² with every independent
+/// coordinate in balance (to 1e-9 N·m).
+pub fn solve_chain(model: &ChainModel, kin: ChainKinematics, loads: &ChainLoads) -> Result<ChainSolution, ChainStaticsError> {
+    let paths = chain_paths(model, &kin);
+    let full: Vec<f64> = model
+        .muscles
+        .iter()
+        .zip(&paths.length_mm)
+        .map(|(m, &l)| full_activation_force_n(m, l))
+        .collect();
+    let gravity = gravity_generalised_nm(model, &kin, loads);
+    let bushing = bushing_generalised_nm(model, &kin);
+    let (k, n) = (model.coordinates.len(), model.muscles.len());
+    let mut a = vec![0.0; k * n];
+    for (i, arms) in paths.moment_arm_mm.iter().enumerate() {
+        for (c, arm) in arms.iter().enumerate() {
+            a[c * n + i] = arm / 1000.0 * full[i];
+        }
+    }
+    let qp = BoxQp {
+        rows: k,
+        n,
+        a,
+        b: gravity.iter().zip(&bushing).map(|(g, b)| -(g + b)).collect(),
+        w: vec![1.0; n],
+        lo: model.muscles.iter().map(|m| m.minimum_activation).collect(),
+        hi: vec![1.0; n],
+    };
+    let s = qp.solve(1e-9).map_err(|BoxQpError::Infeasible { residual }| {
+        ChainStaticsError::BeyondStrength { imbalance_nm: residual }
+    })?;
+    let force_n = s.x.iter().zip(&full).map(|(a, f)| a * f).collect();
+    Ok(ChainSolution {
+        kinematics: kin,
+        paths,
+        full_force_n: full,
+        activation: s.x,
+        force_n,
+        gravity_nm: gravity,
+        bushing_nm: bushing,
+    })
+}

@@ -1,0 +1,137 @@
+//! HYOID 1.2's statics against OpenSim 4.6: the active force–length
+//! curve, each muscle's force at full activation, and static optimisation
+//! (tests/reference/hyoid/static_optimisation.json, written by
+//! tests/reference/hyoid/make_reference.py).
+
+use neckload::core::chain::millard::ActiveForceLength;
+use serde_json::Value;
+
+const REFERENCE: &str = include_str!("reference/hyoid/static_optimisation.json");
+
+fn reference() -> Value {
+    serde_json::from_str(REFERENCE).expect("the reference JSON parses")
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().expect("a number")
+}
+
+#[test]
+fn the_active_force_length_curve_is_opensims() {
+    let r = reference();
+    let curve = ActiveForceLength::new([0.4441, 0.73, 1.8123, 0.8616, 0.0]);
+    let xs = r["active_force_length"]["x"].as_array().expect("x");
+    let ys = r["active_force_length"]["y"].as_array().expect("y");
+    let mut worst = (0.0f64, 0.0);
+    for (x, y) in xs.iter().zip(ys) {
+        let d = (curve.value(f(x)) - f(y)).abs();
+        if d > worst.0 {
+            worst = (d, f(x));
+        }
+    }
+    println!("active force–length: worst {:.3e} at l = {}", worst.0, worst.1);
+    assert!(worst.0 < 1e-9, "off by {:e} at l = {}", worst.0, worst.1);
+}
+
+use neckload::core::chain::kinematics::ChainKinematics;
+use neckload::core::chain::model::ChainModel;
+use neckload::core::chain::statics::{
+    bushing_generalised_nm, full_activation_force_n, gravity_generalised_nm, solve_chain, ChainLoads,
+};
+
+const KINEMATICS: &str = include_str!("reference/hyoid/kinematics.json");
+
+fn model() -> ChainModel {
+    ChainModel::hyoid12().unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn q_of(model: &ChainModel, pose: &Value) -> Vec<f64> {
+    model
+        .coordinates
+        .iter()
+        .map(|c| f(&pose["coordinates"][&c.name]))
+        .collect()
+}
+
+/// OpenSim's mobility forces (one per coordinate) projected on the
+/// independent coordinates through the couplers, with the sign of an
+/// applied force (inverse dynamics gives what holds the pose).
+fn applied_about_independent(model: &ChainModel, mobilities: &[Value], tau: &[Value]) -> Vec<f64> {
+    let mut out = vec![0.0; model.coordinates.len()];
+    for (name, t) in mobilities.iter().zip(tau) {
+        let name = name.as_str().expect("a name");
+        if let Some(k) = model.coordinate(name) {
+            out[k] -= f(t);
+        } else if let Some(c) = model.couplers.iter().find(|c| c.name == name) {
+            out[c.independent] -= c.slope * f(t);
+        }
+    }
+    out
+}
+
+#[test]
+fn gravity_and_bushings_match_opensims_inverse_dynamics() {
+    let (m, r): (ChainModel, Value) = (model(), serde_json::from_str(KINEMATICS).expect("JSON"));
+    let mobilities = r["mobilities"].as_array().expect("mobilities");
+    let mut worst = (0.0f64, 0.0f64);
+    for pose in r["poses"].as_array().expect("poses") {
+        let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
+        let g = gravity_generalised_nm(&m, &kin, &ChainLoads::default());
+        let b = bushing_generalised_nm(&m, &kin);
+        let want_g = applied_about_independent(&m, mobilities, pose["held_gravity"].as_array().expect("tau"));
+        let want_gb = applied_about_independent(&m, mobilities, pose["held_gravity_bushings"].as_array().expect("tau"));
+        for k in 0..m.coordinates.len() {
+            worst.0 = worst.0.max((g[k] - want_g[k]).abs());
+            worst.1 = worst.1.max((g[k] + b[k] - want_gb[k]).abs());
+        }
+    }
+    println!("generalised forces: gravity worst {:.3e} N·m, gravity + bushings worst {:.3e} N·m", worst.0, worst.1);
+    assert!(worst.0 < 1e-9 && worst.1 < 1e-9, "{worst:?}");
+}
+
+#[test]
+fn full_activation_forces_match_opensim() {
+    let (m, r) = (model(), reference());
+    let mut worst = 0.0f64;
+    for pose in r["poses"].as_array().expect("poses") {
+        let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
+        let paths = neckload::core::chain::paths::chain_paths(&m, &kin);
+        for (i, mu) in m.muscles.iter().enumerate() {
+            let ours = full_activation_force_n(mu, paths.length_mm[i]);
+            let want = f(&pose["full_activation_force_n"][&mu.name]);
+            let d = (ours - want).abs() / mu.max_isometric_force_n;
+            if d > 1e-6 && std::env::var("HYOID_DEBUG").is_ok() {
+                let along = paths.length_mm[i] - mu.tendon_slack_length_mm;
+                let h = mu.optimal_fibre_length_mm * mu.pennation_at_optimal_rad.sin();
+                let fibre = (along * along + h * h).sqrt();
+                let no_cos = mu.max_isometric_force_n * mu.curve.value(fibre / mu.optimal_fibre_length_mm);
+                println!("{}: ours {ours:.4} OpenSim {want:.4} no-cos {no_cos:.4} (L {:.5} mm, slack {:.5}, opt {:.5})", mu.name, paths.length_mm[i], mu.tendon_slack_length_mm, mu.optimal_fibre_length_mm);
+            }
+            worst = worst.max(d);
+        }
+    }
+    println!("full-activation force: worst {worst:.3e} of the maximum isometric force");
+    assert!(worst < 2e-3, "{worst:e}");
+}
+
+#[test]
+fn static_optimisation_matches_opensim_within_one_percent() {
+    let (m, r) = (model(), reference());
+    for (p, pose) in r["poses"].as_array().expect("poses").iter().enumerate() {
+        let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
+        let s = solve_chain(&m, kin, &ChainLoads::default()).unwrap_or_else(|e| panic!("pose {p}: {e}"));
+        let mut worst = (0.0f64, String::new());
+        for (i, mu) in m.muscles.iter().enumerate() {
+            let want = f(&pose["activations"][&mu.name]);
+            // Relative to the activation, or to 1 % of full activation
+            // for the smallest (OpenSim prints 8 decimals, converges to
+            // its own tolerance).
+            let d = (s.activation[i] - want).abs() / want.max(0.01);
+            if d > worst.0 {
+                worst = (d, format!("{}: ours {:.6}, OpenSim {:.6}", mu.name, s.activation[i], want));
+            }
+        }
+        println!("pose {p}: worst activation difference {:.3} % ({})", 100.0 * worst.0, worst.1);
+        assert!(worst.0 < 0.01, "pose {p}: {}", worst.1);
+    }
+}
