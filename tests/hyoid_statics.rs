@@ -135,3 +135,46 @@ fn static_optimisation_matches_opensim_within_one_percent() {
         assert!(worst.0 < 0.01, "pose {p}: {}", worst.1);
     }
 }
+
+#[test]
+fn joint_reactions_match_opensim_within_one_percent() {
+    use neckload::core::chain::kinematics::OSIM_FROM_MODEL_AXES;
+    use neckload::core::chain::reactions::joint_reactions;
+    let (m, r) = (model(), reference());
+    let joint_of = |child: &str| match child {
+        "cerv7" => "auxt1jnt",
+        "cerv6" => "aux7jnt",
+        "cerv5" => "aux6jnt",
+        "cerv4" => "aux5jnt",
+        "cerv3" => "aux4jnt",
+        "cerv2" => "aux3jnt",
+        "cerv1" => "aux2jnt",
+        "skull" => "aux1jnt",
+        "jaw" => "jawjnt",
+        other => panic!("no joint for {other}"),
+    };
+    let mut worst = (0.0f64, 0.0f64, String::new());
+    for (p, pose) in r["poses"].as_array().expect("poses").iter().enumerate() {
+        let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
+        let loads = ChainLoads::default();
+        let s = solve_chain(&m, kin, &loads).unwrap_or_else(|e| panic!("{e}"));
+        for j in joint_reactions(&m, &s, &loads) {
+            let name = &m.bodies[j.child].name;
+            let want = &pose["joint_reactions"][joint_of(name)];
+            let v = |key: &str| glam::DVec3::new(f(&want[key][0]), f(&want[key][1]), f(&want[key][2]));
+            let at = OSIM_FROM_MODEL_AXES * j.centre_mm / 1000.0 + m.opensim_origin_m;
+            assert!((at - v("at_m")).length() < 1e-9, "pose {p} {name}: the joint centre");
+            let (fo, mo) = (OSIM_FROM_MODEL_AXES * j.force_n, OSIM_FROM_MODEL_AXES * j.moment_nm);
+            let (fw, mw) = (v("force_n"), v("moment_nm"));
+            // 1 % of the reaction, or of the head's weight (0.42 N) and
+            // 0.01 N·m where the reaction is smaller (the jaw, massless).
+            let df = (fo - fw).length() / fw.length().max(42.0);
+            let dm = (mo - mw).length() / mw.length().max(1.0);
+            if df.max(dm) > worst.0.max(worst.1) {
+                worst = (df, dm, format!("pose {p} {name}: ours F {fo:.3} M {mo:.4}, OpenSim F {fw:.3} M {mw:.4}"));
+            }
+        }
+    }
+    println!("joint reactions: worst force {:.3} %, moment {:.3} % ({})", 100.0 * worst.0, 100.0 * worst.1, worst.2);
+    assert!(worst.0 < 0.01 && worst.1 < 0.01, "{}", worst.2);
+}

@@ -29,6 +29,7 @@ const LAYERS: &[(&str, usize, &str)] = &[
     ("core::chain::paths", 5, "muscle paths"),
     ("core::chain::statics", 6, "statics"),
     ("core::chain::boxqp", 6, "statics"),
+    ("core::chain::reactions", 6, "statics"),
     ("core::kinematics", 4, "kinematics"),
     ("core::wrap", 5, "muscle paths"),
     ("core::statics", 6, "statics"),

@@ -13,4 +13,5 @@ pub mod kinematics;
 pub mod millard;
 pub mod model;
 pub mod paths;
+pub mod reactions;
 pub mod statics;

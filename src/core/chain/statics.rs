@@ -99,6 +99,23 @@ pub fn bushing_generalised_nm(model: &ChainModel, kin: &ChainKinematics) -> Vec<
     tau
 }
 
+/// The moment (N·m, model frame) each bushing applies to its child body
+/// (its parent takes the opposite): `E⁻ᵀ (−K θ)` in the parent's bushing
+/// frame, E the map from the angles' rates to angular velocity, so that
+/// its power is the angles' generalised force times their rates.
+pub fn bushing_moments_nm(model: &ChainModel, kin: &ChainKinematics) -> Vec<DVec3> {
+    model
+        .bushings
+        .iter()
+        .map(|b| {
+            let frame1 = kin.world_from_body[b.parent].matrix3 * b.axes;
+            let rel = frame1.transpose() * kin.world_from_body[b.child].matrix3 * b.axes;
+            let (theta, e) = xyz_angles(rel);
+            frame1 * (e.inverse().transpose() * -(b.stiffness_nm_per_rad * theta))
+        })
+        .collect()
+}
+
 /// One pose solved.
 #[derive(Debug, Clone)]
 pub struct ChainSolution {

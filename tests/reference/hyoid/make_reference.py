@@ -185,12 +185,46 @@ def write_motion(model, state, pose, path):
 
 
 def read_sto(path):
-    """The middle row of an OpenSim storage file, by column."""
+    """The first row of an OpenSim storage file, by column (the pose is
+    the same in every row; the first is solved from a cold start)."""
     lines = open(path).read().split("endheader\n", 1)[1].strip().split("\n")
     header = lines[0].split("\t")
     rows = [[float(x) for x in l.split()] for l in lines[1:]]
-    row = rows[len(rows) // 2]
+    row = rows[0]
     return {h.strip(): v for h, v in zip(header, row)}
+
+
+def joint_reactions(model, state, forces):
+    """Every joint's reaction on its child (force, and moment about the
+    child's joint frame origin; ground frame), with each muscle's force
+    overridden to its static optimisation value and the model at rest
+    (JointReaction's quantities, computed by Joint::calcReactionOnChild-
+    ExpressedInGround). The JointReaction analysis itself, run from the
+    forces file, computed the muscles' passive forces from fibre lengths
+    left at their defaults (kilonewtons), so it is not used."""
+    muscles = model.getMuscles()
+    for i in range(muscles.getSize()):
+        mu = muscles.get(i)
+        mu.overrideActuation(state, True)
+        mu.setOverrideActuation(state, forces[mu.getName()])
+    model.realizeAcceleration(state)
+    out = {}
+    joints = model.getJointSet()
+    for i in range(joints.getSize()):
+        j = joints.get(i)
+        sv = j.calcReactionOnChildExpressedInGround(state)
+        m, f = sv.get(0), sv.get(1)
+        p = j.getChildFrame().getPositionInGround(state)
+        out[j.getName()] = {
+            "force_n": [f.get(k) for k in range(3)],
+            "moment_nm": [m.get(k) for k in range(3)],
+            "at_m": [p.get(k) for k in range(3)],
+        }
+    udot = state.getUDot()
+    out["max_udot"] = max(abs(udot.get(k)) for k in range(udot.size()))
+    for i in range(muscles.getSize()):
+        muscles.get(i).overrideActuation(state, False)
+    return out
 
 
 def static_optimisation(path):
@@ -235,33 +269,14 @@ def static_optimisation(path):
         t0 = time.perf_counter()
         osim.AnalyzeTool(d + "/setup.xml").run()
         seconds += time.perf_counter() - t0
-        jr_tool = osim.AnalyzeTool(d + "/setup.xml")
-        jr_tool.getAnalysisSet().clearAndDestroy()
-        jr = osim.JointReaction()
-        jr.setName("JointReaction")
-        jr.setStartTime(0.4)
-        jr.setEndTime(0.6)
-        jr.setForcesFileName(d + "/so_StaticOptimization_force.sto")
-        names = osim.ArrayStr()
-        names.append("all")
-        jr.setJointNames(names)
-        onb = osim.ArrayStr()
-        onb.append("child")
-        jr.setOnBody(onb)
-        inf = osim.ArrayStr()
-        inf.append("ground")
-        jr.setInFrame(inf)
-        jr_tool.getAnalysisSet().cloneAndAppend(jr)
-        jr_tool.setName("jr")
-        jr_tool.printToXML(d + "/jr.xml")
-        osim.AnalyzeTool(d + "/jr.xml").run()
-        reactions = [f for f in os.listdir(d) if "ReactionLoads" in f]
+        forces = read_sto(d + "/so_StaticOptimization_force.sto")
+        reactions = joint_reactions(model, state, forces)
         out["poses"].append({
             "coordinates": coords,
             "full_activation_force_n": full_force,
             "activations": read_sto(d + "/so_StaticOptimization_activation.sto"),
             "forces_n": read_sto(d + "/so_StaticOptimization_force.sto"),
-            "joint_reactions": read_sto(d + "/" + reactions[0]) if reactions else {},
+            "joint_reactions": reactions,
         })
     out["opensim_seconds_per_pose"] = seconds / len(SO_POSES)
     with open("tests/reference/hyoid/static_optimisation.json", "w") as f:

@@ -1,0 +1,86 @@
+//! The reaction at every joint of a chain model, as OpenSim's
+//! JointReaction analysis reports it: the force and moment the joint
+//! applies to its child body, at the joint's centre, in the model's
+//! frame — from the balance of everything that acts on the child and the
+//! bodies beyond it (muscle segments that leave that part of the chain,
+//! gravity on it, bushings that cross into it).
+
+use glam::DVec3;
+
+use super::model::ChainModel;
+use super::statics::{bushing_moments_nm, ChainLoads, ChainSolution};
+
+/// The load one joint carries.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointReaction {
+    /// The body the joint moves (its child).
+    pub child: usize,
+    /// The joint's centre now (mm).
+    pub centre_mm: DVec3,
+    /// Force on the child (N) and moment about the centre (N·m), model frame.
+    pub force_n: DVec3,
+    pub moment_nm: DVec3,
+}
+
+/// The reaction at the joint of every body that has a parent, in the
+/// order of the bodies.
+pub fn joint_reactions(model: &ChainModel, s: &ChainSolution, loads: &ChainLoads) -> Vec<JointReaction> {
+    let nb = model.bodies.len();
+    // Force (N) and moment about the world origin (N·mm) on each body.
+    let mut force = vec![DVec3::ZERO; nb];
+    let mut moment = vec![DVec3::ZERO; nb];
+    let kin = &s.kinematics;
+    for (m, muscle) in model.muscles.iter().enumerate() {
+        let tension = s.force_n[m];
+        let pts = &s.paths.points_mm[m];
+        for (i, seg) in pts.windows(2).enumerate() {
+            let Some(u) = (seg[1] - seg[0]).try_normalize() else {
+                continue;
+            };
+            let (b0, b1) = (muscle.path[i].body, muscle.path[i + 1].body);
+            force[b0] += tension * u;
+            moment[b0] += seg[0].cross(tension * u);
+            force[b1] -= tension * u;
+            moment[b1] -= seg[1].cross(tension * u);
+        }
+    }
+    let g = model.gravity_m_s2 * loads.gravity_g;
+    for (b, body) in model.bodies.iter().enumerate() {
+        let w = body.mass_kg * g;
+        force[b] += w;
+        moment[b] += kin.point_mm(b, body.com_mm).cross(w);
+    }
+    for (bushing, m_child) in model.bushings.iter().zip(bushing_moments_nm(model, kin)) {
+        moment[bushing.child] += m_child * 1000.0;
+        moment[bushing.parent] -= m_child * 1000.0;
+    }
+    // Sum each subtree, children before parents (bodies are listed parents first).
+    for b in (0..nb).rev() {
+        if let Some(p) = model.bodies[b].parent {
+            let (f, m) = (force[b], moment[b]);
+            force[p] += f;
+            moment[p] += m;
+        }
+    }
+    model
+        .bodies
+        .iter()
+        .enumerate()
+        .filter_map(|(b, body)| {
+            let p = body.parent?;
+            let centre = body
+                .joint
+                .first()
+                .map(|r| kin.point_mm(p, r.through_mm))
+                .unwrap_or_else(|| kin.point_mm(b, body.frame_origin_mm));
+            let f = -force[b];
+            let m_origin = -moment[b];
+            Some(JointReaction {
+                child: b,
+                centre_mm: centre,
+                force_n: f,
+                moment_nm: (m_origin - centre.cross(f)) / 1000.0,
+            })
+        })
+        .collect()
+}
