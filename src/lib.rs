@@ -8,6 +8,8 @@ pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod bench;
 #[cfg(not(target_arch = "wasm32"))]
+pub mod bench_chain;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod core;
 #[cfg(all(feature = "app", not(target_arch = "wasm32")))]

@@ -178,3 +178,16 @@ fn joint_reactions_match_opensim_within_one_percent() {
     println!("joint reactions: worst force {:.3} %, moment {:.3} % ({})", 100.0 * worst.0, 100.0 * worst.1, worst.2);
     assert!(worst.0 < 0.01 && worst.1 < 0.01, "{}", worst.2);
 }
+
+#[test]
+fn strength_in_the_six_directions() {
+    use neckload::core::chain::strength::ChainStrength;
+    use neckload::core::strength::Principal;
+    let m = model();
+    let kin = ChainKinematics::new(&m, &[0.0; 6]).expect("neutral");
+    let st = ChainStrength::new(&m, &kin, &ChainLoads::default()).expect("a skull");
+    for p in Principal::ALL {
+        let (t, _) = st.along(p.moment_dir()).unwrap_or_else(|e| panic!("{p:?}: {e}"));
+        println!("HYOID strength {}: {t:.1} N·m", p.label());
+    }
+}

@@ -23,6 +23,10 @@ impl BenchCommand {
             )
             .map_err(io_error)?;
         }
+        if let Some(chain) = &ctx.chain {
+            let r = crate::bench_chain::run(chain, self.repeats)?;
+            return writeln!(out, "{}", r.summary()).map_err(io_error);
+        }
         let r =
             crate::bench::run(&ctx.model, &ctx.options, self.repeats).map_err(|e| e.to_string())?;
         writeln!(out, "{}", r.summary()).map_err(io_error)

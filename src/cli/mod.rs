@@ -6,6 +6,7 @@
 
 mod args;
 mod bench;
+mod chain;
 mod import_bones;
 mod import_osim;
 mod render;
@@ -51,6 +52,12 @@ pub struct Cli {
     /// Use this model file instead of the built-in one (TOML, see assets/models/).
     #[arg(long, global = true, value_name = "PATH")]
     pub model: Option<PathBuf>,
+    /// A built-in model by name: snijders1991 (the paper's, the default) or
+    /// hyoid12 (HYOID 1.2, Mortensen et al. 2018: 72 muscles; solve,
+    /// strength and bench take it). A file given with --model that says
+    /// `kind = "chain"` is read as such a model.
+    #[arg(long, global = true, value_name = "NAME")]
+    pub model_name: Option<String>,
     /// Lines of action: straight as in the paper, or wrapped over the model's
     /// wrap surfaces (default: the model file's `paths`, wrapped for the
     /// built-in model).
@@ -108,6 +115,9 @@ pub enum Command {
 /// chose, and where the model came from.
 pub struct Context {
     pub model: Model,
+    /// A chain model (HYOID) chosen with --model-name or --model; the
+    /// commands that take one use it instead of `model`.
+    pub chain: Option<crate::core::chain::model::ChainModel>,
     pub options: SolveOptions,
     pub model_path: Option<PathBuf>,
 }
@@ -185,7 +195,11 @@ pub fn load_model(path: Option<&std::path::Path>) -> Result<Model, String> {
 }
 
 fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
-    let model = load_model(cli.model.as_deref())?;
+    let chain = chain::load_chain(cli.model.as_deref(), cli.model_name.as_deref())?;
+    let model = match chain {
+        Some(_) => Model::builtin().map_err(|e| e.to_string())?,
+        None => load_model(cli.model.as_deref())?,
+    };
     let mut options = model.defaults;
     if let Some(p) = cli.paths {
         options.paths = p;
@@ -198,10 +212,14 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
     }
     options.bounded |= cli.bounded;
     let ctx = Context {
+        chain,
         model,
         options,
         model_path: cli.model.clone(),
     };
+    if ctx.chain.is_some() {
+        chain::check_flags(cli)?;
+    }
     match &cli.command {
         None => {
             let _ = writeln!(

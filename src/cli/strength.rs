@@ -49,6 +49,18 @@ impl StrengthCommand {
                 Pose::from_deg(v.x, v.y, v.z)
             }
         };
+        if let Some(chain) = &ctx.chain {
+            if self.pad.is_some() || self.json || self.stress != 50 {
+                return Err("for HYOID, strength takes --at and --gz only, for now (a pure moment, the model's own muscle forces)".into());
+            }
+            let deg = |r: f64| r.to_degrees();
+            let at = super::args::PoseArgs {
+                beta: deg(pose.beta_rad),
+                alpha: deg(pose.alpha_rad),
+                gamma: deg(pose.gamma_rad),
+            };
+            return super::chain::strength(chain, &at, &self.loads, out);
+        }
         let push = match &self.pad {
             None => Push::Moment,
             Some(s) => Push::Pad {

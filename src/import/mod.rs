@@ -30,6 +30,8 @@ pub use table::{BoneSpec, Group, BONES};
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ImportError {
     pub file: PathBuf,
+    /// Line and column (1-based) in the file, where the problem has a place.
+    pub line_col: Option<(u32, u32)>,
     pub message: String,
 }
 
@@ -37,6 +39,16 @@ impl ImportError {
     pub fn at(file: &Path, message: String) -> ImportError {
         ImportError {
             file: file.to_path_buf(),
+            line_col: None,
+            message,
+        }
+    }
+
+    /// A problem at a place in an XML file (`FILE:LINE:COL: message`).
+    pub fn at_pos(file: &Path, pos: roxmltree::TextPos, message: String) -> ImportError {
+        ImportError {
+            file: file.to_path_buf(),
+            line_col: Some((pos.row, pos.col)),
             message,
         }
     }
@@ -44,7 +56,10 @@ impl ImportError {
 
 impl fmt::Display for ImportError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.file.display(), self.message)
+        match self.line_col {
+            Some((l, c)) => write!(f, "{}:{l}:{c}: {}", self.file.display(), self.message),
+            None => write!(f, "{}: {}", self.file.display(), self.message),
+        }
     }
 }
 
@@ -74,7 +89,7 @@ pub fn import_osim(path: &Path) -> Result<String, ImportError> {
     let doc = roxmltree::Document::parse(&text)
         .map_err(|e| ImportError::at(path, format!("XML: {e}")))?;
     let model = osim_model::read_model(&doc)
-        .map_err(|(p, m)| ImportError::at(path, format!("{}:{}: {m}", p.row, p.col)))?;
+        .map_err(|(p, m)| ImportError::at_pos(path, p, m))?;
     let file_name = path
         .file_name()
         .map(|f| f.to_string_lossy().into_owned())

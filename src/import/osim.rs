@@ -40,7 +40,7 @@ pub fn read_osim(path: &Path) -> Result<OsimPlacement, ImportError> {
         .map_err(|e| ImportError::at(path, format!("XML: {e}")))?;
     let err = |n: Node, m: String| {
         let p = doc.text_pos_at(n.range().start);
-        ImportError::at(path, format!("{}:{}: {m}", p.row, p.col))
+        ImportError::at_pos(path, p, m)
     };
     let mut out = OsimPlacement::default();
     for b in doc.descendants().filter(|n| n.has_tag_name("Body")) {

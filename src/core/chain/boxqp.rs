@@ -46,7 +46,7 @@ pub enum BoxQpError {
     Infeasible { residual: f64 },
 }
 
-const MAX_ITERATIONS: usize = 200;
+const MAX_ITERATIONS: usize = 500;
 
 impl BoxQp {
     fn x_of(&self, lambda: &[f64], x: &mut [f64], free: &mut [bool]) {
@@ -83,7 +83,15 @@ impl BoxQp {
         let (mut x, mut free, mut r) = (vec![0.0; n], vec![false; n], vec![0.0; k]);
         let mut g = self.dual(&lambda, &mut x, &mut free, &mut r);
         let mut best = f64::INFINITY;
-        let scale: f64 = self.a.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-300);
+        // The ridge: a small fraction of the mean diagonal of A W⁻¹ Aᵀ.
+        let diag: f64 = (0..n)
+            .map(|i| (0..k).map(|r| self.a[r * n + i].powi(2)).sum::<f64>() / self.w[i])
+            .sum();
+        let ridge = 1e-12 * diag / k.max(1) as f64 + 1e-300;
+        // At λ = 0 every variable sits on a bound; the first step treats
+        // them all as free, so that it has the problem's own scale.
+        free.iter_mut().for_each(|f| *f = true);
+        let mut mu = ridge;
         for it in 0..MAX_ITERATIONS {
             let res = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             best = best.min(res);
@@ -95,19 +103,31 @@ impl BoxQp {
                     iterations: it,
                 });
             }
-            let step = self.newton_step(&free, &r, scale);
-            let slope: f64 = step.iter().zip(&r).map(|(s, r)| s * r).sum();
-            let mut t = 1.0;
+            // Damped Newton (Levenberg–Marquardt on the dual): a step that
+            // does not raise the dual enough is retried with a larger
+            // damping μ, which turns it towards the gradient, so every
+            // iteration makes progress; μ shrinks again after a full step.
             let (mut xt, mut ft, mut rt) = (x.clone(), free.clone(), r.clone());
-            loop {
-                let trial: Vec<f64> = lambda.iter().zip(&step).map(|(l, s)| l + t * s).collect();
+            let mut accepted = false;
+            for _ in 0..60 {
+                let step = self.newton_step(&free, &r, mu);
+                let slope: f64 = step.iter().zip(&r).map(|(s, r)| s * r).sum();
+                let trial: Vec<f64> = lambda.iter().zip(&step).map(|(l, s)| l + s).collect();
                 let gt = self.dual(&trial, &mut xt, &mut ft, &mut rt);
-                if gt >= g + 1e-4 * t * slope || t < 1e-14 {
+                // Near the optimum the dual's rise drowns in rounding; a
+                // step that halves the residual is taken then.
+                let rt_max = rt.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                if gt >= g + 1e-4 * slope || rt_max < 0.5 * res {
                     lambda = trial;
                     g = gt;
+                    accepted = true;
+                    mu = (mu * 0.1).max(ridge);
                     break;
                 }
-                t *= 0.5;
+                mu *= 10.0;
+            }
+            if !accepted {
+                break;
             }
             std::mem::swap(&mut x, &mut xt);
             std::mem::swap(&mut free, &mut ft);
@@ -117,7 +137,7 @@ impl BoxQp {
     }
 
     /// (A D Aᵀ + μ I)⁻¹ r, D the inverse weights of the free variables.
-    fn newton_step(&self, free: &[bool], r: &[f64], scale: f64) -> Vec<f64> {
+    fn newton_step(&self, free: &[bool], r: &[f64], mu: f64) -> Vec<f64> {
         let (k, n) = (self.rows, self.n);
         let mut h = vec![0.0; k * k];
         for i in (0..n).filter(|&i| free[i]) {
@@ -128,9 +148,8 @@ impl BoxQp {
                 }
             }
         }
-        let ridge = 1e-13 * scale * scale + 1e-300;
         for p in 0..k {
-            h[p * k + p] += ridge;
+            h[p * k + p] += mu;
         }
         solve_spd(&mut h, r.to_vec(), k)
     }

@@ -11,11 +11,43 @@
 /// of the file), scaled as OpenSim scales every curviness: 0.1 + 0.8 c.
 const CURVINESS: f64 = 0.1 + 0.8 * 1.0;
 
-/// One quintic Bézier segment: six control points in x and in y.
+/// One quintic Bézier segment: its control points in x, and both x and y
+/// as power-basis coefficients (c0 + c1 u + … + c5 u⁵), computed once.
 #[derive(Debug, Clone, Copy)]
 struct Segment {
     x: [f64; 6],
-    y: [f64; 6],
+    xc: [f64; 6],
+    yc: [f64; 6],
+}
+
+/// The power-basis coefficients of a quintic Bézier with control points p.
+fn power_basis(p: &[f64; 6]) -> [f64; 6] {
+    // Row i: the coefficient of u^i from each control point (binomial
+    // expansion of the Bernstein polynomials).
+    const M: [[f64; 6]; 6] = [
+        [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [-5.0, 5.0, 0.0, 0.0, 0.0, 0.0],
+        [10.0, -20.0, 10.0, 0.0, 0.0, 0.0],
+        [-10.0, 30.0, -30.0, 10.0, 0.0, 0.0],
+        [5.0, -20.0, 30.0, -20.0, 5.0, 0.0],
+        [-1.0, 5.0, -10.0, 10.0, -5.0, 1.0],
+    ];
+    let mut c = [0.0; 6];
+    for (ci, row) in c.iter_mut().zip(&M) {
+        *ci = row.iter().zip(p).map(|(m, p)| m * p).sum();
+    }
+    c
+}
+
+/// A polynomial and its derivative at u (Horner).
+fn horner(c: &[f64; 6], u: f64) -> (f64, f64) {
+    let mut v = c[5];
+    let mut d = 0.0;
+    for &ci in c[..5].iter().rev() {
+        d = d * u + v;
+        v = v * u + ci;
+    }
+    (v, d)
 }
 
 /// An active force–length curve: f(l̃), l̃ the fibre length over the
@@ -41,26 +73,12 @@ fn corner(p0: (f64, f64, f64), p1: (f64, f64, f64), c: f64) -> Segment {
     let yc = (xc - x1) * d1 + y1;
     let (xm0, ym0) = (x0 + c * (xc - x0), y0 + c * (yc - y0));
     let (xm1, ym1) = (x1 + c * (xc - x1), y1 + c * (yc - y1));
+    let (x, y) = ([x0, xm0, xm0, xm1, xm1, x1], [y0, ym0, ym0, ym1, ym1, y1]);
     Segment {
-        x: [x0, xm0, xm0, xm1, xm1, x1],
-        y: [y0, ym0, ym0, ym1, ym1, y1],
+        x,
+        xc: power_basis(&x),
+        yc: power_basis(&y),
     }
-}
-
-/// A quintic Bézier and its derivative at u.
-fn bezier(p: &[f64; 6], u: f64) -> (f64, f64) {
-    const B: [f64; 6] = [1.0, 5.0, 10.0, 10.0, 5.0, 1.0];
-    let v = 1.0 - u;
-    let mut value = 0.0;
-    for (i, pi) in p.iter().enumerate() {
-        value += B[i] * u.powi(i as i32) * v.powi(5 - i as i32) * pi;
-    }
-    let mut slope = 0.0;
-    for i in 0..5 {
-        let w = 5.0 * [1.0, 4.0, 6.0, 4.0, 1.0][i] * u.powi(i as i32) * v.powi(4 - i as i32);
-        slope += w * (p[i + 1] - p[i]);
-    }
-    (value, slope)
 }
 
 impl ActiveForceLength {
@@ -111,10 +129,10 @@ impl ActiveForceLength {
         };
         let (mut lo, mut hi) = (0.0, 1.0);
         let mut u = (l - s.x[0]) / (s.x[5] - s.x[0]);
-        for _ in 0..60 {
-            let (x, dx) = bezier(&s.x, u);
+        for _ in 0..40 {
+            let (x, dx) = horner(&s.xc, u);
             let f = x - l;
-            if f.abs() < 1e-15 {
+            if f.abs() <= 4.0 * f64::EPSILON * l {
                 break;
             }
             if f > 0.0 {
@@ -129,6 +147,6 @@ impl ActiveForceLength {
                 0.5 * (lo + hi)
             };
         }
-        bezier(&s.y, u).0
+        horner(&s.yc, u).0
     }
 }

@@ -13,5 +13,7 @@ pub mod kinematics;
 pub mod millard;
 pub mod model;
 pub mod paths;
+pub mod pose;
 pub mod reactions;
 pub mod statics;
+pub mod strength;

@@ -3,6 +3,7 @@
 //! table of `neckload solve`), [`csv`] (sweep rows) and [`markdown`] (Table 1
 //! and the sensitivity study). The compute modules return data only.
 
+pub mod chain;
 pub mod csv;
 pub mod json;
 pub mod markdown;

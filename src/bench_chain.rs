@@ -1,0 +1,110 @@
+//! Timing of a chain model (HYOID 1.2): one pose (kinematics, 72 paths
+//! with their moment arms, static optimisation, joint reactions), a
+//! 135-pose β sweep as the plots would take it, and the strength in the
+//! six principal directions. Used by `neckload --model-name hyoid12 bench`.
+
+use std::time::Instant;
+
+use crate::core::chain::kinematics::ChainKinematics;
+use crate::core::chain::model::ChainModel;
+use crate::core::chain::pose::HeadAngles;
+use crate::core::chain::reactions::joint_reactions;
+use crate::core::chain::statics::{solve_chain, ChainLoads};
+use crate::core::chain::strength::ChainStrength;
+use crate::core::strength::Principal;
+
+/// Median timings.
+#[derive(Debug, Clone)]
+pub struct ChainBenchReport {
+    pub pose_median_us: f64,
+    pub sweep_poses: usize,
+    pub sweep_median_ms: f64,
+    pub strength_median_ms: f64,
+    /// Poses of the timed set the muscles could not hold.
+    pub beyond_strength: usize,
+    pub repeats: usize,
+}
+
+impl ChainBenchReport {
+    pub fn summary(&self) -> String {
+        format!(
+            "one HYOID pose (kinematics + 72 paths and moment arms + static optimisation + joint reactions): median {:.1} µs\n{}-pose β sweep: median {:.2} ms\nstrength, 6 principal directions (neutral): median {:.2} ms\n({} of the timed poses beyond the model's strength; medians of {} repeats)",
+            self.pose_median_us, self.sweep_poses, self.sweep_median_ms, self.strength_median_ms, self.beyond_strength, self.repeats
+        )
+    }
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(0.0)
+}
+
+/// Solves every pose once; returns how many were beyond the model's strength.
+fn solve_all(model: &ChainModel, poses: &[Vec<f64>], loads: &ChainLoads, sink: &mut f64) -> usize {
+    let mut beyond = 0;
+    for q in poses {
+        let kin = ChainKinematics::unchecked(model, q);
+        match solve_chain(model, kin, loads) {
+            Ok(s) => {
+                let r = joint_reactions(model, &s, loads);
+                *sink += r.first().map(|j| j.force_n.z).unwrap_or(0.0);
+            }
+            Err(_) => beyond += 1,
+        }
+    }
+    beyond
+}
+
+/// Runs the benchmark, `repeats` timed rounds of each (at least 3).
+pub fn run(model: &ChainModel, repeats: usize) -> Result<ChainBenchReport, String> {
+    let repeats = repeats.max(3);
+    let split = HeadAngles::new(model).ok_or("the model has no body named skull")?;
+    let loads = ChainLoads::default();
+    let (b, a, g) = (split.ranges_deg[0], split.ranges_deg[1], split.ranges_deg[2]);
+    let poses: Vec<Vec<f64>> = (0..100)
+        .map(|i| {
+            let t = i as f64 / 99.0;
+            split.coordinates(
+                b.0 + t * (b.1 - b.0),
+                (a.0 + ((t * 7.0) % 1.0) * (a.1 - a.0)) * 0.5,
+                (g.0 + ((t * 13.0) % 1.0) * (g.1 - g.0)) * 0.5,
+            )
+        })
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    let sweep: Vec<Vec<f64>> = (0..135)
+        .map(|i| split.coordinates(b.0 + (b.1 - b.0) * i as f64 / 134.0, 0.0, 0.0))
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    let mut sink = 0.0;
+    let (mut per_pose, mut per_sweep, mut per_strength) = (Vec::new(), Vec::new(), Vec::new());
+    let mut beyond = 0;
+    for _ in 0..repeats + 1 {
+        let t0 = Instant::now();
+        beyond = solve_all(model, &poses, &loads, &mut sink);
+        per_pose.push(t0.elapsed().as_secs_f64() * 1e6 / poses.len() as f64);
+        let t0 = Instant::now();
+        solve_all(model, &sweep, &loads, &mut sink);
+        per_sweep.push(t0.elapsed().as_secs_f64() * 1e3);
+        let t0 = Instant::now();
+        let kin = ChainKinematics::unchecked(model, &[0.0; 6]);
+        if let Some(st) = ChainStrength::new(model, &kin, &loads) {
+            for p in Principal::ALL {
+                sink += st.along(p.moment_dir()).map(|r| r.0).unwrap_or(0.0);
+            }
+        }
+        per_strength.push(t0.elapsed().as_secs_f64() * 1e3);
+    }
+    for v in [&mut per_pose, &mut per_sweep, &mut per_strength] {
+        v.remove(0);
+    }
+    std::hint::black_box(sink);
+    Ok(ChainBenchReport {
+        pose_median_us: median(per_pose),
+        sweep_poses: sweep.len(),
+        sweep_median_ms: median(per_sweep),
+        strength_median_ms: median(per_strength),
+        beyond_strength: beyond,
+        repeats,
+    })
+}

@@ -1,0 +1,129 @@
+//! The command line for chain models (HYOID 1.2): loading one
+//! (`--model-name hyoid12`, or a `--model` file with `kind = "chain"`),
+//! and what `solve` and `strength` print for it.
+
+use std::io::Write;
+use std::path::Path;
+
+use super::args::{LoadArgs, PoseArgs};
+use super::{io_error, Cli, Command};
+use crate::core::chain::kinematics::ChainKinematics;
+use crate::core::chain::model::{ChainModel, HYOID12_NAME, HYOID12_TOML};
+use crate::core::chain::pose::HeadAngles;
+use crate::core::chain::reactions::joint_reactions;
+use crate::core::chain::statics::{solve_chain, ChainLoads};
+use crate::core::chain::strength::ChainStrength;
+use crate::core::report::chain::{chain_json, chain_text};
+use crate::core::strength::Principal;
+
+/// The built-in models by name.
+pub const MODEL_NAMES: &str = "snijders1991, hyoid12";
+
+/// The chain model the command line names, if it names one.
+pub fn load_chain(path: Option<&Path>, name: Option<&str>) -> Result<Option<ChainModel>, String> {
+    match (path, name) {
+        (Some(_), Some(_)) => Err("give --model FILE or --model-name NAME, not both".into()),
+        (None, Some("hyoid12" | "hyoid12.toml")) => ChainModel::from_toml(HYOID12_TOML, HYOID12_NAME)
+            .map(Some)
+            .map_err(|e| e.to_string()),
+        (None, Some("snijders1991" | "snijders1991.toml")) | (None, None) => Ok(None),
+        (None, Some(other)) => Err(format!("no built-in model named {other:?}: choose one of {MODEL_NAMES}")),
+        (Some(p), None) => {
+            let text = std::fs::read_to_string(p)
+                .map_err(|e| format!("cannot read the model file {}: {e}", p.display()))?;
+            if !says_chain(&text) {
+                return Ok(None);
+            }
+            ChainModel::from_toml(&text, &p.display().to_string())
+                .map(Some)
+                .map_err(|e| format!("{e}\n  (fix the model file, or leave out --model to use the built-in model)"))
+        }
+    }
+}
+
+/// Does a model file say `kind = "chain"` at its top level?
+fn says_chain(text: &str) -> bool {
+    #[derive(serde::Deserialize)]
+    struct Kind {
+        kind: Option<String>,
+    }
+    toml::from_str::<Kind>(text).is_ok_and(|k| k.kind.as_deref() == Some("chain"))
+}
+
+/// The flags and commands a chain model does not take yet, refused with
+/// what to do instead.
+pub fn check_flags(cli: &Cli) -> Result<(), String> {
+    if cli.paths.is_some() || cli.criterion.is_some() || cli.muscle_curve.is_some() || cli.bounded {
+        return Err("--paths, --criterion, --muscle-curve and --bounded apply to the 1991 model; HYOID is solved as OpenSim's static optimisation does (straight paths through its via points, Σ activation², every activation within its bounds): leave them out".into());
+    }
+    match &cli.command {
+        None | Some(Command::Solve(_) | Command::Strength(_) | Command::Bench(_) | Command::ImportOsim(_)) => Ok(()),
+        Some(_) => Err("this command takes the 1991 model only, for now: solve, strength and bench take --model-name hyoid12".into()),
+    }
+}
+
+/// The loads of the command line that a chain model takes: +Gz.
+fn chain_loads(loads: &LoadArgs) -> Result<ChainLoads, String> {
+    if loads.head_weight.is_some() || loads.helmet_mass.is_some() || loads.helmet_com.is_some() || loads.segment_weights || loads.gx != 0.0 || loads.gy != 0.0 {
+        return Err("HYOID takes --gz only, for now (its bodies carry their own masses): leave out --head-weight, --helmet-*, --gx, --gy and --segment-weights".into());
+    }
+    if !loads.gz.is_finite() || !(0.0..=12.0).contains(&loads.gz) {
+        return Err(format!("--gz {} is outside 0 … 12 G: give a value in that range", loads.gz));
+    }
+    Ok(ChainLoads { gravity_g: loads.gz })
+}
+
+/// The coordinates of the command line: β, α, γ split over the model's
+/// coordinates (docs/model.md §HYOID posture), then any `NAME=DEG` given.
+pub fn chain_coordinates(model: &ChainModel, pose: &PoseArgs, coords: &[String]) -> Result<Vec<f64>, String> {
+    let split = HeadAngles::new(model).ok_or("the model has no body named skull")?;
+    let mut q = split.coordinates(pose.beta, pose.alpha, pose.gamma).map_err(|e| e.to_string())?;
+    for c in coords {
+        let (name, value) = c
+            .split_once('=')
+            .ok_or_else(|| format!("--coordinate {c:?}: write NAME=DEGREES, e.g. pitch1=10"))?;
+        let k = model.coordinate(name.trim()).ok_or_else(|| {
+            let names: Vec<&str> = model.coordinates.iter().map(|c| c.name.as_str()).collect();
+            format!("--coordinate {name:?}: the model's coordinates are {}", names.join(", "))
+        })?;
+        let deg: f64 = value
+            .trim()
+            .parse()
+            .map_err(|_| format!("--coordinate {c:?}: {value:?} is not a number of degrees"))?;
+        q[k] = deg.to_radians();
+    }
+    Ok(q)
+}
+
+/// `neckload solve` for a chain model.
+pub fn solve(model: &ChainModel, pose: &PoseArgs, loads: &LoadArgs, coords: &[String], json: bool, out: &mut dyn Write) -> Result<(), String> {
+    let loads = chain_loads(loads)?;
+    let q = chain_coordinates(model, pose, coords)?;
+    let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
+    let s = solve_chain(model, kin, &loads).map_err(|e| e.to_string())?;
+    let reactions = joint_reactions(model, &s, &loads);
+    if json {
+        let doc = chain_json(model, &s, &reactions, loads.gravity_g);
+        let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
+        writeln!(out, "{text}").map_err(io_error)
+    } else {
+        write!(out, "{}", chain_text(model, &s, &reactions)).map_err(io_error)
+    }
+}
+
+/// `neckload strength` for a chain model: the six principal directions.
+pub fn strength(model: &ChainModel, pose: &PoseArgs, loads: &LoadArgs, out: &mut dyn Write) -> Result<(), String> {
+    let loads = chain_loads(loads)?;
+    let q = chain_coordinates(model, pose, &[])?;
+    let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
+    let st = ChainStrength::new(model, &kin, &loads).ok_or("the model has no body named skull")?;
+    writeln!(out, "{}: the largest moment the muscles exert on the skull, every coordinate in balance (N·m)", model.name).map_err(io_error)?;
+    for p in Principal::ALL {
+        let text = match st.along(p.moment_dir()) {
+            Ok((t, _)) => format!("{t:.1}"),
+            Err(e) => e.to_string(),
+        };
+        writeln!(out, "  {:24} {text}", p.label()).map_err(io_error)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,118 @@
+//! Reports of a chain model's solution (HYOID): the readable table of
+//! `neckload solve --model-name hyoid12` and its JSON (docs/json.md
+//! §Chain models; schema 1, the lumped model's fields that apply plus the
+//! chain's own).
+
+use serde_json::{json, Value};
+
+use crate::core::chain::model::ChainModel;
+use crate::core::chain::reactions::JointReaction;
+use crate::core::chain::statics::ChainSolution;
+
+/// Compression (N, + when the joint presses on the child from below, along
+/// its long axis) and anteroposterior shear (N, + when the joint pushes the
+/// child forward) of a joint reaction, in the child's frame: its OpenSim
+/// y axis (cranial at neutral) and x axis (ventral at neutral), as they
+/// are turned now.
+pub fn compression_shear_n(model: &ChainModel, s: &ChainSolution, j: &JointReaction) -> (f64, f64) {
+    let b = &model.bodies[j.child];
+    let r = s.kinematics.world_from_body[j.child].matrix3 * b.frame_axes;
+    (j.force_n.dot(r.y_axis), j.force_n.dot(r.x_axis))
+}
+
+/// A joint's name from its child: "C7–T1", "C1–C2", "C0–C1" (skull on
+/// the atlas), "mandible" (welded).
+pub fn joint_label(model: &ChainModel, j: &JointReaction) -> String {
+    let child = &model.bodies[j.child];
+    let parent = child.parent.map(|p| model.bodies[p].name.as_str()).unwrap_or("");
+    let level = |n: &str| match n {
+        "spine" => "T1".to_string(),
+        "skull" => "C0".to_string(),
+        n => n.strip_prefix("cerv").map(|k| format!("C{k}")).unwrap_or_else(|| n.to_string()),
+    };
+    if child.name == "jaw" {
+        return "mandible (welded)".into();
+    }
+    format!("{}–{}", level(&child.name), level(parent))
+}
+
+/// The text table: the pose, the joints, and every muscle above its
+/// minimum activation.
+pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReaction]) -> String {
+    let mut out = format!("{}\n", model.name);
+    out += "coordinates:";
+    for (c, q) in model.coordinates.iter().zip(&s.kinematics.q_rad) {
+        out += &format!(" {} {:.2}°", c.name, q.to_degrees());
+    }
+    out += "\n\njoint                     force N   compression N   AP shear N   moment N·m\n";
+    for j in reactions {
+        let (c, sh) = compression_shear_n(model, s, j);
+        out += &format!(
+            "{:24} {:8.1} {:15.1} {:12.1} {:12.2}\n",
+            joint_label(model, j),
+            j.force_n.length(),
+            c,
+            sh,
+            j.moment_nm.length()
+        );
+    }
+    out += "\nmuscle (above its minimum activation)         activation   force N   of full N\n";
+    for (i, m) in model.muscles.iter().enumerate() {
+        if s.activation[i] > m.minimum_activation + 1e-6 {
+            out += &format!(
+                "{:46} {:10.3} {:9.1} {:11.1}\n",
+                m.label, s.activation[i], s.force_n[i], s.full_force_n[i]
+            );
+        }
+    }
+    let at_min = model
+        .muscles
+        .iter()
+        .enumerate()
+        .filter(|(i, m)| s.activation[*i] <= m.minimum_activation + 1e-6)
+        .count();
+    out += &format!("({at_min} more at their minimum activation)\n");
+    out
+}
+
+/// The JSON document (schema 1).
+pub fn chain_json(model: &ChainModel, s: &ChainSolution, reactions: &[JointReaction], gravity_g: f64) -> Value {
+    let coordinates: serde_json::Map<String, Value> = model
+        .coordinates
+        .iter()
+        .zip(&s.kinematics.q_rad)
+        .map(|(c, q)| (c.name.clone(), json!(q.to_degrees())))
+        .collect();
+    let muscles: Vec<Value> = model
+        .muscles
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            json!({
+                "name": m.name, "label": m.label, "group": m.group, "side": m.side,
+                "activation": s.activation[i], "force_n": s.force_n[i],
+                "full_activation_force_n": s.full_force_n[i], "length_mm": s.paths.length_mm[i],
+            })
+        })
+        .collect();
+    let joints: Vec<Value> = reactions
+        .iter()
+        .map(|j| {
+            let (c, sh) = compression_shear_n(model, s, j);
+            json!({
+                "joint": joint_label(model, j), "child": model.bodies[j.child].name,
+                "centre_mm": j.centre_mm.to_array(), "force_n": j.force_n.to_array(),
+                "moment_nm": j.moment_nm.to_array(), "compression_n": c, "ap_shear_n": sh,
+            })
+        })
+        .collect();
+    json!({
+        "schema": 1,
+        "model": model.name,
+        "kind": "chain",
+        "coordinates_deg": coordinates,
+        "loads": { "gravity_g": gravity_g },
+        "muscles": muscles,
+        "joints": joints,
+    })
+}
