@@ -60,7 +60,11 @@ pub fn run(model: &ChainModel, repeats: usize) -> Result<ChainBenchReport, Strin
     let repeats = repeats.max(3);
     let split = HeadAngles::new(model).ok_or("the model has no body named skull")?;
     let loads = ChainLoads::default();
-    let (b, a, g) = (split.ranges_deg[0], split.ranges_deg[1], split.ranges_deg[2]);
+    let (b, a, g) = (
+        split.ranges_deg[0],
+        split.ranges_deg[1],
+        split.ranges_deg[2],
+    );
     let poses: Vec<Vec<f64>> = (0..100)
         .map(|i| {
             let t = i as f64 / 99.0;

@@ -23,7 +23,11 @@ fn q_of(model: &ChainModel, pose: &Value) -> Vec<f64> {
     model
         .coordinates
         .iter()
-        .map(|c| pose["coordinates"][&c.name].as_f64().expect("a coordinate value"))
+        .map(|c| {
+            pose["coordinates"][&c.name]
+                .as_f64()
+                .expect("a coordinate value")
+        })
         .collect()
 }
 
@@ -54,7 +58,12 @@ fn body_placements_match_opensim_to_a_nanometre() {
             for a in 0..3 {
                 let d = (origin[a] - f(&want["origin_m"][a])).abs();
                 if d > 1e-6 && std::env::var("HYOID_DEBUG").is_ok() {
-                    println!("{} axis {a}: ours {} OpenSim {}", body.name, origin[a], f(&want["origin_m"][a]));
+                    println!(
+                        "{} axis {a}: ours {} OpenSim {}",
+                        body.name,
+                        origin[a],
+                        f(&want["origin_m"][a])
+                    );
                 }
                 worst.0 = worst.0.max(d);
                 for c in 0..3 {
@@ -64,7 +73,10 @@ fn body_placements_match_opensim_to_a_nanometre() {
             }
         }
     }
-    println!("placements: worst origin {:.3e} m, worst rotation entry {:.3e}", worst.0, worst.1);
+    println!(
+        "placements: worst origin {:.3e} m, worst rotation entry {:.3e}",
+        worst.0, worst.1
+    );
     assert!(worst.0 < 1e-9, "origin off by {:e} m", worst.0);
     assert!(worst.1 < 1e-9, "rotation off by {:e}", worst.1);
 }
@@ -79,18 +91,39 @@ fn muscle_lengths_and_moment_arms_match_opensim() {
         for (i, mu) in m.muscles.iter().enumerate() {
             let dl = (paths.length_mm[i] / 1000.0 - f(&pose["lengths_m"][&mu.name])).abs();
             worst.0 = worst.0.max(dl);
-            for (k, name) in r["independent"].as_array().expect("names").iter().enumerate() {
-                let c = m.coordinate(name.as_str().expect("a name")).expect("a coordinate");
+            for (k, name) in r["independent"]
+                .as_array()
+                .expect("names")
+                .iter()
+                .enumerate()
+            {
+                let c = m
+                    .coordinate(name.as_str().expect("a name"))
+                    .expect("a coordinate");
                 let want = f(&pose["moment_arms_m"][&mu.name][k]);
                 let d = (paths.moment_arm_mm[i][c] / 1000.0 - want).abs();
                 if d > worst.1 {
                     worst.1 = d;
-                    worst.2 = format!("{} about {}: ours {:.9} m, OpenSim {:.9} m", mu.name, name, paths.moment_arm_mm[i][c] / 1000.0, want);
+                    worst.2 = format!(
+                        "{} about {}: ours {:.9} m, OpenSim {:.9} m",
+                        mu.name,
+                        name,
+                        paths.moment_arm_mm[i][c] / 1000.0,
+                        want
+                    );
                 }
             }
         }
     }
-    println!("lengths: worst {:.3e} m; moment arms: worst {:.3e} m ({})", worst.0, worst.1, worst.2);
+    println!(
+        "lengths: worst {:.3e} m; moment arms: worst {:.3e} m ({})",
+        worst.0, worst.1, worst.2
+    );
     assert!(worst.0 < 1e-7, "a length off by {:e} m", worst.0);
-    assert!(worst.1 < 1e-6, "a moment arm off by {:e} m: {}", worst.1, worst.2);
+    assert!(
+        worst.1 < 1e-6,
+        "a moment arm off by {:e} m: {}",
+        worst.1,
+        worst.2
+    );
 }

@@ -86,14 +86,29 @@ fn a_small_synthetic_model_imports_and_loads_the_same_every_time() {
     let b = neckload::import::import_osim(&path).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(a, b, "the same input gives the same bytes");
     let m = ChainModel::from_toml(&a, "tiny.toml").unwrap_or_else(|e| panic!("{e}\n{a}"));
-    assert_eq!((m.bodies.len(), m.coordinates.len(), m.muscles.len()), (2, 1, 1));
+    assert_eq!(
+        (m.bodies.len(), m.coordinates.len(), m.muscles.len()),
+        (2, 1, 1)
+    );
     // The joint centre is the model's origin; the skull's frame 300 mm up.
-    assert!((m.bodies[1].frame_origin_mm - glam::DVec3::ZERO).length() < 1e-9, "{:?}", m.bodies[1].frame_origin_mm);
+    assert!(
+        (m.bodies[1].frame_origin_mm - glam::DVec3::ZERO).length() < 1e-9,
+        "{:?}",
+        m.bodies[1].frame_origin_mm
+    );
     assert_eq!(m.muscles[0].side, "right");
     let out = dir.join("tiny.toml");
-    let (code, stdout, err) = neckload(&["import-osim", path.to_str().expect("utf-8"), "--out", out.to_str().expect("utf-8")]);
+    let (code, stdout, err) = neckload(&[
+        "import-osim",
+        path.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
     assert_eq!(code, 0, "{err}");
-    assert!(stdout.contains("2 bodies, 1 independent coordinates"), "{stdout}");
+    assert!(
+        stdout.contains("2 bodies, 1 independent coordinates"),
+        "{stdout}"
+    );
     assert_eq!(std::fs::read_to_string(&out).expect("written"), a);
 }
 
@@ -103,8 +118,13 @@ fn what_the_importer_cannot_represent_is_named_with_its_line() {
     std::fs::create_dir_all(&dir).expect("a temp folder");
     let path = dir.join("wrap.osim");
     std::fs::write(&path, synthetic("<WrapCylinder name=\"w\"/>")).expect("written");
-    let e = neckload::import::import_osim(&path).expect_err("a wrap object is refused").to_string();
-    assert!(e.contains("wrap.osim:31:1: <WrapCylinder> is not read"), "{e}");
+    let e = neckload::import::import_osim(&path)
+        .expect_err("a wrap object is refused")
+        .to_string();
+    assert!(
+        e.contains("wrap.osim:31:1: <WrapCylinder> is not read"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -120,16 +140,29 @@ fn a_broken_chain_file_names_its_line_and_column() {
             "unknown independent coordinate \"roll9\"",
         ),
         (
-            &HYOID12_TOML.replacen("range_rad = [-0.575958653158, 0.837758040957]", "range_rad = [0.9, 0.8]", 1),
+            &HYOID12_TOML.replacen(
+                "range_rad = [-0.575958653158, 0.837758040957]",
+                "range_rad = [0.9, 0.8]",
+                1,
+            ),
             "min < max",
         ),
     ];
     for (text, want) in cases {
-        let e = ChainModel::from_toml(text, "chain.toml").expect_err("refused").to_string();
-        assert!(e.starts_with("chain.toml:") && e.contains(want), "{e} (wanted {want})");
+        let e = ChainModel::from_toml(text, "chain.toml")
+            .expect_err("refused")
+            .to_string();
+        assert!(
+            e.starts_with("chain.toml:") && e.contains(want),
+            "{e} (wanted {want})"
+        );
         let mut parts = e.splitn(4, ':');
         let (_, line, col) = (parts.next(), parts.next(), parts.next());
-        assert!(line.is_some_and(|l| l.parse::<usize>().is_ok()) && col.is_some_and(|c| c.parse::<usize>().is_ok()), "{e}");
+        assert!(
+            line.is_some_and(|l| l.parse::<usize>().is_ok())
+                && col.is_some_and(|c| c.parse::<usize>().is_ok()),
+            "{e}"
+        );
     }
 }
 
@@ -137,10 +170,23 @@ fn a_broken_chain_file_names_its_line_and_column() {
 fn the_command_line_solves_hyoid() {
     let (code, out, err) = neckload(&["--model-name", "hyoid12", "solve", "--beta", "20"]);
     assert_eq!(code, 0, "{err}");
-    for w in ["HYOID 1.2", "C7–T1", "C0–C1", "compression", "levator scapulae (left)"] {
+    for w in [
+        "HYOID 1.2",
+        "C7–T1",
+        "C0–C1",
+        "compression",
+        "levator scapulae (left)",
+    ] {
         assert!(out.contains(w), "{w} missing:\n{out}");
     }
-    let (code, out, err) = neckload(&["--model-name", "hyoid12", "solve", "--json", "--coordinate", "yaw1=10"]);
+    let (code, out, err) = neckload(&[
+        "--model-name",
+        "hyoid12",
+        "solve",
+        "--json",
+        "--coordinate",
+        "yaw1=10",
+    ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
     assert_eq!(v["schema"], 1);
@@ -154,13 +200,40 @@ fn the_command_line_solves_hyoid() {
 #[test]
 fn the_command_line_says_what_hyoid_does_not_take() {
     for (args, want) in [
-        (vec!["--model-name", "hyoid13", "solve"], "choose one of snijders1991, hyoid12"),
-        (vec!["--model-name", "hyoid12", "solve", "--beta", "80"], "choose a value from"),
-        (vec!["--model-name", "hyoid12", "table1"], "takes the 1991 model only"),
-        (vec!["--model-name", "hyoid12", "solve", "--helmet-mass", "2"], "takes --gz only"),
-        (vec!["--model-name", "hyoid12", "solve", "--coordinate", "pitch9=3"], "the model's coordinates are"),
-        (vec!["--model-name", "hyoid12", "--criterion", "paper", "solve"], "leave them out"),
-        (vec!["solve", "--coordinate", "pitch1=3"], "use it with --model-name hyoid12"),
+        (
+            vec!["--model-name", "hyoid13", "solve"],
+            "choose one of snijders1991, hyoid12",
+        ),
+        (
+            vec!["--model-name", "hyoid12", "solve", "--beta", "80"],
+            "choose a value from",
+        ),
+        (
+            vec!["--model-name", "hyoid12", "table1"],
+            "takes the 1991 model only",
+        ),
+        (
+            vec!["--model-name", "hyoid12", "solve", "--helmet-mass", "2"],
+            "takes --gz only",
+        ),
+        (
+            vec![
+                "--model-name",
+                "hyoid12",
+                "solve",
+                "--coordinate",
+                "pitch9=3",
+            ],
+            "the model's coordinates are",
+        ),
+        (
+            vec!["--model-name", "hyoid12", "--criterion", "paper", "solve"],
+            "leave them out",
+        ),
+        (
+            vec!["solve", "--coordinate", "pitch1=3"],
+            "use it with --model-name hyoid12",
+        ),
     ] {
         let (code, _, err) = neckload(&args);
         assert_eq!(code, 2, "{args:?}");

@@ -36,13 +36,21 @@ fn the_box_qp_meets_its_kkt_conditions() {
     for case in 0..1000 {
         let (rows, n) = (1 + case % 6, 8 + case % 70);
         let qp = random_qp(&mut rng, rows, n);
-        let s = qp.solve(1e-10).unwrap_or_else(|e| panic!("case {case}: {e:?}"));
+        let s = qp
+            .solve(1e-10)
+            .unwrap_or_else(|e| panic!("case {case}: {e:?}"));
         assert!(s.residual <= 1e-10, "case {case}: residual {}", s.residual);
         for i in 0..n {
-            assert!(s.x[i] >= qp.lo[i] - 1e-15 && s.x[i] <= qp.hi[i] + 1e-15, "case {case}: bound {i}");
+            assert!(
+                s.x[i] >= qp.lo[i] - 1e-15 && s.x[i] <= qp.hi[i] + 1e-15,
+                "case {case}: bound {i}"
+            );
             // Stationarity: w x − Aᵀλ is ≥ 0 at the lower bound, ≤ 0 at
             // the upper, 0 between.
-            let g = qp.w[i] * s.x[i] - (0..rows).map(|r| qp.a[r * n + i] * s.multipliers[r]).sum::<f64>();
+            let g = qp.w[i] * s.x[i]
+                - (0..rows)
+                    .map(|r| qp.a[r * n + i] * s.multipliers[r])
+                    .sum::<f64>();
             let tol = 1e-8 * (1.0 + g.abs());
             if s.x[i] > qp.lo[i] + 1e-12 && s.x[i] < qp.hi[i] - 1e-12 {
                 assert!(g.abs() < tol, "case {case}: stationarity {i}: {g}");
@@ -76,31 +84,54 @@ fn static_optimisation_at_random_poses_and_loads() {
     let mut rng = SplitMix64::new(1991);
     let (mut solved, mut beyond) = (0, 0);
     for case in 0..400 {
-        let q: Vec<f64> = m.coordinates.iter().map(|c| c.min_rad + rng.unit() * (c.max_rad - c.min_rad)).collect();
-        let loads = ChainLoads { gravity_g: rng.unit() * 9.0 };
+        let q: Vec<f64> = m
+            .coordinates
+            .iter()
+            .map(|c| c.min_rad + rng.unit() * (c.max_rad - c.min_rad))
+            .collect();
+        let loads = ChainLoads {
+            gravity_g: rng.unit() * 9.0,
+        };
         let kin = ChainKinematics::new(&m, &q).unwrap_or_else(|e| panic!("{e}"));
-        let feasible = ChainStrength::new(&m, &kin, &loads).expect("a skull").holds();
+        let feasible = ChainStrength::new(&m, &kin, &loads)
+            .expect("a skull")
+            .holds();
         match solve_chain(&m, kin, &loads) {
             Ok(s) => {
-                assert!(feasible, "case {case}: solved where the LP finds no activations");
+                assert!(
+                    feasible,
+                    "case {case}: solved where the LP finds no activations"
+                );
                 solved += 1;
                 for (i, mu) in m.muscles.iter().enumerate() {
-                    assert!(s.activation[i] >= mu.minimum_activation - 1e-12 && s.activation[i] <= 1.0 + 1e-12);
+                    assert!(
+                        s.activation[i] >= mu.minimum_activation - 1e-12
+                            && s.activation[i] <= 1.0 + 1e-12
+                    );
                 }
                 for k in 0..m.coordinates.len() {
                     let muscles: f64 = (0..m.muscles.len())
                         .map(|i| s.paths.moment_arm_mm[i][k] / 1000.0 * s.force_n[i])
                         .sum();
                     let total = muscles + s.gravity_nm[k] + s.bushing_nm[k];
-                    assert!(total.abs() < 1e-8, "case {case}: coordinate {k} off balance by {total} N·m");
+                    assert!(
+                        total.abs() < 1e-8,
+                        "case {case}: coordinate {k} off balance by {total} N·m"
+                    );
                 }
             }
             Err(ChainStaticsError::BeyondStrength { .. }) => {
-                assert!(!feasible, "case {case}: beyond strength where the LP finds activations");
+                assert!(
+                    !feasible,
+                    "case {case}: beyond strength where the LP finds activations"
+                );
                 beyond += 1;
             }
         }
     }
     println!("{solved} solved, {beyond} beyond the model's strength");
-    assert!(solved > 0 && beyond > 0, "the cases should include both ({solved}, {beyond})");
+    assert!(
+        solved > 0 && beyond > 0,
+        "the cases should include both ({solved}, {beyond})"
+    );
 }

@@ -29,14 +29,18 @@ fn the_active_force_length_curve_is_opensims() {
             worst = (d, f(x));
         }
     }
-    println!("active force–length: worst {:.3e} at l = {}", worst.0, worst.1);
+    println!(
+        "active force–length: worst {:.3e} at l = {}",
+        worst.0, worst.1
+    );
     assert!(worst.0 < 1e-9, "off by {:e} at l = {}", worst.0, worst.1);
 }
 
 use neckload::core::chain::kinematics::ChainKinematics;
 use neckload::core::chain::model::ChainModel;
 use neckload::core::chain::statics::{
-    bushing_generalised_nm, full_activation_force_n, gravity_generalised_nm, solve_chain, ChainLoads,
+    bushing_generalised_nm, full_activation_force_n, gravity_generalised_nm, solve_chain,
+    ChainLoads,
 };
 
 const KINEMATICS: &str = include_str!("reference/hyoid/kinematics.json");
@@ -78,14 +82,25 @@ fn gravity_and_bushings_match_opensims_inverse_dynamics() {
         let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
         let g = gravity_generalised_nm(&m, &kin, &ChainLoads::default());
         let b = bushing_generalised_nm(&m, &kin);
-        let want_g = applied_about_independent(&m, mobilities, pose["held_gravity"].as_array().expect("tau"));
-        let want_gb = applied_about_independent(&m, mobilities, pose["held_gravity_bushings"].as_array().expect("tau"));
+        let want_g = applied_about_independent(
+            &m,
+            mobilities,
+            pose["held_gravity"].as_array().expect("tau"),
+        );
+        let want_gb = applied_about_independent(
+            &m,
+            mobilities,
+            pose["held_gravity_bushings"].as_array().expect("tau"),
+        );
         for k in 0..m.coordinates.len() {
             worst.0 = worst.0.max((g[k] - want_g[k]).abs());
             worst.1 = worst.1.max((g[k] + b[k] - want_gb[k]).abs());
         }
     }
-    println!("generalised forces: gravity worst {:.3e} N·m, gravity + bushings worst {:.3e} N·m", worst.0, worst.1);
+    println!(
+        "generalised forces: gravity worst {:.3e} N·m, gravity + bushings worst {:.3e} N·m",
+        worst.0, worst.1
+    );
     assert!(worst.0 < 1e-9 && worst.1 < 1e-9, "{worst:?}");
 }
 
@@ -104,7 +119,8 @@ fn full_activation_forces_match_opensim() {
                 let along = paths.length_mm[i] - mu.tendon_slack_length_mm;
                 let h = mu.optimal_fibre_length_mm * mu.pennation_at_optimal_rad.sin();
                 let fibre = (along * along + h * h).sqrt();
-                let no_cos = mu.max_isometric_force_n * mu.curve.value(fibre / mu.optimal_fibre_length_mm);
+                let no_cos =
+                    mu.max_isometric_force_n * mu.curve.value(fibre / mu.optimal_fibre_length_mm);
                 println!("{}: ours {ours:.4} OpenSim {want:.4} no-cos {no_cos:.4} (L {:.5} mm, slack {:.5}, opt {:.5})", mu.name, paths.length_mm[i], mu.tendon_slack_length_mm, mu.optimal_fibre_length_mm);
             }
             worst = worst.max(d);
@@ -119,7 +135,8 @@ fn static_optimisation_matches_opensim_within_one_percent() {
     let (m, r) = (model(), reference());
     for (p, pose) in r["poses"].as_array().expect("poses").iter().enumerate() {
         let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
-        let s = solve_chain(&m, kin, &ChainLoads::default()).unwrap_or_else(|e| panic!("pose {p}: {e}"));
+        let s = solve_chain(&m, kin, &ChainLoads::default())
+            .unwrap_or_else(|e| panic!("pose {p}: {e}"));
         let mut worst = (0.0f64, String::new());
         for (i, mu) in m.muscles.iter().enumerate() {
             let want = f(&pose["activations"][&mu.name]);
@@ -128,10 +145,20 @@ fn static_optimisation_matches_opensim_within_one_percent() {
             // its own tolerance).
             let d = (s.activation[i] - want).abs() / want.max(0.01);
             if d > worst.0 {
-                worst = (d, format!("{}: ours {:.6}, OpenSim {:.6}", mu.name, s.activation[i], want));
+                worst = (
+                    d,
+                    format!(
+                        "{}: ours {:.6}, OpenSim {:.6}",
+                        mu.name, s.activation[i], want
+                    ),
+                );
             }
         }
-        println!("pose {p}: worst activation difference {:.3} % ({})", 100.0 * worst.0, worst.1);
+        println!(
+            "pose {p}: worst activation difference {:.3} % ({})",
+            100.0 * worst.0,
+            worst.1
+        );
         assert!(worst.0 < 0.01, "pose {p}: {}", worst.1);
     }
 }
@@ -161,21 +188,39 @@ fn joint_reactions_match_opensim_within_one_percent() {
         for j in joint_reactions(&m, &s, &loads) {
             let name = &m.bodies[j.child].name;
             let want = &pose["joint_reactions"][joint_of(name)];
-            let v = |key: &str| glam::DVec3::new(f(&want[key][0]), f(&want[key][1]), f(&want[key][2]));
+            let v =
+                |key: &str| glam::DVec3::new(f(&want[key][0]), f(&want[key][1]), f(&want[key][2]));
             let at = OSIM_FROM_MODEL_AXES * j.centre_mm / 1000.0 + m.opensim_origin_m;
-            assert!((at - v("at_m")).length() < 1e-9, "pose {p} {name}: the joint centre");
-            let (fo, mo) = (OSIM_FROM_MODEL_AXES * j.force_n, OSIM_FROM_MODEL_AXES * j.moment_nm);
+            assert!(
+                (at - v("at_m")).length() < 1e-9,
+                "pose {p} {name}: the joint centre"
+            );
+            let (fo, mo) = (
+                OSIM_FROM_MODEL_AXES * j.force_n,
+                OSIM_FROM_MODEL_AXES * j.moment_nm,
+            );
             let (fw, mw) = (v("force_n"), v("moment_nm"));
             // 1 % of the reaction, or of the head's weight (0.42 N) and
             // 0.01 N·m where the reaction is smaller (the jaw, massless).
             let df = (fo - fw).length() / fw.length().max(42.0);
             let dm = (mo - mw).length() / mw.length().max(1.0);
             if df.max(dm) > worst.0.max(worst.1) {
-                worst = (df, dm, format!("pose {p} {name}: ours F {fo:.3} M {mo:.4}, OpenSim F {fw:.3} M {mw:.4}"));
+                worst = (
+                    df,
+                    dm,
+                    format!(
+                        "pose {p} {name}: ours F {fo:.3} M {mo:.4}, OpenSim F {fw:.3} M {mw:.4}"
+                    ),
+                );
             }
         }
     }
-    println!("joint reactions: worst force {:.3} %, moment {:.3} % ({})", 100.0 * worst.0, 100.0 * worst.1, worst.2);
+    println!(
+        "joint reactions: worst force {:.3} %, moment {:.3} % ({})",
+        100.0 * worst.0,
+        100.0 * worst.1,
+        worst.2
+    );
     assert!(worst.0 < 0.01 && worst.1 < 0.01, "{}", worst.2);
 }
 
@@ -187,7 +232,9 @@ fn strength_in_the_six_directions() {
     let kin = ChainKinematics::new(&m, &[0.0; 6]).expect("neutral");
     let st = ChainStrength::new(&m, &kin, &ChainLoads::default()).expect("a skull");
     for p in Principal::ALL {
-        let (t, _) = st.along(p.moment_dir()).unwrap_or_else(|e| panic!("{p:?}: {e}"));
+        let (t, _) = st
+            .along(p.moment_dir())
+            .unwrap_or_else(|e| panic!("{p:?}: {e}"));
         println!("HYOID strength {}: {t:.1} N·m", p.label());
     }
 }

@@ -23,11 +23,15 @@ pub const MODEL_NAMES: &str = "snijders1991, hyoid12";
 pub fn load_chain(path: Option<&Path>, name: Option<&str>) -> Result<Option<ChainModel>, String> {
     match (path, name) {
         (Some(_), Some(_)) => Err("give --model FILE or --model-name NAME, not both".into()),
-        (None, Some("hyoid12" | "hyoid12.toml")) => ChainModel::from_toml(HYOID12_TOML, HYOID12_NAME)
-            .map(Some)
-            .map_err(|e| e.to_string()),
+        (None, Some("hyoid12" | "hyoid12.toml")) => {
+            ChainModel::from_toml(HYOID12_TOML, HYOID12_NAME)
+                .map(Some)
+                .map_err(|e| e.to_string())
+        }
         (None, Some("snijders1991" | "snijders1991.toml")) | (None, None) => Ok(None),
-        (None, Some(other)) => Err(format!("no built-in model named {other:?}: choose one of {MODEL_NAMES}")),
+        (None, Some(other)) => Err(format!(
+            "no built-in model named {other:?}: choose one of {MODEL_NAMES}"
+        )),
         (Some(p), None) => {
             let text = std::fs::read_to_string(p)
                 .map_err(|e| format!("cannot read the model file {}: {e}", p.display()))?;
@@ -64,27 +68,47 @@ pub fn check_flags(cli: &Cli) -> Result<(), String> {
 
 /// The loads of the command line that a chain model takes: +Gz.
 fn chain_loads(loads: &LoadArgs) -> Result<ChainLoads, String> {
-    if loads.head_weight.is_some() || loads.helmet_mass.is_some() || loads.helmet_com.is_some() || loads.segment_weights || loads.gx != 0.0 || loads.gy != 0.0 {
+    if loads.head_weight.is_some()
+        || loads.helmet_mass.is_some()
+        || loads.helmet_com.is_some()
+        || loads.segment_weights
+        || loads.gx != 0.0
+        || loads.gy != 0.0
+    {
         return Err("HYOID takes --gz only, for now (its bodies carry their own masses): leave out --head-weight, --helmet-*, --gx, --gy and --segment-weights".into());
     }
     if !loads.gz.is_finite() || !(0.0..=12.0).contains(&loads.gz) {
-        return Err(format!("--gz {} is outside 0 … 12 G: give a value in that range", loads.gz));
+        return Err(format!(
+            "--gz {} is outside 0 … 12 G: give a value in that range",
+            loads.gz
+        ));
     }
-    Ok(ChainLoads { gravity_g: loads.gz })
+    Ok(ChainLoads {
+        gravity_g: loads.gz,
+    })
 }
 
 /// The coordinates of the command line: β, α, γ split over the model's
 /// coordinates (docs/model.md §HYOID posture), then any `NAME=DEG` given.
-pub fn chain_coordinates(model: &ChainModel, pose: &PoseArgs, coords: &[String]) -> Result<Vec<f64>, String> {
+pub fn chain_coordinates(
+    model: &ChainModel,
+    pose: &PoseArgs,
+    coords: &[String],
+) -> Result<Vec<f64>, String> {
     let split = HeadAngles::new(model).ok_or("the model has no body named skull")?;
-    let mut q = split.coordinates(pose.beta, pose.alpha, pose.gamma).map_err(|e| e.to_string())?;
+    let mut q = split
+        .coordinates(pose.beta, pose.alpha, pose.gamma)
+        .map_err(|e| e.to_string())?;
     for c in coords {
         let (name, value) = c
             .split_once('=')
             .ok_or_else(|| format!("--coordinate {c:?}: write NAME=DEGREES, e.g. pitch1=10"))?;
         let k = model.coordinate(name.trim()).ok_or_else(|| {
             let names: Vec<&str> = model.coordinates.iter().map(|c| c.name.as_str()).collect();
-            format!("--coordinate {name:?}: the model's coordinates are {}", names.join(", "))
+            format!(
+                "--coordinate {name:?}: the model's coordinates are {}",
+                names.join(", ")
+            )
         })?;
         let deg: f64 = value
             .trim()
@@ -96,7 +120,14 @@ pub fn chain_coordinates(model: &ChainModel, pose: &PoseArgs, coords: &[String])
 }
 
 /// `neckload solve` for a chain model.
-pub fn solve(model: &ChainModel, pose: &PoseArgs, loads: &LoadArgs, coords: &[String], json: bool, out: &mut dyn Write) -> Result<(), String> {
+pub fn solve(
+    model: &ChainModel,
+    pose: &PoseArgs,
+    loads: &LoadArgs,
+    coords: &[String],
+    json: bool,
+    out: &mut dyn Write,
+) -> Result<(), String> {
     let loads = chain_loads(loads)?;
     let q = chain_coordinates(model, pose, coords)?;
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
@@ -112,12 +143,22 @@ pub fn solve(model: &ChainModel, pose: &PoseArgs, loads: &LoadArgs, coords: &[St
 }
 
 /// `neckload strength` for a chain model: the six principal directions.
-pub fn strength(model: &ChainModel, pose: &PoseArgs, loads: &LoadArgs, out: &mut dyn Write) -> Result<(), String> {
+pub fn strength(
+    model: &ChainModel,
+    pose: &PoseArgs,
+    loads: &LoadArgs,
+    out: &mut dyn Write,
+) -> Result<(), String> {
     let loads = chain_loads(loads)?;
     let q = chain_coordinates(model, pose, &[])?;
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
     let st = ChainStrength::new(model, &kin, &loads).ok_or("the model has no body named skull")?;
-    writeln!(out, "{}: the largest moment the muscles exert on the skull, every coordinate in balance (N·m)", model.name).map_err(io_error)?;
+    writeln!(
+        out,
+        "{}: the largest moment the muscles exert on the skull, every coordinate in balance (N·m)",
+        model.name
+    )
+    .map_err(io_error)?;
     for p in Principal::ALL {
         let text = match st.along(p.moment_dir()) {
             Ok((t, _)) => format!("{t:.1}"),

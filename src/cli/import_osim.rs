@@ -16,7 +16,11 @@ pub struct ImportOsimCommand {
     #[arg(value_name = "FILE")]
     pub file: PathBuf,
     /// Where to write the model file.
-    #[arg(long, value_name = "FILE", default_value = "assets/models/hyoid12.toml")]
+    #[arg(
+        long,
+        value_name = "FILE",
+        default_value = "assets/models/hyoid12.toml"
+    )]
     pub out: PathBuf,
 }
 
@@ -33,8 +37,7 @@ fn run_import(cmd: &ImportOsimCommand, out: &mut dyn Write) -> Result<(), String
     let name = cmd.out.display().to_string();
     let model = crate::core::chain::model::ChainModel::from_toml(&text, &name)
         .map_err(|e| format!("the importer wrote a file the loader refuses: {e}"))?;
-    std::fs::write(&cmd.out, text.as_bytes())
-        .map_err(|e| format!("cannot write {name}: {e}"))?;
+    std::fs::write(&cmd.out, text.as_bytes()).map_err(|e| format!("cannot write {name}: {e}"))?;
     writeln!(
         out,
         "wrote {name}: {} bodies, {} independent coordinates, {} couplers, {} muscles, {} bushings ({} bytes)",

@@ -21,14 +21,25 @@ pub struct SolveCommand {
     /// For a chain model (--model-name hyoid12): set one of its own
     /// coordinates, in degrees, after β, α and γ are split over them; e.g.
     /// --coordinate pitch1=10. May be repeated.
-    #[arg(long = "coordinate", value_name = "NAME=DEG", allow_hyphen_values = true)]
+    #[arg(
+        long = "coordinate",
+        value_name = "NAME=DEG",
+        allow_hyphen_values = true
+    )]
     pub coordinates: Vec<String>,
 }
 
 impl SolveCommand {
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
         if let Some(chain) = &ctx.chain {
-            return super::chain::solve(chain, &self.pose, &self.loads, &self.coordinates, self.json, out);
+            return super::chain::solve(
+                chain,
+                &self.pose,
+                &self.loads,
+                &self.coordinates,
+                self.json,
+                out,
+            );
         }
         if !self.coordinates.is_empty() {
             return Err("--coordinate sets a chain model's coordinate: use it with --model-name hyoid12 (the 1991 model takes --beta, --alpha and --gamma)".into());

@@ -22,9 +22,21 @@ const MUSCLES: &[(&str, &str, &str)] = &[
     ("Sterno_hyoid", "hyoid", "sternohyoid"),
     ("SternoThyroid", "hyoid", "sternothyroid"),
     ("Omo_hyoid", "hyoid", "omohyoid"),
-    ("stern_mast", "sternocleidomastoid", "sternocleidomastoid, sternal head"),
-    ("cleid_mast", "sternocleidomastoid", "sternocleidomastoid, clavicular head to the mastoid"),
-    ("cleid_occ", "sternocleidomastoid", "sternocleidomastoid, clavicular head to the occiput"),
+    (
+        "stern_mast",
+        "sternocleidomastoid",
+        "sternocleidomastoid, sternal head",
+    ),
+    (
+        "cleid_mast",
+        "sternocleidomastoid",
+        "sternocleidomastoid, clavicular head to the mastoid",
+    ),
+    (
+        "cleid_occ",
+        "sternocleidomastoid",
+        "sternocleidomastoid, clavicular head to the occiput",
+    ),
     ("scalenus_ant", "scalenes", "scalenus anterior"),
     ("scalenus_med", "scalenes", "scalenus medius"),
     ("scalenus_post", "scalenes", "scalenus posterior"),
@@ -35,17 +47,57 @@ const MUSCLES: &[(&str, &str, &str)] = &[
     ("trap_cl", "trapezius", "trapezius, clavicular part"),
     ("trap_acr", "trapezius", "trapezius, acromial part"),
     ("splen_cap_sklc6", "splenius", "splenius capitis (skull–C6)"),
-    ("splen_cap_sklthx", "splenius", "splenius capitis (skull–thorax)"),
-    ("splen_cerv_c3thx", "splenius", "splenius cervicis (C3–thorax)"),
-    ("semi_cap_sklc5", "semispinalis", "semispinalis capitis (skull–C5)"),
-    ("semi_cap_sklthx", "semispinalis", "semispinalis capitis (skull–thorax)"),
-    ("semi_cerv_c3thx", "semispinalis", "semispinalis cervicis (C3–thorax)"),
+    (
+        "splen_cap_sklthx",
+        "splenius",
+        "splenius capitis (skull–thorax)",
+    ),
+    (
+        "splen_cerv_c3thx",
+        "splenius",
+        "splenius cervicis (C3–thorax)",
+    ),
+    (
+        "semi_cap_sklc5",
+        "semispinalis",
+        "semispinalis capitis (skull–C5)",
+    ),
+    (
+        "semi_cap_sklthx",
+        "semispinalis",
+        "semispinalis capitis (skull–thorax)",
+    ),
+    (
+        "semi_cerv_c3thx",
+        "semispinalis",
+        "semispinalis cervicis (C3–thorax)",
+    ),
     ("levator_scap", "levator scapulae", "levator scapulae"),
-    ("longissi_cap_sklc6", "longissimus", "longissimus capitis (skull–C6)"),
-    ("longissi_cerv_c4thx", "longissimus", "longissimus cervicis (C4–thorax)"),
-    ("iliocost_cerv_c5rib", "iliocostalis", "iliocostalis cervicis (C5–ribs)"),
-    ("rectcap_post_maj", "suboccipital", "rectus capitis posterior major"),
-    ("rectcap_post_min", "suboccipital", "rectus capitis posterior minor"),
+    (
+        "longissi_cap_sklc6",
+        "longissimus",
+        "longissimus capitis (skull–C6)",
+    ),
+    (
+        "longissi_cerv_c4thx",
+        "longissimus",
+        "longissimus cervicis (C4–thorax)",
+    ),
+    (
+        "iliocost_cerv_c5rib",
+        "iliocostalis",
+        "iliocostalis cervicis (C5–ribs)",
+    ),
+    (
+        "rectcap_post_maj",
+        "suboccipital",
+        "rectus capitis posterior major",
+    ),
+    (
+        "rectcap_post_min",
+        "suboccipital",
+        "rectus capitis posterior minor",
+    ),
     ("obl_cap_sup", "suboccipital", "obliquus capitis superior"),
     ("obl_cap_inf", "suboccipital", "obliquus capitis inferior"),
 ];
@@ -61,7 +113,9 @@ fn describe(name: &str) -> Result<(&'static str, String, &'static str), String> 
         .iter()
         .find(|m| m.0 == base)
         .map(|m| (m.1, format!("{} ({side})", m.2), side))
-        .ok_or_else(|| format!("muscle {name} is not in the importer's table (src/import/chain_muscles.rs)"))
+        .ok_or_else(|| {
+            format!("muscle {name} is not in the importer's table (src/import/chain_muscles.rs)")
+        })
 }
 
 pub(super) fn muscle_table(
@@ -109,6 +163,10 @@ pub(super) fn muscle_table(
     for (body, p) in points {
         let _ = writeln!(s, "  {{ body = \"{body}\", xyz_mm = {} }},", arr(p));
     }
-    let _ = writeln!(s, "]\nsource = \"Millard2012EquilibriumMuscle {}\"", mu.name);
+    let _ = writeln!(
+        s,
+        "]\nsource = \"Millard2012EquilibriumMuscle {}\"",
+        mu.name
+    );
     Ok(())
 }

@@ -28,7 +28,10 @@ fn neutral_placements(m: &OsimModel) -> Result<BTreeMap<String, DAffine3>, Strin
         }
     }
     match m.bodies.iter().find(|b| !placed.contains_key(&b.name)) {
-        Some(b) => Err(format!("body {} is not reached by a joint from ground", b.name)),
+        Some(b) => Err(format!(
+            "body {} is not reached by a joint from ground",
+            b.name
+        )),
         None => Ok(placed),
     }
 }
@@ -51,11 +54,9 @@ fn zero_motion(j: &OsimJoint) -> DAffine3 {
 /// Does this joint move (a coordinate that is neither locked nor absent)?
 fn moves(j: &OsimJoint) -> bool {
     j.axes.iter().any(|a| {
-        a.coordinate.as_ref().is_some_and(|c| {
-            !j.coordinates
-                .iter()
-                .any(|k| &k.name == c && k.locked)
-        })
+        a.coordinate
+            .as_ref()
+            .is_some_and(|c| !j.coordinates.iter().any(|k| &k.name == c && k.locked))
     })
 }
 
@@ -225,7 +226,10 @@ fn body_table(
         let how = if moves(j) { "" } else { " (welded)" };
         source += &format!("; {} {}{how}", j.kind, j.name);
     } else if let Some(j) = joint {
-        source += &format!("; {} {} (fixed: welded or locked to ground)", j.kind, j.name);
+        source += &format!(
+            "; {} {} (fixed: welded or locked to ground)",
+            j.kind, j.name
+        );
     }
     let _ = write!(
         s,
@@ -271,7 +275,10 @@ fn joint_motions(
             continue;
         };
         if !a.rotation {
-            return Err(format!("joint {}: a translation driven by {c} is not read", j.name));
+            return Err(format!(
+                "joint {}: a translation driven by {c} is not read",
+                j.name
+            ));
         }
         let dir = (MODEL_FROM_OSIM_AXES * frame.matrix3 * a.axis).normalize_or_zero();
         let _ = writeln!(
@@ -295,13 +302,19 @@ fn bushing_table(
     placed: &BTreeMap<String, DAffine3>,
 ) -> Result<(), String> {
     if b.translational_stiffness != DVec3::ZERO {
-        return Err(format!("bushing {}: translational stiffness is not read", b.name));
+        return Err(format!(
+            "bushing {}: translational stiffness is not read",
+            b.name
+        ));
     }
     let (Some(f1), Some(f2)) = (placed.get(&b.frame1), placed.get(&b.frame2)) else {
         return Err(format!("bushing {}: its frames are not bodies", b.name));
     };
     if !f1.matrix3.abs_diff_eq(f2.matrix3, 1e-12) {
-        return Err(format!("bushing {}: its frames are not parallel at neutral", b.name));
+        return Err(format!(
+            "bushing {}: its frames are not parallel at neutral",
+            b.name
+        ));
     }
     let axes = MODEL_FROM_OSIM_AXES * f1.matrix3;
     let _ = write!(

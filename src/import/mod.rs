@@ -88,8 +88,7 @@ pub fn import_osim(path: &Path) -> Result<String, ImportError> {
         .map_err(|e| ImportError::at(path, format!("cannot read: {e}")))?;
     let doc = roxmltree::Document::parse(&text)
         .map_err(|e| ImportError::at(path, format!("XML: {e}")))?;
-    let model = osim_model::read_model(&doc)
-        .map_err(|(p, m)| ImportError::at_pos(path, p, m))?;
+    let model = osim_model::read_model(&doc).map_err(|(p, m)| ImportError::at_pos(path, p, m))?;
     let file_name = path
         .file_name()
         .map(|f| f.to_string_lossy().into_owned())

@@ -213,7 +213,10 @@ fn read_body(b: Node) -> Result<OsimBody, String> {
     let inertia: Vec<f64> = child_text(b, "inertia")
         .unwrap_or_default()
         .split_whitespace()
-        .map(|t| t.parse().map_err(|_| format!("bad number {t:?} in <inertia>")))
+        .map(|t| {
+            t.parse()
+                .map_err(|_| format!("bad number {t:?} in <inertia>"))
+        })
         .collect::<Result<_, _>>()?;
     let inertia: [f64; 6] = inertia
         .try_into()
@@ -297,7 +300,10 @@ fn read_coordinate(c: Node) -> Result<OsimCoordinate, String> {
     let range: Vec<f64> = child_text(c, "range")
         .unwrap_or_default()
         .split_whitespace()
-        .map(|t| t.parse().map_err(|_| format!("bad number {t:?} in <range>")))
+        .map(|t| {
+            t.parse()
+                .map_err(|_| format!("bad number {t:?} in <range>"))
+        })
         .collect::<Result<_, _>>()?;
     let range: [f64; 2] = range
         .try_into()

@@ -51,10 +51,11 @@ const MAX_ITERATIONS: usize = 500;
 impl BoxQp {
     fn x_of(&self, lambda: &[f64], x: &mut [f64], free: &mut [bool]) {
         for i in 0..self.n {
-            let mut s = 0.0;
-            for r in 0..self.rows {
-                s += self.a[r * self.n + i] * lambda[r];
-            }
+            let s: f64 = lambda
+                .iter()
+                .enumerate()
+                .map(|(r, l)| self.a[r * self.n + i] * l)
+                .sum();
             let v = s / self.w[i];
             x[i] = v.clamp(self.lo[i], self.hi[i]);
             free[i] = v > self.lo[i] && v < self.hi[i];

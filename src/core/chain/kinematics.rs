@@ -67,7 +67,7 @@ impl ChainKinematics {
                 tw.angular += r.slope * axis_w;
                 tw.linear_mm -= r.slope * axis_w.cross(centre_w);
                 let angle = r.slope * q_rad.get(r.independent).copied().unwrap_or(0.0) + r.offset;
-                x = x * rotation_about(r.axis, r.through_mm, angle);
+                x *= rotation_about(r.axis, r.through_mm, angle);
             }
             world_from_body.push(x);
             twists.push(t);

@@ -120,11 +120,7 @@ impl ActiveForceLength {
         if !(l > self.x_min && l < self.x_max) {
             return self.y_low;
         }
-        let Some(s) = self
-            .segments
-            .iter()
-            .find(|s| l >= s.x[0] && l <= s.x[5])
-        else {
+        let Some(s) = self.segments.iter().find(|s| l >= s.x[0] && l <= s.x[5]) else {
             return self.y_low;
         };
         let (mut lo, mut hi) = (0.0, 1.0);

@@ -183,7 +183,13 @@ impl ChainModel {
                 stiffness_nm_per_rad: DVec3::from(b.rotational_stiffness_nm_per_rad),
             });
         }
-        unique(raw.muscle.iter().map(|m| (m.get_ref().name.as_str(), m.span())), &at, "muscle")?;
+        unique(
+            raw.muscle
+                .iter()
+                .map(|m| (m.get_ref().name.as_str(), m.span())),
+            &at,
+            "muscle",
+        )?;
         Ok(ChainModel {
             name: raw.name,
             source: raw.source,
@@ -231,7 +237,11 @@ fn unique<'a>(
     Ok(())
 }
 
-fn orthonormal(axes: [[f64; 3]; 3], at: &At, span: std::ops::Range<usize>) -> Result<DMat3, ModelError> {
+fn orthonormal(
+    axes: [[f64; 3]; 3],
+    at: &At,
+    span: std::ops::Range<usize>,
+) -> Result<DMat3, ModelError> {
     let m = DMat3::from_cols_array_2d(&axes);
     if !(m.transpose() * m).abs_diff_eq(DMat3::IDENTITY, 1e-9) || m.determinant() < 0.0 {
         return Err(at.err(span, "the axes must be orthonormal and right-handed".into()));
@@ -240,13 +250,22 @@ fn orthonormal(axes: [[f64; 3]; 3], at: &At, span: std::ops::Range<usize>) -> Re
 }
 
 fn coordinates(raw: &RawChain, at: &At) -> Result<Vec<Coordinate>, ModelError> {
-    unique(raw.coordinate.iter().map(|c| (c.get_ref().name.as_str(), c.span())), at, "coordinate")?;
+    unique(
+        raw.coordinate
+            .iter()
+            .map(|c| (c.get_ref().name.as_str(), c.span())),
+        at,
+        "coordinate",
+    )?;
     raw.coordinate
         .iter()
         .map(|c| {
             let [min_rad, max_rad] = c.get_ref().range_rad;
-            if !(min_rad < max_rad) {
-                return Err(at.err(c.span(), "range_rad must be [min, max] with min < max".into()));
+            if min_rad.partial_cmp(&max_rad) != Some(std::cmp::Ordering::Less) {
+                return Err(at.err(
+                    c.span(),
+                    "range_rad must be [min, max] with min < max".into(),
+                ));
             }
             Ok(Coordinate {
                 name: c.get_ref().name.clone(),
@@ -263,7 +282,11 @@ fn couplers(raw: &RawChain, coords: &[Coordinate], at: &At) -> Result<Vec<Couple
         .coupler
         .iter()
         .map(|c| (c.get_ref().name.as_str(), c.span()))
-        .chain(raw.coordinate.iter().map(|c| (c.get_ref().name.as_str(), c.span())));
+        .chain(
+            raw.coordinate
+                .iter()
+                .map(|c| (c.get_ref().name.as_str(), c.span())),
+        );
     unique(names, at, "coordinate or coupler")?;
     raw.coupler
         .iter()
@@ -275,7 +298,10 @@ fn couplers(raw: &RawChain, coords: &[Coordinate], at: &At) -> Result<Vec<Couple
                 .ok_or_else(|| {
                     at.err(
                         c.independent.span(),
-                        format!("unknown independent coordinate {:?}", c.independent.get_ref()),
+                        format!(
+                            "unknown independent coordinate {:?}",
+                            c.independent.get_ref()
+                        ),
                     )
                 })?;
             Ok(Coupler {
@@ -294,7 +320,13 @@ fn bodies(
     couplers: &[Coupler],
     at: &At,
 ) -> Result<Vec<Body>, ModelError> {
-    unique(raw.body.iter().map(|b| (b.get_ref().name.as_str(), b.span())), at, "body")?;
+    unique(
+        raw.body
+            .iter()
+            .map(|b| (b.get_ref().name.as_str(), b.span())),
+        at,
+        "body",
+    )?;
     let mut out: Vec<Body> = Vec::new();
     for b in &raw.body {
         let span = b.span();
@@ -319,7 +351,11 @@ fn body(
         Some(p) => Some(body_index(earlier, p.get_ref()).ok_or_else(|| {
             at.err(
                 p.span(),
-                format!("parent {:?} is not a body listed before {}", p.get_ref(), b.name),
+                format!(
+                    "parent {:?} is not a body listed before {}",
+                    p.get_ref(),
+                    b.name
+                ),
             )
         })?),
     };
@@ -327,13 +363,18 @@ fn body(
     for m in &b.joint {
         let mm = m.get_ref();
         let name = mm.coordinate.get_ref();
-        let (independent, slope, offset) = if let Some(i) = coords.iter().position(|c| &c.name == name) {
-            (i, mm.scale, mm.offset)
-        } else if let Some(c) = couplers.iter().find(|c| &c.name == name) {
-            (c.independent, mm.scale * c.slope, mm.scale * c.offset + mm.offset)
-        } else {
-            return Err(at.err(mm.coordinate.span(), format!("unknown coordinate {name:?}")));
-        };
+        let (independent, slope, offset) =
+            if let Some(i) = coords.iter().position(|c| &c.name == name) {
+                (i, mm.scale, mm.offset)
+            } else if let Some(c) = couplers.iter().find(|c| &c.name == name) {
+                (
+                    c.independent,
+                    mm.scale * c.slope,
+                    mm.scale * c.offset + mm.offset,
+                )
+            } else {
+                return Err(at.err(mm.coordinate.span(), format!("unknown coordinate {name:?}")));
+            };
         let axis = DVec3::from(mm.rotation.direction)
             .try_normalize()
             .ok_or_else(|| at.err(m.span(), "a rotation needs a direction".into()))?;
@@ -371,7 +412,8 @@ fn muscle(m: &Spanned<RawMuscle>, bodies: &[Body], at: &At) -> Result<Muscle, Mo
         m.tendon_slack_length_mm,
     ];
     let [x0, x1, x3, slope, low] = m.active_force_length;
-    let curve_ok = 0.0 <= x0 && x0 < x1 && x1 < 0.95 && 1.05 < x3 && slope >= 0.0 && (0.0..1.0).contains(&low);
+    let curve_ok =
+        0.0 <= x0 && x0 < x1 && x1 < 0.95 && 1.05 < x3 && slope >= 0.0 && (0.0..1.0).contains(&low);
     if !curve_ok {
         return Err(at.err(
             span,
@@ -379,16 +421,27 @@ fn muscle(m: &Spanned<RawMuscle>, bodies: &[Body], at: &At) -> Result<Muscle, Mo
         ));
     }
     if !(0.0..1.0).contains(&m.minimum_activation) {
-        return Err(at.err(span, format!("muscle {}: minimum_activation must be within 0…1", m.name)));
-    }
-    if positive.iter().any(|v| !(*v > 0.0)) || !(0.0..1.5).contains(&m.pennation_at_optimal_rad) {
         return Err(at.err(
             span,
-            format!("muscle {}: force and lengths must be positive, pennation within 0…1.5 rad", m.name),
+            format!("muscle {}: minimum_activation must be within 0…1", m.name),
+        ));
+    }
+    if positive.iter().any(|v| v.is_nan() || *v <= 0.0)
+        || !(0.0..1.5).contains(&m.pennation_at_optimal_rad)
+    {
+        return Err(at.err(
+            span,
+            format!(
+                "muscle {}: force and lengths must be positive, pennation within 0…1.5 rad",
+                m.name
+            ),
         ));
     }
     if m.path.len() < 2 {
-        return Err(at.err(span, format!("muscle {}: a path needs two points or more", m.name)));
+        return Err(at.err(
+            span,
+            format!("muscle {}: a path needs two points or more", m.name),
+        ));
     }
     let path = m
         .path
@@ -396,7 +449,10 @@ fn muscle(m: &Spanned<RawMuscle>, bodies: &[Body], at: &At) -> Result<Muscle, Mo
         .map(|p| {
             Ok(PathPoint {
                 body: body_index(bodies, p.body.get_ref()).ok_or_else(|| {
-                    at.err(p.body.span(), format!("unknown body {:?}", p.body.get_ref()))
+                    at.err(
+                        p.body.span(),
+                        format!("unknown body {:?}", p.body.get_ref()),
+                    )
                 })?,
                 xyz_mm: DVec3::from(p.xyz_mm),
             })

@@ -52,7 +52,8 @@ pub fn chain_paths(model: &ChainModel, kin: &ChainKinematics) -> ChainPaths {
                 continue;
             }
             for (k, arm) in arms.iter_mut().enumerate() {
-                let v = kin.twists[b1][k].velocity_of(seg[1]) - kin.twists[b0][k].velocity_of(seg[0]);
+                let v =
+                    kin.twists[b1][k].velocity_of(seg[1]) - kin.twists[b0][k].velocity_of(seg[0]);
                 *arm -= u.dot(v);
             }
         }

@@ -60,7 +60,11 @@ impl HeadAngles {
                 }
             }
         }
-        let ends = model.coordinates.iter().map(|c| (c.min_rad, c.max_rad)).collect();
+        let ends = model
+            .coordinates
+            .iter()
+            .map(|c| (c.min_rad, c.max_rad))
+            .collect();
         Some(HeadAngles {
             parts,
             ranges_deg,
@@ -72,9 +76,18 @@ impl HeadAngles {
     ///
     /// Returns: an error naming the angle and its range when one lies
     /// outside what the coordinates allow.
-    pub fn coordinates(&self, beta_deg: f64, alpha_deg: f64, gamma_deg: f64) -> Result<Vec<f64>, InputError> {
+    pub fn coordinates(
+        &self,
+        beta_deg: f64,
+        alpha_deg: f64,
+        gamma_deg: f64,
+    ) -> Result<Vec<f64>, InputError> {
         let mut q = vec![0.0; self.ends.len()];
-        for (ai, (a, v)) in Angle::ALL.iter().zip([beta_deg, alpha_deg, gamma_deg]).enumerate() {
+        for (ai, (a, v)) in Angle::ALL
+            .iter()
+            .zip([beta_deg, alpha_deg, gamma_deg])
+            .enumerate()
+        {
             if !v.is_finite() {
                 return Err(InputError::NotFinite { what: a.name() });
             }

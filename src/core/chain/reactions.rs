@@ -24,7 +24,11 @@ pub struct JointReaction {
 
 /// The reaction at the joint of every body that has a parent, in the
 /// order of the bodies.
-pub fn joint_reactions(model: &ChainModel, s: &ChainSolution, loads: &ChainLoads) -> Vec<JointReaction> {
+pub fn joint_reactions(
+    model: &ChainModel,
+    s: &ChainSolution,
+    loads: &ChainLoads,
+) -> Vec<JointReaction> {
     let nb = model.bodies.len();
     // Force (N) and moment about the world origin (N·mm) on each body.
     let mut force = vec![DVec3::ZERO; nb];

@@ -51,7 +51,11 @@ pub fn full_activation_force_n(m: &Muscle, length_mm: f64) -> f64 {
 
 /// The generalised force of gravity about each independent coordinate
 /// (N·m per radian).
-pub fn gravity_generalised_nm(model: &ChainModel, kin: &ChainKinematics, loads: &ChainLoads) -> Vec<f64> {
+pub fn gravity_generalised_nm(
+    model: &ChainModel,
+    kin: &ChainKinematics,
+    loads: &ChainLoads,
+) -> Vec<f64> {
     let g = model.gravity_m_s2 * loads.gravity_g;
     let mut tau = vec![0.0; model.coordinates.len()];
     for (b, body) in model.bodies.iter().enumerate() {
@@ -84,7 +88,10 @@ fn xyz_angles(r: DMat3) -> (DVec3, DMat3) {
 pub fn bushing_generalised_nm(model: &ChainModel, kin: &ChainKinematics) -> Vec<f64> {
     let mut tau = vec![0.0; model.coordinates.len()];
     for b in &model.bushings {
-        let (wp, wc) = (kin.world_from_body[b.parent].matrix3, kin.world_from_body[b.child].matrix3);
+        let (wp, wc) = (
+            kin.world_from_body[b.parent].matrix3,
+            kin.world_from_body[b.child].matrix3,
+        );
         let frame1 = wp * b.axes;
         let rel = frame1.transpose() * wc * b.axes;
         let (theta, e) = xyz_angles(rel);
@@ -151,7 +158,11 @@ impl std::fmt::Display for ChainStaticsError {
 
 /// Static optimisation at `kin`: min Σ a² with every independent
 /// coordinate in balance (to 1e-9 N·m).
-pub fn solve_chain(model: &ChainModel, kin: ChainKinematics, loads: &ChainLoads) -> Result<ChainSolution, ChainStaticsError> {
+pub fn solve_chain(
+    model: &ChainModel,
+    kin: ChainKinematics,
+    loads: &ChainLoads,
+) -> Result<ChainSolution, ChainStaticsError> {
     let paths = chain_paths(model, &kin);
     let full: Vec<f64> = model
         .muscles
@@ -172,14 +183,22 @@ pub fn solve_chain(model: &ChainModel, kin: ChainKinematics, loads: &ChainLoads)
         rows: k,
         n,
         a,
-        b: gravity.iter().zip(&bushing).map(|(g, b)| -(g + b)).collect(),
+        b: gravity
+            .iter()
+            .zip(&bushing)
+            .map(|(g, b)| -(g + b))
+            .collect(),
         w: vec![1.0; n],
         lo: model.muscles.iter().map(|m| m.minimum_activation).collect(),
         hi: vec![1.0; n],
     };
-    let s = qp.solve(1e-9).map_err(|BoxQpError::Infeasible { residual }| {
-        ChainStaticsError::BeyondStrength { imbalance_nm: residual }
-    })?;
+    let s = qp
+        .solve(1e-9)
+        .map_err(
+            |BoxQpError::Infeasible { residual }| ChainStaticsError::BeyondStrength {
+                imbalance_nm: residual,
+            },
+        )?;
     let force_n = s.x.iter().zip(&full).map(|(a, f)| a * f).collect();
     Ok(ChainSolution {
         kinematics: kin,

@@ -10,7 +10,9 @@ use glam::DVec3;
 use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
 use super::paths::chain_paths;
-use super::statics::{bushing_generalised_nm, full_activation_force_n, gravity_generalised_nm, ChainLoads};
+use super::statics::{
+    bushing_generalised_nm, full_activation_force_n, gravity_generalised_nm, ChainLoads,
+};
 use crate::core::strength::lp::{Lp, LpError};
 
 /// The strength programme of one pose: the balance rows, built once, for
@@ -30,7 +32,11 @@ impl ChainStrength {
     /// The programme at `kin`.
     ///
     /// Returns: `None` if the model has no body named `skull`.
-    pub fn new(model: &ChainModel, kin: &ChainKinematics, loads: &ChainLoads) -> Option<ChainStrength> {
+    pub fn new(
+        model: &ChainModel,
+        kin: &ChainKinematics,
+        loads: &ChainLoads,
+    ) -> Option<ChainStrength> {
         let skull = model.body("skull")?;
         let paths = chain_paths(model, kin);
         let full: Vec<f64> = model

@@ -24,11 +24,17 @@ pub fn compression_shear_n(model: &ChainModel, s: &ChainSolution, j: &JointReact
 /// the atlas), "mandible" (welded).
 pub fn joint_label(model: &ChainModel, j: &JointReaction) -> String {
     let child = &model.bodies[j.child];
-    let parent = child.parent.map(|p| model.bodies[p].name.as_str()).unwrap_or("");
+    let parent = child
+        .parent
+        .map(|p| model.bodies[p].name.as_str())
+        .unwrap_or("");
     let level = |n: &str| match n {
         "spine" => "T1".to_string(),
         "skull" => "C0".to_string(),
-        n => n.strip_prefix("cerv").map(|k| format!("C{k}")).unwrap_or_else(|| n.to_string()),
+        n => n
+            .strip_prefix("cerv")
+            .map(|k| format!("C{k}"))
+            .unwrap_or_else(|| n.to_string()),
     };
     if child.name == "jaw" {
         return "mandible (welded)".into();
@@ -76,7 +82,12 @@ pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReact
 }
 
 /// The JSON document (schema 1).
-pub fn chain_json(model: &ChainModel, s: &ChainSolution, reactions: &[JointReaction], gravity_g: f64) -> Value {
+pub fn chain_json(
+    model: &ChainModel,
+    s: &ChainSolution,
+    reactions: &[JointReaction],
+    gravity_g: f64,
+) -> Value {
     let coordinates: serde_json::Map<String, Value> = model
         .coordinates
         .iter()
