@@ -238,3 +238,28 @@ fn strength_in_the_six_directions() {
         println!("HYOID strength {}: {t:.1} N·m", p.label());
     }
 }
+
+/// docs/validation.md §HYOID 1.2 against the same data shows what the
+/// program computes.
+#[test]
+fn validation_md_holds_the_hyoid_strength_table() {
+    use neckload::core::chain::strength::ChainStrength;
+    use neckload::core::strength::Principal;
+    let m = model();
+    let kin = ChainKinematics::new(&m, &[0.0; 6]).expect("neutral");
+    let st = ChainStrength::new(&m, &kin, &ChainLoads::default()).expect("a skull");
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/validation.md"))
+        .expect("docs");
+    let section = doc
+        .split("### HYOID 1.2 against the same data")
+        .nth(1)
+        .expect("the section");
+    for p in Principal::ALL {
+        let (t, _) = st.along(p.moment_dir()).unwrap_or_else(|e| panic!("{e}"));
+        let row = format!("| {} | {:.1} |", p.label(), t);
+        assert!(
+            section.contains(&row),
+            "docs/validation.md: the HYOID row should start {row}"
+        );
+    }
+}

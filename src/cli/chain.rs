@@ -142,11 +142,13 @@ pub fn solve(
     }
 }
 
-/// `neckload strength` for a chain model: the six principal directions.
+/// `neckload strength` for a chain model: the six principal directions,
+/// then the weakest and strongest of `directions` over the sphere.
 pub fn strength(
     model: &ChainModel,
     pose: &PoseArgs,
     loads: &LoadArgs,
+    directions: usize,
     out: &mut dyn Write,
 ) -> Result<(), String> {
     let loads = chain_loads(loads)?;
@@ -165,6 +167,29 @@ pub fn strength(
             Err(e) => e.to_string(),
         };
         writeln!(out, "  {:24} {text}", p.label()).map_err(io_error)?;
+    }
+    let over: Vec<(glam::DVec3, f64)> = crate::core::strength::sphere(directions)
+        .into_iter()
+        .filter_map(|u| st.along(u).ok().map(|(t, _)| (u, t)))
+        .collect();
+    let pick = |better: fn(f64, f64) -> bool| {
+        over.iter()
+            .copied()
+            .reduce(|a, b| if better(b.1, a.1) { b } else { a })
+    };
+    if let (Some(weak), Some(strong)) = (pick(|a, b| a < b), pick(|a, b| a > b)) {
+        let mean = over.iter().map(|o| o.1).sum::<f64>() / over.len() as f64;
+        let dir = |u: glam::DVec3| format!("({:+.2}, {:+.2}, {:+.2})", u.x, u.y, u.z);
+        writeln!(
+            out,
+            "over {} directions of the sphere (the muscles' moment's unit axis, x ventral, y left, z cranial): weakest {:.1} N·m about {}, strongest {:.1} N·m about {}, mean {mean:.1} N·m",
+            over.len(),
+            weak.1,
+            dir(weak.0),
+            strong.1,
+            dir(strong.0)
+        )
+        .map_err(io_error)?;
     }
     Ok(())
 }

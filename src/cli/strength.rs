@@ -59,7 +59,13 @@ impl StrengthCommand {
                 alpha: deg(pose.alpha_rad),
                 gamma: deg(pose.gamma_rad),
             };
-            return super::chain::strength(chain, &at, &self.loads, out);
+            if self.directions > 10_000 {
+                return Err(format!(
+                    "--directions {}: give at most 10000",
+                    self.directions
+                ));
+            }
+            return super::chain::strength(chain, &at, &self.loads, self.directions, out);
         }
         let push = match &self.pad {
             None => Push::Moment,
