@@ -192,6 +192,34 @@ fn the_command_line_solves_hyoid() {
     assert_eq!(v["schema"], 1);
     assert_eq!(v["muscles"].as_array().map(Vec::len), Some(72));
     assert!((v["coordinates_deg"]["yaw1"].as_f64().expect("yaw1") - 10.0).abs() < 1e-9);
+    let (code, out, err) = neckload(&[
+        "--model-name",
+        "hyoid12",
+        "sweep",
+        "--angle",
+        "beta",
+        "--step",
+        "10",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<&str> = out.lines().collect();
+    assert!(
+        rows[0].starts_with("beta_deg,alpha_deg,gamma_deg,pitch2_deg")
+            && rows[0].contains("C7-T1_compression_n"),
+        "{}",
+        rows[0]
+    );
+    assert_eq!(rows.len(), 1 + 13, "β −72…49° in steps of 10°: {out}");
+    assert!(
+        rows[1..]
+            .iter()
+            .all(|r| r.split(',').count() == rows[0].split(',').count()),
+        "every row has every column"
+    );
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/hyoid12.toml");
+    let (code, out, err) = neckload(&["--model", file, "solve"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("HYOID 1.2"), "a kind = \"chain\" file is read as one: {out}");
     let (code, out, err) = neckload(&["--model-name", "hyoid12", "strength"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("extension") && out.contains("N·m"), "{out}");

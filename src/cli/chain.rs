@@ -61,8 +61,15 @@ pub fn check_flags(cli: &Cli) -> Result<(), String> {
         return Err("--paths, --criterion, --muscle-curve and --bounded apply to the 1991 model; HYOID is solved as OpenSim's static optimisation does (straight paths through its via points, Σ activation², every activation within its bounds): leave them out".into());
     }
     match &cli.command {
-        None | Some(Command::Solve(_) | Command::Strength(_) | Command::Bench(_) | Command::ImportOsim(_)) => Ok(()),
-        Some(_) => Err("this command takes the 1991 model only, for now: solve, strength and bench take --model-name hyoid12".into()),
+        None
+        | Some(
+            Command::Solve(_)
+            | Command::Sweep(_)
+            | Command::Strength(_)
+            | Command::Bench(_)
+            | Command::ImportOsim(_),
+        ) => Ok(()),
+        Some(_) => Err("this command takes the 1991 model only, for now: solve, sweep, strength and bench take --model-name hyoid12".into()),
     }
 }
 
@@ -192,4 +199,53 @@ pub fn strength(
         .map_err(io_error)?;
     }
     Ok(())
+}
+
+/// `neckload sweep` for a chain model: one head angle stepped (split over
+/// the coordinates as `solve` splits it), one CSV row per pose.
+pub fn sweep(model: &ChainModel, cmd: &super::sweep::SweepCommand) -> Result<String, String> {
+    use crate::core::report::chain::{chain_csv_header, chain_csv_row, joint_label};
+    use crate::core::sweep::SweepSpec;
+    let loads = chain_loads(&cmd.loads)?;
+    let split = HeadAngles::new(model).ok_or("the model has no body named skull")?;
+    let ai = crate::core::Angle::ALL
+        .iter()
+        .position(|a| *a == cmd.angle)
+        .unwrap_or(0);
+    let (lo, hi) = split.ranges_deg[ai];
+    let spec = SweepSpec {
+        angle: cmd.angle,
+        from_deg: cmd.from.unwrap_or(lo),
+        to_deg: cmd.to.unwrap_or(hi),
+        step_deg: cmd.step,
+    };
+    let values = spec.values_deg().map_err(|e| e.to_string())?;
+    let neutral = ChainKinematics::unchecked(model, &vec![0.0; model.coordinates.len()]);
+    let neutral = solve_chain(model, neutral, &ChainLoads::default()).map_err(|e| e.to_string())?;
+    let joints: Vec<String> = joint_reactions(model, &neutral, &loads)
+        .iter()
+        .map(|j| {
+            let label = joint_label(model, j).replace('–', "-");
+            label.split(' ').next().unwrap_or("").to_string()
+        })
+        .collect();
+    let mut text = chain_csv_header(model, &joints);
+    for v in &values {
+        let mut angles = [cmd.pose.beta, cmd.pose.alpha, cmd.pose.gamma];
+        angles[ai] = *v;
+        let q = split
+            .coordinates(angles[0], angles[1], angles[2])
+            .map_err(|e| e.to_string())?;
+        let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
+        match solve_chain(model, kin, &loads) {
+            Ok(s) => {
+                let r = joint_reactions(model, &s, &loads);
+                text += &chain_csv_row(model, angles, &q, Some((&s, &r)), joints.len());
+            }
+            Err(_) => {
+                text += &chain_csv_row(model, angles, &q, None, joints.len());
+            }
+        }
+    }
+    Ok(text)
 }

@@ -53,7 +53,7 @@ pub struct Cli {
     #[arg(long, global = true, value_name = "PATH")]
     pub model: Option<PathBuf>,
     /// A built-in model by name: snijders1991 (the paper's, the default) or
-    /// hyoid12 (HYOID 1.2, Mortensen et al. 2018: 72 muscles; solve,
+    /// hyoid12 (HYOID 1.2, Mortensen et al. 2018: 72 muscles; solve, sweep,
     /// strength and bench take it). A file given with --model that says
     /// `kind = "chain"` is read as such a model.
     #[arg(long, global = true, value_name = "NAME")]

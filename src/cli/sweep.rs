@@ -37,6 +37,27 @@ pub struct SweepCommand {
 
 impl SweepCommand {
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
+        if let Some(chain) = &ctx.chain {
+            let text = super::chain::sweep(chain, self)?;
+            let rows = text.lines().count().saturating_sub(1);
+            let beyond = text
+                .lines()
+                .filter(|l| l.contains(",beyond-strength,"))
+                .count();
+            return match &self.csv {
+                Some(path) => {
+                    std::fs::write(path, text)
+                        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+                    writeln!(
+                        out,
+                        "wrote {rows} poses ({beyond} beyond the model's strength) to {}",
+                        path.display()
+                    )
+                    .map_err(io_error)
+                }
+                None => write!(out, "{text}").map_err(io_error),
+            };
+        }
         let model = &ctx.model;
         let r = model.range(self.angle);
         let spec = SweepSpec {

@@ -127,3 +127,63 @@ pub fn chain_json(
         "joints": joints,
     })
 }
+
+/// The CSV header of a chain model's sweep: the head angles, every
+/// coordinate, the status, every muscle's force, every joint's force,
+/// compression and AP shear.
+pub fn chain_csv_header(model: &ChainModel, joints: &[String]) -> String {
+    let mut cols: Vec<String> = vec!["beta_deg".into(), "alpha_deg".into(), "gamma_deg".into()];
+    cols.extend(model.coordinates.iter().map(|c| format!("{}_deg", c.name)));
+    cols.push("status".into());
+    cols.extend(model.muscles.iter().map(|m| format!("{}_n", m.name)));
+    for j in joints {
+        cols.push(format!("{j}_force_n"));
+        cols.push(format!("{j}_compression_n"));
+        cols.push(format!("{j}_ap_shear_n"));
+    }
+    cols.join(",") + "\n"
+}
+
+/// One row: the pose's values, or `beyond-strength` and empty cells.
+pub fn chain_csv_row(
+    model: &ChainModel,
+    angles_deg: [f64; 3],
+    q_rad: &[f64],
+    solved: Option<(&ChainSolution, &[JointReaction])>,
+    joints: usize,
+) -> String {
+    // Six decimals, and no "-0".
+    let num = |v: f64| {
+        let t = format!("{v:.6}");
+        if t.trim_start_matches('-')
+            .chars()
+            .all(|c| c == '0' || c == '.')
+        {
+            "0".to_string()
+        } else {
+            t
+        }
+    };
+    let mut cells: Vec<String> = angles_deg.iter().map(|v| num(*v)).collect();
+    cells.extend(q_rad.iter().map(|q| num(q.to_degrees())));
+    match solved {
+        Some((s, reactions)) => {
+            cells.push("ok".into());
+            cells.extend(s.force_n.iter().map(|f| num(*f)));
+            for j in reactions {
+                let (c, sh) = compression_shear_n(model, s, j);
+                cells.push(num(j.force_n.length()));
+                cells.push(num(c));
+                cells.push(num(sh));
+            }
+        }
+        None => {
+            cells.push("beyond-strength".into());
+            cells.extend(std::iter::repeat_n(
+                String::new(),
+                model.muscles.len() + 3 * joints,
+            ));
+        }
+    }
+    cells.join(",") + "\n"
+}
