@@ -219,7 +219,10 @@ fn the_command_line_solves_hyoid() {
     let file = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/hyoid12.toml");
     let (code, out, err) = neckload(&["--model", file, "solve"]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.starts_with("HYOID 1.2"), "a kind = \"chain\" file is read as one: {out}");
+    assert!(
+        out.starts_with("HYOID 1.2"),
+        "a kind = \"chain\" file is read as one: {out}"
+    );
     let (code, out, err) = neckload(&["--model-name", "hyoid12", "strength"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("extension") && out.contains("N·m"), "{out}");

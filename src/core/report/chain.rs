@@ -48,7 +48,10 @@ pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReact
     let mut out = format!("{}\n", model.name);
     out += "coordinates:";
     for (c, q) in model.coordinates.iter().zip(&s.kinematics.q_rad) {
-        out += &format!(" {} {:.2}°", c.name, q.to_degrees());
+        // No "-0.00°" for a coordinate at rounding distance from zero.
+        let deg = q.to_degrees();
+        let deg = if deg.abs() < 0.005 { 0.0 } else { deg };
+        out += &format!(" {} {deg:.2}°", c.name);
     }
     out += "\n\njoint                     force N   compression N   AP shear N   moment N·m\n";
     for j in reactions {
