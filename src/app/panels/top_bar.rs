@@ -12,7 +12,7 @@ impl NeckloadApp {
             ui.horizontal_wrapped(|ui| {
                 ui.heading(RichText::new("neckload").strong());
                 ui.label("forces in the neck (Snijders et al. 1991)")
-                    .on_hover_text("the static model of the head and cervical spine of Snijders, Hoek van Dijke and Roosch (1991)");
+                    .on_hover_text("the static model of the head and cervical spine of Snijders, Hoek van Dijke and Roosch (1991). Bone shapes: the HYOID 1.2 model of Mortensen, Vasavada and Merryweather, PLOS ONE 13(6): e0199912 (2018), credit Jonathan Mortensen, University of Utah, MIT licence (assets/bones/LICENSE-hyoid12); its muscles and mechanics are on the command line (--model-name hyoid12).");
                 ui.separator();
                 for v in View::ALL {
                     if ui.button(v.name()).on_hover_text(view_hint(v)).clicked() {
