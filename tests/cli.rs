@@ -1,18 +1,8 @@
 //! The command line, run as a user would: exit codes, messages, JSON, CSV.
 
-use std::process::Command;
+mod common;
 
-fn neckload(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_neckload"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::neckload;
 
 #[test]
 fn solve_prints_a_readable_table() {

@@ -4,31 +4,17 @@
 //! Python), and the model file's checks.
 
 use neckload::core::chain::kinematics::ChainKinematics;
-use neckload::core::chain::model::ChainModel;
 use neckload::core::chain::paths::chain_paths;
 use serde_json::Value;
+
+mod common;
+
+use common::{hyoid as model, hyoid_q as q_of};
 
 const REFERENCE: &str = include_str!("reference/hyoid/kinematics.json");
 
 fn reference() -> Value {
     serde_json::from_str(REFERENCE).expect("the reference JSON parses")
-}
-
-fn model() -> ChainModel {
-    ChainModel::hyoid12().unwrap_or_else(|e| panic!("{e}"))
-}
-
-/// The pose's independent coordinates in the model's order.
-fn q_of(model: &ChainModel, pose: &Value) -> Vec<f64> {
-    model
-        .coordinates
-        .iter()
-        .map(|c| {
-            pose["coordinates"][&c.name]
-                .as_f64()
-                .expect("a coordinate value")
-        })
-        .collect()
 }
 
 fn f(v: &Value) -> f64 {

@@ -5,24 +5,15 @@
 //! broken chain model file is a `FILE:LINE:COL` error; the command line
 //! takes `--model-name hyoid12`.
 
+mod common;
+
 use std::path::Path;
-use std::process::Command;
+
+use common::neckload;
 
 use neckload::core::chain::model::{ChainModel, HYOID12_TOML};
 
 const OSIM: &str = "../shared/models/hyoid-1.2/HYOID_1.2_ScaledStrenght_UpdatedInertia.osim";
-
-fn neckload(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_neckload"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 #[test]
 fn importing_hyoid_again_gives_the_committed_file() {

@@ -6,6 +6,10 @@
 use neckload::core::chain::millard::ActiveForceLength;
 use serde_json::Value;
 
+mod common;
+
+use common::{hyoid as model, hyoid_q as q_of};
+
 const REFERENCE: &str = include_str!("reference/hyoid/static_optimisation.json");
 
 fn reference() -> Value {
@@ -44,18 +48,6 @@ use neckload::core::chain::statics::{
 };
 
 const KINEMATICS: &str = include_str!("reference/hyoid/kinematics.json");
-
-fn model() -> ChainModel {
-    ChainModel::hyoid12().unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn q_of(model: &ChainModel, pose: &Value) -> Vec<f64> {
-    model
-        .coordinates
-        .iter()
-        .map(|c| f(&pose["coordinates"][&c.name]))
-        .collect()
-}
 
 /// OpenSim's mobility forces (one per coordinate) projected on the
 /// independent coordinates through the couplers, with the sign of an

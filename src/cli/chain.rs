@@ -220,13 +220,12 @@ pub fn sweep(model: &ChainModel, cmd: &super::sweep::SweepCommand) -> Result<Str
         step_deg: cmd.step,
     };
     let values = spec.values_deg().map_err(|e| e.to_string())?;
-    let neutral = ChainKinematics::unchecked(model, &vec![0.0; model.coordinates.len()]);
-    let neutral = solve_chain(model, neutral, &ChainLoads::default()).map_err(|e| e.to_string())?;
-    let joints: Vec<String> = joint_reactions(model, &neutral, &loads)
-        .iter()
-        .map(|j| {
-            let label = joint_label(model, j).replace('–', "-");
-            label.split(' ').next().unwrap_or("").to_string()
+    // One column group per joint, in the order joint_reactions gives them.
+    let joints: Vec<String> = (0..model.bodies.len())
+        .filter(|&b| model.bodies[b].parent.is_some())
+        .map(|b| {
+            let label = joint_label(model, b).replace('–', "-");
+            label.split(' ').next().unwrap_or_default().to_string()
         })
         .collect();
     let mut text = chain_csv_header(model, &joints);

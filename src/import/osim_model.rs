@@ -120,7 +120,7 @@ pub fn read_model(doc: &Document) -> Result<OsimModel, Located> {
         .ok_or_else(|| (doc.text_pos_at(0), "no <Model>".to_string()))?;
     refuse_unsupported(doc, &at)?;
     let mut out = OsimModel {
-        name: model.attribute("name").unwrap_or("").to_string(),
+        name: model.attribute("name").unwrap_or_default().to_string(),
         gravity: vec3(model, "gravity")
             .map_err(|e| at(model, e))?
             .unwrap_or(DVec3::ZERO),
@@ -164,24 +164,26 @@ pub fn read_model(doc: &Document) -> Result<OsimModel, Located> {
 }
 
 /// Elements whose mechanics the chain format cannot hold.
+const UNSUPPORTED: &[&str] = &[
+    "ConditionalPathPoint",
+    "MovingPathPoint",
+    "WrapCylinder",
+    "WrapSphere",
+    "WrapEllipsoid",
+    "WrapTorus",
+    "PathWrap",
+    "PinJoint",
+    "BallJoint",
+    "FreeJoint",
+    "UniversalJoint",
+    "EllipsoidJoint",
+    "PlanarJoint",
+    "SliderJoint",
+    "GimbalJoint",
+];
+
+/// The first element of [`UNSUPPORTED`] in the document, as an error.
 fn refuse_unsupported(doc: &Document, at: &dyn Fn(Node, String) -> Located) -> Result<(), Located> {
-    const UNSUPPORTED: &[&str] = &[
-        "ConditionalPathPoint",
-        "MovingPathPoint",
-        "WrapCylinder",
-        "WrapSphere",
-        "WrapEllipsoid",
-        "WrapTorus",
-        "PathWrap",
-        "PinJoint",
-        "BallJoint",
-        "FreeJoint",
-        "UniversalJoint",
-        "EllipsoidJoint",
-        "PlanarJoint",
-        "SliderJoint",
-        "GimbalJoint",
-    ];
     match doc
         .descendants()
         .find(|n| n.is_element() && UNSUPPORTED.contains(&n.tag_name().name()))
@@ -195,11 +197,11 @@ fn refuse_unsupported(doc: &Document, at: &dyn Fn(Node, String) -> Located) -> R
 }
 
 fn name_of(n: Node) -> String {
-    n.attribute("name").unwrap_or("").to_string()
+    n.attribute("name").unwrap_or_default().to_string()
 }
 
 fn last_segment(path: &str) -> String {
-    path.rsplit('/').next().unwrap_or("").to_string()
+    path.rsplit('/').next().unwrap_or_default().to_string()
 }
 
 fn number(n: Node, tag: &str) -> Result<f64, String> {

@@ -226,7 +226,8 @@ pub fn residuals(model: &Model, bones: &[Bone]) -> Vec<PointResidual> {
         .iter()
         .filter_map(|(name, role)| {
             let p = model.point(name)?;
-            let (mut best, mut inside) = (("", f64::INFINITY), false);
+            let (mut best, mut inside): ((&str, f64), bool) =
+                ((Default::default(), f64::INFINITY), false);
             // A centre of rotation lies between two bones: measured against
             // the bones of both bodies its joint joins.
             let joins = |b: BodyId| {

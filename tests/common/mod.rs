@@ -78,3 +78,38 @@ pub fn wrapped() -> Model {
         .expect("the built-in model loads")
         .with_paths(neckload::core::wrap::PathMode::Wrapped)
 }
+
+/// Runs the `neckload` binary with `args`: (exit code, stdout, stderr).
+pub fn neckload(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_neckload"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// The built-in HYOID 1.2 model.
+pub fn hyoid() -> neckload::core::chain::model::ChainModel {
+    neckload::core::chain::model::ChainModel::hyoid12().unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A reference pose's independent coordinates (tests/reference/hyoid/*.json,
+/// by name) in the model's order.
+pub fn hyoid_q(
+    model: &neckload::core::chain::model::ChainModel,
+    pose: &serde_json::Value,
+) -> Vec<f64> {
+    model
+        .coordinates
+        .iter()
+        .map(|c| {
+            pose["coordinates"][&c.name]
+                .as_f64()
+                .expect("a coordinate value")
+        })
+        .collect()
+}

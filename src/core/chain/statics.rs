@@ -49,6 +49,16 @@ pub fn full_activation_force_n(m: &Muscle, length_mm: f64) -> f64 {
     m.max_isometric_force_n * m.curve.value(fibre / m.optimal_fibre_length_mm)
 }
 
+/// [`full_activation_force_n`] of every muscle along its path in `paths`.
+pub fn full_activation_forces_n(model: &ChainModel, paths: &ChainPaths) -> Vec<f64> {
+    model
+        .muscles
+        .iter()
+        .zip(&paths.length_mm)
+        .map(|(m, &l)| full_activation_force_n(m, l))
+        .collect()
+}
+
 /// The generalised force of gravity about each independent coordinate
 /// (N·m per radian).
 pub fn gravity_generalised_nm(
@@ -82,30 +92,6 @@ fn xyz_angles(r: DMat3) -> (DVec3, DMat3) {
     (DVec3::new(t1, t2, t3), DMat3::from_cols(e1, e2, e3))
 }
 
-/// The generalised force of the bushings about each independent
-/// coordinate (N·m per radian): each resists the body-fixed x-y-z angles
-/// of its child's frame in its parent's, `−K θ`, a potential's gradient.
-pub fn bushing_generalised_nm(model: &ChainModel, kin: &ChainKinematics) -> Vec<f64> {
-    let mut tau = vec![0.0; model.coordinates.len()];
-    for b in &model.bushings {
-        let (wp, wc) = (
-            kin.world_from_body[b.parent].matrix3,
-            kin.world_from_body[b.child].matrix3,
-        );
-        let frame1 = wp * b.axes;
-        let rel = frame1.transpose() * wc * b.axes;
-        let (theta, e) = xyz_angles(rel);
-        let torque = -(b.stiffness_nm_per_rad * theta);
-        let e_inv = e.inverse();
-        for (k, t) in tau.iter_mut().enumerate() {
-            let omega = kin.twists[b.child][k].angular - kin.twists[b.parent][k].angular;
-            let theta_rate = e_inv * (frame1.transpose() * omega);
-            *t += torque.dot(theta_rate);
-        }
-    }
-    tau
-}
-
 /// The moment (N·m, model frame) each bushing applies to its child body
 /// (its parent takes the opposite): `E⁻ᵀ (−K θ)` in the parent's bushing
 /// frame, E the map from the angles' rates to angular velocity, so that
@@ -121,6 +107,22 @@ pub fn bushing_moments_nm(model: &ChainModel, kin: &ChainKinematics) -> Vec<DVec
             frame1 * (e.inverse().transpose() * -(b.stiffness_nm_per_rad * theta))
         })
         .collect()
+}
+
+/// The generalised force of the bushings about each independent
+/// coordinate (N·m per radian): each bushing's moment on its child times
+/// the child's angular rate relative to its parent. The moment resists the
+/// body-fixed x-y-z angles, `−K θ`, a potential's gradient, so this is
+/// that potential's generalised force.
+pub fn bushing_generalised_nm(model: &ChainModel, kin: &ChainKinematics) -> Vec<f64> {
+    let mut tau = vec![0.0; model.coordinates.len()];
+    for (b, m_child) in model.bushings.iter().zip(bushing_moments_nm(model, kin)) {
+        for (k, t) in tau.iter_mut().enumerate() {
+            let omega = kin.twists[b.child][k].angular - kin.twists[b.parent][k].angular;
+            *t += m_child.dot(omega);
+        }
+    }
+    tau
 }
 
 /// One pose solved.
@@ -164,12 +166,7 @@ pub fn solve_chain(
     loads: &ChainLoads,
 ) -> Result<ChainSolution, ChainStaticsError> {
     let paths = chain_paths(model, &kin);
-    let full: Vec<f64> = model
-        .muscles
-        .iter()
-        .zip(&paths.length_mm)
-        .map(|(m, &l)| full_activation_force_n(m, l))
-        .collect();
+    let full = full_activation_forces_n(model, &paths);
     let gravity = gravity_generalised_nm(model, &kin, loads);
     let bushing = bushing_generalised_nm(model, &kin);
     let (k, n) = (model.coordinates.len(), model.muscles.len());

@@ -11,7 +11,7 @@ use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
 use super::paths::chain_paths;
 use super::statics::{
-    bushing_generalised_nm, full_activation_force_n, gravity_generalised_nm, ChainLoads,
+    bushing_generalised_nm, full_activation_forces_n, gravity_generalised_nm, ChainLoads,
 };
 use crate::core::strength::lp::{Lp, LpError};
 
@@ -39,12 +39,7 @@ impl ChainStrength {
     ) -> Option<ChainStrength> {
         let skull = model.body("skull")?;
         let paths = chain_paths(model, kin);
-        let full: Vec<f64> = model
-            .muscles
-            .iter()
-            .zip(&paths.length_mm)
-            .map(|(m, &l)| full_activation_force_n(m, l))
-            .collect();
+        let full = full_activation_forces_n(model, &paths);
         let g = gravity_generalised_nm(model, kin, loads);
         let b = bushing_generalised_nm(model, kin);
         // Rounding noise (a sagittal muscle's 1e-18 arm about a roll axis)

@@ -22,8 +22,8 @@ pub fn compression_shear_n(model: &ChainModel, s: &ChainSolution, j: &JointReact
 
 /// A joint's name from its child: "C7–T1", "C1–C2", "C0–C1" (skull on
 /// the atlas), "mandible" (welded).
-pub fn joint_label(model: &ChainModel, j: &JointReaction) -> String {
-    let child = &model.bodies[j.child];
+pub fn joint_label(model: &ChainModel, child: usize) -> String {
+    let child = &model.bodies[child];
     let parent = child
         .parent
         .map(|p| model.bodies[p].name.as_str())
@@ -58,7 +58,7 @@ pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReact
         let (c, sh) = compression_shear_n(model, s, j);
         out += &format!(
             "{:24} {:8.1} {:15.1} {:12.1} {:12.2}\n",
-            joint_label(model, j),
+            joint_label(model, j.child),
             j.force_n.length(),
             c,
             sh,
@@ -114,7 +114,7 @@ pub fn chain_json(
         .map(|j| {
             let (c, sh) = compression_shear_n(model, s, j);
             json!({
-                "joint": joint_label(model, j), "child": model.bodies[j.child].name,
+                "joint": joint_label(model, j.child), "child": model.bodies[j.child].name,
                 "centre_mm": j.centre_mm.to_array(), "force_n": j.force_n.to_array(),
                 "moment_nm": j.moment_nm.to_array(), "compression_n": c, "ap_shear_n": sh,
             })
