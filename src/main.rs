@@ -7,8 +7,8 @@
 fn main() {
     let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
     #[cfg(feature = "app")]
-    if args.len() == 1 {
-        std::process::exit(run_window());
+    if let Some(choice) = window_model(&args) {
+        std::process::exit(run_window(choice));
     }
     let mut out = std::io::stdout().lock();
     let mut err = std::io::stderr().lock();
@@ -16,8 +16,29 @@ fn main() {
     std::process::exit(code);
 }
 
+/// The model the window opens with: no arguments, or only `--model-name
+/// NAME` naming a built-in model; `None` for the command line.
 #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
-fn run_window() -> i32 {
+fn window_model(args: &[std::ffi::OsString]) -> Option<neckload::app::ModelChoice> {
+    use neckload::app::ModelChoice;
+    let rest: Vec<&str> = args
+        .get(1..)
+        .unwrap_or(&[])
+        .iter()
+        .filter_map(|a| a.to_str())
+        .collect();
+    match rest.as_slice() {
+        [] => Some(ModelChoice::Snijders1991),
+        ["--model-name", name] => ModelChoice::parse(name),
+        [flag] => flag
+            .strip_prefix("--model-name=")
+            .and_then(ModelChoice::parse),
+        _ => None,
+    }
+}
+
+#[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+fn run_window(choice: neckload::app::ModelChoice) -> i32 {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -30,7 +51,11 @@ fn run_window() -> i32 {
     let result = eframe::run_native(
         "neckload",
         options,
-        Box::new(|cc| Ok(Box::new(neckload::app::NeckloadApp::new(cc)?) as Box<dyn eframe::App>)),
+        Box::new(move |cc| {
+            let mut app = neckload::app::NeckloadApp::new(cc)?;
+            app.set_model(choice)?;
+            Ok(Box::new(app) as Box<dyn eframe::App>)
+        }),
     );
     match result {
         Ok(()) => 0,

@@ -9,7 +9,6 @@ use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::app::hash::{parse_hash, to_hash};
 use crate::app::NeckloadApp;
 
 /// The app as the browser runs it: the app, and beside it what only the
@@ -81,11 +80,7 @@ fn show_error(message: &str) {
 
 /// Applies the hash to the app; returns the notices about ignored parts.
 fn apply_hash(app: &mut NeckloadApp, hash: &str) {
-    let (st, notices) = parse_hash(&app.model, hash);
-    crate::app::hash::apply(&st, &mut app.inputs, &mut app.plots.open);
-    if !notices.is_empty() {
-        app.notice = Some(notices.join("; "));
-    }
+    app.apply_link(hash);
 }
 
 /// Called once when the app is created.
@@ -118,7 +113,7 @@ fn before_frame(w: &mut WebApp) {
 /// the loading text.
 fn after_frame(wa: &mut WebApp) {
     let app = &wa.app;
-    let h = to_hash(&app.inputs, &app.default_inputs, app.plots.open);
+    let h = app.link();
     if h != wa.web.last_hash {
         if let Some(hist) = window().and_then(|w| w.history().ok()) {
             let _ = hist.replace_state_with_url(&JsValue::NULL, "", Some(&h));
@@ -179,8 +174,7 @@ impl WebHandle {
         let Some(mut w) = self.runner.app_mut::<WebApp>() else {
             return false;
         };
-        w.app.set_pose_deg(beta, alpha, gamma);
-        w.app.update_solution();
+        w.app.set_head_deg(beta, alpha, gamma);
         CONTEXT.with(|c| {
             if let Some(ctx) = c.borrow().as_ref() {
                 ctx.request_repaint();
@@ -204,20 +198,56 @@ impl WebHandle {
     pub fn solution_json(&self) -> String {
         self.runner
             .app_mut::<WebApp>()
-            .map(|w| w.app.solution_json())
+            .map(|w| w.app.shown_json())
             .unwrap_or_default()
     }
 
     /// Opens or closes the plot panel (Figs. 7, 8, 10).
     #[wasm_bindgen(js_name = showPlots)]
     pub fn show_plots(&self, open: bool) -> bool {
-        self.with_app(|app, _| app.plots.open = open)
+        self.with_app(|app, _| {
+            match app
+                .chain
+                .as_mut()
+                .filter(|_| app.model_choice == crate::app::ModelChoice::Hyoid12)
+            {
+                Some(c) => c.plot.open = open,
+                None => app.plots.open = open,
+            }
+        })
+    }
+
+    /// Shows a built-in model: `"snijders1991"` or `"hyoid12"`; false if
+    /// the name is neither (or the app is not running yet).
+    #[wasm_bindgen(js_name = setModel)]
+    pub fn set_model(&self, name: &str) -> bool {
+        let Some(choice) = crate::app::ModelChoice::parse(name) else {
+            return false;
+        };
+        let mut ok = false;
+        self.with_app(|app, _| ok = app.set_model(choice).is_ok()) && ok
+    }
+
+    /// The name of the model shown (`"snijders1991"` or `"hyoid12"`).
+    pub fn model(&self) -> String {
+        self.runner
+            .app_mut::<WebApp>()
+            .map(|w| w.app.model_choice.name().to_string())
+            .unwrap_or_default()
+    }
+
+    /// HYOID 1.2: sets one coordinate (`"pitch1"` …) in degrees, clamped to
+    /// its range; false if HYOID is not shown or has no such coordinate.
+    #[wasm_bindgen(js_name = setCoordinate)]
+    pub fn set_coordinate(&self, name: &str, deg: f64) -> bool {
+        let mut ok = false;
+        self.with_app(|app, _| ok = app.set_coordinate_deg(name, deg)) && ok
     }
 
     /// Saves (downloads) the current solution as JSON, as the JSON button.
     #[wasm_bindgen(js_name = exportJson)]
     pub fn export_json(&self) -> bool {
-        self.with_app(|app, _| app.export_json())
+        self.with_app(|app, _| app.export_shown_json())
     }
 
     /// Saves (downloads) figure `figure`'s sweep (0 β, 1 γ, 2 α) as CSV, as
@@ -225,6 +255,10 @@ impl WebHandle {
     #[wasm_bindgen(js_name = exportCsv)]
     pub fn export_csv(&self, figure: usize) -> bool {
         self.with_app(|app, ctx| {
+            if app.active_chain().is_some() {
+                app.export_chain_csv();
+                return;
+            }
             app.plots.update(&app.model, &app.inputs);
             app.plot_action(ctx, crate::app::plots::Action::Csv(figure));
         })

@@ -20,6 +20,24 @@ impl NeckloadApp {
         );
     }
 
+    /// Saves HYOID's current solution as JSON (docs/json.md §Chain models).
+    pub fn export_chain_json(&mut self) {
+        let Some(c) = self.active_chain() else {
+            return;
+        };
+        let name = c.shot_name().replace(".png", ".json");
+        let text = c.json();
+        self.notice = Some(
+            match self
+                .exports
+                .save(&name, text.as_bytes(), "application/json")
+            {
+                Ok(m) => format!("solution {m}"),
+                Err(e) => format!("JSON export failed: {e}"),
+            },
+        );
+    }
+
     /// Does what the plot panel asked for.
     pub fn plot_action(&mut self, ctx: &egui::Context, a: plots::Action) {
         match a {

@@ -16,14 +16,33 @@ pub fn render_ui(
     width: u32,
     height: u32,
 ) -> Result<Image, String> {
+    render_app(
+        model,
+        &|app| {
+            app.inputs = inputs;
+            if let Some(c) = camera {
+                app.camera = c;
+            }
+            Ok(())
+        },
+        width,
+        height,
+    )
+}
+
+/// Renders the full UI at `width`×`height` pixels, the app set up by
+/// `setup` first (another model shown, a pose, a camera).
+pub fn render_app(
+    model: Model,
+    setup: &dyn Fn(&mut NeckloadApp) -> Result<(), String>,
+    width: u32,
+    height: u32,
+) -> Result<Image, String> {
     let rs = render_state()?;
     let ctx = egui::Context::default();
     // Off-screen pictures are for documents: always full quality.
     let mut app = NeckloadApp::build(&ctx, Some(&rs), model, Some(Quality::Full));
-    app.inputs = inputs;
-    if let Some(c) = camera {
-        app.camera = c;
-    }
+    setup(&mut app)?;
     let screen =
         egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(width as f32, height as f32));
     let out = run_frames(&ctx, &rs, &mut app, screen)?;

@@ -8,11 +8,13 @@
 //! nothing.
 
 mod actions;
+pub mod chain;
 pub mod export;
 pub mod hash;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
 pub mod inputs;
+pub mod link;
 mod logic;
 mod panels;
 pub mod pick;
@@ -32,10 +34,47 @@ use crate::core::wrap::path::PathCache;
 use crate::core::{Model, Solution};
 use crate::render::Quality;
 use crate::scene::anatomy::{build_bones, Bone};
-use crate::scene::{Camera, SceneStyle, View};
+use crate::scene::{build_scene, Camera, Pick, Scene, SceneStyle, View};
+
+/// Which model the app shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelChoice {
+    /// The paper's model: 14 lines of action, body by body.
+    Snijders1991,
+    /// HYOID 1.2 (Mortensen et al. 2018): 72 muscles on a chain of bodies.
+    Hyoid12,
+}
+
+impl ModelChoice {
+    pub const ALL: [ModelChoice; 2] = [ModelChoice::Snijders1991, ModelChoice::Hyoid12];
+
+    /// The name in links and on the command line (`--model-name`).
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelChoice::Snijders1991 => "snijders1991",
+            ModelChoice::Hyoid12 => "hyoid12",
+        }
+    }
+
+    /// The name in the model switch.
+    pub fn label(self) -> &'static str {
+        match self {
+            ModelChoice::Snijders1991 => "Snijders 1991 · 14 lines",
+            ModelChoice::Hyoid12 => "HYOID 1.2 · 72 muscles",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<ModelChoice> {
+        ModelChoice::ALL.into_iter().find(|m| m.name() == s)
+    }
+}
 
 /// The neckload application.
 pub struct NeckloadApp {
+    /// The model shown.
+    pub model_choice: ModelChoice,
+    /// HYOID 1.2's state, built the first time it is chosen.
+    pub chain: Option<chain::ChainState>,
     pub model: Model,
     bones: Vec<Bone>,
     pub inputs: Inputs,
@@ -136,6 +175,8 @@ impl NeckloadApp {
         let model_for_panels = model.clone();
         #[allow(unused_mut)]
         let mut app = NeckloadApp {
+            model_choice: ModelChoice::Snijders1991,
+            chain: None,
             model,
             bones,
             inputs,
@@ -178,9 +219,43 @@ impl NeckloadApp {
         self.view.renders
     }
 
+    /// Shows `choice`; HYOID's state is built the first time.
+    ///
+    /// Returns: the error if its built-in model cannot be read (a test
+    /// rules that out); the app keeps the model it showed.
+    pub fn set_model(&mut self, choice: ModelChoice) -> Result<(), String> {
+        if choice == ModelChoice::Hyoid12 && self.chain.is_none() {
+            let model =
+                crate::core::chain::model::ChainModel::hyoid12().map_err(|e| e.to_string())?;
+            self.chain = Some(chain::ChainState::new(model, &self.bones));
+        }
+        self.model_choice = choice;
+        self.view.mark_dirty();
+        Ok(())
+    }
+
+    /// Shows a chain model (HYOID 1.2 or a file of that kind) in place of
+    /// the built-in one.
+    pub fn show_chain(&mut self, model: crate::core::chain::model::ChainModel) {
+        self.chain = Some(chain::ChainState::new(model, &self.bones));
+        self.model_choice = ModelChoice::Hyoid12;
+        self.view.mark_dirty();
+    }
+
+    /// HYOID's state when it is the model shown.
+    pub fn active_chain(&self) -> Option<&chain::ChainState> {
+        self.chain
+            .as_ref()
+            .filter(|_| self.model_choice == ModelChoice::Hyoid12)
+    }
+
     /// The whole UI, drawn into `ui`.
     pub fn draw(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
         self.top_bar(ui);
+        if self.active_chain().is_some() {
+            self.draw_chain(ui, render_state);
+            return;
+        }
         self.update_solution();
         // The plot panel spans the whole width, under the other panels.
         if self.plots.open {
@@ -288,16 +363,48 @@ impl NeckloadApp {
     /// The 3D view in the centre, and the name of what the mouse is over.
     fn central_view(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
         egui::CentralPanel::default().show(ui, |ui| {
-            let hover = self.view.show(
-                ui,
-                render_state,
-                &self.model,
-                &self.bones,
-                self.solution.as_ref().ok(),
-                &mut self.camera,
-                self.style,
-            );
-            self.hover_text = hover.map(|p| self.describe_pick(p));
+            let chain = self
+                .chain
+                .as_ref()
+                .filter(|_| self.model_choice == ModelChoice::Hyoid12);
+            let hover = match chain {
+                Some(c) => {
+                    let style = self.style;
+                    let build = |h| c.scene(style, h).unwrap_or_default();
+                    let content: Option<&dyn Fn(Option<Pick>) -> Scene> =
+                        c.solved.is_ok().then_some(&build);
+                    let hover =
+                        self.view
+                            .show(ui, render_state, content, &c.shot_name(), &mut self.camera);
+                    hover.map(|p| c.describe(p, &self.bones))
+                }
+                None => {
+                    let (model, bones, style) = (&self.model, &self.bones, self.style);
+                    let sol = self.solution.as_ref().ok();
+                    let build = |h| {
+                        sol.map(|s| {
+                            build_scene(
+                                model,
+                                bones,
+                                s,
+                                SceneStyle {
+                                    highlight: h,
+                                    ..style
+                                },
+                            )
+                        })
+                        .unwrap_or_default()
+                    };
+                    let content: Option<&dyn Fn(Option<Pick>) -> Scene> =
+                        sol.is_some().then_some(&build);
+                    let name = sol.map(view3d::screenshot_name).unwrap_or_default();
+                    let hover = self
+                        .view
+                        .show(ui, render_state, content, &name, &mut self.camera);
+                    hover.map(|p| self.describe_pick(p))
+                }
+            };
+            self.hover_text = hover;
             if let Some(text) = &self.hover_text {
                 // Name what is under the mouse right there, too.
                 if let Some(pos) = ui.ctx().pointer_hover_pos() {

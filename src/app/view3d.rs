@@ -6,11 +6,11 @@
 use egui::{Sense, Vec2};
 
 use super::pick::Picker;
-use crate::core::{Model, Solution};
+use crate::core::Solution;
 use crate::render::offscreen;
 use crate::render::{Quality, Renderer, COLOR_FORMAT};
 use crate::scene::anatomy::Bone;
-use crate::scene::{build_scene, Camera, Pick, Scene, SceneStyle};
+use crate::scene::{Camera, Pick, Scene};
 
 struct Target {
     texture: wgpu::Texture,
@@ -93,16 +93,16 @@ impl View3d {
     }
 
     /// Shows the view in the remaining space; returns what is under the mouse.
-    #[allow(clippy::too_many_arguments)]
+    ///
+    /// `content` builds the scene for a highlight (`None`: nothing solved
+    /// to show); `shot_name` names a screenshot taken now.
     pub fn show(
         &mut self,
         ui: &mut egui::Ui,
         rs: Option<&egui_wgpu::RenderState>,
-        model: &Model,
-        bones: &[Bone],
-        sol: Option<&Solution>,
+        content: Option<&dyn Fn(Option<Pick>) -> Scene>,
+        shot_name: &str,
         camera: &mut Camera,
-        style: SceneStyle,
     ) -> Option<Pick> {
         let size = ui.available_size().max(Vec2::splat(16.0));
         let (rect, resp) = ui.allocate_exact_size(size, Sense::click_and_drag());
@@ -118,17 +118,8 @@ impl View3d {
         }
 
         // The scene is plain data: rebuilt on any change, with or without a GPU.
-        let scene_dirty = self.dirty;
-        if let (true, Some(sol)) = (scene_dirty, sol) {
-            self.scene = build_scene(
-                model,
-                bones,
-                sol,
-                SceneStyle {
-                    highlight: self.hover,
-                    ..style
-                },
-            );
+        if let (true, Some(build)) = (self.dirty, content) {
+            self.scene = build(self.hover);
         }
         // The texture's pixels: the view's, times the quality's scale (a
         // software rasteriser fills a quarter of them; egui scales up).
@@ -137,8 +128,8 @@ impl View3d {
             (rect.width() * ppp).round().max(1.0) as u32,
             (rect.height() * ppp).round().max(1.0) as u32,
         ];
-        let (Some(rs), Some(renderer), Some(sol)) = (rs, self.renderer.as_mut(), sol) else {
-            placeholder(ui, rect, sol.is_none());
+        let (Some(rs), Some(renderer), Some(_)) = (rs, self.renderer.as_mut(), content) else {
+            placeholder(ui, rect, content.is_none());
             self.dirty = false;
             return hover;
         };
@@ -166,7 +157,7 @@ impl View3d {
             egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
             egui::Color32::WHITE,
         );
-        self.screenshot(ui.ctx(), rs, sol);
+        self.screenshot(ui.ctx(), rs, shot_name);
         hover
     }
 
@@ -184,7 +175,7 @@ impl View3d {
     }
 
     /// Starts a screenshot when asked, and finishes it once the copy is mapped.
-    fn screenshot(&mut self, ctx: &egui::Context, rs: &egui_wgpu::RenderState, sol: &Solution) {
+    fn screenshot(&mut self, ctx: &egui::Context, rs: &egui_wgpu::RenderState, name: &str) {
         use std::sync::atomic::Ordering;
         if self.screenshot_wanted && self.pending.is_none() {
             self.screenshot_wanted = false;
@@ -218,7 +209,7 @@ impl View3d {
             1 => {
                 let result = offscreen::finish_readback(&p.buffer, p.row, p.size[0], p.size[1])
                     .and_then(|img| offscreen::encode_png(&img))
-                    .map(|png| (screenshot_name(sol), png));
+                    .map(|png| (name.to_string(), png));
                 self.finished = Some(result);
                 self.pending = None;
                 ctx.request_repaint();

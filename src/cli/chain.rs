@@ -67,14 +67,15 @@ pub fn check_flags(cli: &Cli) -> Result<(), String> {
             | Command::Sweep(_)
             | Command::Strength(_)
             | Command::Bench(_)
+            | Command::Render(_)
             | Command::ImportOsim(_),
         ) => Ok(()),
-        Some(_) => Err("this command takes the 1991 model only, for now: solve, sweep, strength and bench take --model-name hyoid12".into()),
+        Some(_) => Err("this command takes the 1991 model only, for now: solve, sweep, strength, render and bench take --model-name hyoid12".into()),
     }
 }
 
 /// The loads of the command line that a chain model takes: +Gz.
-fn chain_loads(loads: &LoadArgs) -> Result<ChainLoads, String> {
+pub fn chain_loads(loads: &LoadArgs) -> Result<ChainLoads, String> {
     if loads.head_weight.is_some()
         || loads.helmet_mass.is_some()
         || loads.helmet_com.is_some()
@@ -204,7 +205,7 @@ pub fn strength(
 /// `neckload sweep` for a chain model: one head angle stepped (split over
 /// the coordinates as `solve` splits it), one CSV row per pose.
 pub fn sweep(model: &ChainModel, cmd: &super::sweep::SweepCommand) -> Result<String, String> {
-    use crate::core::report::chain::{chain_csv_header, chain_csv_row, joint_label};
+    use crate::core::report::chain::{chain_csv_header, chain_csv_row, csv_joint_names};
     use crate::core::sweep::SweepSpec;
     let loads = chain_loads(&cmd.loads)?;
     let split = HeadAngles::new(model).ok_or("the model has no body named skull")?;
@@ -220,14 +221,7 @@ pub fn sweep(model: &ChainModel, cmd: &super::sweep::SweepCommand) -> Result<Str
         step_deg: cmd.step,
     };
     let values = spec.values_deg().map_err(|e| e.to_string())?;
-    // One column group per joint, in the order joint_reactions gives them.
-    let joints: Vec<String> = (0..model.bodies.len())
-        .filter(|&b| model.bodies[b].parent.is_some())
-        .map(|b| {
-            let label = joint_label(model, b).replace('–', "-");
-            label.split(' ').next().unwrap_or_default().to_string()
-        })
-        .collect();
+    let joints = csv_joint_names(model);
     let mut text = chain_csv_header(model, &joints);
     for v in &values {
         let mut angles = [cmd.pose.beta, cmd.pose.alpha, cmd.pose.gamma];

@@ -37,7 +37,6 @@ pub struct RenderCommand {
 impl RenderCommand {
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
         let model = &ctx.model;
-        let sol = ctx.solve(&self.pose, &self.loads)?;
         let view = crate::scene::View::parse(&self.view).ok_or_else(|| {
             format!(
                 "--view '{}' is not a view: use oblique, lateral, frontal or dorsal",
@@ -50,18 +49,31 @@ impl RenderCommand {
                 "--width and --height must be 16 to 8192 pixels (got {width}×{height})"
             ));
         }
-        render_to_png(
-            model,
-            &self.pose,
-            &sol,
-            RenderJob {
-                view,
-                width,
-                height,
-                path: &self.out,
-                ui: self.ui,
-            },
-        )?;
+        let job = RenderJob {
+            view,
+            width,
+            height,
+            path: &self.out,
+            ui: self.ui,
+        };
+        match &ctx.chain {
+            Some(chain) => {
+                let q = super::chain::chain_coordinates(chain, &self.pose, &[])?;
+                let loads = super::chain::chain_loads(&self.loads)?;
+                render_chain_png(
+                    model,
+                    chain,
+                    &q,
+                    loads.gravity_g,
+                    [self.pose.beta, self.pose.alpha, self.pose.gamma],
+                    job,
+                )?;
+            }
+            None => {
+                let sol = ctx.solve(&self.pose, &self.loads)?;
+                render_to_png(model, &self.pose, &sol, job)?;
+            }
+        }
         writeln!(
             out,
             "wrote {}×{} px to {}",
@@ -113,6 +125,71 @@ fn render_to_png(
     };
     let png = offscreen::encode_png(&img)?;
     std::fs::write(job.path, png).map_err(|e| format!("cannot write {}: {e}", job.path.display()))
+}
+
+/// A chain model's pose to a PNG: its own bones and muscles, or the whole
+/// window showing it.
+#[cfg(feature = "app")]
+fn render_chain_png(
+    model: &Model,
+    chain: &crate::core::chain::model::ChainModel,
+    q_rad: &[f64],
+    gravity_g: f64,
+    head_deg: [f64; 3],
+    job: RenderJob<'_>,
+) -> Result<(), String> {
+    use crate::render::offscreen::{self, Gpu};
+    let camera = crate::scene::Camera::preset(job.view);
+    let q_deg: Vec<f64> = q_rad.iter().map(|r| r.to_degrees()).collect();
+    let img = if job.ui {
+        let setup = |app: &mut crate::app::NeckloadApp| {
+            app.show_chain(chain.clone());
+            if let Some(c) = app.chain.as_mut() {
+                c.set_head_deg(head_deg);
+                c.q_deg = q_deg.clone();
+                c.gravity_g = gravity_g;
+            }
+            app.camera = camera;
+            Ok(())
+        };
+        crate::app::headless::render_app(model.clone(), &setup, job.width, job.height)?
+    } else {
+        let solved = crate::app::chain::solve_at(chain, &q_deg, gravity_g)?;
+        let gpu = Gpu::headless()?;
+        let bones = crate::scene::anatomy::build_bones(model);
+        let mut renderer = crate::render::Renderer::new(
+            &gpu.device,
+            crate::render::COLOR_FORMAT,
+            offscreen::sample_count(&gpu.adapter),
+            &bones,
+        );
+        let placed = crate::scene::chain::chain_bones(chain, &bones);
+        let pose = crate::scene::chain::ChainPose {
+            model: chain,
+            solution: &solved.solution,
+            reactions: &solved.reactions,
+        };
+        let scene = crate::scene::chain::build_chain_scene(
+            pose,
+            &placed,
+            crate::scene::SceneStyle::default(),
+        );
+        offscreen::render_image(&gpu, &mut renderer, &scene, &camera, job.width, job.height)?
+    };
+    let png = offscreen::encode_png(&img)?;
+    std::fs::write(job.path, png).map_err(|e| format!("cannot write {}: {e}", job.path.display()))
+}
+
+#[cfg(not(feature = "app"))]
+fn render_chain_png(
+    _: &Model,
+    _: &crate::core::chain::model::ChainModel,
+    _: &[f64],
+    _: f64,
+    _: [f64; 3],
+    _: RenderJob<'_>,
+) -> Result<(), String> {
+    Err("this neckload was built without the `app` feature, so it cannot render: build with default features".into())
 }
 
 #[cfg(not(feature = "app"))]

@@ -115,6 +115,7 @@ pub fn import_meshes(
             name: spec.name.into(),
             label: spec.label.into(),
             body: spec.body.into(),
+            osim_body: spec.osim_body.into(),
             mesh_file: spec.mesh_file.into(),
             offset: blob.len(),
             vertices: mesh.positions.len(),
@@ -207,7 +208,19 @@ fn registration(g: Group, s: &Similarity, column: &Similarity) -> Registration {
         method,
         scale: r4(s.scale),
         rotation_deg: r4(s.angle_deg()),
+        rotation_xyzw: canonical(glam::DQuat::from_mat3(&s.rotation))
+            .to_array()
+            .map(|x| (x * 1e8).round() / 1e8),
         translation_mm: s.translation_mm.to_array().map(r4),
+    }
+}
+
+/// The quaternion with w ≥ 0 (q and −q are the same rotation).
+fn canonical(q: glam::DQuat) -> glam::DQuat {
+    if q.w < 0.0 {
+        -q
+    } else {
+        q
     }
 }
 
@@ -286,10 +299,11 @@ pub fn manifest_text(m: &Manifest) -> String {
         let r = &b.registration;
         let _ = writeln!(
             t,
-            "\n[[bone]]\nname = {}\nlabel = {}\nbody = {}\nmesh_file = {}",
+            "\n[[bone]]\nname = {}\nlabel = {}\nbody = {}\nosim_body = {}\nmesh_file = {}",
             q(&b.name),
             q(&b.label),
             q(&b.body),
+            q(&b.osim_body),
             q(&b.mesh_file)
         );
         let _ = writeln!(
@@ -300,10 +314,11 @@ pub fn manifest_text(m: &Manifest) -> String {
         let _ = writeln!(t, "lo_mm = {}\nhi_mm = {}", f3(b.lo_mm), f3(b.hi_mm));
         let _ = writeln!(
             t,
-            "registration = {{ method = {}, scale = {}, rotation_deg = {}, translation_mm = {} }}",
+            "registration = {{ method = {}, scale = {}, rotation_deg = {}, rotation_xyzw = [{}], translation_mm = {} }}",
             q(&r.method),
             r.scale,
             r.rotation_deg,
+            r.rotation_xyzw.map(|x| x.to_string()).join(", "),
             v3(r.translation_mm)
         );
     }

@@ -3,6 +3,7 @@
 //! and the orbit camera. No GPU here; the renderer draws a [`Scene`].
 
 pub mod anatomy;
+pub mod chain;
 pub mod mesh;
 pub mod palette;
 
@@ -138,11 +139,11 @@ pub fn muscle_rgba(force_n: f64, head_weight_n: f64) -> Rgba {
     [lerp(1.0, 0.75), lerp(0.55, 0.02), lerp(0.10, 0.02), 1.0]
 }
 
-fn brighten(c: Rgba) -> Rgba {
+pub(crate) fn brighten(c: Rgba) -> Rgba {
     [c[0] * 0.5 + 0.5, c[1] * 0.5 + 0.5, c[2] * 0.5 + 0.45, c[3]]
 }
 
-fn mat4(a: &glam::DAffine3) -> Mat4 {
+pub(crate) fn mat4(a: &glam::DAffine3) -> Mat4 {
     Mat4::from(a.as_affine3a())
 }
 
@@ -301,7 +302,7 @@ fn push_forces(scene: &mut Scene, model: &Model, sol: &Solution) {
 /// An arrow whose tip is at the point of application: the force pushes on
 /// that point (as in the paper's Fig. 6, from the caudal on the cranial
 /// structure).
-fn push_arrow(scene: &mut Scene, at: DVec3, force_n: DVec3, color: Rgba) {
+pub(crate) fn push_arrow(scene: &mut Scene, at: DVec3, force_n: DVec3, color: Rgba) {
     let f = force_n.as_vec3();
     let len = (f.length() * ARROW_MM_PER_N).min(ARROW_MAX_MM);
     let Some(dir) = f.try_normalize() else {

@@ -4,6 +4,7 @@
 //  - a #beta=… link sets the pose and changes the picture;
 //  - window.neckload.solution() equals the native `neckload solve --json`;
 //  - window.neckload.setPose() works, a bad hash is ignored with a notice;
+//  - #model=hyoid12 shows HYOID 1.2, whose solution equals the native one;
 //  - a browser without WebGL gets a readable message, not a blank page.
 // Usage: node browser-test.mjs [DIST_DIR] [NECKLOAD_BIN]
 // Timings (first frame, frame times) are printed as "time" lines and never
@@ -194,7 +195,7 @@ try {
   const dl = page.waitForEvent("download", { timeout: 10000 }).catch(() => null);
   // The button's place in the top bar at 1280×720 (as in
   // tests/snapshots/ui_neutral.png: after "plots", "sensitivity", "strength").
-  await page.mouse.click(1119, 12);
+  await page.mouse.click(1087, 12);
   const download = await dl;
   check(download !== null && /^neckload-b.*\.png$/.test(download.suggestedFilename()), "the screenshot button downloads a PNG", download ? download.suggestedFilename() : "no download");
 
@@ -258,6 +259,52 @@ try {
   const kept = await page.evaluate(() => location.hash);
   check(linked !== null && ["beta=10.3&", "gz=2.3&", "criterion=min-stress2", "paths=paper", "plots=1", "stress=46", "segments=1", "helmet_at=130,0,170"].every((k) => kept.includes(k)),
     "a link sets the pose and +Gz between the sliders' steps, the criterion, the lines of action, the stress, the segment weights and the helmet's centre of mass, and opens the plots", kept);
+  // HYOID 1.2: a link shows it; its solution is the native command line's.
+  await page.evaluate(() => { location.hash = "#model=hyoid12&beta=20&gamma=10"; });
+  const hyoid = await page.waitForFunction(() => {
+    const s = window.neckload.model() === "hyoid12" && window.neckload.solution();
+    return s && s.kind === "chain" && s.muscles.length === 72 ? s : null;
+  }, null, { timeout: 20000 }).then((h) => h.jsonValue(), () => null);
+  const hyoidNative = JSON.parse(execFileSync(bin, ["--model-name", "hyoid12", "solve", "--beta", "20", "--gamma", "10", "--json"]).toString());
+  const hdiff = hyoid ? sameJson(hyoid, hyoidNative) : "no HYOID solution";
+  check(hdiff === null, "#model=hyoid12 shows HYOID 1.2, and its window.neckload.solution() equals `neckload --model-name hyoid12 solve --json`", hdiff || "identical to 1e-9");
+  await page.waitForTimeout(800);
+  const hy = await analyse(page, await page.screenshot());
+  check(differ(p, hy) > 0.05, "the HYOID view differs from the paper's model's", `${(differ(p, hy) * 100).toFixed(1)} % of sampled pixels changed`);
+  if (process.env.NECKLOAD_SHOTS) {
+    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "hyoid-1280x720.png") });
+  }
+  // HYOID's solve time in the browser: setPose solves at once.
+  const hyoidSolve = await page.evaluate(() => {
+    const t0 = performance.now();
+    for (let i = 0; i < 100; i++) window.neckload.setPose(-30 + 0.5 * i, 5, 10);
+    return (performance.now() - t0) / 100;
+  });
+  report("one HYOID pose solved in the browser (72 paths, the QP, the reactions)", `${(hyoidSolve * 1000).toFixed(0)} µs per pose, mean of 100`);
+  const coord = await page.evaluate(() => window.neckload.setCoordinate("pitch1", 10));
+  const after1 = await page.evaluate(() => window.neckload.solution());
+  check(coord === true && Math.abs(after1.coordinates_deg.pitch1 - 10) < 1e-9 && (await page.evaluate(() => location.hash)).includes("pitch1=10"),
+    "window.neckload.setCoordinate sets one HYOID coordinate, and the link carries it", await page.evaluate(() => location.hash));
+  await page.evaluate(() => window.neckload.showPlots(true));
+  const tCsv = Date.now();
+  await take("HYOID's plot CSV button downloads its sweep", () => window.neckload.exportCsv(0), /^neckload-hyoid12-sweep-beta\.csv$/, (b) => {
+    const lines = b.toString().trim().split("\n");
+    return lines[0].startsWith("beta_deg,") && lines.length === 62 && lines[0].split(",").length === 3 + 6 + 1 + 72 + 27 ? `${lines.length - 1} poses` : null;
+  });
+  report("HYOID's 61-pose sweep CSV in the browser", `${Date.now() - tCsv} ms from the call to the download`);
+  await take("HYOID's JSON button downloads its solution", () => window.neckload.exportJson(), /^neckload-hyoid12-coordinates\.json$/, (b) => {
+    const v = JSON.parse(b.toString());
+    return v.kind === "chain" && v.muscles.length === 72 ? `${v.joints.length} joints` : null;
+  });
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.waitForTimeout(1500);
+  if (process.env.NECKLOAD_SHOTS) {
+    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "hyoid-390x844.png") });
+  }
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.evaluate(() => { location.hash = "#beta=5"; });
+  const back = await page.waitForFunction(() => window.neckload.model() === "snijders1991" && window.neckload.solution().pose.beta_deg === 5, null, { timeout: 10000 }).then(() => true, () => false);
+  check(back, "a link without model= shows the paper's model again");
   check(errors.length === 0, "no page errors", errors.join("; "));
   // Warm: the same page loaded again in this browser (its files cached).
   const warmPage = await browser.newPage({ viewport: { width: 1280, height: 720 } });

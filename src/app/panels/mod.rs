@@ -5,5 +5,5 @@
 mod forces;
 mod loads;
 mod model;
-mod posture;
+pub(in crate::app) mod posture;
 mod top_bar;

@@ -116,7 +116,7 @@ impl NeckloadApp {
 
 /// An angle in degrees for a slider: one decimal, more only where the
 /// value has them (a link's 7.25° shows as 7.25, not 7.3).
-fn angle_text(v: f64) -> String {
+pub(in crate::app) fn angle_text(v: f64) -> String {
     let r = (v * 1000.0).round() / 1000.0;
     if (r * 10.0 - (r * 10.0).round()).abs() < 1e-9 {
         format!("{r:.1}")

@@ -6,13 +6,58 @@ use crate::app::widgets::view_hint;
 use crate::app::NeckloadApp;
 use crate::scene::{Camera, View};
 
+/// The credit for HYOID 1.2, on hover of the model's name.
+const HYOID_CREDIT: &str = "HYOID 1.2: Mortensen, Vasavada and Merryweather, PLOS ONE 13(6): e0199912 (2018), credit Jonathan Mortensen, University of Utah; MIT licence (assets/models/LICENSE-hyoid12). Imported from its OpenSim file by `neckload import-osim` and checked against OpenSim 4.6 (docs/validation.md §HYOID).";
+
 impl NeckloadApp {
+    /// The model switch: the paper's model or HYOID 1.2, with the credit.
+    fn model_switch(&mut self, ui: &mut egui::Ui) {
+        let mut choice = self.model_choice;
+        egui::ComboBox::from_id_salt("model switch")
+            .selected_text(choice.label())
+            .width(190.0)
+            .show_ui(ui, |ui| {
+                for m in crate::app::ModelChoice::ALL {
+                    ui.selectable_value(&mut choice, m, m.label());
+                }
+            })
+            .response
+            .on_hover_text(match choice {
+                crate::app::ModelChoice::Snijders1991 => format!("the static model of the head and cervical spine of Snijders, Hoek van Dijke and Roosch (1991): 14 lines of action, solved body by body. Bone shapes from {HYOID_CREDIT}"),
+                crate::app::ModelChoice::Hyoid12 => format!("72 muscles, solved as OpenSim's static optimisation. {HYOID_CREDIT}"),
+            });
+        if choice != self.model_choice {
+            if let Err(e) = self.set_model(choice) {
+                self.notice = Some(format!("cannot show {}: {e}", choice.label()));
+            }
+        }
+    }
+
+    /// The plot, sensitivity and strength toggles (HYOID: the plots only).
+    fn window_toggles(&mut self, ui: &mut egui::Ui) {
+        if let Some(c) = self
+            .chain
+            .as_mut()
+            .filter(|_| self.model_choice == crate::app::ModelChoice::Hyoid12)
+        {
+            ui.toggle_value(&mut c.plot.open, "plots").on_hover_text(
+                "muscle group totals and joint reactions against β, α, γ or one coordinate",
+            );
+            return;
+        }
+        ui.toggle_value(&mut self.plots.open, "plots")
+            .on_hover_text("the paper's Figs. 7, 8 and 10: forces against β, γ and α");
+        ui.toggle_value(&mut self.study.open, "sensitivity")
+            .on_hover_text("the paper's §4: every parameter ±10 %");
+        ui.toggle_value(&mut self.strength.open, "strength")
+            .on_hover_text("the largest moment the neck can exert on the head, per direction, against measured values");
+    }
+
     pub(in crate::app) fn top_bar(&mut self, ui: &mut egui::Ui) {
         egui::Panel::top("top").show(ui, |ui| {
             ui.horizontal_wrapped(|ui| {
                 ui.heading(RichText::new("neckload").strong());
-                ui.label("forces in the neck (Snijders et al. 1991)")
-                    .on_hover_text("the static model of the head and cervical spine of Snijders, Hoek van Dijke and Roosch (1991). Bone shapes: the HYOID 1.2 model of Mortensen, Vasavada and Merryweather, PLOS ONE 13(6): e0199912 (2018), credit Jonathan Mortensen, University of Utah, MIT licence (assets/bones/LICENSE-hyoid12); its muscles and mechanics are on the command line (--model-name hyoid12).");
+                self.model_switch(ui);
                 ui.separator();
                 for v in View::ALL {
                     if ui.button(v.name()).on_hover_text(view_hint(v)).clicked() {
@@ -32,12 +77,7 @@ impl NeckloadApp {
                     self.view.mark_dirty();
                 }
                 ui.separator();
-                ui.toggle_value(&mut self.plots.open, "plots")
-                    .on_hover_text("the paper's Figs. 7, 8 and 10: forces against β, γ and α");
-                ui.toggle_value(&mut self.study.open, "sensitivity")
-                    .on_hover_text("the paper's §4: every parameter ±10 %");
-                ui.toggle_value(&mut self.strength.open, "strength")
-                    .on_hover_text("the largest moment the neck can exert on the head, per direction, against measured values");
+                self.window_toggles(ui);
                 ui.separator();
                 if ui
                     .button("screenshot")
@@ -51,7 +91,7 @@ impl NeckloadApp {
                     .on_hover_text("save the current solution as JSON (docs/json.md)")
                     .clicked()
                 {
-                    self.export_json();
+                    self.export_shown_json();
                 }
             });
             if let Some(r) = self.view.take_screenshot() {

@@ -20,6 +20,12 @@ pub fn compression_shear_n(model: &ChainModel, s: &ChainSolution, j: &JointReact
     (j.force_n.dot(r.y_axis), j.force_n.dot(r.x_axis))
 }
 
+/// Whether the joint of `child` is welded (no coordinate moves it: the
+/// mandible on the skull), so that panels and plots may leave it out.
+pub fn is_welded(model: &ChainModel, child: usize) -> bool {
+    model.bodies[child].joint.is_empty()
+}
+
 /// A joint's name from its child: "C7–T1", "C1–C2", "C0–C1" (skull on
 /// the atlas), "mandible" (welded).
 pub fn joint_label(model: &ChainModel, child: usize) -> String {
@@ -145,6 +151,18 @@ pub fn chain_csv_header(model: &ChainModel, joints: &[String]) -> String {
         cols.push(format!("{j}_ap_shear_n"));
     }
     cols.join(",") + "\n"
+}
+
+/// The joints' names in CSV column names (`C0-C1`, …), in the order
+/// [`joint_reactions`](crate::core::chain::reactions::joint_reactions) gives them.
+pub fn csv_joint_names(model: &ChainModel) -> Vec<String> {
+    (0..model.bodies.len())
+        .filter(|&b| model.bodies[b].parent.is_some())
+        .map(|b| {
+            let label = joint_label(model, b).replace('–', "-");
+            label.split(' ').next().unwrap_or_default().to_string()
+        })
+        .collect()
 }
 
 /// One row: the pose's values, or `beyond-strength` and empty cells.

@@ -40,6 +40,8 @@ pub struct BoneEntry {
     pub label: String,
     /// The model body the bone is fixed in.
     pub body: String,
+    /// The HYOID 1.2 body that carries the mesh (placed by the chain model).
+    pub osim_body: String,
     /// The source mesh file.
     pub mesh_file: String,
     pub offset: usize,
@@ -60,6 +62,8 @@ pub struct Registration {
     pub method: String,
     pub scale: f64,
     pub rotation_deg: f64,
+    /// The rotation R as a unit quaternion (x, y, z, w).
+    pub rotation_xyzw: [f64; 4],
     pub translation_mm: [f64; 3],
 }
 

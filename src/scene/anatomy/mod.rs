@@ -9,6 +9,7 @@ pub mod asset;
 use crate::core::error::ModelError;
 use crate::core::model::{BodyId, Model};
 use crate::scene::mesh::Mesh;
+use glam::{Mat4, Quat, Vec3};
 
 /// The embedded manifest and its name in messages.
 pub const BONES_TOML: &str = include_str!("../../../assets/bones/bones.toml");
@@ -24,6 +25,12 @@ pub struct Bone {
     /// Anatomical label.
     pub label: String,
     pub body: BodyId,
+    /// The HYOID 1.2 body the mesh belongs to (for the chain model).
+    pub osim_body: String,
+    /// The mesh's vertices (this model's neutral frame, mm) back in HYOID
+    /// 1.2's neutral pose, model axes, mm from HYOID's ground: the inverse
+    /// of the bone's registration.
+    pub hyoid_from_mesh: Mat4,
     /// Mesh in neutral model coordinates (mm), subdivided for drawing.
     pub mesh: Mesh,
     /// The same before subdivision (a quarter or a sixteenth of the
@@ -67,11 +74,24 @@ pub fn load_from(
             name: e.name.clone(),
             label: e.label.clone(),
             body,
+            osim_body: e.osim_body.clone(),
+            hyoid_from_mesh: unregister(&e.registration),
             mesh,
             coarse,
         });
     }
     Ok(bones)
+}
+
+/// The inverse of a registration `model = s · R · mesh + t`:
+/// `mesh = Rᵀ (model − t) / s`.
+fn unregister(r: &asset::Registration) -> Mat4 {
+    let [x, y, z, w] = r.rotation_xyzw.map(|v| v as f32);
+    let rotation = Quat::from_xyzw(x, y, z, w);
+    let t = Vec3::from_array(r.translation_mm.map(|v| v as f32));
+    Mat4::from_scale(Vec3::splat(1.0 / r.scale as f32))
+        * Mat4::from_quat(rotation.inverse())
+        * Mat4::from_translation(-t)
 }
 
 /// The built-in bones, or none (with the reason logged once) if the

@@ -1,0 +1,191 @@
+//! The chain model's forces panel: the status, the joint reactions, and a
+//! bar per muscle — grouped by muscle group, left and right side by side,
+//! each group collapsible — drawn as the share of the muscle's force at
+//! full activation.
+
+use egui::{Color32, RichText};
+
+use super::{ChainSolved, ChainState};
+use crate::app::widgets::{palette, warning};
+use crate::core::report::chain::{compression_shear_n, is_welded, joint_label};
+use crate::scene::chain::activation_rgba;
+
+/// One muscle bar: `activation` of the bar's width, the force in N.
+struct ActivationBar<'a> {
+    name: &'a str,
+    force_n: f64,
+    activation: f64,
+    full_n: f64,
+    minimum: f64,
+    width: f32,
+}
+
+impl ActivationBar<'_> {
+    fn show(self, ui: &mut egui::Ui) {
+        let (rect, resp) =
+            ui.allocate_exact_size(egui::vec2(self.width, 18.0), egui::Sense::hover());
+        let p = ui.painter();
+        p.rect_filled(rect, 2.0, Color32::from_gray(38));
+        let a = self.activation.clamp(0.0, 1.0);
+        let bar =
+            egui::Rect::from_min_size(rect.min, egui::vec2(rect.width() * a as f32, rect.height()));
+        let c = activation_rgba(a, self.minimum);
+        let fill = Color32::from_rgb(
+            (c[0] * 255.0) as u8,
+            (c[1] * 255.0) as u8,
+            (c[2] * 255.0) as u8,
+        );
+        p.rect_filled(bar, 2.0, fill);
+        let text = format!("{} {:.1} N · {:.0} %", self.name, self.force_n, a * 100.0);
+        resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
+        p.text(
+            rect.left_center() + egui::vec2(4.0, 0.0),
+            egui::Align2::LEFT_CENTER,
+            &text,
+            egui::FontId::proportional(11.0),
+            Color32::WHITE,
+        );
+        resp.on_hover_text(format!(
+            "{}: {:.2} N = activation {:.3} × {:.1} N at full activation in this pose (maximum isometric force × active force–length)",
+            self.name, self.force_n, a, self.full_n
+        ));
+    }
+}
+
+/// "sternocleidomastoid, sternal head (left)" → ("sternocleidomastoid, sternal head", "left").
+fn split_side(label: &str) -> (&str, &str) {
+    for side in ["left", "right"] {
+        if let Some(stem) = label.strip_suffix(&format!(" ({side})")) {
+            return (stem, side);
+        }
+    }
+    (label, "")
+}
+
+impl ChainState {
+    /// The forces panel.
+    pub fn forces_panel(&self, ui: &mut egui::Ui) {
+        ui.heading("Forces (HYOID 1.2)");
+        let s = match &self.solved {
+            Ok(s) => s,
+            Err(e) => {
+                warning(ui, &format!("no solution: {e}"));
+                return;
+            }
+        };
+        ui.label(
+            RichText::new("every coordinate in balance: min Σ activation², each muscle between its minimum activation and 1 (OpenSim's static optimisation)")
+                .color(Color32::from_rgb(120, 220, 140)),
+        );
+        self.reaction_bars(ui, s);
+        ui.add_space(8.0);
+        ui.label(RichText::new("Muscles: force, and % of full activation").strong());
+        self.muscle_groups(ui, s);
+    }
+
+    /// A bar per joint, to the largest reaction, with compression and shear.
+    fn reaction_bars(&self, ui: &mut egui::Ui, s: &ChainSolved) {
+        ui.label(RichText::new("Joint reactions (on the upper body)").strong());
+        let scale = s
+            .reactions
+            .iter()
+            .map(|r| r.force_n.length())
+            .fold(1.0, f64::max);
+        let full = ui.available_width().min(340.0);
+        for r in &s.reactions {
+            if is_welded(&self.model, r.child) {
+                continue;
+            }
+            let name = joint_label(&self.model, r.child);
+            let f = r.force_n.length();
+            let (comp, shear) = compression_shear_n(&self.model, &s.solution, r);
+            let (rect, resp) = ui.allocate_exact_size(egui::vec2(full, 18.0), egui::Sense::hover());
+            let p = ui.painter();
+            p.rect_filled(rect, 2.0, Color32::from_gray(38));
+            let w = rect.width() * (f / scale).clamp(0.0, 1.0) as f32;
+            p.rect_filled(
+                egui::Rect::from_min_size(rect.min, egui::vec2(w, rect.height())),
+                2.0,
+                palette::reaction(2),
+            );
+            let text = format!("{name} {f:.0} N · compression {comp:.0} · shear {shear:.0}");
+            resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
+            p.text(
+                rect.left_center() + egui::vec2(4.0, 0.0),
+                egui::Align2::LEFT_CENTER,
+                &text,
+                egui::FontId::proportional(11.0),
+                Color32::WHITE,
+            );
+            resp.on_hover_text(format!(
+                "{name}: the force of the lower body on the upper, {f:.1} N; compression {comp:.1} N along the upper body's axis (+ presses), AP shear {shear:.1} N (+ forward); moment {:.2} N·m",
+                r.moment_nm.length()
+            ));
+        }
+    }
+
+    /// The muscles by group, each group collapsible with its total.
+    fn muscle_groups(&self, ui: &mut egui::Ui, s: &ChainSolved) {
+        let sol = &s.solution;
+        let mut groups: Vec<(&str, Vec<usize>)> = Vec::new();
+        for (i, m) in self.model.muscles.iter().enumerate() {
+            match groups.iter_mut().find(|g| g.0 == m.group) {
+                Some(g) => g.1.push(i),
+                None => groups.push((&m.group, vec![i])),
+            }
+        }
+        let full = ui.available_width().min(340.0);
+        for (group, muscles) in &groups {
+            let total: f64 = muscles.iter().map(|&i| sol.force_n[i]).sum();
+            let peak = muscles
+                .iter()
+                .map(|&i| sol.activation[i])
+                .fold(0.0, f64::max);
+            let title = format!(
+                "{group} · {} muscles · {total:.0} N, up to {:.0} %",
+                muscles.len(),
+                peak * 100.0
+            );
+            egui::CollapsingHeader::new(RichText::new(title).strong())
+                .id_salt(("hyoid group", *group))
+                .default_open(false)
+                .show(ui, |ui| {
+                    // Left and right of one muscle side by side.
+                    let mut rows: Vec<(&str, [Option<usize>; 2])> = Vec::new();
+                    for &i in muscles {
+                        let (stem, side) = split_side(&self.model.muscles[i].label);
+                        let slot = usize::from(side == "right");
+                        match rows.iter_mut().find(|r| r.0 == stem) {
+                            Some(r) => r.1[slot] = Some(i),
+                            None => {
+                                let mut pair = [None, None];
+                                pair[slot] = Some(i);
+                                rows.push((stem, pair));
+                            }
+                        }
+                    }
+                    for (stem, pair) in rows {
+                        ui.label(RichText::new(stem).small());
+                        let n = pair.iter().flatten().count().max(1) as f32;
+                        let width = (full - 4.0 * (n - 1.0)) / n;
+                        ui.horizontal(|ui| {
+                            ui.spacing_mut().item_spacing.x = 4.0;
+                            for (i, side) in pair.iter().zip(["L", "R"]) {
+                                if let Some(&i) = i.as_ref() {
+                                    ActivationBar {
+                                        name: side,
+                                        force_n: sol.force_n[i],
+                                        activation: sol.activation[i],
+                                        full_n: sol.full_force_n[i],
+                                        minimum: self.model.muscles[i].minimum_activation,
+                                        width,
+                                    }
+                                    .show(ui);
+                                }
+                            }
+                        });
+                    }
+                });
+        }
+    }
+}

@@ -1,0 +1,240 @@
+//! HYOID 1.2 in the app: the chain model's own posture controls (its six
+//! coordinates, with β, α, γ as a combined control split by
+//! [`HeadAngles`], docs/model.md §HYOID posture), its 72 muscles grouped,
+//! its joint reactions, a sweep plot and the scene of its own bones.
+//!
+//! The state here is the chain model's; `NeckloadApp` holds one beside the
+//! paper's model and shows whichever the model switch chose.
+
+mod forces;
+mod layout;
+mod plot;
+mod posture;
+
+use crate::core::chain::kinematics::ChainKinematics;
+use crate::core::chain::model::ChainModel;
+use crate::core::chain::pose::HeadAngles;
+use crate::core::chain::reactions::{joint_reactions, JointReaction};
+use crate::core::chain::statics::{solve_chain, ChainLoads, ChainSolution};
+use crate::core::report::chain::chain_json;
+use crate::scene::anatomy::Bone;
+use crate::scene::chain::{build_chain_scene, chain_bones, ChainBone, ChainPose};
+use crate::scene::{Pick, Scene, SceneStyle};
+
+pub use plot::{ChainPlot, Swept, SWEEP_POSES};
+
+/// One pose of the chain model solved: the static optimum and the joint
+/// reactions.
+#[derive(Debug, Clone)]
+pub struct ChainSolved {
+    pub solution: ChainSolution,
+    pub reactions: Vec<JointReaction>,
+}
+
+/// What is solved for: the coordinates (degrees) and the gravity (G).
+#[derive(Debug, Clone, PartialEq)]
+struct Solved {
+    q_deg: Vec<f64>,
+    gravity_g: f64,
+}
+
+/// The chain model's part of the app.
+pub struct ChainState {
+    pub model: ChainModel,
+    head: Option<HeadAngles>,
+    /// The six independent coordinates, degrees.
+    pub q_deg: Vec<f64>,
+    /// The combined control β, α, γ (degrees) that last set the coordinates.
+    pub head_deg: [f64; 3],
+    /// Whether a coordinate was moved on its own since.
+    pub moved_alone: bool,
+    /// Gravity as a multiple of 1 G (+Gz).
+    pub gravity_g: f64,
+    solved_for: Option<Solved>,
+    /// The current pose solved, or why it could not be.
+    pub solved: Result<ChainSolved, String>,
+    pub solve_count: u64,
+    /// Each bone's place in the chain model (`None`: not drawn).
+    bones: Vec<Option<ChainBone>>,
+    pub plot: ChainPlot,
+}
+
+impl ChainState {
+    /// The chain model at neutral, its bones placed from `bones`.
+    pub fn new(model: ChainModel, bones: &[Bone]) -> ChainState {
+        let head = HeadAngles::new(&model);
+        let n = model.coordinates.len();
+        let bones = chain_bones(&model, bones);
+        let plot = ChainPlot::new(&model);
+        let mut s = ChainState {
+            model,
+            head,
+            q_deg: vec![0.0; n],
+            head_deg: [0.0; 3],
+            moved_alone: false,
+            gravity_g: 1.0,
+            solved_for: None,
+            solved: Err("not solved yet".into()),
+            solve_count: 0,
+            bones,
+            plot,
+        };
+        s.update();
+        s
+    }
+
+    /// The range (min, max) in degrees of β, α or γ as a combined control.
+    pub fn head_range_deg(&self, angle: usize) -> (f64, f64) {
+        self.head
+            .as_ref()
+            .map_or((0.0, 0.0), |h| h.ranges_deg[angle])
+    }
+
+    /// Sets β, α, γ (degrees) as the combined control, clamped to its
+    /// ranges: every coordinate follows by the split rule.
+    ///
+    /// Returns: a note for each value clamped or not a number.
+    pub fn set_head_deg(&mut self, deg: [f64; 3]) -> Vec<String> {
+        let mut notes = Vec::new();
+        let Some(head) = &self.head else {
+            return vec!["this model has no skull to pose".into()];
+        };
+        let mut set = self.head_deg;
+        for (k, v) in deg.into_iter().enumerate() {
+            let symbol = ["β", "α", "γ"][k];
+            let (lo, hi) = head.ranges_deg[k];
+            if !v.is_finite() {
+                notes.push(format!(
+                    "{symbol} = {v} is not a number: kept {:.1}°",
+                    set[k]
+                ));
+                continue;
+            }
+            let c = v.clamp(lo, hi);
+            if c != v {
+                notes.push(format!(
+                    "{symbol} = {v}° is outside {lo:.1}° … {hi:.1}° for HYOID: set to {c:.1}°"
+                ));
+            }
+            set[k] = c;
+        }
+        if let Ok(q) = head.coordinates(set[0], set[1], set[2]) {
+            // `+ 0.0`: no −0.0° on a slider.
+            self.q_deg = q.iter().map(|r| r.to_degrees() + 0.0).collect();
+            self.head_deg = set;
+            self.moved_alone = false;
+        }
+        notes
+    }
+
+    /// The range (min, max) of coordinate `k` in degrees.
+    pub fn coordinate_range_deg(&self, k: usize) -> (f64, f64) {
+        let c = &self.model.coordinates[k];
+        (c.min_rad.to_degrees(), c.max_rad.to_degrees())
+    }
+
+    /// Re-solves if the coordinates or the load changed.
+    ///
+    /// Returns: whether it solved.
+    pub fn update(&mut self) -> bool {
+        let now = Solved {
+            q_deg: self.q_deg.clone(),
+            gravity_g: self.gravity_g,
+        };
+        if self.solved_for.as_ref() == Some(&now) {
+            return false;
+        }
+        self.solved = solve_at(&self.model, &now.q_deg, now.gravity_g);
+        self.solved_for = Some(now);
+        self.solve_count += 1;
+        true
+    }
+
+    /// The scene of the current solution (`None` when it has none).
+    pub fn scene(&self, style: SceneStyle, highlight: Option<Pick>) -> Option<Scene> {
+        let s = self.solved.as_ref().ok()?;
+        let pose = ChainPose {
+            model: &self.model,
+            solution: &s.solution,
+            reactions: &s.reactions,
+        };
+        Some(build_chain_scene(
+            pose,
+            &self.bones,
+            SceneStyle { highlight, ..style },
+        ))
+    }
+
+    /// What the mouse is over, in words.
+    pub fn describe(&self, pick: Pick, bones: &[Bone]) -> String {
+        match pick {
+            Pick::Bone(i) => bones.get(i).map_or_else(String::new, |b| {
+                let body = self
+                    .bones
+                    .get(i)
+                    .copied()
+                    .flatten()
+                    .map_or("", |c| self.model.bodies[c.body].label.as_str());
+                format!("{} · HYOID body {} ({body})", b.label, b.osim_body)
+            }),
+            Pick::Muscle(i) => {
+                let m = &self.model.muscles[i];
+                match &self.solved {
+                    Ok(s) => format!(
+                        "{} · {:.1} N, activation {:.2} (full {:.0} N)",
+                        m.label,
+                        s.solution.force_n[i],
+                        s.solution.activation[i],
+                        s.solution.full_force_n[i]
+                    ),
+                    Err(_) => m.label.clone(),
+                }
+            }
+        }
+    }
+
+    /// The current solution as the JSON of `neckload --model-name hyoid12
+    /// solve --json`, or an error document.
+    pub fn json(&self) -> String {
+        match &self.solved {
+            Ok(s) => serde_json::to_string_pretty(&chain_json(
+                &self.model,
+                &s.solution,
+                &s.reactions,
+                self.gravity_g,
+            ))
+            .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}")),
+            Err(e) => serde_json::json!({
+                "schema": 1, "model": self.model.name, "kind": "chain",
+                "status": "beyond-strength", "message": e,
+            })
+            .to_string(),
+        }
+    }
+
+    /// The screenshot's file name, e.g. `neckload-hyoid12-b30-a0-g10.png`.
+    pub fn shot_name(&self) -> String {
+        let [b, a, g] = self.head_deg.map(|v| v.round() as i64);
+        if self.moved_alone {
+            "neckload-hyoid12-coordinates.png".into()
+        } else {
+            format!("neckload-hyoid12-b{b}-a{a}-g{g}.png")
+        }
+    }
+}
+
+/// Solves the chain model at `q_deg` under `gravity_g`.
+///
+/// Returns: the solution and reactions, or the reason in words (a pose
+/// beyond the model's strength, or coordinates outside their ranges).
+pub fn solve_at(model: &ChainModel, q_deg: &[f64], gravity_g: f64) -> Result<ChainSolved, String> {
+    let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
+    let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
+    let loads = ChainLoads { gravity_g };
+    let solution = solve_chain(model, kin, &loads).map_err(|e| e.to_string())?;
+    let reactions = joint_reactions(model, &solution, &loads);
+    Ok(ChainSolved {
+        solution,
+        reactions,
+    })
+}

@@ -1,0 +1,97 @@
+//! The chain model's posture and load panel: β, α, γ as a combined
+//! control, the six coordinates each on its own, and gravity (+Gz).
+
+use egui::RichText;
+
+use super::ChainState;
+use crate::app::panels::posture::angle_text;
+
+/// The combined control's labels (the paper's model's signs).
+const HEAD_LABELS: [&str; 3] = [
+    "β flexion (+) / extension (−)",
+    "α lateral flexion (+ left)",
+    "γ axial rotation (+ left)",
+];
+
+impl ChainState {
+    /// The posture panel.
+    ///
+    /// Returns: notes for the notice line (a value clamped).
+    pub fn posture_panel(&mut self, ui: &mut egui::Ui) -> Vec<String> {
+        ui.heading("Posture (HYOID 1.2)");
+        ui.label(
+            RichText::new("Head: each angle spread over the upper and lower neck in proportion to their ranges (docs/model.md §HYOID posture)")
+                .small(),
+        );
+        let mut head = self.head_deg;
+        for (k, label) in HEAD_LABELS.iter().enumerate() {
+            let (lo, hi) = self.head_range_deg(k);
+            let text = ui.label(*label);
+            ui.horizontal(|ui| {
+                ui.spacing_mut().slider_width = 190.0;
+                let resp = ui
+                    .add(
+                        egui::Slider::new(&mut head[k], lo..=hi)
+                            .suffix("°")
+                            .custom_formatter(|v, _| angle_text(v))
+                            .drag_value_speed(0.25)
+                            .text(["β", "α", "γ"][k]),
+                    )
+                    .labelled_by(text.id);
+                if resp.changed() && resp.dragged() {
+                    head[k] = (head[k] * 2.0).round() / 2.0;
+                }
+            });
+        }
+        let mut notes = Vec::new();
+        if head != self.head_deg {
+            notes = self.set_head_deg(head);
+        }
+        if ui.button("reset posture").clicked() {
+            notes = self.set_head_deg([0.0; 3]);
+        }
+        ui.separator();
+        self.coordinate_sliders(ui);
+        ui.separator();
+        ui.label(RichText::new("Load").strong());
+        ui.add(egui::Slider::new(&mut self.gravity_g, 1.0..=9.0).suffix(" G").text("+Gz"))
+            .on_hover_text("gravity along the trunk, as a multiple of 1 G (a pilot's +Gz); HYOID takes no helmet or other load here yet");
+        notes
+    }
+
+    /// One slider per independent coordinate.
+    fn coordinate_sliders(&mut self, ui: &mut egui::Ui) {
+        egui::CollapsingHeader::new(RichText::new("Coordinates, each on its own").strong())
+            .id_salt("hyoid coordinates")
+            .default_open(true)
+            .show(ui, |ui| {
+                for k in 0..self.q_deg.len() {
+                    let (lo, hi) = self.coordinate_range_deg(k);
+                    let c = &self.model.coordinates[k];
+                    let text = ui.label(RichText::new(&c.label).small());
+                    ui.horizontal(|ui| {
+                        ui.spacing_mut().slider_width = 150.0;
+                        let resp = ui
+                            .add(
+                                egui::Slider::new(&mut self.q_deg[k], lo..=hi)
+                                    .suffix("°")
+                                    .custom_formatter(|v, _| angle_text(v))
+                                    .drag_value_speed(0.25)
+                                    .text(&c.name),
+                            )
+                            .labelled_by(text.id);
+                        if resp.changed() {
+                            self.moved_alone = true;
+                        }
+                    });
+                }
+                if self.moved_alone {
+                    ui.label(
+                        RichText::new("set one by one: β, α, γ above set them all again")
+                            .small()
+                            .italics(),
+                    );
+                }
+            });
+    }
+}

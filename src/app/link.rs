@@ -1,0 +1,222 @@
+//! The link (URL hash) of whichever model is shown, both ways, and the
+//! actions the JS API shares with the buttons for both models.
+//!
+//! The paper's model: [`super::hash`]. HYOID 1.2:
+//! `#model=hyoid12&beta=20&alpha=0&gamma=10&gz=3&plots=1`, or, after a
+//! coordinate was set on its own, the six coordinates
+//! `#model=hyoid12&pitch2=10&roll2=0&yaw2=0&pitch1=5&roll1=0&yaw1=0`.
+
+use super::hash::{parse_hash, to_hash};
+use super::{ModelChoice, NeckloadApp};
+
+/// A number for a link: up to three decimals, no trailing zeros, no "-0".
+fn num(v: f64) -> String {
+    let t = format!("{:.3}", v + 0.0);
+    let t = t.trim_end_matches('0').trim_end_matches('.');
+    if t == "-0" || t.is_empty() {
+        "0".into()
+    } else {
+        t.to_string()
+    }
+}
+
+impl NeckloadApp {
+    /// Applies a link: `model=hyoid12` shows HYOID 1.2 and reads its
+    /// settings; without it the paper's model is shown and reads its own.
+    ///
+    /// Behavior: a value that is not a finite number, or a key the model
+    /// does not take, is ignored and named in the notice; a value outside
+    /// its range is clamped (and named).
+    pub fn apply_link(&mut self, hash: &str) {
+        let hash = hash.trim_start_matches('#');
+        let parts: Vec<(&str, &str)> = hash
+            .split('&')
+            .filter(|p| !p.is_empty())
+            .map(|p| p.split_once('=').unwrap_or((p, "")))
+            .collect();
+        let mut notices = Vec::new();
+        let choice = match parts.iter().find(|(k, _)| *k == "model") {
+            Some((_, v)) => ModelChoice::parse(v).unwrap_or_else(|| {
+                notices.push(format!(
+                    "model={v} is not a built-in model: use snijders1991 or hyoid12"
+                ));
+                self.model_choice
+            }),
+            None => ModelChoice::Snijders1991,
+        };
+        if let Err(e) = self.set_model(choice) {
+            notices.push(e);
+        }
+        if choice == ModelChoice::Hyoid12 {
+            notices.extend(self.apply_chain_link(&parts));
+        } else {
+            let rest: Vec<String> = parts
+                .iter()
+                .filter(|(k, _)| *k != "model")
+                .map(|(k, v)| format!("{k}={v}"))
+                .collect();
+            let (st, n) = parse_hash(&self.model, &rest.join("&"));
+            super::hash::apply(&st, &mut self.inputs, &mut self.plots.open);
+            notices.extend(n);
+        }
+        if !notices.is_empty() {
+            self.notice = Some(notices.join("; "));
+        }
+    }
+
+    /// HYOID's part of a link; the notices.
+    fn apply_chain_link(&mut self, parts: &[(&str, &str)]) -> Vec<String> {
+        let mut notices = Vec::new();
+        let Some(c) = self.chain.as_mut() else {
+            return notices;
+        };
+        let mut head = [0.0; 3];
+        let mut coords: Vec<(usize, f64)> = Vec::new();
+        for (key, value) in parts.iter().filter(|(k, _)| *k != "model") {
+            let Ok(v) = value.parse::<f64>().map_err(|_| ()).and_then(|v: f64| {
+                if v.is_finite() {
+                    Ok(v)
+                } else {
+                    Err(())
+                }
+            }) else {
+                notices.push(format!("{key}={value} is not a number: ignored"));
+                continue;
+            };
+            match *key {
+                "beta" => head[0] = v,
+                "alpha" => head[1] = v,
+                "gamma" => head[2] = v,
+                "gz" => c.gravity_g = v.clamp(1.0, 9.0),
+                "plots" => c.plot.open = v != 0.0,
+                k => match c.model.coordinate(k) {
+                    Some(i) => coords.push((i, v)),
+                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gz, plots and its coordinates)")),
+                },
+            }
+        }
+        notices.extend(c.set_head_deg(head));
+        for (i, v) in coords {
+            let (lo, hi) = c.coordinate_range_deg(i);
+            let name = &c.model.coordinates[i].name;
+            if v < lo || v > hi {
+                notices.push(format!(
+                    "{name} = {v}° is outside {lo:.1}° … {hi:.1}°: clamped"
+                ));
+            }
+            c.q_deg[i] = v.clamp(lo, hi);
+            c.moved_alone = true;
+        }
+        notices
+    }
+
+    /// The link of what is shown now (what [`Self::apply_link`] reads).
+    pub fn link(&self) -> String {
+        let Some(c) = self.active_chain() else {
+            return to_hash(&self.inputs, &self.default_inputs, self.plots.open);
+        };
+        let mut parts = vec!["model=hyoid12".to_string()];
+        if c.moved_alone {
+            for (co, q) in c.model.coordinates.iter().zip(&c.q_deg) {
+                parts.push(format!("{}={}", co.name, num(*q)));
+            }
+        } else {
+            for (k, v) in ["beta", "alpha", "gamma"].iter().zip(c.head_deg) {
+                if v != 0.0 {
+                    parts.push(format!("{k}={}", num(v)));
+                }
+            }
+        }
+        if c.gravity_g != 1.0 {
+            parts.push(format!("gz={}", num(c.gravity_g)));
+        }
+        if c.plot.open {
+            parts.push("plots=1".into());
+        }
+        format!("#{}", parts.join("&"))
+    }
+
+    /// Sets β, α, γ (degrees) of the model shown, clamped to its ranges.
+    pub fn set_head_deg(&mut self, beta: f64, alpha: f64, gamma: f64) {
+        match self
+            .chain
+            .as_mut()
+            .filter(|_| self.model_choice == ModelChoice::Hyoid12)
+        {
+            Some(c) => {
+                let notes = c.set_head_deg([beta, alpha, gamma]);
+                c.update();
+                if !notes.is_empty() {
+                    self.notice = Some(notes.join("; "));
+                }
+                self.view.mark_dirty();
+            }
+            None => {
+                self.set_pose_deg(beta, alpha, gamma);
+                self.update_solution();
+            }
+        }
+    }
+
+    /// HYOID 1.2: sets coordinate `name` to `deg`, clamped to its range.
+    ///
+    /// Returns: false if HYOID is not shown, the name is not one of its
+    /// coordinates or the value is not a number.
+    pub fn set_coordinate_deg(&mut self, name: &str, deg: f64) -> bool {
+        let Some(c) = self
+            .chain
+            .as_mut()
+            .filter(|_| self.model_choice == ModelChoice::Hyoid12)
+        else {
+            return false;
+        };
+        let Some(k) = c.model.coordinate(name) else {
+            return false;
+        };
+        if !deg.is_finite() {
+            return false;
+        }
+        let (lo, hi) = c.coordinate_range_deg(k);
+        c.q_deg[k] = deg.clamp(lo, hi);
+        c.moved_alone = true;
+        c.update();
+        self.view.mark_dirty();
+        true
+    }
+
+    /// The solution of the model shown as JSON (`neckload solve --json`).
+    pub fn shown_json(&self) -> String {
+        match self.active_chain() {
+            Some(c) => c.json(),
+            None => self.solution_json(),
+        }
+    }
+
+    /// Saves the shown model's solution as JSON, as the JSON button.
+    pub fn export_shown_json(&mut self) {
+        match self.active_chain() {
+            Some(_) => self.export_chain_json(),
+            None => self.export_json(),
+        }
+    }
+
+    /// Saves HYOID's current sweep as CSV, as the plot's CSV button.
+    pub fn export_chain_csv(&mut self) {
+        let Some(c) = self
+            .chain
+            .as_mut()
+            .filter(|_| self.model_choice == ModelChoice::Hyoid12)
+        else {
+            return;
+        };
+        c.plot.csv_wanted = false;
+        let text = c.sweep_csv();
+        let name = format!("neckload-hyoid12-sweep-{}.csv", c.swept_name());
+        self.notice = Some(
+            match self.exports.save(&name, text.as_bytes(), "text/csv") {
+                Ok(m) => format!("sweep {m}"),
+                Err(e) => format!("CSV export failed: {e}"),
+            },
+        );
+    }
+}
