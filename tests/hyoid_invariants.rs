@@ -89,8 +89,11 @@ fn static_optimisation_at_random_poses_and_loads() {
             .iter()
             .map(|c| c.min_rad + rng.unit() * (c.max_rad - c.min_rad))
             .collect();
+        // Every other case with the passive fibre force acting: the
+        // balance below is of each muscle's whole tension.
         let loads = ChainLoads {
             gravity_g: rng.unit() * 9.0,
+            passive_fibres: case % 2 == 1,
         };
         let kin = ChainKinematics::new(&m, &q).unwrap_or_else(|e| panic!("{e}"));
         let feasible = ChainStrength::new(&m, &kin, &loads)

@@ -152,12 +152,23 @@ fn the_link_round_trips_and_bad_values_are_named() {
     let mut h = app_harness();
     h.run();
     let app = h.state_mut();
-    app.apply_link("#model=hyoid12&beta=20&gamma=-10&gz=3&plots=1");
+    app.apply_link("#model=hyoid12&beta=20&gamma=-10&gz=3&passive=1&plots=1");
     assert_eq!(app.model_choice, ModelChoice::Hyoid12);
-    assert_eq!(app.link(), "#model=hyoid12&beta=20&gamma=-10&gz=3&plots=1");
+    assert_eq!(
+        app.link(),
+        "#model=hyoid12&beta=20&gamma=-10&gz=3&passive=1&plots=1"
+    );
+    let c = app.chain.as_ref().expect("state");
+    assert!(c.loads.passive_fibres);
+    let s = c.solved.as_ref().expect("solves");
+    assert!(
+        s.solution.passive_force_n.iter().sum::<f64>() > 1.0,
+        "the passive force acts"
+    );
+    app.apply_link("#model=hyoid12&beta=20&gamma=-10&gz=3&plots=1");
     let c = app.chain.as_ref().expect("state");
     assert_eq!(c.head_deg, [20.0, 0.0, -10.0]);
-    assert_eq!(c.gravity_g, 3.0);
+    assert_eq!(c.loads.gravity_g, 3.0);
     // One coordinate on its own: the link carries all six.
     assert!(app.set_coordinate_deg("pitch1", 5.0));
     let link = app.link();
@@ -202,7 +213,7 @@ fn json_and_csv_of_hyoid_are_the_command_lines() {
             .expect("split")
             .coordinates(10.0, 5.0, 0.0)
             .expect("in range");
-        let loads = ChainLoads { gravity_g: 1.0 };
+        let loads = ChainLoads::default();
         let s = solve_chain(
             &model,
             ChainKinematics::new(&model, &q).expect("kin"),
@@ -210,7 +221,7 @@ fn json_and_csv_of_hyoid_are_the_command_lines() {
         )
         .expect("solves");
         let r = joint_reactions(&model, &s, &loads);
-        neckload::core::report::chain::chain_json(&model, &s, &r, 1.0)
+        neckload::core::report::chain::chain_json(&model, &s, &r, &loads)
     };
     let (a, b) = (&json["muscles"], &cli["muscles"]);
     for i in 0..72 {
@@ -301,7 +312,7 @@ fn snapshot_hyoid_plots_sweep_beta_with_a_gap_beyond_strength() {
         .iter()
         .position(|g| g.is_some())
         .expect("one solves");
-    let s = neckload::app::chain::solve_at(&c.model, &sw.poses[i].1, 4.0).expect("solves");
+    let s = neckload::app::chain::solve_at(&c.model, &sw.poses[i].1, &c.loads).expect("solves");
     for (gi, g) in sw.groups.iter().enumerate() {
         let sum: f64 = c
             .model

@@ -2,7 +2,7 @@
 //! actions the JS API shares with the buttons for both models.
 //!
 //! The paper's model: [`super::hash`]. HYOID 1.2:
-//! `#model=hyoid12&beta=20&alpha=0&gamma=10&gz=3&plots=1`, or, after a
+//! `#model=hyoid12&beta=20&alpha=0&gamma=10&gz=3&passive=1&plots=1`, or, after a
 //! coordinate was set on its own, the six coordinates
 //! `#model=hyoid12&pitch2=10&roll2=0&yaw2=0&pitch1=5&roll1=0&yaw1=0`.
 
@@ -70,6 +70,9 @@ impl NeckloadApp {
         let Some(c) = self.chain.as_mut() else {
             return notices;
         };
+        // A link leaves out what equals the defaults.
+        c.loads = Default::default();
+        c.plot.open = false;
         let mut head = [0.0; 3];
         let mut coords: Vec<(usize, f64)> = Vec::new();
         for (key, value) in parts.iter().filter(|(k, _)| *k != "model") {
@@ -87,11 +90,12 @@ impl NeckloadApp {
                 "beta" => head[0] = v,
                 "alpha" => head[1] = v,
                 "gamma" => head[2] = v,
-                "gz" => c.gravity_g = v.clamp(1.0, 9.0),
+                "gz" => c.loads.gravity_g = v.clamp(1.0, 9.0),
+                "passive" => c.loads.passive_fibres = v != 0.0,
                 "plots" => c.plot.open = v != 0.0,
                 k => match c.model.coordinate(k) {
                     Some(i) => coords.push((i, v)),
-                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gz, plots and its coordinates)")),
+                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gz, passive, plots and its coordinates)")),
                 },
             }
         }
@@ -107,6 +111,8 @@ impl NeckloadApp {
             c.q_deg[i] = v.clamp(lo, hi);
             c.moved_alone = true;
         }
+        c.update();
+        self.view.mark_dirty();
         notices
     }
 
@@ -127,8 +133,11 @@ impl NeckloadApp {
                 }
             }
         }
-        if c.gravity_g != 1.0 {
-            parts.push(format!("gz={}", num(c.gravity_g)));
+        if c.loads.gravity_g != 1.0 {
+            parts.push(format!("gz={}", num(c.loads.gravity_g)));
+        }
+        if c.loads.passive_fibres {
+            parts.push("passive=1".into());
         }
         if c.plot.open {
             parts.push("plots=1".into());

@@ -45,6 +45,10 @@ pub struct LoadArgs {
     /// paper leaves them out).
     #[arg(long)]
     pub segment_weights: bool,
+    /// HYOID: the muscles' passive fibre force acts beside their active
+    /// force (OpenSim's static optimisation leaves it out).
+    #[arg(long)]
+    pub passive: bool,
 }
 
 impl ValueEnum for PathMode {
@@ -91,6 +95,9 @@ impl PoseArgs {
 
 impl LoadArgs {
     pub fn loads(&self, model: &Model) -> Result<Loads, String> {
+        if self.passive {
+            return Err("--passive applies to HYOID (--model-name hyoid12); the 1991 model's passive force comes with its muscle curve: --muscle-curve 003".into());
+        }
         let helmet_com = match &self.helmet_com {
             None => None,
             Some(s) => Some(parse_vec3(s).ok_or_else(|| {

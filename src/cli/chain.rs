@@ -93,6 +93,7 @@ pub fn chain_loads(loads: &LoadArgs) -> Result<ChainLoads, String> {
     }
     Ok(ChainLoads {
         gravity_g: loads.gz,
+        passive_fibres: loads.passive,
     })
 }
 
@@ -142,7 +143,7 @@ pub fn solve(
     let s = solve_chain(model, kin, &loads).map_err(|e| e.to_string())?;
     let reactions = joint_reactions(model, &s, &loads);
     if json {
-        let doc = chain_json(model, &s, &reactions, loads.gravity_g);
+        let doc = chain_json(model, &s, &reactions, &loads);
         let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
         writeln!(out, "{text}").map_err(io_error)
     } else {

@@ -64,7 +64,7 @@ impl RenderCommand {
                     model,
                     chain,
                     &q,
-                    loads.gravity_g,
+                    loads,
                     [self.pose.beta, self.pose.alpha, self.pose.gamma],
                     job,
                 )?;
@@ -134,7 +134,7 @@ fn render_chain_png(
     model: &Model,
     chain: &crate::core::chain::model::ChainModel,
     q_rad: &[f64],
-    gravity_g: f64,
+    loads: crate::core::chain::statics::ChainLoads,
     head_deg: [f64; 3],
     job: RenderJob<'_>,
 ) -> Result<(), String> {
@@ -147,14 +147,14 @@ fn render_chain_png(
             if let Some(c) = app.chain.as_mut() {
                 c.set_head_deg(head_deg);
                 c.q_deg = q_deg.clone();
-                c.gravity_g = gravity_g;
+                c.loads = loads;
             }
             app.camera = camera;
             Ok(())
         };
         crate::app::headless::render_app(model.clone(), &setup, job.width, job.height)?
     } else {
-        let solved = crate::app::chain::solve_at(chain, &q_deg, gravity_g)?;
+        let solved = crate::app::chain::solve_at(chain, &q_deg, &loads)?;
         let gpu = Gpu::headless()?;
         let bones = crate::scene::anatomy::build_bones(model);
         let mut renderer = crate::render::Renderer::new(
@@ -185,7 +185,7 @@ fn render_chain_png(
     _: &Model,
     _: &crate::core::chain::model::ChainModel,
     _: &[f64],
-    _: f64,
+    _: crate::core::chain::statics::ChainLoads,
     _: [f64; 3],
     _: RenderJob<'_>,
 ) -> Result<(), String> {

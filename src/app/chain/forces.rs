@@ -16,6 +16,7 @@ struct ActivationBar<'a> {
     force_n: f64,
     activation: f64,
     full_n: f64,
+    passive_n: f64,
     minimum: f64,
     width: f32,
 }
@@ -45,8 +46,13 @@ impl ActivationBar<'_> {
             egui::FontId::proportional(11.0),
             Color32::WHITE,
         );
+        let passive = if self.passive_n > 0.0 {
+            format!(" + {:.2} N passive", self.passive_n)
+        } else {
+            String::new()
+        };
         resp.on_hover_text(format!(
-            "{}: {:.2} N = activation {:.3} × {:.1} N at full activation in this pose (maximum isometric force × active force–length)",
+            "{}: {:.2} N = activation {:.3} × {:.1} N at full activation in this pose (maximum isometric force × active force–length){passive}",
             self.name, self.force_n, a, self.full_n
         ));
     }
@@ -177,6 +183,7 @@ impl ChainState {
                                         force_n: sol.force_n[i],
                                         activation: sol.activation[i],
                                         full_n: sol.full_force_n[i],
+                                        passive_n: sol.passive_force_n[i],
                                         minimum: self.model.muscles[i].minimum_activation,
                                         width,
                                     }

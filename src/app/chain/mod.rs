@@ -31,11 +31,11 @@ pub struct ChainSolved {
     pub reactions: Vec<JointReaction>,
 }
 
-/// What is solved for: the coordinates (degrees) and the gravity (G).
+/// What is solved for: the coordinates (degrees) and the loads.
 #[derive(Debug, Clone, PartialEq)]
 struct Solved {
     q_deg: Vec<f64>,
-    gravity_g: f64,
+    loads: ChainLoads,
 }
 
 /// The chain model's part of the app.
@@ -48,8 +48,8 @@ pub struct ChainState {
     pub head_deg: [f64; 3],
     /// Whether a coordinate was moved on its own since.
     pub moved_alone: bool,
-    /// Gravity as a multiple of 1 G (+Gz).
-    pub gravity_g: f64,
+    /// Gravity (+Gz) and whether the passive fibre force acts.
+    pub loads: ChainLoads,
     solved_for: Option<Solved>,
     /// The current pose solved, or why it could not be.
     pub solved: Result<ChainSolved, String>,
@@ -72,7 +72,7 @@ impl ChainState {
             q_deg: vec![0.0; n],
             head_deg: [0.0; 3],
             moved_alone: false,
-            gravity_g: 1.0,
+            loads: ChainLoads::default(),
             solved_for: None,
             solved: Err("not solved yet".into()),
             solve_count: 0,
@@ -139,12 +139,12 @@ impl ChainState {
     pub fn update(&mut self) -> bool {
         let now = Solved {
             q_deg: self.q_deg.clone(),
-            gravity_g: self.gravity_g,
+            loads: self.loads,
         };
         if self.solved_for.as_ref() == Some(&now) {
             return false;
         }
-        self.solved = solve_at(&self.model, &now.q_deg, now.gravity_g);
+        self.solved = solve_at(&self.model, &now.q_deg, &now.loads);
         self.solved_for = Some(now);
         self.solve_count += 1;
         true
@@ -201,7 +201,7 @@ impl ChainState {
                 &self.model,
                 &s.solution,
                 &s.reactions,
-                self.gravity_g,
+                &self.loads,
             ))
             .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}")),
             Err(e) => serde_json::json!({
@@ -223,16 +223,19 @@ impl ChainState {
     }
 }
 
-/// Solves the chain model at `q_deg` under `gravity_g`.
+/// Solves the chain model at `q_deg` under `loads`.
 ///
 /// Returns: the solution and reactions, or the reason in words (a pose
 /// beyond the model's strength, or coordinates outside their ranges).
-pub fn solve_at(model: &ChainModel, q_deg: &[f64], gravity_g: f64) -> Result<ChainSolved, String> {
+pub fn solve_at(
+    model: &ChainModel,
+    q_deg: &[f64],
+    loads: &ChainLoads,
+) -> Result<ChainSolved, String> {
     let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
-    let loads = ChainLoads { gravity_g };
-    let solution = solve_chain(model, kin, &loads).map_err(|e| e.to_string())?;
-    let reactions = joint_reactions(model, &solution, &loads);
+    let solution = solve_chain(model, kin, loads).map_err(|e| e.to_string())?;
+    let reactions = joint_reactions(model, &solution, loads);
     Ok(ChainSolved {
         solution,
         reactions,

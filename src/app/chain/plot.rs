@@ -9,6 +9,7 @@ use egui_plot::{Legend, Line, Plot, Span, VLine};
 use super::{solve_at, ChainState};
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
+use crate::core::chain::statics::ChainLoads;
 use crate::core::report::chain::{is_welded, joint_label};
 
 /// Poses per sweep.
@@ -42,7 +43,7 @@ pub struct ChainPlot {
     pub open: bool,
     pub swept: Swept,
     /// The inputs of the last sweep (what it held, the load).
-    computed_for: Option<(Swept, Vec<f64>, [f64; 3], f64)>,
+    computed_for: Option<(Swept, Vec<f64>, [f64; 3], ChainLoads)>,
     pub sweep: Sweep,
     /// How long the last sweep took, ms.
     pub compute_ms: f64,
@@ -81,7 +82,7 @@ pub fn sweep(
     swept: Swept,
     q_deg: &[f64],
     head_deg: [f64; 3],
-    gravity_g: f64,
+    loads: &ChainLoads,
 ) -> Sweep {
     let names = groups(model);
     let (lo, hi) = match (swept, head) {
@@ -119,7 +120,7 @@ pub fn sweep(
         }
         out.poses
             .push((angles, q.clone().unwrap_or_else(|| q_deg.to_vec())));
-        let solved = q.and_then(|q| solve_at(model, &q, gravity_g).ok());
+        let solved = q.and_then(|q| solve_at(model, &q, loads).ok());
         out.x_deg.push(x);
         match solved {
             Some(s) => {
@@ -187,7 +188,7 @@ impl ChainState {
         let mut text = chain_csv_header(&self.model, &joints);
         for (angles, q_deg) in &self.plot.sweep.poses {
             let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
-            let solved = solve_at(&self.model, q_deg, self.gravity_g).ok();
+            let solved = solve_at(&self.model, q_deg, &self.loads).ok();
             let row = solved
                 .as_ref()
                 .map(|s| (&s.solution, s.reactions.as_slice()));
@@ -210,7 +211,7 @@ impl ChainState {
             self.plot.swept,
             self.q_deg.clone(),
             self.head_deg,
-            self.gravity_g,
+            self.loads,
         );
         if self.plot.computed_for.as_ref() == Some(&key) {
             return;
@@ -222,7 +223,7 @@ impl ChainState {
             self.plot.swept,
             &self.q_deg,
             self.head_deg,
-            self.gravity_g,
+            &self.loads,
         );
         self.plot.compute_ms = (crate::app::study::now_s() - t) * 1e3;
         self.plot.computed_for = Some(key);

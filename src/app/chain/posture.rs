@@ -54,8 +54,10 @@ impl ChainState {
         self.coordinate_sliders(ui);
         ui.separator();
         ui.label(RichText::new("Load").strong());
-        ui.add(egui::Slider::new(&mut self.gravity_g, 1.0..=9.0).suffix(" G").text("+Gz"))
+        ui.add(egui::Slider::new(&mut self.loads.gravity_g, 1.0..=9.0).suffix(" G").text("+Gz"))
             .on_hover_text("gravity along the trunk, as a multiple of 1 G (a pilot's +Gz); HYOID takes no helmet or other load here yet");
+        ui.checkbox(&mut self.loads.passive_fibres, "passive fibre force")
+            .on_hover_text("each muscle's passive force at its fibre length (Millard's curve, OpenSim's default) acts beside the active force the optimisation chooses; OpenSim's static optimisation leaves it out (off)");
         notes
     }
 

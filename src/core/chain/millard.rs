@@ -1,11 +1,14 @@
-//! Millard et al. (2013)'s active force–length curve, as OpenSim's
-//! `ActiveForceLengthCurve` builds it: five quintic Bézier "corners"
-//! joined with matching slopes, from the muscle's minimum, transition and
-//! maximum normalised fibre lengths, the shallow ascending slope and the
-//! minimum value (Millard M, Uchida T, Seth A, Delp SL, J Biomech Eng
-//! 135(2): 021005, 2013, appendix). Built once per muscle; evaluated by
-//! solving x(u) = l̃ for the Bézier parameter u (Newton, bisection-guarded).
-//! tests/hyoid_statics.rs checks it against OpenSim's own curve.
+//! Millard et al. (2013)'s active and passive force–length curves, as
+//! OpenSim's `ActiveForceLengthCurve` and `FiberForceLengthCurve` build
+//! them: quintic Bézier "corners" joined with matching slopes (Millard M,
+//! Uchida T, Seth A, Delp SL, J Biomech Eng 135(2): 021005, 2013,
+//! appendix). The active curve has five, from the muscle's minimum,
+//! transition and maximum normalised fibre lengths, the shallow ascending
+//! slope and the minimum value; the passive curve two, from the strains at
+//! zero and at one normalised force, the stiffness at low force and at one
+//! normalised force. Built once per muscle; evaluated by solving x(u) = l̃
+//! for the Bézier parameter u (Newton, bisection-guarded).
+//! tests/hyoid_statics.rs checks both against OpenSim's own curves.
 
 /// The curviness OpenSim's ActiveForceLengthCurve uses (not a property
 /// of the file), scaled as OpenSim scales every curviness: 0.1 + 0.8 c.
@@ -120,29 +123,93 @@ impl ActiveForceLength {
         if !(l > self.x_min && l < self.x_max) {
             return self.y_low;
         }
-        let Some(s) = self.segments.iter().find(|s| l >= s.x[0] && l <= s.x[5]) else {
-            return self.y_low;
-        };
-        let (mut lo, mut hi) = (0.0, 1.0);
-        let mut u = (l - s.x[0]) / (s.x[5] - s.x[0]);
-        for _ in 0..40 {
-            let (x, dx) = horner(&s.xc, u);
-            let f = x - l;
-            if f.abs() <= 4.0 * f64::EPSILON * l {
-                break;
-            }
-            if f > 0.0 {
-                hi = u;
-            } else {
-                lo = u;
-            }
-            let next = u - f / dx;
-            u = if dx > 0.0 && next > lo && next < hi {
-                next
-            } else {
-                0.5 * (lo + hi)
-            };
+        on_segments(&self.segments, l).unwrap_or(self.y_low)
+    }
+}
+
+/// The curves' value at `l` on the segment whose x-span holds it (`None`
+/// outside every segment).
+fn on_segments(segments: &[Segment], l: f64) -> Option<f64> {
+    let s = segments.iter().find(|s| l >= s.x[0] && l <= s.x[5])?;
+    let (mut lo, mut hi) = (0.0, 1.0);
+    let mut u = (l - s.x[0]) / (s.x[5] - s.x[0]);
+    for _ in 0..40 {
+        let (x, dx) = horner(&s.xc, u);
+        let f = x - l;
+        if f.abs() <= 4.0 * f64::EPSILON * l.abs().max(1.0) {
+            break;
         }
-        horner(&s.yc, u).0
+        if f > 0.0 {
+            hi = u;
+        } else {
+            lo = u;
+        }
+        let next = u - f / dx;
+        u = if dx > 0.0 && next > lo && next < hi {
+            next
+        } else {
+            0.5 * (lo + hi)
+        };
+    }
+    Some(horner(&s.yc, u).0)
+}
+
+/// A passive fibre force–length curve: f(l̃), 0 up to the slack fibre
+/// length, 1 at the strain of one normalised force, linear beyond.
+#[derive(Debug, Clone)]
+pub struct FiberForceLength {
+    segments: Vec<Segment>,
+    x_zero: f64,
+    x_iso: f64,
+    k_iso: f64,
+}
+
+impl FiberForceLength {
+    /// OpenSim's default curve, which every HYOID 1.2 muscle has (its
+    /// `FiberForceLengthCurve`s have "all properties at their default
+    /// values"): strain 0 at zero force and 0.7 at one normalised force,
+    /// stiffness 0.2 at low force and 2 / 0.7 at one normalised force,
+    /// curviness 0.75 (OpenSim 4.6's values "in use").
+    pub fn opensim_default() -> FiberForceLength {
+        FiberForceLength::new(0.0, 0.7, 0.2, 2.0 / 0.7, 0.75)
+    }
+
+    /// The curve of the strains at zero and at one normalised force, the
+    /// stiffness at low force and at one normalised force, and the
+    /// curviness (0…1), as OpenSim's SmoothSegmentedFunctionFactory
+    /// builds it.
+    pub fn new(
+        e_zero: f64,
+        e_iso: f64,
+        k_low: f64,
+        k_iso: f64,
+        curviness: f64,
+    ) -> FiberForceLength {
+        let c = 0.1 + 0.8 * curviness;
+        let (x_zero, x_iso) = (1.0 + e_zero, 1.0 + e_iso);
+        let dx = (0.1 / k_iso).min(0.1 * (x_iso - x_zero));
+        let x_low = x_zero + dx;
+        let x_foot = x_zero + 0.5 * (x_low - x_zero);
+        let y_low = k_low * (x_low - x_foot);
+        FiberForceLength {
+            segments: vec![
+                corner((x_zero, 0.0, 0.0), (x_low, y_low, k_low), c),
+                corner((x_low, y_low, k_low), (x_iso, 1.0, k_iso), c),
+            ],
+            x_zero,
+            x_iso,
+            k_iso,
+        }
+    }
+
+    /// f at the normalised fibre length `l`.
+    pub fn value(&self, l: f64) -> f64 {
+        if l <= self.x_zero {
+            0.0
+        } else if l >= self.x_iso {
+            1.0 + self.k_iso * (l - self.x_iso)
+        } else {
+            on_segments(&self.segments, l).unwrap_or(0.0)
+        }
     }
 }

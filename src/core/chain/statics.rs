@@ -4,8 +4,11 @@
 //! moment arm times its force, gravity on every body, the bushings — with
 //! each muscle's activation between its minimum and 1 and its force the
 //! activation times its force at full activation (active force–length
-//! at the rigid-tendon fibre length; passive fibre force is not applied, as
-//! in OpenSim's static optimisation), minimising Σ activation².
+//! at the rigid-tendon fibre length), minimising Σ activation². The
+//! passive fibre force is left out, as OpenSim's static optimisation
+//! leaves it out, unless [`ChainLoads::passive_fibres`] has it act: then
+//! each muscle's passive force at its fibre length, fixed by the pose, adds
+//! to the active force the optimisation chooses.
 
 use glam::{DMat3, DVec3};
 
@@ -20,11 +23,19 @@ pub struct ChainLoads {
     /// Gravity as a multiple of the model's (1 = 1 G; +Gz in a pilot's
     /// seat is more).
     pub gravity_g: f64,
+    /// Whether the muscles' passive fibre force acts, fixed by the pose,
+    /// beside the active force the optimisation chooses. OpenSim's static
+    /// optimisation leaves it out (false, the default; docs/model.md
+    /// §HYOID statics).
+    pub passive_fibres: bool,
 }
 
 impl Default for ChainLoads {
     fn default() -> Self {
-        ChainLoads { gravity_g: 1.0 }
+        ChainLoads {
+            gravity_g: 1.0,
+            passive_fibres: false,
+        }
     }
 }
 
@@ -47,6 +58,55 @@ pub fn full_activation_force_n(m: &Muscle, length_mm: f64) -> f64 {
     let height = m.optimal_fibre_length_mm * m.pennation_at_optimal_rad.sin();
     let fibre = (along * along + height * height).sqrt();
     m.max_isometric_force_n * m.curve.value(fibre / m.optimal_fibre_length_mm)
+}
+
+/// The passive force a muscle of path length `length_mm` exerts along its
+/// tendon at rest with a rigid tendon, as OpenSim's Millard2012 muscle
+/// gives it (`getPassiveFiberForceAlongTendon` with
+/// `ignore_tendon_compliance`): the maximum isometric force times the
+/// passive curve at the fibre length, times cos(pennation). Zero when the
+/// path is no longer than the tendon.
+pub fn passive_force_n(m: &Muscle, length_mm: f64) -> f64 {
+    let along = length_mm - m.tendon_slack_length_mm;
+    if along <= 0.0 {
+        return 0.0;
+    }
+    let height = m.optimal_fibre_length_mm * m.pennation_at_optimal_rad.sin();
+    let fibre = (along * along + height * height).sqrt();
+    m.max_isometric_force_n * m.passive_curve.value(fibre / m.optimal_fibre_length_mm) * along
+        / fibre
+}
+
+/// Every muscle's passive force along its path in `paths` when `loads`
+/// has it act, else zeros.
+pub fn passive_forces_n(model: &ChainModel, paths: &ChainPaths, loads: &ChainLoads) -> Vec<f64> {
+    model
+        .muscles
+        .iter()
+        .zip(&paths.length_mm)
+        .map(|(m, &l)| {
+            if loads.passive_fibres {
+                passive_force_n(m, l)
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// The generalised force (N·m) about each coordinate of forces `force_n`
+/// along the muscles' paths.
+pub fn muscle_generalised_nm(paths: &ChainPaths, force_n: &[f64], coordinates: usize) -> Vec<f64> {
+    (0..coordinates)
+        .map(|k| {
+            paths
+                .moment_arm_mm
+                .iter()
+                .zip(force_n)
+                .map(|(arms, f)| arms[k] / 1000.0 * f)
+                .sum()
+        })
+        .collect()
 }
 
 /// [`full_activation_force_n`] of every muscle along its path in `paths`.
@@ -133,6 +193,9 @@ pub struct ChainSolution {
     /// Each muscle's force at full activation (N).
     pub full_force_n: Vec<f64>,
     pub activation: Vec<f64>,
+    /// Each muscle's passive force (N; zeros unless the loads have it act).
+    pub passive_force_n: Vec<f64>,
+    /// Each muscle's tension: activation × full force, plus the passive.
     pub force_n: Vec<f64>,
     /// Gravity's and the bushings' generalised forces (N·m).
     pub gravity_nm: Vec<f64>,
@@ -169,7 +232,9 @@ pub fn solve_chain(
     let full = full_activation_forces_n(model, &paths);
     let gravity = gravity_generalised_nm(model, &kin, loads);
     let bushing = bushing_generalised_nm(model, &kin);
+    let passive = passive_forces_n(model, &paths, loads);
     let (k, n) = (model.coordinates.len(), model.muscles.len());
+    let passive_nm = muscle_generalised_nm(&paths, &passive, k);
     let mut a = vec![0.0; k * n];
     for (i, arms) in paths.moment_arm_mm.iter().enumerate() {
         for (c, arm) in arms.iter().enumerate() {
@@ -180,10 +245,8 @@ pub fn solve_chain(
         rows: k,
         n,
         a,
-        b: gravity
-            .iter()
-            .zip(&bushing)
-            .map(|(g, b)| -(g + b))
+        b: (0..k)
+            .map(|c| -(gravity[c] + bushing[c] + passive_nm[c]))
             .collect(),
         w: vec![1.0; n],
         lo: model.muscles.iter().map(|m| m.minimum_activation).collect(),
@@ -196,11 +259,17 @@ pub fn solve_chain(
                 imbalance_nm: residual,
             },
         )?;
-    let force_n = s.x.iter().zip(&full).map(|(a, f)| a * f).collect();
+    let force_n =
+        s.x.iter()
+            .zip(&full)
+            .zip(&passive)
+            .map(|((a, f), p)| a * f + p)
+            .collect();
     Ok(ChainSolution {
         kinematics: kin,
         paths,
         full_force_n: full,
+        passive_force_n: passive,
         activation: s.x,
         force_n,
         gravity_nm: gravity,

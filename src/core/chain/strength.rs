@@ -11,7 +11,8 @@ use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
 use super::paths::chain_paths;
 use super::statics::{
-    bushing_generalised_nm, full_activation_forces_n, gravity_generalised_nm, ChainLoads,
+    bushing_generalised_nm, full_activation_forces_n, gravity_generalised_nm,
+    muscle_generalised_nm, passive_forces_n, ChainLoads,
 };
 use crate::core::strength::lp::{Lp, LpError};
 
@@ -42,6 +43,8 @@ impl ChainStrength {
         let full = full_activation_forces_n(model, &paths);
         let g = gravity_generalised_nm(model, kin, loads);
         let b = bushing_generalised_nm(model, kin);
+        let passive = passive_forces_n(model, &paths, loads);
+        let p = muscle_generalised_nm(&paths, &passive, model.coordinates.len());
         // Rounding noise (a sagittal muscle's 1e-18 arm about a roll axis)
         // is dropped: the simplex wants coefficients within a few orders of
         // magnitude of each other.
@@ -66,10 +69,15 @@ impl ChainStrength {
         Some(ChainStrength {
             rows,
             skull_rate: kin.twists[skull].iter().map(|t| clean(t.angular)).collect(),
-            rhs: g
-                .iter()
-                .zip(&b)
-                .map(|(g, b)| if (g + b).abs() < 1e-12 { 0.0 } else { -(g + b) })
+            rhs: (0..g.len())
+                .map(|c| {
+                    let v = g[c] + b[c] + p[c];
+                    if v.abs() < 1e-12 {
+                        0.0
+                    } else {
+                        -v
+                    }
+                })
                 .collect(),
             lower: model.muscles.iter().map(|m| m.minimum_activation).collect(),
         })

@@ -7,7 +7,7 @@ use serde_json::{json, Value};
 
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::reactions::JointReaction;
-use crate::core::chain::statics::ChainSolution;
+use crate::core::chain::statics::{ChainLoads, ChainSolution};
 
 /// Compression (N, + when the joint presses on the child from below, along
 /// its long axis) and anteroposterior shear (N, + when the joint pushes the
@@ -95,7 +95,7 @@ pub fn chain_json(
     model: &ChainModel,
     s: &ChainSolution,
     reactions: &[JointReaction],
-    gravity_g: f64,
+    loads: &ChainLoads,
 ) -> Value {
     let coordinates: serde_json::Map<String, Value> = model
         .coordinates
@@ -111,6 +111,7 @@ pub fn chain_json(
             json!({
                 "name": m.name, "label": m.label, "group": m.group, "side": m.side,
                 "activation": s.activation[i], "force_n": s.force_n[i],
+                "passive_force_n": s.passive_force_n[i],
                 "full_activation_force_n": s.full_force_n[i], "length_mm": s.paths.length_mm[i],
             })
         })
@@ -131,7 +132,7 @@ pub fn chain_json(
         "model": model.name,
         "kind": "chain",
         "coordinates_deg": coordinates,
-        "loads": { "gravity_g": gravity_g },
+        "loads": { "gravity_g": loads.gravity_g, "passive_fibres": loads.passive_fibres },
         "muscles": muscles,
         "joints": joints,
     })

@@ -19,7 +19,10 @@ It writes, committed, so that `cargo test` needs no Python:
   force-length curve sampled, and at a few poses OpenSim's
   StaticOptimization (sum of squared activations, muscle physiology on)
   and JointReaction analyses, with each muscle's force at full
-  activation.
+  activation;
+- tests/reference/hyoid/passive.json: the passive fibre force-length
+  curve sampled, and every muscle's passive fibre force at the same
+  poses with a rigid tendon.
 
 Units are OpenSim's: metres, radians, newtons, newton-metres.
 """
@@ -286,6 +289,49 @@ def static_optimisation(path):
           % (len(SO_POSES), 1e3 * seconds / len(SO_POSES)))
 
 
+def passive(path):
+    """The passive fibre force: the curve sampled, and every muscle's passive
+    force at the static-optimisation poses with a rigid tendon (each
+    muscle's ignore_tendon_compliance on, so its fibre length follows from
+    its path length, as neckload takes it)."""
+    model = osim.Model(path)
+    for i in range(model.getMuscles().getSize()):
+        mu = osim.Millard2012EquilibriumMuscle.safeDownCast(model.getMuscles().get(i))
+        mu.set_ignore_tendon_compliance(True)
+    state = model.initSystem()
+    muscles = model.getMuscles()
+    curve = osim.Millard2012EquilibriumMuscle.safeDownCast(muscles.get(0)).getFiberForceLengthCurve()
+    samples = [0.9 + 0.01 * i for i in range(111)]
+    out = {
+        "source": "OpenSim %s, %s" % (osim.GetVersionAndDate(), path.split("/")[-1]),
+        "script": "tests/reference/hyoid/make_reference.py",
+        "fiber_force_length": {"x": samples, "y": [curve.calcValue(x) for x in samples]},
+        "poses": [],
+    }
+    for pose in SO_POSES:
+        state = model.initializeState()
+        set_pose(model, state, pose)
+        cs = model.getCoordinateSet()
+        coords = {n: cs.get(n).getValue(state) for n in INDEPENDENT}
+        model.equilibrateMuscles(state)
+        model.realizeDynamics(state)
+        fibre, along = {}, {}
+        for i in range(muscles.getSize()):
+            mu = osim.Millard2012EquilibriumMuscle.safeDownCast(muscles.get(i))
+            fibre[mu.getName()] = mu.getPassiveFiberForce(state)
+            along[mu.getName()] = mu.getPassiveFiberForceAlongTendon(state)
+        out["poses"].append({
+            "coordinates": coords,
+            "passive_fiber_force_n": fibre,
+            "passive_fiber_force_along_tendon_n": along,
+        })
+    with open("tests/reference/hyoid/passive.json", "w") as f:
+        json.dump(out, f, indent=1)
+        f.write("\n")
+    print("passive: %d poses" % len(SO_POSES))
+
+
 if __name__ == "__main__":
     main(sys.argv[1])
     static_optimisation(sys.argv[1])
+    passive(sys.argv[1])
