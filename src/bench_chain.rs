@@ -5,11 +5,12 @@
 
 use std::time::Instant;
 
+use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
 use crate::core::chain::reactions::joint_reactions;
-use crate::core::chain::statics::{solve_chain, ChainLoads};
+use crate::core::chain::statics::{solve_chain_with, ChainLoads};
 use crate::core::chain::strength::ChainStrength;
 use crate::core::strength::Principal;
 
@@ -20,6 +21,8 @@ pub struct ChainBenchReport {
     pub sweep_poses: usize,
     pub sweep_median_ms: f64,
     pub strength_median_ms: f64,
+    /// One pose with each other criterion, and with the passive force (µs).
+    pub other_us: Vec<(String, f64)>,
     /// Poses of the timed set the muscles could not hold.
     pub beyond_strength: usize,
     pub repeats: usize,
@@ -30,7 +33,11 @@ impl ChainBenchReport {
         format!(
             "one HYOID pose (kinematics + 72 paths and moment arms + static optimisation + joint reactions): median {:.1} µs\n{}-pose β sweep: median {:.2} ms\nstrength, 6 principal directions (neutral): median {:.2} ms\n({} of the timed poses beyond the model's strength; medians of {} repeats)",
             self.pose_median_us, self.sweep_poses, self.sweep_median_ms, self.strength_median_ms, self.beyond_strength, self.repeats
-        )
+        ) + &self
+            .other_us
+            .iter()
+            .map(|(what, us)| format!("\none pose, {what}: median {us:.1} µs"))
+            .collect::<String>()
     }
 }
 
@@ -40,11 +47,16 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 /// Solves every pose once; returns how many were beyond the model's strength.
-fn solve_all(model: &ChainModel, poses: &[Vec<f64>], loads: &ChainLoads, sink: &mut f64) -> usize {
+fn solve_all(
+    model: &ChainModel,
+    poses: &[Vec<f64>],
+    (loads, criterion): (&ChainLoads, ChainCriterion),
+    sink: &mut f64,
+) -> usize {
     let mut beyond = 0;
     for q in poses {
         let kin = ChainKinematics::unchecked(model, q);
-        match solve_chain(model, kin, loads) {
+        match solve_chain_with(model, kin, loads, criterion) {
             Ok(s) => {
                 let r = joint_reactions(model, &s, loads);
                 *sink += r.first().map(|j| j.force_n.z).unwrap_or(0.0);
@@ -53,6 +65,47 @@ fn solve_all(model: &ChainModel, poses: &[Vec<f64>], loads: &ChainLoads, sink: &
         }
     }
     beyond
+}
+
+/// One pose with each other criterion and with the passive force: the
+/// median over `repeats` rounds of `poses` (µs per pose).
+fn time_others(
+    model: &ChainModel,
+    poses: &[Vec<f64>],
+    loads: ChainLoads,
+    repeats: usize,
+    sink: &mut f64,
+) -> Vec<(String, f64)> {
+    let passive = ChainLoads {
+        passive_fibres: true,
+        ..loads
+    };
+    let others = [
+        ("Σ stress²", loads, ChainCriterion::Stress2),
+        (
+            "min max activation (LP, then Σ a²)",
+            loads,
+            ChainCriterion::MinMaxActivation,
+        ),
+        (
+            "Σ activation² with the passive force",
+            passive,
+            ChainCriterion::Activation2,
+        ),
+    ];
+    others
+        .iter()
+        .map(|(what, l, c)| {
+            let times = (0..repeats)
+                .map(|_| {
+                    let t0 = Instant::now();
+                    solve_all(model, poses, (l, *c), sink);
+                    t0.elapsed().as_secs_f64() * 1e6 / poses.len() as f64
+                })
+                .collect();
+            (what.to_string(), median(times))
+        })
+        .collect()
 }
 
 /// Runs the benchmark, `repeats` timed rounds of each (at least 3).
@@ -85,10 +138,20 @@ pub fn run(model: &ChainModel, repeats: usize) -> Result<ChainBenchReport, Strin
     let mut beyond = 0;
     for _ in 0..repeats + 1 {
         let t0 = Instant::now();
-        beyond = solve_all(model, &poses, &loads, &mut sink);
+        beyond = solve_all(
+            model,
+            &poses,
+            (&loads, ChainCriterion::Activation2),
+            &mut sink,
+        );
         per_pose.push(t0.elapsed().as_secs_f64() * 1e6 / poses.len() as f64);
         let t0 = Instant::now();
-        solve_all(model, &sweep, &loads, &mut sink);
+        solve_all(
+            model,
+            &sweep,
+            (&loads, ChainCriterion::Activation2),
+            &mut sink,
+        );
         per_sweep.push(t0.elapsed().as_secs_f64() * 1e3);
         let t0 = Instant::now();
         let kin = ChainKinematics::unchecked(model, &[0.0; 6]);
@@ -102,12 +165,14 @@ pub fn run(model: &ChainModel, repeats: usize) -> Result<ChainBenchReport, Strin
     for v in [&mut per_pose, &mut per_sweep, &mut per_strength] {
         v.remove(0);
     }
+    let other_us = time_others(model, &poses, loads, repeats, &mut sink);
     std::hint::black_box(sink);
     Ok(ChainBenchReport {
         pose_median_us: median(per_pose),
         sweep_poses: sweep.len(),
         sweep_median_ms: median(per_sweep),
         strength_median_ms: median(per_strength),
+        other_us,
         beyond_strength: beyond,
         repeats,
     })

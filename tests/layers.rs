@@ -30,6 +30,7 @@ const LAYERS: &[(&str, usize, &str)] = &[
     ("core::chain::paths", 5, "muscle paths"),
     ("core::chain::statics", 6, "statics"),
     ("core::chain::boxqp", 6, "statics"),
+    ("core::chain::criterion", 6, "statics"),
     ("core::chain::reactions", 6, "statics"),
     ("core::chain::strength", 7, "analyses"),
     ("core::kinematics", 4, "kinematics"),

@@ -180,6 +180,16 @@ fn the_link_round_trips_and_bad_values_are_named() {
     app.apply_link(&link);
     assert_eq!(app.link(), link);
     assert!(app.notice.is_none(), "{:?}", app.notice);
+    app.apply_link("#model=hyoid12&beta=5&criterion=min-max-activation");
+    assert_eq!(
+        app.link(),
+        "#model=hyoid12&beta=5&criterion=min-max-activation"
+    );
+    let c = app.chain.as_ref().expect("state");
+    assert_eq!(
+        c.solved.as_ref().map(|s| s.solution.criterion),
+        Ok(neckload::core::chain::criterion::ChainCriterion::MinMaxActivation)
+    );
     // Bad values: ignored or clamped, each named.
     app.apply_link("#model=hyoid12&beta=abc&pitch1=90&speed=3");
     let n = app.notice.clone().unwrap_or_default();
@@ -312,7 +322,8 @@ fn snapshot_hyoid_plots_sweep_beta_with_a_gap_beyond_strength() {
         .iter()
         .position(|g| g.is_some())
         .expect("one solves");
-    let s = neckload::app::chain::solve_at(&c.model, &sw.poses[i].1, &c.loads).expect("solves");
+    let s = neckload::app::chain::solve_at(&c.model, &sw.poses[i].1, &c.loads, c.criterion)
+        .expect("solves");
     for (gi, g) in sw.groups.iter().enumerate() {
         let sum: f64 = c
             .model

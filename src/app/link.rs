@@ -72,10 +72,22 @@ impl NeckloadApp {
         };
         // A link leaves out what equals the defaults.
         c.loads = Default::default();
+        c.criterion = Default::default();
         c.plot.open = false;
         let mut head = [0.0; 3];
         let mut coords: Vec<(usize, f64)> = Vec::new();
         for (key, value) in parts.iter().filter(|(k, _)| *k != "model") {
+            if *key == "criterion" {
+                use crate::core::chain::criterion::ChainCriterion;
+                match ChainCriterion::parse(value) {
+                    Some(cr) => c.criterion = cr,
+                    None => notices.push(format!(
+                        "criterion={value} is not one of HYOID's: use {}",
+                        ChainCriterion::ALL.map(|c| c.name()).join(", ")
+                    )),
+                }
+                continue;
+            }
             let Ok(v) = value.parse::<f64>().map_err(|_| ()).and_then(|v: f64| {
                 if v.is_finite() {
                     Ok(v)
@@ -95,7 +107,7 @@ impl NeckloadApp {
                 "plots" => c.plot.open = v != 0.0,
                 k => match c.model.coordinate(k) {
                     Some(i) => coords.push((i, v)),
-                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gz, passive, plots and its coordinates)")),
+                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gz, passive, criterion, plots and its coordinates)")),
                 },
             }
         }
@@ -138,6 +150,9 @@ impl NeckloadApp {
         }
         if c.loads.passive_fibres {
             parts.push("passive=1".into());
+        }
+        if c.criterion != Default::default() {
+            parts.push(format!("criterion={}", c.criterion.name()));
         }
         if c.plot.open {
             parts.push("plots=1".into());

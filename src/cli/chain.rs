@@ -7,11 +7,12 @@ use std::path::Path;
 
 use super::args::{LoadArgs, PoseArgs};
 use super::{io_error, Cli, Command};
+use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::{ChainModel, HYOID12_NAME, HYOID12_TOML};
 use crate::core::chain::pose::HeadAngles;
 use crate::core::chain::reactions::joint_reactions;
-use crate::core::chain::statics::{solve_chain, ChainLoads};
+use crate::core::chain::statics::{solve_chain_with, ChainLoads};
 use crate::core::chain::strength::ChainStrength;
 use crate::core::report::chain::{chain_json, chain_text};
 use crate::core::strength::Principal;
@@ -57,8 +58,8 @@ fn says_chain(text: &str) -> bool {
 /// The flags and commands a chain model does not take yet, refused with
 /// what to do instead.
 pub fn check_flags(cli: &Cli) -> Result<(), String> {
-    if cli.paths.is_some() || cli.criterion.is_some() || cli.muscle_curve.is_some() || cli.bounded {
-        return Err("--paths, --criterion, --muscle-curve and --bounded apply to the 1991 model; HYOID is solved as OpenSim's static optimisation does (straight paths through its via points, Σ activation², every activation within its bounds): leave them out".into());
+    if cli.paths.is_some() || cli.muscle_curve.is_some() || cli.bounded {
+        return Err("--paths, --muscle-curve and --bounded apply to the 1991 model; HYOID is solved as OpenSim's static optimisation does (straight paths through its via points, every activation within its bounds): leave them out".into());
     }
     match &cli.command {
         None
@@ -71,6 +72,24 @@ pub fn check_flags(cli: &Cli) -> Result<(), String> {
             | Command::ImportOsim(_),
         ) => Ok(()),
         Some(_) => Err("this command takes the 1991 model only, for now: solve, sweep, strength, render and bench take --model-name hyoid12".into()),
+    }
+}
+
+/// The chain criterion `--criterion` names: `min-stress2` and
+/// `min-max-activation` as for the 1991 model; none given, Σ activation²
+/// (OpenSim's).
+pub fn chain_criterion(
+    c: Option<crate::core::options::Criterion>,
+) -> Result<ChainCriterion, String> {
+    use crate::core::options::Criterion;
+    match c {
+        None => Ok(ChainCriterion::Activation2),
+        Some(Criterion::MinStress2) => Ok(ChainCriterion::Stress2),
+        Some(Criterion::MinMaxActivation) => Ok(ChainCriterion::MinMaxActivation),
+        Some(other) => Err(format!(
+            "--criterion {} is the 1991 model's body-by-body rule; HYOID takes min-stress2 or min-max-activation (leave it out for Σ activation², OpenSim's static optimisation)",
+            other.name()
+        )),
     }
 }
 
@@ -131,6 +150,7 @@ pub fn chain_coordinates(
 /// `neckload solve` for a chain model.
 pub fn solve(
     model: &ChainModel,
+    criterion: ChainCriterion,
     pose: &PoseArgs,
     loads: &LoadArgs,
     coords: &[String],
@@ -140,7 +160,7 @@ pub fn solve(
     let loads = chain_loads(loads)?;
     let q = chain_coordinates(model, pose, coords)?;
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
-    let s = solve_chain(model, kin, &loads).map_err(|e| e.to_string())?;
+    let s = solve_chain_with(model, kin, &loads, criterion).map_err(|e| e.to_string())?;
     let reactions = joint_reactions(model, &s, &loads);
     if json {
         let doc = chain_json(model, &s, &reactions, &loads);
@@ -205,7 +225,11 @@ pub fn strength(
 
 /// `neckload sweep` for a chain model: one head angle stepped (split over
 /// the coordinates as `solve` splits it), one CSV row per pose.
-pub fn sweep(model: &ChainModel, cmd: &super::sweep::SweepCommand) -> Result<String, String> {
+pub fn sweep(
+    model: &ChainModel,
+    criterion: ChainCriterion,
+    cmd: &super::sweep::SweepCommand,
+) -> Result<String, String> {
     use crate::core::report::chain::{chain_csv_header, chain_csv_row, csv_joint_names};
     use crate::core::sweep::SweepSpec;
     let loads = chain_loads(&cmd.loads)?;
@@ -231,7 +255,7 @@ pub fn sweep(model: &ChainModel, cmd: &super::sweep::SweepCommand) -> Result<Str
             .coordinates(angles[0], angles[1], angles[2])
             .map_err(|e| e.to_string())?;
         let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
-        match solve_chain(model, kin, &loads) {
+        match solve_chain_with(model, kin, &loads, criterion) {
             Ok(s) => {
                 let r = joint_reactions(model, &s, &loads);
                 text += &chain_csv_row(model, angles, &q, Some((&s, &r)), joints.len());

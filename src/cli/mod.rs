@@ -118,6 +118,9 @@ pub struct Context {
     /// A chain model (HYOID) chosen with --model-name or --model; the
     /// commands that take one use it instead of `model`.
     pub chain: Option<crate::core::chain::model::ChainModel>,
+    /// How a chain model shares its load (`--criterion`; its default Σ
+    /// activation², as OpenSim).
+    pub chain_criterion: crate::core::chain::criterion::ChainCriterion,
     pub options: SolveOptions,
     pub model_path: Option<PathBuf>,
 }
@@ -211,8 +214,13 @@ fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
         options.force_length = c;
     }
     options.bounded |= cli.bounded;
+    let chain_criterion = match &chain {
+        Some(_) => chain::chain_criterion(cli.criterion)?,
+        None => Default::default(),
+    };
     let ctx = Context {
         chain,
+        chain_criterion,
         model,
         options,
         model_path: cli.model.clone(),

@@ -63,6 +63,7 @@ impl RenderCommand {
                 render_chain_png(
                     model,
                     chain,
+                    ctx.chain_criterion,
                     &q,
                     loads,
                     [self.pose.beta, self.pose.alpha, self.pose.gamma],
@@ -133,6 +134,7 @@ fn render_to_png(
 fn render_chain_png(
     model: &Model,
     chain: &crate::core::chain::model::ChainModel,
+    criterion: crate::core::chain::criterion::ChainCriterion,
     q_rad: &[f64],
     loads: crate::core::chain::statics::ChainLoads,
     head_deg: [f64; 3],
@@ -148,13 +150,14 @@ fn render_chain_png(
                 c.set_head_deg(head_deg);
                 c.q_deg = q_deg.clone();
                 c.loads = loads;
+                c.criterion = criterion;
             }
             app.camera = camera;
             Ok(())
         };
         crate::app::headless::render_app(model.clone(), &setup, job.width, job.height)?
     } else {
-        let solved = crate::app::chain::solve_at(chain, &q_deg, &loads)?;
+        let solved = crate::app::chain::solve_at(chain, &q_deg, &loads, criterion)?;
         let gpu = Gpu::headless()?;
         let bones = crate::scene::anatomy::build_bones(model);
         let mut renderer = crate::render::Renderer::new(
@@ -184,6 +187,7 @@ fn render_chain_png(
 fn render_chain_png(
     _: &Model,
     _: &crate::core::chain::model::ChainModel,
+    _: crate::core::chain::criterion::ChainCriterion,
     _: &[f64],
     _: crate::core::chain::statics::ChainLoads,
     _: [f64; 3],

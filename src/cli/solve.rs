@@ -34,6 +34,7 @@ impl SolveCommand {
         if let Some(chain) = &ctx.chain {
             return super::chain::solve(
                 chain,
+                ctx.chain_criterion,
                 &self.pose,
                 &self.loads,
                 &self.coordinates,

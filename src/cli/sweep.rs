@@ -38,7 +38,7 @@ pub struct SweepCommand {
 impl SweepCommand {
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
         if let Some(chain) = &ctx.chain {
-            let text = super::chain::sweep(chain, self)?;
+            let text = super::chain::sweep(chain, ctx.chain_criterion, self)?;
             let rows = text.lines().count().saturating_sub(1);
             let beyond = text
                 .lines()

@@ -79,9 +79,17 @@ impl ChainState {
                 return;
             }
         };
+        let passive = if s.solution.passive_force_n.iter().any(|p| *p > 0.0) {
+            ", plus its passive force"
+        } else {
+            ""
+        };
         ui.label(
-            RichText::new("every coordinate in balance: min Σ activation², each muscle between its minimum activation and 1 (OpenSim's static optimisation)")
-                .color(Color32::from_rgb(120, 220, 140)),
+            RichText::new(format!(
+                "every coordinate in balance: {}, each muscle between its minimum activation and 1{passive}",
+                s.solution.criterion.label()
+            ))
+            .color(Color32::from_rgb(120, 220, 140)),
         );
         self.reaction_bars(ui, s);
         ui.add_space(8.0);

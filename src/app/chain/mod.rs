@@ -11,11 +11,12 @@ mod layout;
 mod plot;
 mod posture;
 
+use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
 use crate::core::chain::reactions::{joint_reactions, JointReaction};
-use crate::core::chain::statics::{solve_chain, ChainLoads, ChainSolution};
+use crate::core::chain::statics::{solve_chain_with, ChainLoads, ChainSolution};
 use crate::core::report::chain::chain_json;
 use crate::scene::anatomy::Bone;
 use crate::scene::chain::{build_chain_scene, chain_bones, ChainBone, ChainPose};
@@ -36,6 +37,7 @@ pub struct ChainSolved {
 struct Solved {
     q_deg: Vec<f64>,
     loads: ChainLoads,
+    criterion: ChainCriterion,
 }
 
 /// The chain model's part of the app.
@@ -50,6 +52,8 @@ pub struct ChainState {
     pub moved_alone: bool,
     /// Gravity (+Gz) and whether the passive fibre force acts.
     pub loads: ChainLoads,
+    /// How the load is shared among the muscles.
+    pub criterion: ChainCriterion,
     solved_for: Option<Solved>,
     /// The current pose solved, or why it could not be.
     pub solved: Result<ChainSolved, String>,
@@ -73,6 +77,7 @@ impl ChainState {
             head_deg: [0.0; 3],
             moved_alone: false,
             loads: ChainLoads::default(),
+            criterion: ChainCriterion::default(),
             solved_for: None,
             solved: Err("not solved yet".into()),
             solve_count: 0,
@@ -140,11 +145,12 @@ impl ChainState {
         let now = Solved {
             q_deg: self.q_deg.clone(),
             loads: self.loads,
+            criterion: self.criterion,
         };
         if self.solved_for.as_ref() == Some(&now) {
             return false;
         }
-        self.solved = solve_at(&self.model, &now.q_deg, &now.loads);
+        self.solved = solve_at(&self.model, &now.q_deg, &now.loads, now.criterion);
         self.solved_for = Some(now);
         self.solve_count += 1;
         true
@@ -223,7 +229,8 @@ impl ChainState {
     }
 }
 
-/// Solves the chain model at `q_deg` under `loads`.
+/// Solves the chain model at `q_deg` under `loads`, the load shared by
+/// `criterion`.
 ///
 /// Returns: the solution and reactions, or the reason in words (a pose
 /// beyond the model's strength, or coordinates outside their ranges).
@@ -231,10 +238,11 @@ pub fn solve_at(
     model: &ChainModel,
     q_deg: &[f64],
     loads: &ChainLoads,
+    criterion: ChainCriterion,
 ) -> Result<ChainSolved, String> {
     let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
-    let solution = solve_chain(model, kin, loads).map_err(|e| e.to_string())?;
+    let solution = solve_chain_with(model, kin, loads, criterion).map_err(|e| e.to_string())?;
     let reactions = joint_reactions(model, &solution, loads);
     Ok(ChainSolved {
         solution,

@@ -7,6 +7,7 @@ use egui::{Color32, RichText};
 use egui_plot::{Legend, Line, Plot, Span, VLine};
 
 use super::{solve_at, ChainState};
+use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
 use crate::core::chain::statics::ChainLoads;
@@ -38,12 +39,16 @@ pub struct Sweep {
     pub joint_n: Vec<Option<Vec<f64>>>,
 }
 
+/// What a sweep was computed for: the swept control, the coordinates and
+/// head angles it held, the loads and the criterion.
+type SweepKey = (Swept, Vec<f64>, [f64; 3], ChainLoads, ChainCriterion);
+
 /// The plot panel's state.
 pub struct ChainPlot {
     pub open: bool,
     pub swept: Swept,
     /// The inputs of the last sweep (what it held, the load).
-    computed_for: Option<(Swept, Vec<f64>, [f64; 3], ChainLoads)>,
+    computed_for: Option<SweepKey>,
     pub sweep: Sweep,
     /// How long the last sweep took, ms.
     pub compute_ms: f64,
@@ -75,6 +80,32 @@ fn groups(model: &ChainModel) -> Vec<String> {
     g
 }
 
+/// The coordinates (degrees) with `swept` at `x`, the rest held; `None`
+/// where the split cannot place the head.
+fn pose_at(
+    head: Option<&HeadAngles>,
+    swept: Swept,
+    x: f64,
+    q_deg: &[f64],
+    head_deg: [f64; 3],
+) -> Option<Vec<f64>> {
+    match (swept, head) {
+        (Swept::Head(k), Some(h)) => {
+            let mut d = head_deg;
+            d[k] = x;
+            h.coordinates(d[0], d[1], d[2])
+                .ok()
+                .map(|q| q.iter().map(|r| r.to_degrees()).collect())
+        }
+        (Swept::Coordinate(k), _) => {
+            let mut q = q_deg.to_vec();
+            q[k] = x;
+            Some(q)
+        }
+        _ => None,
+    }
+}
+
 /// Sweeps `swept` over its range, the rest held at `q_deg` / `head_deg`.
 pub fn sweep(
     model: &ChainModel,
@@ -83,6 +114,7 @@ pub fn sweep(
     q_deg: &[f64],
     head_deg: [f64; 3],
     loads: &ChainLoads,
+    criterion: ChainCriterion,
 ) -> Sweep {
     let names = groups(model);
     let (lo, hi) = match (swept, head) {
@@ -99,28 +131,14 @@ pub fn sweep(
     };
     for i in 0..SWEEP_POSES {
         let x = lo + (hi - lo) * i as f64 / (SWEEP_POSES - 1) as f64;
-        let q: Option<Vec<f64>> = match (swept, head) {
-            (Swept::Head(k), Some(h)) => {
-                let mut d = head_deg;
-                d[k] = x;
-                h.coordinates(d[0], d[1], d[2])
-                    .ok()
-                    .map(|q| q.iter().map(|r| r.to_degrees()).collect())
-            }
-            (Swept::Coordinate(k), _) => {
-                let mut q = q_deg.to_vec();
-                q[k] = x;
-                Some(q)
-            }
-            _ => None,
-        };
+        let q = pose_at(head, swept, x, q_deg, head_deg);
         let mut angles = head_deg;
         if let Swept::Head(k) = swept {
             angles[k] = x;
         }
         out.poses
             .push((angles, q.clone().unwrap_or_else(|| q_deg.to_vec())));
-        let solved = q.and_then(|q| solve_at(model, &q, loads).ok());
+        let solved = q.and_then(|q| solve_at(model, &q, loads, criterion).ok());
         out.x_deg.push(x);
         match solved {
             Some(s) => {
@@ -188,7 +206,7 @@ impl ChainState {
         let mut text = chain_csv_header(&self.model, &joints);
         for (angles, q_deg) in &self.plot.sweep.poses {
             let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
-            let solved = solve_at(&self.model, q_deg, &self.loads).ok();
+            let solved = solve_at(&self.model, q_deg, &self.loads, self.criterion).ok();
             let row = solved
                 .as_ref()
                 .map(|s| (&s.solution, s.reactions.as_slice()));
@@ -212,6 +230,7 @@ impl ChainState {
             self.q_deg.clone(),
             self.head_deg,
             self.loads,
+            self.criterion,
         );
         if self.plot.computed_for.as_ref() == Some(&key) {
             return;
@@ -224,6 +243,7 @@ impl ChainState {
             &self.q_deg,
             self.head_deg,
             &self.loads,
+            self.criterion,
         );
         self.plot.compute_ms = (crate::app::study::now_s() - t) * 1e3;
         self.plot.computed_for = Some(key);

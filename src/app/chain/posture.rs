@@ -58,6 +58,18 @@ impl ChainState {
             .on_hover_text("gravity along the trunk, as a multiple of 1 G (a pilot's +Gz); HYOID takes no helmet or other load here yet");
         ui.checkbox(&mut self.loads.passive_fibres, "passive fibre force")
             .on_hover_text("each muscle's passive force at its fibre length (Millard's curve, OpenSim's default) acts beside the active force the optimisation chooses; OpenSim's static optimisation leaves it out (off)");
+        ui.label(RichText::new("Load sharing (criterion)").strong());
+        egui::ComboBox::from_id_salt("hyoid criterion")
+            .selected_text(self.criterion.label())
+            .width(200.0)
+            .show_ui(ui, |ui| {
+                for c in crate::core::chain::criterion::ChainCriterion::ALL {
+                    ui.selectable_value(&mut self.criterion, c, c.label())
+                        .on_hover_text(c.description());
+                }
+            })
+            .response
+            .on_hover_text(self.criterion.description());
         notes
     }
 

@@ -8,6 +8,7 @@
 //! (4) → `paths` (5) (tests/layers.rs).
 
 pub mod boxqp;
+pub mod criterion;
 pub mod file;
 pub mod kinematics;
 pub mod millard;

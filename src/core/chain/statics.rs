@@ -13,6 +13,7 @@
 use glam::{DMat3, DVec3};
 
 use super::boxqp::{BoxQp, BoxQpError};
+use super::criterion::{least_max_activation, ChainCriterion};
 use super::kinematics::ChainKinematics;
 use super::model::{ChainModel, Muscle};
 use super::paths::{chain_paths, ChainPaths};
@@ -200,6 +201,8 @@ pub struct ChainSolution {
     /// Gravity's and the bushings' generalised forces (N·m).
     pub gravity_nm: Vec<f64>,
     pub bushing_nm: Vec<f64>,
+    /// How the load was shared.
+    pub criterion: ChainCriterion,
 }
 
 /// Why a pose has no static optimum.
@@ -222,11 +225,21 @@ impl std::fmt::Display for ChainStaticsError {
 }
 
 /// Static optimisation at `kin`: min Σ a² with every independent
-/// coordinate in balance (to 1e-9 N·m).
+/// coordinate in balance (to 1e-9 N·m), as OpenSim's.
 pub fn solve_chain(
     model: &ChainModel,
     kin: ChainKinematics,
     loads: &ChainLoads,
+) -> Result<ChainSolution, ChainStaticsError> {
+    solve_chain_with(model, kin, loads, ChainCriterion::Activation2)
+}
+
+/// [`solve_chain`] with another load-sharing criterion.
+pub fn solve_chain_with(
+    model: &ChainModel,
+    kin: ChainKinematics,
+    loads: &ChainLoads,
+    criterion: ChainCriterion,
 ) -> Result<ChainSolution, ChainStaticsError> {
     let paths = chain_paths(model, &kin);
     let full = full_activation_forces_n(model, &paths);
@@ -241,16 +254,30 @@ pub fn solve_chain(
             a[c * n + i] = arm / 1000.0 * full[i];
         }
     }
+    let b: Vec<f64> = (0..k)
+        .map(|c| -(gravity[c] + bushing[c] + passive_nm[c]))
+        .collect();
+    let lo: Vec<f64> = model.muscles.iter().map(|m| m.minimum_activation).collect();
+    // min/max: no activation above the least largest one (a hair above,
+    // for the simplex's rounding); else every activation up to 1.
+    let top = match criterion {
+        ChainCriterion::MinMaxActivation => least_max_activation(&a, k, &b, &lo)
+            .map_or(1.0, |t| (t * (1.0 + 1e-9) + 1e-12).min(1.0)),
+        _ => 1.0,
+    };
+    let max_n: Vec<f64> = model
+        .muscles
+        .iter()
+        .map(|m| m.max_isometric_force_n)
+        .collect();
     let qp = BoxQp {
         rows: k,
         n,
         a,
-        b: (0..k)
-            .map(|c| -(gravity[c] + bushing[c] + passive_nm[c]))
-            .collect(),
-        w: vec![1.0; n],
-        lo: model.muscles.iter().map(|m| m.minimum_activation).collect(),
-        hi: vec![1.0; n],
+        b,
+        w: criterion.weights(&full, &max_n),
+        lo,
+        hi: vec![top; n],
     };
     let s = qp
         .solve(1e-9)
@@ -274,5 +301,6 @@ pub fn solve_chain(
         force_n,
         gravity_nm: gravity,
         bushing_nm: bushing,
+        criterion,
     })
 }

@@ -131,6 +131,7 @@ pub fn chain_json(
         "schema": 1,
         "model": model.name,
         "kind": "chain",
+        "criterion": s.criterion.name(),
         "coordinates_deg": coordinates,
         "loads": { "gravity_g": loads.gravity_g, "passive_fibres": loads.passive_fibres },
         "muscles": muscles,

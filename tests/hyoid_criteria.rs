@@ -1,0 +1,132 @@
+//! HYOID's load-sharing criteria: each one's own optimality against the
+//! others' solutions at seeded poses, balance and bounds, and the command
+//! line's choice.
+
+use neckload::core::chain::criterion::ChainCriterion;
+use neckload::core::chain::kinematics::ChainKinematics;
+use neckload::core::chain::statics::{solve_chain_with, ChainLoads, ChainSolution};
+
+mod common;
+
+use common::{hyoid as model, neckload};
+
+/// A small seeded generator (the tests' own, so that the poses are fixed).
+struct Rng(u64);
+
+impl Rng {
+    fn unit(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn max_activation(s: &ChainSolution) -> f64 {
+    s.activation.iter().copied().fold(0.0, f64::max)
+}
+
+/// Σ w a² with the stress criterion's weights.
+fn stress_objective(m: &neckload::core::chain::model::ChainModel, s: &ChainSolution) -> f64 {
+    let max: Vec<f64> = m
+        .muscles
+        .iter()
+        .map(|mu| mu.max_isometric_force_n)
+        .collect();
+    let w = ChainCriterion::Stress2.weights(&s.full_force_n, &max);
+    s.activation.iter().zip(&w).map(|(a, w)| w * a * a).sum()
+}
+
+fn sum_squares(s: &ChainSolution) -> f64 {
+    s.activation.iter().map(|a| a * a).sum()
+}
+
+#[test]
+fn each_criterion_is_best_by_its_own_measure_and_balances() {
+    let m = model();
+    let mut rng = Rng(2018);
+    let mut compared = 0;
+    for case in 0..60 {
+        let q: Vec<f64> = m
+            .coordinates
+            .iter()
+            .map(|c| 0.6 * (c.min_rad + rng.unit() * (c.max_rad - c.min_rad)))
+            .collect();
+        let loads = ChainLoads {
+            gravity_g: 1.0 + 3.0 * rng.unit(),
+            passive_fibres: case % 3 == 0,
+        };
+        let solve = |c| solve_chain_with(&m, ChainKinematics::new(&m, &q).expect("kin"), &loads, c);
+        let (Ok(a2), Ok(s2), Ok(mm)) = (
+            solve(ChainCriterion::Activation2),
+            solve(ChainCriterion::Stress2),
+            solve(ChainCriterion::MinMaxActivation),
+        ) else {
+            continue;
+        };
+        compared += 1;
+        for s in [&a2, &s2, &mm] {
+            for k in 0..m.coordinates.len() {
+                let muscles: f64 = (0..m.muscles.len())
+                    .map(|i| s.paths.moment_arm_mm[i][k] / 1000.0 * s.force_n[i])
+                    .sum();
+                let total = muscles + s.gravity_nm[k] + s.bushing_nm[k];
+                assert!(
+                    total.abs() < 1e-7,
+                    "case {case} {:?}: coordinate {k} off by {total}",
+                    s.criterion
+                );
+            }
+            for (i, mu) in m.muscles.iter().enumerate() {
+                assert!(
+                    s.activation[i] >= mu.minimum_activation - 1e-9
+                        && s.activation[i] <= 1.0 + 1e-9
+                );
+            }
+        }
+        let tol = 1e-7;
+        assert!(
+            max_activation(&mm) <= max_activation(&a2) + tol,
+            "case {case}: min/max"
+        );
+        assert!(
+            max_activation(&mm) <= max_activation(&s2) + tol,
+            "case {case}: min/max"
+        );
+        assert!(
+            sum_squares(&a2) <= sum_squares(&s2) + tol
+                && sum_squares(&a2) <= sum_squares(&mm) + tol,
+            "case {case}: Σa²"
+        );
+        assert!(
+            stress_objective(&m, &s2) <= stress_objective(&m, &a2) + tol,
+            "case {case}: Σ stress²"
+        );
+    }
+    println!("{compared} of 60 poses solved by all three criteria");
+    assert!(compared > 30, "{compared}");
+}
+
+#[test]
+fn the_command_line_chooses_hyoids_criterion_or_says_which_it_takes() {
+    let (code, out, err) = neckload(&[
+        "--model-name",
+        "hyoid12",
+        "--criterion",
+        "min-max-activation",
+        "solve",
+        "--beta",
+        "20",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["criterion"], "min-max-activation");
+    let (code, _, e) = neckload(&["--model-name", "hyoid12", "--criterion", "paper", "solve"]);
+    assert_eq!(code, 2);
+    assert!(
+        e.contains("min-stress2") && e.contains("min-max-activation"),
+        "{e}"
+    );
+}
