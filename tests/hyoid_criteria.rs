@@ -54,8 +54,8 @@ fn each_criterion_is_best_by_its_own_measure_and_balances() {
             .map(|c| 0.6 * (c.min_rad + rng.unit() * (c.max_rad - c.min_rad)))
             .collect();
         let loads = ChainLoads {
-            gravity_g: 1.0 + 3.0 * rng.unit(),
             passive_fibres: case % 3 == 0,
+            ..ChainLoads::gz(1.0 + 3.0 * rng.unit())
         };
         let solve = |c| solve_chain_with(&m, ChainKinematics::new(&m, &q).expect("kin"), &loads, c);
         let (Ok(a2), Ok(s2), Ok(mm)) = (
@@ -106,6 +106,52 @@ fn each_criterion_is_best_by_its_own_measure_and_balances() {
     }
     println!("{compared} of 60 poses solved by all three criteria");
     assert!(compared > 30, "{compared}");
+}
+
+#[test]
+fn a_helmets_generalised_force_is_the_slope_of_its_potential_energy() {
+    // τ_k = −∂V/∂q_k with V = −m g·p(q): checked by central differences of
+    // the helmet's place through the kinematics, independent of the twists.
+    use neckload::core::chain::statics::{gravity_generalised_nm, ChainHelmet};
+    let m = model();
+    let skull = m.body("skull").expect("skull");
+    let helmet = ChainHelmet {
+        mass_kg: 1.5,
+        com_mm: glam::DVec3::new(70.0, 10.0, 210.0),
+    };
+    let with = ChainLoads {
+        acceleration_g: glam::DVec3::new(0.5, -0.3, 4.0),
+        helmet: Some(helmet),
+        passive_fibres: false,
+    };
+    let without = ChainLoads {
+        helmet: None,
+        ..with
+    };
+    let q = [0.1, -0.05, 0.2, -0.1, 0.04, 0.3];
+    let kin = ChainKinematics::new(&m, &q).expect("kin");
+    let tau: Vec<f64> = gravity_generalised_nm(&m, &kin, &with)
+        .iter()
+        .zip(gravity_generalised_nm(&m, &kin, &without))
+        .map(|(a, b)| a - b)
+        .collect();
+    let g = -9.80665 * with.acceleration_g;
+    let mut worst = 0.0f64;
+    for k in 0..6 {
+        let h = 1e-6;
+        let at = |d: f64| {
+            let mut qq = q;
+            qq[k] += d;
+            ChainKinematics::new(&m, &qq)
+                .expect("kin")
+                .point_mm(skull, helmet.com_mm)
+        };
+        let dp = (at(h) - at(-h)) / (2.0 * h) / 1000.0;
+        let want = helmet.mass_kg * g.dot(dp);
+        worst = worst.max((tau[k] - want).abs());
+    }
+    println!("helmet generalised force against −dV/dq: worst {worst:.2e} N·m");
+    assert!(worst < 1e-6, "{worst:e}");
 }
 
 #[test]

@@ -235,8 +235,16 @@ fn the_command_line_says_what_hyoid_does_not_take() {
             "takes the 1991 model only",
         ),
         (
-            vec!["--model-name", "hyoid12", "solve", "--helmet-mass", "2"],
-            "takes --gz only",
+            vec!["--model-name", "hyoid12", "solve", "--head-weight", "50"],
+            "carry their own masses",
+        ),
+        (
+            vec!["--model-name", "hyoid12", "solve", "--helmet-mass", "9"],
+            "outside 0 … 5 kg",
+        ),
+        (
+            vec!["--model-name", "hyoid12", "solve", "--gz", "20"],
+            "at most 12 G",
         ),
         (
             vec![
@@ -250,7 +258,7 @@ fn the_command_line_says_what_hyoid_does_not_take() {
         ),
         (
             vec!["--model-name", "hyoid12", "--criterion", "paper", "solve"],
-            "leave them out",
+            "HYOID takes min-stress2 or min-max-activation",
         ),
         (
             vec!["solve", "--coordinate", "pitch1=3"],

@@ -92,7 +92,15 @@ fn static_optimisation_at_random_poses_and_loads() {
         // Every other case with the passive fibre force acting: the
         // balance below is of each muscle's whole tension.
         let loads = ChainLoads {
-            gravity_g: rng.unit() * 9.0,
+            acceleration_g: glam::DVec3::new(
+                (rng.unit() - 0.5) * 2.0,
+                (rng.unit() - 0.5) * 2.0,
+                rng.unit() * 9.0,
+            ),
+            helmet: (case % 4 == 0).then(|| neckload::core::chain::statics::ChainHelmet {
+                mass_kg: 2.0 * rng.unit(),
+                com_mm: glam::DVec3::new(60.0, 0.0, 200.0),
+            }),
             passive_fibres: case % 2 == 1,
         };
         let kin = ChainKinematics::new(&m, &q).unwrap_or_else(|e| panic!("{e}"));

@@ -168,7 +168,7 @@ fn the_link_round_trips_and_bad_values_are_named() {
     app.apply_link("#model=hyoid12&beta=20&gamma=-10&gz=3&plots=1");
     let c = app.chain.as_ref().expect("state");
     assert_eq!(c.head_deg, [20.0, 0.0, -10.0]);
-    assert_eq!(c.loads.gravity_g, 3.0);
+    assert_eq!(c.loads.acceleration_g.z, 3.0);
     // One coordinate on its own: the link carries all six.
     assert!(app.set_coordinate_deg("pitch1", 5.0));
     let link = app.link();
@@ -190,6 +190,16 @@ fn the_link_round_trips_and_bad_values_are_named() {
         c.solved.as_ref().map(|s| s.solution.criterion),
         Ok(neckload::core::chain::criterion::ChainCriterion::MinMaxActivation)
     );
+    app.apply_link("#model=hyoid12&gx=0.5&gz=4&helmet=1.5&helmet_at=70,0,210");
+    assert_eq!(
+        app.link(),
+        "#model=hyoid12&gx=0.5&gz=4&helmet=1.5&helmet_at=70,0,210"
+    );
+    let c = app.chain.as_ref().expect("state");
+    assert_eq!(c.loads.helmet.map(|h| h.mass_kg), Some(1.5));
+    let json: serde_json::Value = serde_json::from_str(&c.json()).expect("JSON");
+    assert_eq!(json["loads"]["helmet"]["com_mm"][0], 70.0);
+    assert_eq!(json["loads"]["acceleration_g"][0], 0.5);
     // Bad values: ignored or clamped, each named.
     app.apply_link("#model=hyoid12&beta=abc&pitch1=90&speed=3");
     let n = app.notice.clone().unwrap_or_default();

@@ -2,12 +2,25 @@
 //! actions the JS API shares with the buttons for both models.
 //!
 //! The paper's model: [`super::hash`]. HYOID 1.2:
-//! `#model=hyoid12&beta=20&alpha=0&gamma=10&gz=3&passive=1&plots=1`, or, after a
+//! `#model=hyoid12&beta=20&alpha=0&gamma=10&gz=3&helmet=1.5&helmet_at=60,0,200&passive=1&plots=1`, or, after a
 //! coordinate was set on its own, the six coordinates
 //! `#model=hyoid12&pitch2=10&roll2=0&yaw2=0&pitch1=5&roll1=0&yaw1=0`.
 
 use super::hash::{parse_hash, to_hash};
 use super::{ModelChoice, NeckloadApp};
+
+/// Three numbers `x,y,z`.
+fn vec3_of(s: &str) -> Option<[f64; 3]> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .ok()?;
+    match v.as_slice() {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Some([*x, *y, *z]),
+        _ => None,
+    }
+}
 
 /// A number for a link: up to three decimals, no trailing zeros, no "-0".
 fn num(v: f64) -> String {
@@ -73,6 +86,8 @@ impl NeckloadApp {
         // A link leaves out what equals the defaults.
         c.loads = Default::default();
         c.criterion = Default::default();
+        c.helmet_kg = 0.0;
+        c.helmet_at_mm = super::chain::default_helmet_at_mm(&c.model);
         c.plot.open = false;
         let mut head = [0.0; 3];
         let mut coords: Vec<(usize, f64)> = Vec::new();
@@ -84,6 +99,15 @@ impl NeckloadApp {
                     None => notices.push(format!(
                         "criterion={value} is not one of HYOID's: use {}",
                         ChainCriterion::ALL.map(|c| c.name()).join(", ")
+                    )),
+                }
+                continue;
+            }
+            if *key == "helmet_at" {
+                match vec3_of(value) {
+                    Some(v) => c.helmet_at_mm = v,
+                    None => notices.push(format!(
+                        "helmet_at={value} is not three numbers x,y,z in mm: ignored"
                     )),
                 }
                 continue;
@@ -102,12 +126,15 @@ impl NeckloadApp {
                 "beta" => head[0] = v,
                 "alpha" => head[1] = v,
                 "gamma" => head[2] = v,
-                "gz" => c.loads.gravity_g = v.clamp(1.0, 9.0),
+                "gx" => c.loads.acceleration_g.x = v.clamp(-9.0, 9.0),
+                "gy" => c.loads.acceleration_g.y = v.clamp(-9.0, 9.0),
+                "gz" => c.loads.acceleration_g.z = v.clamp(0.0, 9.0),
+                "helmet" => c.helmet_kg = v.clamp(0.0, 2.0),
                 "passive" => c.loads.passive_fibres = v != 0.0,
                 "plots" => c.plot.open = v != 0.0,
                 k => match c.model.coordinate(k) {
                     Some(i) => coords.push((i, v)),
-                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gz, passive, criterion, plots and its coordinates)")),
+                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gx, gy, gz, helmet, helmet_at, passive, criterion, plots and its coordinates)")),
                 },
             }
         }
@@ -123,6 +150,10 @@ impl NeckloadApp {
             c.q_deg[i] = v.clamp(lo, hi);
             c.moved_alone = true;
         }
+        c.loads.helmet = (c.helmet_kg > 0.0).then(|| crate::core::chain::statics::ChainHelmet {
+            mass_kg: c.helmet_kg,
+            com_mm: glam::DVec3::from_array(c.helmet_at_mm),
+        });
         c.update();
         self.view.mark_dirty();
         notices
@@ -145,8 +176,18 @@ impl NeckloadApp {
                 }
             }
         }
-        if c.loads.gravity_g != 1.0 {
-            parts.push(format!("gz={}", num(c.loads.gravity_g)));
+        let a = c.loads.acceleration_g;
+        for (k, v, default) in [("gx", a.x, 0.0), ("gy", a.y, 0.0), ("gz", a.z, 1.0)] {
+            if v != default {
+                parts.push(format!("{k}={}", num(v)));
+            }
+        }
+        if c.helmet_kg > 0.0 {
+            parts.push(format!("helmet={}", num(c.helmet_kg)));
+            if c.helmet_at_mm != super::chain::default_helmet_at_mm(&c.model) {
+                let [x, y, z] = c.helmet_at_mm.map(num);
+                parts.push(format!("helmet_at={x},{y},{z}"));
+            }
         }
         if c.loads.passive_fibres {
             parts.push("passive=1".into());

@@ -12,7 +12,7 @@ use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::{ChainModel, HYOID12_NAME, HYOID12_TOML};
 use crate::core::chain::pose::HeadAngles;
 use crate::core::chain::reactions::joint_reactions;
-use crate::core::chain::statics::{solve_chain_with, ChainLoads};
+use crate::core::chain::statics::{solve_chain_with, ChainHelmet, ChainLoads};
 use crate::core::chain::strength::ChainStrength;
 use crate::core::report::chain::{chain_json, chain_text};
 use crate::core::strength::Principal;
@@ -93,27 +93,42 @@ pub fn chain_criterion(
     }
 }
 
-/// The loads of the command line that a chain model takes: +Gz.
-pub fn chain_loads(loads: &LoadArgs) -> Result<ChainLoads, String> {
-    if loads.head_weight.is_some()
-        || loads.helmet_mass.is_some()
-        || loads.helmet_com.is_some()
-        || loads.segment_weights
-        || loads.gx != 0.0
-        || loads.gy != 0.0
-    {
-        return Err("HYOID takes --gz only, for now (its bodies carry their own masses): leave out --head-weight, --helmet-*, --gx, --gy and --segment-weights".into());
+/// The loads of the command line that a chain model takes: the
+/// acceleration (`--gx`, `--gy`, `--gz`), a helmet (`--helmet-mass`,
+/// `--helmet-com` in HYOID's model frame at neutral, mm; the skull's centre
+/// of mass if left out) and `--passive`.
+pub fn chain_loads(model: &ChainModel, loads: &LoadArgs) -> Result<ChainLoads, String> {
+    if loads.head_weight.is_some() || loads.segment_weights {
+        return Err("HYOID's bodies carry their own masses: leave out --head-weight and --segment-weights (a helmet is --helmet-mass and --helmet-com)".into());
     }
-    if !loads.gz.is_finite() || !(0.0..=12.0).contains(&loads.gz) {
-        return Err(format!(
-            "--gz {} is outside 0 … 12 G: give a value in that range",
-            loads.gz
-        ));
-    }
-    Ok(ChainLoads {
-        gravity_g: loads.gz,
+    let com = match &loads.helmet_com {
+        None => None,
+        Some(s) => Some(super::args::parse_vec3(s).ok_or_else(|| {
+            format!("--helmet-com '{s}' is not three numbers: write it as X,Y,Z in mm (HYOID's frame: origin the T1–C7 joint centre, x forward, y left, z up), e.g. 60,0,190")
+        })?),
+    };
+    let helmet = match (loads.helmet_mass, com) {
+        (None, None) => None,
+        (None, Some(_)) => return Err("--helmet-com needs --helmet-mass".into()),
+        (Some(mass_kg), com) => Some(ChainHelmet {
+            mass_kg,
+            com_mm: match com {
+                Some(c) => c,
+                None => model
+                    .body("skull")
+                    .map(|b| model.bodies[b].com_mm)
+                    .ok_or("this model has no skull to carry a helmet")?,
+            },
+        }),
+    };
+    let l = ChainLoads {
+        acceleration_g: glam::DVec3::new(loads.gx, loads.gy, loads.gz),
+        helmet,
         passive_fibres: loads.passive,
-    })
+    };
+    l.check()
+        .map_err(|e| format!("{e}: give --gx, --gy, --gz, --helmet-mass within range"))?;
+    Ok(l)
 }
 
 /// The coordinates of the command line: β, α, γ split over the model's
@@ -157,7 +172,7 @@ pub fn solve(
     json: bool,
     out: &mut dyn Write,
 ) -> Result<(), String> {
-    let loads = chain_loads(loads)?;
+    let loads = chain_loads(model, loads)?;
     let q = chain_coordinates(model, pose, coords)?;
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
     let s = solve_chain_with(model, kin, &loads, criterion).map_err(|e| e.to_string())?;
@@ -180,7 +195,7 @@ pub fn strength(
     directions: usize,
     out: &mut dyn Write,
 ) -> Result<(), String> {
-    let loads = chain_loads(loads)?;
+    let loads = chain_loads(model, loads)?;
     let q = chain_coordinates(model, pose, &[])?;
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
     let st = ChainStrength::new(model, &kin, &loads).ok_or("the model has no body named skull")?;
@@ -232,7 +247,7 @@ pub fn sweep(
 ) -> Result<String, String> {
     use crate::core::report::chain::{chain_csv_header, chain_csv_row, csv_joint_names};
     use crate::core::sweep::SweepSpec;
-    let loads = chain_loads(&cmd.loads)?;
+    let loads = chain_loads(model, &cmd.loads)?;
     let split = HeadAngles::new(model).ok_or("the model has no body named skull")?;
     let ai = crate::core::Angle::ALL
         .iter()

@@ -59,7 +59,7 @@ impl RenderCommand {
         match &ctx.chain {
             Some(chain) => {
                 let q = super::chain::chain_coordinates(chain, &self.pose, &[])?;
-                let loads = super::chain::chain_loads(&self.loads)?;
+                let loads = super::chain::chain_loads(chain, &self.loads)?;
                 render_chain_png(
                     model,
                     chain,

@@ -54,6 +54,10 @@ pub struct ChainState {
     pub loads: ChainLoads,
     /// How the load is shared among the muscles.
     pub criterion: ChainCriterion,
+    /// The helmet's mass (0: none) and centre of mass at neutral (model
+    /// frame, mm); `loads.helmet` follows them.
+    pub helmet_kg: f64,
+    pub helmet_at_mm: [f64; 3],
     solved_for: Option<Solved>,
     /// The current pose solved, or why it could not be.
     pub solved: Result<ChainSolved, String>,
@@ -70,6 +74,7 @@ impl ChainState {
         let n = model.coordinates.len();
         let bones = chain_bones(&model, bones);
         let plot = ChainPlot::new(&model);
+        let helmet_at_mm = default_helmet_at_mm(&model);
         let mut s = ChainState {
             model,
             head,
@@ -78,6 +83,8 @@ impl ChainState {
             moved_alone: false,
             loads: ChainLoads::default(),
             criterion: ChainCriterion::default(),
+            helmet_kg: 0.0,
+            helmet_at_mm,
             solved_for: None,
             solved: Err("not solved yet".into()),
             solve_count: 0,
@@ -227,6 +234,14 @@ impl ChainState {
             format!("neckload-hyoid12-b{b}-a{a}-g{g}.png")
         }
     }
+}
+
+/// Where a helmet sits unless placed: the skull's centre of mass, 20 mm
+/// forward (the 1991 model's pilot preset puts it 20 mm forward of TC).
+pub fn default_helmet_at_mm(model: &ChainModel) -> [f64; 3] {
+    model.body("skull").map_or([0.0; 3], |b| {
+        (model.bodies[b].com_mm + glam::DVec3::X * 20.0).to_array()
+    })
 }
 
 /// Solves the chain model at `q_deg` under `loads`, the load shared by

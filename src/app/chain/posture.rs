@@ -5,6 +5,7 @@ use egui::RichText;
 
 use super::ChainState;
 use crate::app::panels::posture::angle_text;
+use crate::core::chain::statics::ChainHelmet;
 
 /// The combined control's labels (the paper's model's signs).
 const HEAD_LABELS: [&str; 3] = [
@@ -54,8 +55,7 @@ impl ChainState {
         self.coordinate_sliders(ui);
         ui.separator();
         ui.label(RichText::new("Load").strong());
-        ui.add(egui::Slider::new(&mut self.loads.gravity_g, 1.0..=9.0).suffix(" G").text("+Gz"))
-            .on_hover_text("gravity along the trunk, as a multiple of 1 G (a pilot's +Gz); HYOID takes no helmet or other load here yet");
+        self.load_controls(ui);
         ui.checkbox(&mut self.loads.passive_fibres, "passive fibre force")
             .on_hover_text("each muscle's passive force at its fibre length (Millard's curve, OpenSim's default) acts beside the active force the optimisation chooses; OpenSim's static optimisation leaves it out (off)");
         ui.label(RichText::new("Load sharing (criterion)").strong());
@@ -71,6 +71,39 @@ impl ChainState {
             .response
             .on_hover_text(self.criterion.description());
         notes
+    }
+
+    /// Acceleration and helmet.
+    fn load_controls(&mut self, ui: &mut egui::Ui) {
+        let a = &mut self.loads.acceleration_g;
+        ui.add(egui::Slider::new(&mut a.z, 0.0..=9.0).suffix(" G").text("+Gz"))
+            .on_hover_text("the acceleration along the trunk in G: 1 is gravity, a pilot pulls up to +9 Gz; every mass weighs that many times its weight");
+        ui.horizontal(|ui| {
+            ui.label("forward, left (G)");
+            ui.add(egui::DragValue::new(&mut a.x).range(-9.0..=9.0).speed(0.05).prefix("x "));
+            ui.add(egui::DragValue::new(&mut a.y).range(-9.0..=9.0).speed(0.05).prefix("y "));
+        })
+        .response
+        .on_hover_text("the acceleration's other parts in G, model frame (x forward, y left): + x weighs every mass backwards, as braking");
+        ui.horizontal(|ui| {
+            let label = ui.label("helmet");
+            ui.add(egui::Slider::new(&mut self.helmet_kg, 0.0..=2.0).suffix(" kg"))
+                .labelled_by(label.id);
+        });
+        if self.helmet_kg > 0.0 {
+            ui.horizontal(|ui| {
+                ui.label("at (mm)");
+                for (v, axis) in self.helmet_at_mm.iter_mut().zip(["x ", "y ", "z "]) {
+                    ui.add(egui::DragValue::new(v).range(-300.0..=400.0).speed(0.5).prefix(axis));
+                }
+            })
+            .response
+            .on_hover_text("the helmet's centre of mass at neutral, HYOID's frame (origin the T1–C7 joint centre, x forward, y left, z up); it moves with the skull. Default: the skull's centre of mass, 20 mm forward");
+        }
+        self.loads.helmet = (self.helmet_kg > 0.0).then(|| ChainHelmet {
+            mass_kg: self.helmet_kg,
+            com_mm: glam::DVec3::from_array(self.helmet_at_mm),
+        });
     }
 
     /// One slider per independent coordinate.

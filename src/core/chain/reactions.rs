@@ -8,7 +8,7 @@
 use glam::DVec3;
 
 use super::model::ChainModel;
-use super::statics::{bushing_moments_nm, ChainLoads, ChainSolution};
+use super::statics::{bushing_moments_nm, weights, ChainLoads, ChainSolution};
 
 /// The load one joint carries.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,11 +48,9 @@ pub fn joint_reactions(
             moment[b1] -= seg[1].cross(tension * u);
         }
     }
-    let g = model.gravity_m_s2 * loads.gravity_g;
-    for (b, body) in model.bodies.iter().enumerate() {
-        let w = body.mass_kg * g;
+    for (b, at_mm, w) in weights(model, kin, loads) {
         force[b] += w;
-        moment[b] += kin.point_mm(b, body.com_mm).cross(w);
+        moment[b] += at_mm.cross(w);
     }
     for (bushing, m_child) in model.bushings.iter().zip(bushing_moments_nm(model, kin)) {
         moment[bushing.child] += m_child * 1000.0;

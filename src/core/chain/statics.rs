@@ -18,12 +18,30 @@ use super::kinematics::ChainKinematics;
 use super::model::{ChainModel, Muscle};
 use super::paths::{chain_paths, ChainPaths};
 
+/// A helmet (or any mass) fixed to the skull.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChainHelmet {
+    pub mass_kg: f64,
+    /// Its centre of mass at neutral, in the model frame (mm, origin the
+    /// T1–C7 joint centre); it moves with the skull.
+    pub com_mm: DVec3,
+}
+
+/// The largest acceleration a chain model takes (G), as the 1991 model's.
+pub const MAX_CHAIN_ACCELERATION_G: f64 = 12.0;
+/// The heaviest helmet a chain model takes (kg).
+pub const MAX_CHAIN_HELMET_KG: f64 = 5.0;
+
 /// What loads the chain besides its muscles.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ChainLoads {
-    /// Gravity as a multiple of the model's (1 = 1 G; +Gz in a pilot's
-    /// seat is more).
-    pub gravity_g: f64,
+    /// Acceleration in G in the model (thorax) frame: every mass weighs
+    /// along −`acceleration_g` times the model's gravity, so (0, 0, 1) is
+    /// 1 G as the model file has it, and a pilot's +9 Gz is (0, 0, 9), as
+    /// for the 1991 model.
+    pub acceleration_g: DVec3,
+    /// A helmet on the skull.
+    pub helmet: Option<ChainHelmet>,
     /// Whether the muscles' passive fibre force acts, fixed by the pose,
     /// beside the active force the optimisation chooses. OpenSim's static
     /// optimisation leaves it out (false, the default; docs/model.md
@@ -34,10 +52,67 @@ pub struct ChainLoads {
 impl Default for ChainLoads {
     fn default() -> Self {
         ChainLoads {
-            gravity_g: 1.0,
+            acceleration_g: DVec3::Z,
+            helmet: None,
             passive_fibres: false,
         }
     }
+}
+
+impl ChainLoads {
+    /// +Gz only: `gz` G along the trunk.
+    pub fn gz(gz: f64) -> ChainLoads {
+        ChainLoads {
+            acceleration_g: DVec3::new(0.0, 0.0, gz),
+            ..ChainLoads::default()
+        }
+    }
+
+    /// Checks the values.
+    ///
+    /// Returns: what is wrong, in words for the user.
+    pub fn check(&self) -> Result<(), String> {
+        let a = self.acceleration_g;
+        if !a.is_finite() || a.length() > MAX_CHAIN_ACCELERATION_G {
+            return Err(format!(
+                "an acceleration of ({}, {}, {}) G is not a finite one of at most {MAX_CHAIN_ACCELERATION_G} G",
+                a.x, a.y, a.z
+            ));
+        }
+        if let Some(h) = self.helmet {
+            if !(h.mass_kg.is_finite() && (0.0..=MAX_CHAIN_HELMET_KG).contains(&h.mass_kg)) {
+                return Err(format!(
+                    "a helmet of {} kg is outside 0 … {MAX_CHAIN_HELMET_KG} kg",
+                    h.mass_kg
+                ));
+            }
+            if !h.com_mm.is_finite() || h.com_mm.length() > 1000.0 {
+                return Err("the helmet's centre of mass must be finite and within 1 m of the T1–C7 joint centre".into());
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Every weight on the chain: each body's and the helmet's, as (body,
+/// where it acts now (mm), force (N)).
+pub fn weights(
+    model: &ChainModel,
+    kin: &ChainKinematics,
+    loads: &ChainLoads,
+) -> Vec<(usize, DVec3, DVec3)> {
+    let per_kg = -model.gravity_m_s2.length() * loads.acceleration_g;
+    let mut out: Vec<(usize, DVec3, DVec3)> = model
+        .bodies
+        .iter()
+        .enumerate()
+        .filter(|(_, b)| b.mass_kg != 0.0)
+        .map(|(i, b)| (i, kin.point_mm(i, b.com_mm), b.mass_kg * per_kg))
+        .collect();
+    if let (Some(h), Some(skull)) = (loads.helmet, model.body("skull")) {
+        out.push((skull, kin.point_mm(skull, h.com_mm), h.mass_kg * per_kg));
+    }
+    out
 }
 
 /// The force a muscle of path length `length_mm` exerts at full
@@ -127,15 +202,13 @@ pub fn gravity_generalised_nm(
     kin: &ChainKinematics,
     loads: &ChainLoads,
 ) -> Vec<f64> {
-    let g = model.gravity_m_s2 * loads.gravity_g;
     let mut tau = vec![0.0; model.coordinates.len()];
-    for (b, body) in model.bodies.iter().enumerate() {
-        if body.mass_kg == 0.0 || body.parent.is_none() {
+    for (b, at_mm, w) in weights(model, kin, loads) {
+        if model.bodies[b].parent.is_none() {
             continue;
         }
-        let c = kin.point_mm(b, body.com_mm);
         for (k, t) in tau.iter_mut().enumerate() {
-            *t += body.mass_kg * g.dot(kin.twists[b][k].velocity_of(c)) / 1000.0;
+            *t += w.dot(kin.twists[b][k].velocity_of(at_mm)) / 1000.0;
         }
     }
     tau

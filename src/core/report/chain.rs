@@ -133,7 +133,12 @@ pub fn chain_json(
         "kind": "chain",
         "criterion": s.criterion.name(),
         "coordinates_deg": coordinates,
-        "loads": { "gravity_g": loads.gravity_g, "passive_fibres": loads.passive_fibres },
+        "loads": {
+            "gravity_g": loads.acceleration_g.z,
+            "acceleration_g": loads.acceleration_g.to_array(),
+            "helmet": loads.helmet.map(|h| json!({ "mass_kg": h.mass_kg, "com_mm": h.com_mm.to_array() })),
+            "passive_fibres": loads.passive_fibres,
+        },
         "muscles": muscles,
         "joints": joints,
     })
