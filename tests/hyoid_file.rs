@@ -116,6 +116,20 @@ fn what_the_importer_cannot_represent_is_named_with_its_line() {
         e.contains("wrap.osim:31:1: <WrapCylinder> is not read"),
         "{e}"
     );
+    // A passive curve with its own properties: refused, at its muscle.
+    let path = dir.join("passive.osim");
+    let text = synthetic("").replace(
+        "</ActiveForceLengthCurve>",
+        "</ActiveForceLengthCurve><FiberForceLengthCurve><strain_at_one_norm_force>0.6</strain_at_one_norm_force></FiberForceLengthCurve>",
+    );
+    std::fs::write(&path, text).expect("written");
+    let e = neckload::import::import_osim(&path)
+        .expect_err("a non-default passive curve is refused")
+        .to_string();
+    assert!(
+        e.contains("passive.osim:") && e.contains("<strain_at_one_norm_force>"),
+        "{e}"
+    );
 }
 
 #[test]

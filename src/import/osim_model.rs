@@ -362,6 +362,20 @@ fn read_muscle(m: Node) -> Result<OsimMuscle, String> {
         .descendants()
         .find(|n| n.has_tag_name("ActiveForceLengthCurve"))
         .ok_or("no <ActiveForceLengthCurve>")?;
+    // The chain model's passive curve is OpenSim's default one (every
+    // HYOID muscle has it): a curve with its own properties would be read
+    // wrongly, so it is refused.
+    if let Some(ffl) = m
+        .descendants()
+        .find(|n| n.has_tag_name("FiberForceLengthCurve"))
+    {
+        if let Some(p) = ffl.children().find(|c| c.is_element()) {
+            return Err(format!(
+                "<FiberForceLengthCurve> sets <{}>: this importer reads only OpenSim's default passive curve",
+                p.tag_name().name()
+            ));
+        }
+    }
     Ok(OsimMuscle {
         name: name_of(m),
         path,
