@@ -228,6 +228,38 @@ impl WebHandle {
         self.with_app(|app, _| ok = app.set_model(choice).is_ok()) && ok
     }
 
+    /// Starts built-in lesson `id` at step `step` (from 1); false if there
+    /// is no such lesson (the notice names them).
+    #[wasm_bindgen(js_name = startLesson)]
+    pub fn start_lesson(&self, id: &str, step: f64) -> bool {
+        let mut ok = false;
+        let step = if step.is_finite() {
+            step.max(1.0) as usize
+        } else {
+            1
+        };
+        self.with_app(|app, _| ok = app.start_lesson(id, step).is_ok()) && ok
+    }
+
+    /// Answers the lesson step's question and reveals the model's answer:
+    /// `"higher"`, `"lower"`, `"same"`, a choice's index or a number.
+    pub fn answer(&self, value: &str) -> bool {
+        let mut ok = false;
+        self.with_app(|app, _| ok = app.answer_lesson(value)) && ok
+    }
+
+    /// The lesson's state (`null` without one): lesson, step, steps,
+    /// question, answered, revealed, correct, model_answer, text.
+    #[wasm_bindgen(js_name = lessonState)]
+    pub fn lesson_state(&self) -> JsValue {
+        let text = self
+            .runner
+            .app_mut::<WebApp>()
+            .map(|w| w.app.lesson_state_json())
+            .unwrap_or_else(|| "null".into());
+        js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
+    }
+
     /// The name of the model shown (`"snijders1991"` or `"hyoid12"`).
     pub fn model(&self) -> String {
         self.runner

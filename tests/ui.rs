@@ -253,6 +253,9 @@ fn the_ui_fonts_have_every_character_the_program_shows() {
         .expect("model file")
         .lines()
         .for_each(&mut take);
+    for (_, text) in neckload::app::lesson::BUILTIN {
+        text.lines().for_each(&mut take);
+    }
     let ctx = egui::Context::default();
     ctx.set_fonts(neckload::app::fonts());
     let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});

@@ -48,6 +48,20 @@ impl NeckloadApp {
             .map(|p| p.split_once('=').unwrap_or((p, "")))
             .collect();
         let mut notices = Vec::new();
+        if let Some((_, id)) = parts.iter().find(|(k, _)| *k == "lesson") {
+            let step = parts
+                .iter()
+                .find(|(k, _)| *k == "step")
+                .and_then(|(_, v)| v.parse::<usize>().ok())
+                .unwrap_or(1);
+            if let Err(e) = self.start_lesson(id, step) {
+                self.notice = Some(e);
+            }
+            return;
+        }
+        if self.lesson.is_some() {
+            self.leave_lesson();
+        }
         let choice = match parts.iter().find(|(k, _)| *k == "model") {
             Some((_, v)) => ModelChoice::parse(v).unwrap_or_else(|| {
                 notices.push(format!(
@@ -161,6 +175,9 @@ impl NeckloadApp {
 
     /// The link of what is shown now (what [`Self::apply_link`] reads).
     pub fn link(&self) -> String {
+        if let Some(run) = &self.lesson {
+            return format!("#lesson={}&step={}", run.lesson.id, run.step + 1);
+        }
         let Some(c) = self.active_chain() else {
             return to_hash(&self.inputs, &self.default_inputs, self.plots.open);
         };

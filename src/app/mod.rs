@@ -14,6 +14,7 @@ pub mod hash;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
 pub mod inputs;
+pub mod lesson;
 pub mod link;
 mod logic;
 mod panels;
@@ -75,6 +76,12 @@ pub struct NeckloadApp {
     pub model_choice: ModelChoice,
     /// HYOID 1.2's state, built the first time it is chosen.
     pub chain: Option<chain::ChainState>,
+    /// The built-in lessons, read the first time they are needed.
+    pub lessons: Option<Vec<lesson::Lesson>>,
+    /// The lesson in progress.
+    pub lesson: Option<lesson::LessonRun>,
+    /// In a lesson: the expert panels shown too.
+    pub all_controls: bool,
     pub model: Model,
     bones: Vec<Bone>,
     pub inputs: Inputs,
@@ -177,6 +184,9 @@ impl NeckloadApp {
         let mut app = NeckloadApp {
             model_choice: ModelChoice::Snijders1991,
             chain: None,
+            lessons: None,
+            lesson: None,
+            all_controls: false,
             model,
             bones,
             inputs,
@@ -256,7 +266,12 @@ impl NeckloadApp {
             self.draw_chain(ui, render_state);
             return;
         }
+        self.lesson_tick(ui.ctx());
         self.update_solution();
+        if self.lesson.is_some() && !self.all_controls {
+            self.draw_lesson(ui, render_state);
+            return;
+        }
         // The plot panel spans the whole width, under the other panels.
         if self.plots.open {
             self.plot_panel(ui);
@@ -302,6 +317,42 @@ impl NeckloadApp {
         if self.strength.open {
             self.strength_window(ui.ctx());
         }
+        if self.lesson.is_some() {
+            let title = self
+                .lesson
+                .as_ref()
+                .map(|l| l.lesson.title.clone())
+                .unwrap_or_default();
+            egui::Window::new(title)
+                .id(egui::Id::unique("lesson window"))
+                .default_width(340.0)
+                .default_pos(egui::pos2(320.0, 60.0))
+                .show(ui.ctx(), |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| self.lesson_panel(ui));
+                });
+        }
+        self.central_view(ui, render_state);
+    }
+
+    /// The lesson layout: the lesson and its bars, the 3D view, the plots
+    /// if the step opens them; the expert panels behind "all controls".
+    fn draw_lesson(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
+        if self.plots.open {
+            self.plot_panel(ui);
+        }
+        let width = (ui.ctx().content_rect().width() * 0.4).clamp(260.0, 380.0);
+        egui::Panel::left("lesson")
+            .resizable(false)
+            .exact_size(width)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.lesson_panel(ui));
+            });
+        egui::Panel::bottom("status").show(ui, |ui| {
+            let text = self.hover_text.clone().unwrap_or_else(|| {
+                "Drag to orbit · scroll or pinch to zoom · hover a bone or muscle to name it".into()
+            });
+            ui.label(RichText::new(text).small());
+        });
         self.central_view(ui, render_state);
     }
 

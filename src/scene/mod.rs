@@ -4,6 +4,10 @@
 
 pub mod anatomy;
 pub mod chain;
+pub mod emphasis;
+
+use emphasis::dim;
+pub use emphasis::Emphasis;
 pub mod mesh;
 pub mod palette;
 
@@ -104,6 +108,8 @@ pub struct SceneStyle {
     /// Draw the wrap surfaces (translucent) and the tangent points.
     pub show_surfaces: bool,
     pub highlight: Option<Pick>,
+    /// What a lesson step points at: those glow, the rest dims.
+    pub emphasis: Option<Emphasis>,
 }
 
 impl Default for SceneStyle {
@@ -113,6 +119,7 @@ impl Default for SceneStyle {
             show_muscles: true,
             show_surfaces: true,
             highlight: None,
+            emphasis: None,
         }
     }
 }
@@ -164,7 +171,7 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
     }
     push_anchors(&mut scene, model, sol);
     if style.show_forces {
-        push_forces(&mut scene, model, sol);
+        push_forces(&mut scene, model, sol, style.emphasis);
     }
     scene
 }
@@ -198,6 +205,13 @@ fn push_muscles(scene: &mut Scene, model: &Model, sol: &Solution, style: SceneSt
         let mut color = muscle_rgba(f, w);
         if style.highlight == Some(Pick::Muscle(i)) {
             color = brighten(color);
+        }
+        if let Some(e) = style.emphasis {
+            color = if e.muscles & (1u64 << (i % 64)) != 0 {
+                brighten(color)
+            } else {
+                dim(color)
+            };
         }
         let path = &sol.paths[i];
         let line = path.polyline(model, &sol.kin, ARC_SEGMENTS);
@@ -272,12 +286,17 @@ fn push_anchors(scene: &mut Scene, model: &Model, sol: &Solution) {
 }
 
 /// The joint reactions and the ligament force as arrows.
-fn push_forces(scene: &mut Scene, model: &Model, sol: &Solution) {
+fn push_forces(scene: &mut Scene, model: &Model, sol: &Solution, emphasis: Option<Emphasis>) {
     let colors = [FN_RGBA, FK_RGBA, FR_RGBA];
+    let shade = |c: Rgba, on: bool| match emphasis {
+        Some(_) if !on => dim(c),
+        _ => c,
+    };
     for (si, step) in model.steps.iter().enumerate() {
         if let Some(r) = sol.steps[si] {
             let at = sol.kin.points_mm[step.reaction.point];
-            let c = colors.get(si).copied().unwrap_or(FR_RGBA);
+            let on = emphasis.is_some_and(|e| e.reactions & (1u8 << (si % 8)) != 0);
+            let c = shade(colors.get(si).copied().unwrap_or(FR_RGBA), on);
             push_arrow(scene, at, r.reaction_n, c);
             scene.overlay_markers.push(Marker {
                 centre_mm: at.as_vec3(),
@@ -289,11 +308,12 @@ fn push_forces(scene: &mut Scene, model: &Model, sol: &Solution) {
     for (ci, c) in model.ligaments.iter().enumerate() {
         if sol.solved(model, Unknown::Ligament(ci)) {
             let dir = sol.ligament_direction(model, ci);
+            let on = emphasis.is_some_and(|e| e.ligaments & (1u8 << (ci % 8)) != 0);
             push_arrow(
                 scene,
                 sol.kin.points_mm[c.point],
                 dir * sol.ligament_n[ci],
-                FT_RGBA,
+                shade(FT_RGBA, on),
             );
         }
     }

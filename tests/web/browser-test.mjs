@@ -5,6 +5,7 @@
 //  - window.neckload.solution() equals the native `neckload solve --json`;
 //  - window.neckload.setPose() works, a bad hash is ignored with a notice;
 //  - #model=hyoid12 shows HYOID 1.2, whose solution equals the native one;
+//  - #lesson=…&step=… opens a lesson, and answering through the JS API reveals;
 //  - a browser without WebGL gets a readable message, not a blank page.
 // Usage: node browser-test.mjs [DIST_DIR] [NECKLOAD_BIN]
 // Timings (first frame, frame times) are printed as "time" lines and never
@@ -195,7 +196,7 @@ try {
   const dl = page.waitForEvent("download", { timeout: 10000 }).catch(() => null);
   // The button's place in the top bar at 1280×720 (as in
   // tests/snapshots/ui_neutral.png: after "plots", "sensitivity", "strength").
-  await page.mouse.click(1087, 12);
+  await page.mouse.click(1157, 12);
   const download = await dl;
   check(download !== null && /^neckload-b.*\.png$/.test(download.suggestedFilename()), "the screenshot button downloads a PNG", download ? download.suggestedFilename() : "no download");
 
@@ -296,10 +297,25 @@ try {
     const v = JSON.parse(b.toString());
     return v.kind === "chain" && v.muscles.length === 72 ? `${v.joints.length} joints` : null;
   });
+  // A lesson from a link; answering through the JS API reveals.
+  await page.evaluate(() => { location.hash = "#lesson=phone&step=2"; });
+  const lesson = await page.waitForFunction(() => {
+    const s = window.neckload.lessonState();
+    return s && s.lesson === "phone" && s.step === 2 ? s : null;
+  }, null, { timeout: 10000 }).then((h) => h.jsonValue(), () => null);
+  const answered = await page.evaluate(() => window.neckload.answer("higher"));
+  const revealed = await page.evaluate(() => window.neckload.lessonState());
+  check(lesson !== null && answered && revealed.revealed === true && revealed.model_answer === "higher" && revealed.correct === true
+    && (await page.evaluate(() => location.hash)) === "#lesson=phone&step=2",
+    "#lesson=phone&step=2 opens the lesson at its step, and answering through the JS API reveals the model's answer", JSON.stringify(revealed).slice(0, 160));
+  if (process.env.NECKLOAD_SHOTS) {
+    await page.waitForTimeout(1000);
+    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "lesson-1280x720.png") });
+  }
   await page.setViewportSize({ width: 390, height: 844 });
   await page.waitForTimeout(1500);
   if (process.env.NECKLOAD_SHOTS) {
-    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "hyoid-390x844.png") });
+    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "lesson-390x844.png") });
   }
   await page.setViewportSize({ width: 1280, height: 720 });
   await page.evaluate(() => { location.hash = "#beta=5"; });

@@ -33,6 +33,31 @@ impl NeckloadApp {
         }
     }
 
+    /// The lessons: one click opens the list, one more starts one.
+    fn lessons_menu(&mut self, ui: &mut egui::Ui) {
+        let mut start = None;
+        ui.menu_button(egui::RichText::new("Lessons").strong(), |ui| {
+            let lessons: Vec<(String, String, String)> = self
+                .lessons()
+                .iter()
+                .map(|l| (l.id.clone(), l.title.clone(), l.goal.clone()))
+                .collect();
+            for (id, title, goal) in lessons {
+                if ui.button(title).on_hover_text(goal).clicked() {
+                    start = Some(id);
+                    ui.close();
+                }
+            }
+        })
+        .response
+        .on_hover_text("guided lessons: predict, then see what the model says");
+        if let Some(id) = start {
+            if let Err(e) = self.start_lesson(&id, 1) {
+                self.notice = Some(e);
+            }
+        }
+    }
+
     /// The plot, sensitivity and strength toggles (HYOID: the plots only).
     fn window_toggles(&mut self, ui: &mut egui::Ui) {
         if let Some(c) = self
@@ -58,6 +83,7 @@ impl NeckloadApp {
             ui.horizontal_wrapped(|ui| {
                 ui.heading(RichText::new("neckload").strong());
                 self.model_switch(ui);
+                self.lessons_menu(ui);
                 ui.separator();
                 for v in View::ALL {
                     if ui.button(v.name()).on_hover_text(view_hint(v)).clicked() {

@@ -1,0 +1,213 @@
+//! The guided lessons: every shipped lesson walked through all its steps
+//! (each step's state solved, each question answerable, each `{…}`
+//! rendered, each comparison's explanation agreeing with the model), bad
+//! lesson files named at their `FILE:LINE:COL`, the link and the JS API's
+//! calls, and snapshots of a question and its reveal.
+
+#[path = "common/ui.rs"]
+mod ui_common;
+
+use neckload::app::lesson::{
+    builtin_lessons, parse_lesson, render_text, Answer, LessonRun, Question,
+};
+use neckload::app::Inputs;
+use neckload::core::Model;
+use ui_common::{app_harness, snapshot_options};
+
+fn model() -> Model {
+    Model::builtin().expect("the built-in model")
+}
+
+#[test]
+fn six_lessons_ship_each_with_four_to_eight_steps() {
+    let m = model();
+    let lessons = builtin_lessons(&m).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(lessons.len(), 6);
+    for l in &lessons {
+        assert!(
+            (4..=8).contains(&l.steps.len()),
+            "{}: {} steps",
+            l.id,
+            l.steps.len()
+        );
+        assert!(
+            l.steps.iter().filter(|s| s.question.is_some()).count() >= 2,
+            "{} asks",
+            l.id
+        );
+    }
+}
+
+#[test]
+fn every_lesson_walks_through_with_live_numbers_and_answerable_questions() {
+    let m = model();
+    for lesson in builtin_lessons(&m).unwrap_or_else(|e| panic!("{e}")) {
+        let id = lesson.id.clone();
+        let mut run = LessonRun::new(lesson, Inputs::defaults(&m));
+        for k in 0..run.lesson.steps.len() {
+            run.enter(&m, k, [0.0; 3], 0.0);
+            let sol = run
+                .target
+                .as_ref()
+                .unwrap_or_else(|| panic!("{id} step {}: no solution", k + 1));
+            assert!(
+                sol.is_ok(),
+                "{id} step {}: the state has no equilibrium",
+                k + 1
+            );
+            let step = run.current().clone();
+            for t in std::iter::once(&step.text).chain(step.explain.as_ref()) {
+                let r = render_text(t, &m, Some(sol), run.prev.as_ref());
+                assert!(
+                    !r.contains('{') && !r.contains("not solved"),
+                    "{id} step {}: {r}",
+                    k + 1
+                );
+            }
+            let Some(q) = &step.question else { continue };
+            let want = run
+                .model_answer(&m)
+                .unwrap_or_else(|| panic!("{id} step {}: the model cannot answer", k + 1));
+            if let (Question::Compare { .. }, Answer::Trend(t)) = (q, want) {
+                // The explanation opens with the model's own answer.
+                let e = step.explain.as_deref().unwrap_or_default().to_lowercase();
+                assert!(
+                    e.starts_with(t.label()),
+                    "{id} step {}: the model says {:?}, the text {e:?}",
+                    k + 1,
+                    t.label()
+                );
+            }
+            // The model's own answer counts as right.
+            run.answer(want);
+            assert_eq!(run.correct(&m), Some(true), "{id} step {}", k + 1);
+        }
+        let (right, asked) = run.score(&m);
+        assert_eq!(right, asked, "{id}: the model's answers all count as right");
+    }
+}
+
+#[test]
+fn a_broken_lesson_names_its_line_and_column() {
+    let m = model();
+    let good = neckload::app::lesson::BUILTIN[1].1;
+    let cases = [
+        (
+            good.replacen("\"FSC2L\"", "\"FSC9L\"", 1),
+            "lesson.toml:",
+            "\"FSC9L\" is not a force of the model",
+        ),
+        (
+            good.replacen("pose = [40, 0, 0]", "pose = [140, 0, 0]", 1),
+            "lesson.toml:",
+            "β = 140° is outside",
+        ),
+        (
+            good.replacen("kind = \"compare\"", "kind = \"guess\"", 1),
+            "lesson.toml:",
+            "is not choice, compare or number",
+        ),
+        (
+            good.replacen("title =", "title = = ", 1),
+            "lesson.toml:3:",
+            "",
+        ),
+        (
+            good.replacen("{FR}", "{FX}", 1),
+            "lesson.toml:",
+            "\"FX\" is not a force",
+        ),
+        (
+            good.replacen("view = \"lateral\"", "view = \"sideways\"", 1),
+            "lesson.toml:",
+            "not a view",
+        ),
+    ];
+    for (text, place, message) in cases {
+        let e = parse_lesson(&text, "lesson.toml", &m)
+            .expect_err("refused")
+            .to_string();
+        assert!(e.starts_with(place) && e.contains(message), "{e}");
+        // FILE:LINE:COL: a line and a column.
+        let parts: Vec<&str> = e.splitn(4, ':').collect();
+        assert!(
+            parts[1].parse::<usize>().is_ok() && parts[2].parse::<usize>().is_ok(),
+            "{e}"
+        );
+    }
+}
+
+#[test]
+fn a_link_opens_a_lesson_at_its_step_and_the_answer_reveals() {
+    let mut h = app_harness();
+    h.run();
+    h.state_mut().apply_link("#lesson=phone&step=3");
+    // The body is moving to the step's pose: frames keep coming.
+    h.run_steps(3);
+    let app = h.state_mut();
+    assert_eq!(
+        app.lesson.as_ref().map(|l| (l.lesson.id.as_str(), l.step)),
+        Some(("phone", 2))
+    );
+    assert_eq!(app.link(), "#lesson=phone&step=3");
+    let state: serde_json::Value = serde_json::from_str(&app.lesson_state_json()).expect("JSON");
+    assert_eq!(state["question"], "number");
+    assert!(!app.answer_lesson("many"), "not a number");
+    assert!(app.answer_lesson("6"));
+    let state: serde_json::Value = serde_json::from_str(&app.lesson_state_json()).expect("JSON");
+    assert_eq!(state["revealed"], true);
+    assert!(
+        state["model_answer"].as_f64().is_some_and(|v| v > 3.0),
+        "{state}"
+    );
+    // The step's pose, reached after the animation.
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    h.run();
+    assert_eq!(h.state().inputs.angles_deg, [40.0, 0.0, 0.0]);
+    // An unknown lesson: a notice naming the lessons.
+    h.state_mut().apply_link("#lesson=nope");
+    let n = h.state().notice.clone().unwrap_or_default();
+    assert!(n.contains("neutral") && n.contains("pilot"), "{n}");
+    // A plain link leaves the lesson.
+    h.state_mut().apply_link("#beta=5");
+    assert!(h.state().lesson.is_none());
+}
+
+/// The harness at a lesson step, the body arrived at its pose.
+fn at_step(id: &str, step: usize) -> egui_kittest::Harness<'static, neckload::app::NeckloadApp> {
+    let mut h = app_harness();
+    h.run();
+    h.state_mut().start_lesson(id, step).expect("a lesson");
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    for _ in 0..3 {
+        h.run();
+    }
+    h
+}
+
+#[test]
+fn snapshot_a_lesson_question_and_its_reveal() {
+    let mut h = at_step("phone", 2);
+    h.snapshot_options("ui_lesson_question", &snapshot_options());
+    assert!(h.state_mut().answer_lesson("higher"));
+    h.run();
+    h.run();
+    h.snapshot_options("ui_lesson_reveal", &snapshot_options());
+}
+
+#[test]
+fn the_lessons_menu_starts_the_first_lesson() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = app_harness();
+    h.run();
+    h.get_by_label("Lessons").click();
+    h.run();
+    h.get_by_label("Why the neck carries three head-weights")
+        .click();
+    h.run();
+    assert_eq!(
+        h.state().lesson.as_ref().map(|l| l.lesson.id.as_str()),
+        Some("neutral")
+    );
+    assert!(h.query_by_label_contains("step 1 of").is_some());
+}
