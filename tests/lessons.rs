@@ -141,6 +141,7 @@ fn a_broken_lesson_names_its_line_and_column() {
 fn a_link_opens_a_lesson_at_its_step_and_the_answer_reveals() {
     let mut h = app_harness();
     h.run();
+    h.state_mut().plots.open = true;
     h.state_mut().apply_link("#lesson=phone&step=3");
     // The body is moving to the step's pose: frames keep coming.
     h.run_steps(3);
@@ -164,6 +165,8 @@ fn a_link_opens_a_lesson_at_its_step_and_the_answer_reveals() {
     std::thread::sleep(std::time::Duration::from_millis(700));
     h.run();
     assert_eq!(h.state().inputs.angles_deg, [40.0, 0.0, 0.0]);
+    // The view and the plots as the steps up to this one set them.
+    assert!(!h.state().plots.open, "step 1 closes the plots, step 3 leaves them");
     // An unknown lesson: a notice naming the lessons.
     h.state_mut().apply_link("#lesson=nope");
     let n = h.state().notice.clone().unwrap_or_default();

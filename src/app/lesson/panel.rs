@@ -47,12 +47,16 @@ impl NeckloadApp {
         };
         let to = run.enter(&self.model, k, from, now);
         let step = run.current().clone();
+        // The view and the plots as the last step up to this one set them.
+        let upto = &run.lesson.steps[..=run.step];
+        let view = upto.iter().rev().find_map(|s| s.view);
+        let plots = upto.iter().rev().find_map(|s| s.plots);
         self.inputs = to;
         self.inputs.angles_deg = from;
-        if let Some(v) = step.view {
+        if let Some(v) = view {
             self.camera = Camera::preset(v);
         }
-        if let Some(p) = step.plots {
+        if let Some(p) = plots {
             self.plots.open = p;
         }
         self.style.emphasis =
