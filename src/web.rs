@@ -114,7 +114,10 @@ fn before_frame(w: &mut WebApp) {
 fn after_frame(wa: &mut WebApp) {
     let app = &wa.app;
     let h = app.link();
-    if h != wa.web.last_hash {
+    // Not every frame of an animation: browsers throttle history updates.
+    let moving =
+        app.play.is_some_and(|p| !p.paused) || app.lesson.as_ref().is_some_and(|l| l.animating());
+    if h != wa.web.last_hash && !moving {
         if let Some(hist) = window().and_then(|w| w.history().ok()) {
             let _ = hist.replace_state_with_url(&JsValue::NULL, "", Some(&h));
         }

@@ -166,7 +166,10 @@ fn a_link_opens_a_lesson_at_its_step_and_the_answer_reveals() {
     h.run();
     assert_eq!(h.state().inputs.angles_deg, [40.0, 0.0, 0.0]);
     // The view and the plots as the steps up to this one set them.
-    assert!(!h.state().plots.open, "step 1 closes the plots, step 3 leaves them");
+    assert!(
+        !h.state().plots.open,
+        "step 1 closes the plots, step 3 leaves them"
+    );
     // An unknown lesson: a notice naming the lessons.
     h.state_mut().apply_link("#lesson=nope");
     let n = h.state().notice.clone().unwrap_or_default();
@@ -213,4 +216,67 @@ fn the_lessons_menu_starts_the_first_lesson() {
         Some("neutral")
     );
     assert!(h.query_by_label_contains("step 1 of").is_some());
+}
+
+#[test]
+fn an_animation_sweeps_an_angle_back_and_forth_within_its_range() {
+    use neckload::app::play::Played;
+    use neckload::core::Angle;
+    let mut h = app_harness();
+    h.run();
+    h.state_mut().start_play(Played::Angle(Angle::Beta));
+    if let Some(p) = h.state_mut().play.as_mut() {
+        p.speed = 90.0;
+    }
+    let solves = h.state().solve_count;
+    let r = h.state().model.range(Angle::Beta);
+    let mut seen = Vec::new();
+    for _ in 0..240 {
+        h.step();
+        seen.push(h.state().inputs.angles_deg[0]);
+    }
+    let (lo, hi) = seen
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(*v), b.max(*v)));
+    assert!(
+        lo >= r.min_deg - 1e-9 && hi <= r.max_deg + 1e-9,
+        "{lo} … {hi}"
+    );
+    let turned = seen.windows(3).any(|w| (w[1] - w[0]) * (w[2] - w[1]) < 0.0);
+    assert!(
+        turned && hi - lo > 40.0,
+        "it moves and turns at an end: {lo} … {hi}"
+    );
+    assert!(
+        h.state().solve_count > solves + 100,
+        "every frame re-solves"
+    );
+    // Paused, it stays.
+    if let Some(p) = h.state_mut().play.as_mut() {
+        p.paused = true;
+    }
+    let at = h.state().inputs.angles_deg[0];
+    h.step();
+    h.step();
+    assert_eq!(h.state().inputs.angles_deg[0], at);
+}
+
+#[test]
+fn a_link_sets_the_zoom_and_starts_an_animation() {
+    let mut h = app_harness();
+    h.run();
+    h.state_mut().apply_link("#beta=10&zoom=1.5&play=gamma");
+    h.step();
+    h.step();
+    let app = h.state();
+    assert_eq!(app.play.map(|p| p.what.name()), Some("gamma"));
+    assert!((app.zoom - 1.5).abs() < 1e-6, "zoom {}", app.zoom);
+    let link = app.link();
+    assert!(
+        link.contains("zoom=1.5") && link.contains("play=gamma"),
+        "{link}"
+    );
+    h.state_mut().apply_link("#zoom=9&play=nod");
+    let n = h.state().notice.clone().unwrap_or_default();
+    assert!(n.contains("zoom=9") && n.contains("play=nod"), "{n}");
 }

@@ -48,6 +48,28 @@ impl NeckloadApp {
             .map(|p| p.split_once('=').unwrap_or((p, "")))
             .collect();
         let mut notices = Vec::new();
+        // Settings of the window, whatever it shows: the zoom and an animation.
+        type Parts<'a> = Vec<(&'a str, &'a str)>;
+        let (general, parts): (Parts, Parts) = parts
+            .into_iter()
+            .partition(|(k, _)| *k == "zoom" || *k == "play");
+        self.play = None;
+        for (k, v) in general {
+            match k {
+                "zoom" => match v.parse::<f32>() {
+                    Ok(z) if z.is_finite() && (0.5..=3.0).contains(&z) => {
+                        self.zoom_wanted = Some(z)
+                    }
+                    _ => notices.push(format!("zoom={v} is not a zoom from 0.5 to 3: ignored")),
+                },
+                _ => match super::play::Played::parse(v) {
+                    Some(p) => self.start_play(p),
+                    None => {
+                        notices.push(format!("play={v} is not beta, alpha, gamma or gz: ignored"))
+                    }
+                },
+            }
+        }
         if let Some((_, id)) = parts.iter().find(|(k, _)| *k == "lesson") {
             let step = parts
                 .iter()
@@ -55,7 +77,10 @@ impl NeckloadApp {
                 .and_then(|(_, v)| v.parse::<usize>().ok())
                 .unwrap_or(1);
             if let Err(e) = self.start_lesson(id, step) {
-                self.notice = Some(e);
+                notices.push(e);
+            }
+            if !notices.is_empty() {
+                self.notice = Some(notices.join("; "));
             }
             return;
         }
@@ -173,8 +198,30 @@ impl NeckloadApp {
         notices
     }
 
-    /// The link of what is shown now (what [`Self::apply_link`] reads).
+    /// The link of what is shown now (what [`Self::apply_link`] reads),
+    /// with the zoom and the animation.
     pub fn link(&self) -> String {
+        let mut link = self.model_link();
+        let mut extra = Vec::new();
+        if (self.zoom - 1.0).abs() > 0.01 {
+            extra.push(format!("zoom={}", num(f64::from(self.zoom))));
+        }
+        if let Some(p) = self.play {
+            extra.push(format!("play={}", p.what.name()));
+        }
+        if !extra.is_empty() {
+            if link.len() > 1 {
+                link.push('&');
+            } else if link.is_empty() {
+                link.push('#');
+            }
+            link += &extra.join("&");
+        }
+        link
+    }
+
+    /// The link of the model shown, its lesson or its settings.
+    fn model_link(&self) -> String {
         if let Some(run) = &self.lesson {
             return format!("#lesson={}&step={}", run.lesson.id, run.step + 1);
         }

@@ -19,6 +19,7 @@ pub mod link;
 mod logic;
 mod panels;
 pub mod pick;
+pub mod play;
 pub mod plots;
 pub mod strength;
 pub mod study;
@@ -82,6 +83,12 @@ pub struct NeckloadApp {
     pub lesson: Option<lesson::LessonRun>,
     /// In a lesson: the expert panels shown too.
     pub all_controls: bool,
+    /// The animation, if one plays.
+    pub play: Option<play::Play>,
+    /// The UI's zoom (1 = 100 %), and one asked for by a link or the
+    /// setting, applied on the next frame.
+    pub zoom: f32,
+    pub zoom_wanted: Option<f32>,
     pub model: Model,
     bones: Vec<Bone>,
     pub inputs: Inputs,
@@ -187,6 +194,9 @@ impl NeckloadApp {
             lessons: None,
             lesson: None,
             all_controls: false,
+            play: None,
+            zoom: 1.0,
+            zoom_wanted: None,
             model,
             bones,
             inputs,
@@ -261,12 +271,17 @@ impl NeckloadApp {
 
     /// The whole UI, drawn into `ui`.
     pub fn draw(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
+        if let Some(z) = self.zoom_wanted.take() {
+            ui.ctx().set_zoom_factor(z.clamp(0.5, 3.0));
+        }
+        self.zoom = ui.ctx().zoom_factor();
         self.top_bar(ui);
         if self.active_chain().is_some() {
             self.draw_chain(ui, render_state);
             return;
         }
         self.lesson_tick(ui.ctx());
+        self.play_tick(ui.ctx());
         self.update_solution();
         if self.lesson.is_some() && !self.all_controls {
             self.draw_lesson(ui, render_state);
@@ -308,7 +323,10 @@ impl NeckloadApp {
             if !note.is_empty() {
                 text = format!("{text} · {note}");
             }
-            ui.label(RichText::new(text).small());
+            ui.horizontal(|ui| {
+                self.zoom_control(ui);
+                ui.label(RichText::new(text).small());
+            });
         });
         self.receive_plot_png(ui.ctx());
         if self.study.open {
@@ -351,7 +369,10 @@ impl NeckloadApp {
             let text = self.hover_text.clone().unwrap_or_else(|| {
                 "Drag to orbit · scroll or pinch to zoom · hover a bone or muscle to name it".into()
             });
-            ui.label(RichText::new(text).small());
+            ui.horizontal(|ui| {
+                self.zoom_control(ui);
+                ui.label(RichText::new(text).small());
+            });
         });
         self.central_view(ui, render_state);
     }

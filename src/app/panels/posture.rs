@@ -42,8 +42,10 @@ impl NeckloadApp {
         ui.horizontal(|ui| {
             if ui.button("reset posture").clicked() {
                 self.inputs.angles_deg = [0.0; 3];
+                self.play = None;
             }
         });
+        self.play_controls(ui);
         ui.label(RichText::new("Presets").strong());
         ui.horizontal_wrapped(|ui| {
             for p in &PRESETS {

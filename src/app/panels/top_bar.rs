@@ -33,6 +33,17 @@ impl NeckloadApp {
         }
     }
 
+    /// The zoom of the whole window, for the status bar.
+    pub(in crate::app) fn zoom_control(&mut self, ui: &mut egui::Ui) {
+        let mut pct = (self.zoom * 100.0).round();
+        let resp = ui
+            .add(egui::DragValue::new(&mut pct).range(50.0..=300.0).speed(1.0).suffix(" %").prefix("zoom "))
+            .on_hover_text("the size of the whole window's text and controls (also Ctrl + and Ctrl −); 150 % suits a projector");
+        if resp.changed() {
+            self.zoom_wanted = Some(pct / 100.0);
+        }
+    }
+
     /// The lessons: one click opens the list, one more starts one.
     fn lessons_menu(&mut self, ui: &mut egui::Ui) {
         let mut start = None;
