@@ -216,6 +216,13 @@ fn the_lessons_menu_starts_the_first_lesson() {
         Some("neutral")
     );
     assert!(h.query_by_label_contains("step 1 of").is_some());
+    // → and ← change the step.
+    h.key_press(egui::Key::ArrowRight);
+    h.run_steps(2);
+    assert_eq!(h.state().lesson.as_ref().map(|l| l.step), Some(1));
+    h.key_press(egui::Key::ArrowLeft);
+    h.run_steps(2);
+    assert_eq!(h.state().lesson.as_ref().map(|l| l.step), Some(0));
 }
 
 #[test]
@@ -279,4 +286,51 @@ fn a_link_sets_the_zoom_and_starts_an_animation() {
     h.state_mut().apply_link("#zoom=9&play=nod");
     let n = h.state().notice.clone().unwrap_or_default();
     assert!(n.contains("zoom=9") && n.contains("play=nod"), "{n}");
+}
+
+/// A file dropped on the window, as the integration hands it to egui.
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf, Vec<u8>);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.1.clone())
+    }
+}
+
+#[test]
+fn a_dropped_lesson_file_starts_or_says_where_it_is_wrong() {
+    let mut h = app_harness();
+    h.run();
+    let good = neckload::app::lesson::BUILTIN[0]
+        .1
+        .replace("id = \"neutral\"", "id = \"mine\"");
+    let bad = good.replacen("\"FTRL\"", "\"FTRX\"", 1);
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(
+            "my-lesson.toml".into(),
+            bad.into_bytes(),
+        )));
+    h.step();
+    let n = h.state().notice.clone().unwrap_or_default();
+    assert!(
+        n.contains("my-lesson.toml:") && n.contains("\"FTRX\""),
+        "{n}"
+    );
+    assert!(h.state().lesson.is_none(), "nothing started, nothing lost");
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(
+            "my-lesson.toml".into(),
+            good.into_bytes(),
+        )));
+    h.step();
+    assert_eq!(
+        h.state().lesson.as_ref().map(|l| l.lesson.id.as_str()),
+        Some("mine")
+    );
 }

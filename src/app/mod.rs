@@ -83,6 +83,8 @@ pub struct NeckloadApp {
     pub lesson: Option<lesson::LessonRun>,
     /// In a lesson: the expert panels shown too.
     pub all_controls: bool,
+    /// A dropped file's name and text once the browser has read it.
+    dropped_text: lesson::DroppedSlot,
     /// The animation, if one plays.
     pub play: Option<play::Play>,
     /// The UI's zoom (1 = 100 %), and one asked for by a link or the
@@ -194,6 +196,7 @@ impl NeckloadApp {
             lessons: None,
             lesson: None,
             all_controls: false,
+            dropped_text: Default::default(),
             play: None,
             zoom: 1.0,
             zoom_wanted: None,
@@ -280,6 +283,7 @@ impl NeckloadApp {
             self.draw_chain(ui, render_state);
             return;
         }
+        self.take_dropped_lesson(ui.ctx());
         self.lesson_tick(ui.ctx());
         self.play_tick(ui.ctx());
         self.update_solution();

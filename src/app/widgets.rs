@@ -170,6 +170,10 @@ pub(super) fn warning(ui: &mut egui::Ui, text: &str) {
 }
 
 pub(super) fn style(ctx: &egui::Context) {
+    // Dark everywhere: in the browser egui would follow the system's light
+    // theme, where the 3D view's dark frame, the bars' white labels and the
+    // tornado's labels were drawn for a dark background.
+    ctx.set_theme(egui::ThemePreference::Dark);
     ctx.set_visuals(egui::Visuals::dark());
     ctx.set_fonts(fonts());
 }

@@ -312,6 +312,23 @@ try {
     await page.waitForTimeout(1000);
     await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "lesson-1280x720.png") });
   }
+  // An animation with the plots open: frames drawn per second (reported).
+  await page.evaluate(() => { location.hash = "#beta=0&plots=1&play=beta&zoom=1.25"; });
+  await page.waitForTimeout(1500);
+  const fps = await page.evaluate(async () => {
+    const t0 = performance.now();
+    let n = 0;
+    while (performance.now() - t0 < 3000) {
+      await new Promise((r) => requestAnimationFrame(() => r()));
+      n++;
+    }
+    return { n, s: (performance.now() - t0) / 1000, beta: window.neckload.solution().pose.beta_deg };
+  });
+  report("an animation of β with the plots open at 1280×720", `${(fps.n / fps.s).toFixed(1)} frames per second (${fps.n} in ${fps.s.toFixed(1)} s)`);
+  check(Math.abs(fps.beta) > 0.5, "#play=beta animates the pose", `β = ${fps.beta.toFixed(1)}° after ${fps.s.toFixed(1)} s`);
+  if (process.env.NECKLOAD_SHOTS) {
+    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "play-zoom-1280x720.png") });
+  }
   await page.setViewportSize({ width: 390, height: 844 });
   await page.waitForTimeout(1500);
   if (process.env.NECKLOAD_SHOTS) {

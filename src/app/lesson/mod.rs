@@ -17,6 +17,10 @@ pub use run::{Answer, LessonRun, Trend};
 use crate::core::error::ModelError;
 use crate::core::{Model, Solution};
 
+/// A dropped file's name and text (or why it could not be read), once the
+/// browser has read it.
+pub type DroppedSlot = std::sync::Arc<std::sync::Mutex<Option<(String, Result<String, String>)>>>;
+
 /// The built-in lessons: file name and text (`assets/lessons/`).
 pub const BUILTIN: [(&str, &str); 6] = [
     (

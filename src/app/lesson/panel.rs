@@ -206,6 +206,20 @@ impl NeckloadApp {
                 .strong(),
             );
         }
+        // ← and → change the step when no text field has the keys.
+        if ui.ctx().memory(|m| m.focused().is_none()) {
+            let (left, right) = ui.input(|i| {
+                (
+                    i.key_pressed(egui::Key::ArrowLeft),
+                    i.key_pressed(egui::Key::ArrowRight),
+                )
+            });
+            if left && k > 0 {
+                go = Some(k - 1);
+            } else if right && k + 1 < n {
+                go = Some(k + 1);
+            }
+        }
         if let Some(k) = go {
             self.go_to_step(k);
         }
@@ -370,5 +384,73 @@ impl NeckloadApp {
             "text": render_text(&run.current().text, &self.model, self.solution.as_ref().ok(), run.prev.as_ref()),
         })
         .to_string()
+    }
+}
+
+impl NeckloadApp {
+    /// A lesson file dropped on the window: checked and started, or its
+    /// error (`FILE:LINE:COL: …`) in the notice. Nothing is lost either way.
+    /// In the browser the file is read asynchronously and taken up on a
+    /// later frame.
+    pub(in crate::app) fn take_dropped_lesson(&mut self, ctx: &egui::Context) {
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        for f in dropped {
+            let name = f.path().display().to_string();
+            #[cfg(not(target_arch = "wasm32"))]
+            match f.bytes() {
+                Ok(b) => {
+                    self.open_lesson_text(&String::from_utf8_lossy(&b), &name);
+                }
+                Err(e) => self.notice = Some(format!("cannot read {name}: {e}")),
+            }
+            #[cfg(target_arch = "wasm32")]
+            {
+                let slot = self.dropped_text.clone();
+                let repaint = ctx.clone();
+                wasm_bindgen_futures::spawn_local(async move {
+                    let text = f
+                        .bytes_async()
+                        .await
+                        .map(|b| String::from_utf8_lossy(&b).into_owned());
+                    if let Ok(mut s) = slot.lock() {
+                        *s = Some((name, text));
+                    }
+                    repaint.request_repaint();
+                });
+            }
+        }
+        let arrived = self.dropped_text.lock().ok().and_then(|mut s| s.take());
+        if let Some((name, text)) = arrived {
+            match text {
+                Ok(t) => {
+                    self.open_lesson_text(&t, &name);
+                }
+                Err(e) => self.notice = Some(format!("cannot read {name}: {e}")),
+            }
+        }
+    }
+
+    /// Checks a lesson file's text and starts it.
+    ///
+    /// Returns: whether it started; otherwise the notice says why, at the
+    /// file's line and column.
+    pub fn open_lesson_text(&mut self, text: &str, name: &str) -> bool {
+        match super::parse_lesson(text, name, &self.model) {
+            Ok(lesson) => {
+                let _ = self.set_model(crate::app::ModelChoice::Snijders1991);
+                self.notice = Some(format!(
+                    "lesson {:?} from {name}: {} steps (a link reopens only the built-in lessons)",
+                    lesson.title,
+                    lesson.steps.len()
+                ));
+                self.lesson = Some(LessonRun::new(lesson, self.default_inputs));
+                self.go_to_step(0);
+                true
+            }
+            Err(e) => {
+                self.notice = Some(format!("this lesson file cannot be used: {e}"));
+                false
+            }
+        }
     }
 }
