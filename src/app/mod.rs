@@ -9,6 +9,7 @@
 
 mod actions;
 pub mod chain;
+mod choice;
 pub mod export;
 pub mod hash;
 #[cfg(not(target_arch = "wasm32"))]
@@ -28,6 +29,7 @@ mod widgets;
 
 use egui::RichText;
 
+pub use choice::ModelChoice;
 pub use inputs::{Inputs, Pilot, Preset, PRESETS};
 pub use widgets::{fonts, palette};
 
@@ -37,39 +39,6 @@ use crate::core::{Model, Solution};
 use crate::render::Quality;
 use crate::scene::anatomy::{build_bones, Bone};
 use crate::scene::{build_scene, Camera, Pick, Scene, SceneStyle, View};
-
-/// Which model the app shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ModelChoice {
-    /// The paper's model: 14 lines of action, body by body.
-    Snijders1991,
-    /// HYOID 1.2 (Mortensen et al. 2018): 72 muscles on a chain of bodies.
-    Hyoid12,
-}
-
-impl ModelChoice {
-    pub const ALL: [ModelChoice; 2] = [ModelChoice::Snijders1991, ModelChoice::Hyoid12];
-
-    /// The name in links and on the command line (`--model-name`).
-    pub fn name(self) -> &'static str {
-        match self {
-            ModelChoice::Snijders1991 => "snijders1991",
-            ModelChoice::Hyoid12 => "hyoid12",
-        }
-    }
-
-    /// The name in the model switch.
-    pub fn label(self) -> &'static str {
-        match self {
-            ModelChoice::Snijders1991 => "Snijders 1991 · 14 lines",
-            ModelChoice::Hyoid12 => "HYOID 1.2 · 72 muscles",
-        }
-    }
-
-    pub fn parse(s: &str) -> Option<ModelChoice> {
-        ModelChoice::ALL.into_iter().find(|m| m.name() == s)
-    }
-}
 
 /// The neckload application.
 pub struct NeckloadApp {
@@ -339,45 +308,7 @@ impl NeckloadApp {
         if self.strength.open {
             self.strength_window(ui.ctx());
         }
-        if self.lesson.is_some() {
-            let title = self
-                .lesson
-                .as_ref()
-                .map(|l| l.lesson.title.clone())
-                .unwrap_or_default();
-            egui::Window::new(title)
-                .id(egui::Id::unique("lesson window"))
-                .default_width(340.0)
-                .default_pos(egui::pos2(320.0, 60.0))
-                .show(ui.ctx(), |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| self.lesson_panel(ui));
-                });
-        }
-        self.central_view(ui, render_state);
-    }
-
-    /// The lesson layout: the lesson and its bars, the 3D view, the plots
-    /// if the step opens them; the expert panels behind "all controls".
-    fn draw_lesson(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
-        if self.plots.open {
-            self.plot_panel(ui);
-        }
-        let width = (ui.ctx().content_rect().width() * 0.4).clamp(260.0, 380.0);
-        egui::Panel::left("lesson")
-            .resizable(false)
-            .exact_size(width)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.lesson_panel(ui));
-            });
-        egui::Panel::bottom("status").show(ui, |ui| {
-            let text = self.hover_text.clone().unwrap_or_else(|| {
-                "Drag to orbit · scroll or pinch to zoom · hover a bone or muscle to name it".into()
-            });
-            ui.horizontal(|ui| {
-                self.zoom_control(ui);
-                ui.label(RichText::new(text).small());
-            });
-        });
+        self.lesson_window(ui.ctx());
         self.central_view(ui, render_state);
     }
 

@@ -8,6 +8,7 @@
 //! opened by a link is the same as one reached by "next".
 
 pub mod file;
+mod layout;
 mod panel;
 pub mod run;
 
