@@ -202,6 +202,19 @@ fn snapshot_a_lesson_question_and_its_reveal() {
 }
 
 #[test]
+fn the_first_lesson_is_one_click_from_the_first_screen() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = app_harness();
+    h.run();
+    h.get_by_label("New here? Start the first lesson").click();
+    h.run_steps(2);
+    assert_eq!(
+        h.state().lesson.as_ref().map(|l| l.lesson.id.as_str()),
+        Some("neutral")
+    );
+}
+
+#[test]
 fn the_lessons_menu_starts_the_first_lesson() {
     use egui_kittest::kittest::Queryable;
     let mut h = app_harness();

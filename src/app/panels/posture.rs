@@ -10,6 +10,20 @@ use crate::core::Angle;
 
 impl NeckloadApp {
     pub(in crate::app) fn posture_panel(&mut self, ui: &mut egui::Ui) {
+        if self.lesson.is_none() {
+            let start = ui
+                .add(
+                    egui::Button::new(RichText::new("New here? Start the first lesson").strong())
+                        .min_size(egui::vec2(ui.available_width(), 30.0)),
+                )
+                .on_hover_text("Why the neck carries three head-weights: four steps, each asking for your prediction first (more under Lessons in the top bar)");
+            if start.clicked() {
+                if let Err(e) = self.start_lesson("neutral", 1) {
+                    self.notice = Some(e);
+                }
+            }
+            ui.add_space(4.0);
+        }
         ui.heading("Posture");
         let names = [
             "β flexion (+) / extension (−)",
