@@ -347,3 +347,37 @@ fn a_dropped_lesson_file_starts_or_says_where_it_is_wrong() {
         Some("mine")
     );
 }
+
+/// The app on a phone's screen (390×844 points).
+fn phone_harness() -> egui_kittest::Harness<'static, neckload::app::NeckloadApp> {
+    egui_kittest::Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .wgpu()
+        .build_eframe(|cc| {
+            neckload::app::NeckloadApp::new_at_quality(cc, Some(neckload::render::Quality::Full))
+                .expect("the built-in model loads")
+        })
+}
+
+#[test]
+fn a_phone_shows_the_body_and_the_lesson_in_tabs() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = phone_harness();
+    h.run();
+    // The posture tab first; the forces a tap away.
+    assert!(h.query_by_label_contains("Posture").is_some());
+    h.get_by_label("forces").click();
+    h.run();
+    assert!(h
+        .query_by_label_contains("every body in equilibrium")
+        .is_some());
+    h.state_mut().start_lesson("phone", 2).expect("a lesson");
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    h.run_steps(3);
+    h.run();
+    assert!(
+        h.query_by_label_contains("step 2 of 4").is_some(),
+        "the lesson tab shows"
+    );
+    h.snapshot_options("ui_phone_lesson", &snapshot_options());
+}

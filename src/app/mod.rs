@@ -18,6 +18,7 @@ pub mod inputs;
 pub mod lesson;
 pub mod link;
 mod logic;
+mod narrow;
 mod panels;
 pub mod pick;
 pub mod play;
@@ -31,6 +32,7 @@ use egui::RichText;
 
 pub use choice::ModelChoice;
 pub use inputs::{Inputs, Pilot, Preset, PRESETS};
+pub use narrow::{narrow, NarrowTab, NARROW_BELOW_PX};
 pub use widgets::{fonts, palette};
 
 use crate::core::capacity::MuscleCapacity;
@@ -52,6 +54,8 @@ pub struct NeckloadApp {
     pub lesson: Option<lesson::LessonRun>,
     /// In a lesson: the expert panels shown too.
     pub all_controls: bool,
+    /// The tab a narrow screen shows under the 3D view.
+    pub narrow_tab: NarrowTab,
     /// A dropped file's name and text once the browser has read it.
     dropped_text: lesson::DroppedSlot,
     /// The animation, if one plays.
@@ -165,6 +169,7 @@ impl NeckloadApp {
             lessons: None,
             lesson: None,
             all_controls: false,
+            narrow_tab: NarrowTab::Main,
             dropped_text: Default::default(),
             play: None,
             zoom: 1.0,
@@ -256,6 +261,10 @@ impl NeckloadApp {
         self.lesson_tick(ui.ctx());
         self.play_tick(ui.ctx());
         self.update_solution();
+        if narrow(ui.ctx()) {
+            self.draw_narrow(ui, render_state);
+            return;
+        }
         if self.lesson.is_some() && !self.all_controls {
             self.draw_lesson(ui, render_state);
             return;

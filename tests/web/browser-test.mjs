@@ -334,6 +334,8 @@ try {
   if (process.env.NECKLOAD_SHOTS) {
     await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "lesson-390x844.png") });
   }
+  const wide = await page.evaluate(() => document.documentElement.scrollWidth);
+  check(wide <= 390, "a 390×844 phone viewport has no horizontal scroll", `scroll width ${wide} px`);
   await page.setViewportSize({ width: 1280, height: 720 });
   await page.evaluate(() => { location.hash = "#beta=5"; });
   const back = await page.waitForFunction(() => window.neckload.model() === "snijders1991" && window.neckload.solution().pose.beta_deg === 5, null, { timeout: 10000 }).then(() => true, () => false);

@@ -33,6 +33,7 @@ impl NeckloadApp {
         };
         let _ = self.set_model(crate::app::ModelChoice::Snijders1991);
         self.lesson = Some(LessonRun::new(lesson, self.default_inputs));
+        self.narrow_tab = crate::app::NarrowTab::Main;
         self.go_to_step(step.saturating_sub(1));
         Ok(())
     }

@@ -33,6 +33,27 @@ impl NeckloadApp {
         }
     }
 
+    /// The standard views, reset, and the muscle and force layers.
+    fn view_controls(&mut self, ui: &mut egui::Ui) {
+        for v in View::ALL {
+            if ui.button(v.name()).on_hover_text(view_hint(v)).clicked() {
+                self.camera = Camera::preset(v);
+                self.view.mark_dirty();
+            }
+        }
+        if ui.button("reset view").clicked() {
+            self.camera = Camera::preset(View::Oblique);
+            self.view.mark_dirty();
+        }
+        ui.separator();
+        let before = self.style;
+        ui.checkbox(&mut self.style.show_muscles, "muscles");
+        ui.checkbox(&mut self.style.show_forces, "joint forces");
+        if before != self.style {
+            self.view.mark_dirty();
+        }
+    }
+
     /// The zoom of the whole window, for the status bar.
     pub(in crate::app) fn zoom_control(&mut self, ui: &mut egui::Ui) {
         let mut pct = (self.zoom * 100.0).round();
@@ -96,22 +117,11 @@ impl NeckloadApp {
                 self.model_switch(ui);
                 self.lessons_menu(ui);
                 ui.separator();
-                for v in View::ALL {
-                    if ui.button(v.name()).on_hover_text(view_hint(v)).clicked() {
-                        self.camera = Camera::preset(v);
-                        self.view.mark_dirty();
-                    }
-                }
-                if ui.button("reset view").clicked() {
-                    self.camera = Camera::preset(View::Oblique);
-                    self.view.mark_dirty();
-                }
-                ui.separator();
-                let before = self.style;
-                ui.checkbox(&mut self.style.show_muscles, "muscles");
-                ui.checkbox(&mut self.style.show_forces, "joint forces");
-                if before != self.style {
-                    self.view.mark_dirty();
+                // On a narrow screen the views and layers fold into a menu.
+                if super::super::narrow(ui.ctx()) {
+                    ui.menu_button("view", |ui| self.view_controls(ui));
+                } else {
+                    self.view_controls(ui);
                 }
                 ui.separator();
                 self.window_toggles(ui);
