@@ -201,14 +201,26 @@ try {
   check(download !== null && /^neckload-b.*\.png$/.test(download.suggestedFilename()), "the screenshot button downloads a PNG", download ? download.suggestedFilename() : "no download");
 
   // Every export button downloads its file (the same code as the buttons).
-  const take = async (what, action, pattern, inspect) => {
-    const wait = page.waitForEvent("download", { timeout: 20000 }).catch(() => null);
-    const started = await page.evaluate(action);
-    const dl = await wait;
+  // The plot panel's PNG is a screenshot of the window, taken on a later
+  // frame; on a loaded machine with a software renderer it once came after
+  // the wait. One retry, said in the output, keeps a slow frame from failing
+  // the run while a missing export still does.
+  const take = async (what, action, pattern, inspect, tries = 1) => {
+    let started = false;
+    let dl = null;
+    let attempt = 0;
+    while (dl === null && attempt < tries) {
+      attempt++;
+      const wait = page.waitForEvent("download", { timeout: 20000 }).catch(() => null);
+      started = await page.evaluate(action);
+      dl = await wait;
+      if (!started) break;
+    }
     if (!started || dl === null) {
       check(false, what, started ? "no download" : "the app refused");
       return;
     }
+    if (attempt > 1) what += ` (on try ${attempt})`;
     const name = dl.suggestedFilename();
     const body = readFileSync(await dl.path());
     const detail = inspect(body);
@@ -227,7 +239,7 @@ try {
     return lines[0].startsWith("beta_deg,") && lines.length === 136 ? `${lines.length - 1} poses` : null;
   });
   await take("the plot panel's PNG button downloads it", () => window.neckload.exportPlotPng(), /^neckload-.*-plots\.png$/, (b) =>
-    b.subarray(1, 4).toString() === "PNG" && b.length > 5000 ? "a PNG image" : null);
+    b.subarray(1, 4).toString() === "PNG" && b.length > 5000 ? "a PNG image" : null, 2);
 
   // The sensitivity study in the browser: chunked between frames.
   await page.evaluate(() => window.neckload.showPlots(false));
