@@ -381,3 +381,46 @@ fn a_phone_shows_the_body_and_the_lesson_in_tabs() {
     );
     h.snapshot_options("ui_phone_lesson", &snapshot_options());
 }
+
+#[test]
+fn two_fingers_pan_and_pinch_the_3d_view() {
+    let mut h = app_harness();
+    h.run();
+    let before = h.state().camera;
+    let touch = |id: u64, phase: egui::TouchPhase, x: f32, y: f32| egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(id),
+        phase,
+        pos: egui::pos2(x, y),
+        force: None,
+    };
+    // As a browser sends them: the first finger is also the pointer.
+    h.event(egui::Event::PointerMoved(egui::pos2(560.0, 360.0)));
+    h.event(touch(1, egui::TouchPhase::Start, 560.0, 360.0));
+    h.event(touch(2, egui::TouchPhase::Start, 660.0, 360.0));
+    h.step();
+    // Apart (pinch out) and to the right together.
+    for k in 1..=6 {
+        let d = 10.0 * k as f32;
+        h.event(touch(1, egui::TouchPhase::Move, 560.0 + d, 360.0));
+        h.event(touch(2, egui::TouchPhase::Move, 660.0 + 3.0 * d, 360.0));
+        h.step();
+    }
+    let after = h.state().camera;
+    assert!(
+        after.distance_mm < before.distance_mm,
+        "pinching out zooms in: {} → {}",
+        before.distance_mm,
+        after.distance_mm
+    );
+    assert!(
+        (after.target_mm - before.target_mm).length() > 5.0,
+        "two fingers pan: {:?} → {:?}",
+        before.target_mm,
+        after.target_mm
+    );
+    assert!(
+        (after.yaw_rad - before.yaw_rad).abs() < 1e-6,
+        "two fingers do not orbit"
+    );
+}

@@ -270,11 +270,20 @@ fn placeholder(ui: &egui::Ui, rect: egui::Rect, no_solution: bool) {
     );
 }
 
-/// Drag to orbit, right-drag or Shift-drag to pan, scroll or pinch to
-/// zoom, double-click to reset the camera.
+/// Drag (one finger) to orbit, right-drag, Shift-drag or two fingers to
+/// pan, scroll or pinch to zoom, double-click to reset the camera.
 fn orbit_pan_zoom(ui: &egui::Ui, resp: &egui::Response, rect: egui::Rect, camera: &mut Camera) {
     let h = rect.height();
-    if resp.dragged_by(egui::PointerButton::Primary) && !ui.input(|i| i.modifiers.shift) {
+    // Two fingers pan (and pinch, through zoom_delta below); one orbits.
+    let touch = ui
+        .input(|i| i.multi_touch())
+        .filter(|t| rect.contains(t.center_pos));
+    if let Some(t) = touch {
+        camera.pan(
+            glam::Vec2::new(t.translation_delta.x, t.translation_delta.y),
+            h,
+        );
+    } else if resp.dragged_by(egui::PointerButton::Primary) && !ui.input(|i| i.modifiers.shift) {
         let d = resp.drag_delta();
         camera.orbit(glam::Vec2::new(d.x, d.y), h);
     } else if resp.dragged_by(egui::PointerButton::Secondary)
@@ -284,7 +293,7 @@ fn orbit_pan_zoom(ui: &egui::Ui, resp: &egui::Response, rect: egui::Rect, camera
         let d = resp.drag_delta();
         camera.pan(glam::Vec2::new(d.x, d.y), h);
     }
-    if resp.hovered() {
+    if resp.hovered() || touch.is_some() {
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         if scroll != 0.0 {
             camera.zoom((scroll * 0.0025).exp());
