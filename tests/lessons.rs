@@ -424,3 +424,19 @@ fn two_fingers_pan_and_pinch_the_3d_view() {
         "two fingers do not orbit"
     );
 }
+
+#[test]
+fn a_phone_shows_hyoid_in_tabs_too() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = phone_harness();
+    h.run();
+    h.state_mut()
+        .set_model(neckload::app::ModelChoice::Hyoid12)
+        .expect("HYOID");
+    h.run();
+    assert!(h.query_by_label_contains("Posture (HYOID 1.2)").is_some());
+    h.get_by_label("forces").click();
+    h.run();
+    assert!(h.query_by_label_contains("Forces (HYOID 1.2)").is_some());
+    h.snapshot_options("ui_phone_hyoid", &snapshot_options());
+}

@@ -19,6 +19,13 @@ impl NeckloadApp {
         if chain.update() {
             self.view.mark_dirty();
         }
+        if crate::app::narrow(ui.ctx()) {
+            self.draw_chain_narrow(ui, render_state);
+            return;
+        }
+        let Some(chain) = self.chain.as_mut() else {
+            return;
+        };
         if chain.plot.open {
             let height = (ui.ctx().content_rect().height() * 0.42).clamp(240.0, 560.0);
             egui::Panel::bottom("hyoid plots")
@@ -63,6 +70,53 @@ impl NeckloadApp {
                 ui.label(RichText::new(text).small());
             });
         });
+        self.central_view(ui, render_state);
+    }
+
+    /// HYOID on a narrow screen: the 3D view above, a tab below (posture
+    /// and load, forces, plot), as the paper's model.
+    fn draw_chain_narrow(
+        &mut self,
+        ui: &mut egui::Ui,
+        render_state: Option<&egui_wgpu::RenderState>,
+    ) {
+        use crate::app::NarrowTab;
+        let height = (ui.ctx().content_rect().height() * 0.5).clamp(200.0, 640.0);
+        let mut notes = Vec::new();
+        let tab = &mut self.narrow_tab;
+        let Some(chain) = self.chain.as_mut() else {
+            return;
+        };
+        egui::Panel::bottom("hyoid narrow tabs")
+            .resizable(false)
+            .exact_size(height)
+            .show(ui, |ui| {
+                ui.horizontal_wrapped(|ui| {
+                    for (t, label) in [
+                        (NarrowTab::Main, "posture and load"),
+                        (NarrowTab::Forces, "forces"),
+                        (NarrowTab::Plots, "plot"),
+                    ] {
+                        ui.selectable_value(tab, t, RichText::new(label).size(16.0));
+                    }
+                });
+                ui.separator();
+                match *tab {
+                    NarrowTab::Plots => chain.plot_panel(ui),
+                    NarrowTab::Forces => {
+                        egui::ScrollArea::vertical().show(ui, |ui| chain.forces_panel(ui));
+                    }
+                    _ => {
+                        egui::ScrollArea::vertical().show(ui, |ui| notes = chain.posture_panel(ui));
+                    }
+                }
+            });
+        if !notes.is_empty() {
+            self.notice = Some(notes.join("; "));
+        }
+        if self.chain.as_mut().is_some_and(|c| c.update()) {
+            self.view.mark_dirty();
+        }
         self.central_view(ui, render_state);
     }
 }
