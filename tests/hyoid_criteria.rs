@@ -8,7 +8,7 @@ use neckload::core::chain::statics::{solve_chain_with, ChainLoads, ChainSolution
 
 mod common;
 
-use common::{hyoid as model, neckload};
+use common::{hyoid as model, neckload, worst_imbalance_nm};
 
 /// A small seeded generator (the tests' own, so that the poses are fixed).
 struct Rng(u64);
@@ -67,17 +67,12 @@ fn each_criterion_is_best_by_its_own_measure_and_balances() {
         };
         compared += 1;
         for s in [&a2, &s2, &mm] {
-            for k in 0..m.coordinates.len() {
-                let muscles: f64 = (0..m.muscles.len())
-                    .map(|i| s.paths.moment_arm_mm[i][k] / 1000.0 * s.force_n[i])
-                    .sum();
-                let total = muscles + s.gravity_nm[k] + s.bushing_nm[k];
-                assert!(
-                    total.abs() < 1e-7,
-                    "case {case} {:?}: coordinate {k} off by {total}",
-                    s.criterion
-                );
-            }
+            let (k, total) = worst_imbalance_nm(s);
+            assert!(
+                total.abs() < 1e-7,
+                "case {case} {:?}: coordinate {k} off by {total}",
+                s.criterion
+            );
             for (i, mu) in m.muscles.iter().enumerate() {
                 assert!(
                     s.activation[i] >= mu.minimum_activation - 1e-9

@@ -75,13 +75,8 @@ fn with_the_passive_force_the_pose_still_balances_and_the_active_part_shrinks() 
     assert!(a.passive_force_n.iter().all(|p| *p == 0.0));
     let passive: f64 = b.passive_force_n.iter().sum();
     assert!(passive > 50.0, "{passive} N of passive force");
-    for k in 0..m.coordinates.len() {
-        let muscles: f64 = (0..m.muscles.len())
-            .map(|i| b.paths.moment_arm_mm[i][k] / 1000.0 * b.force_n[i])
-            .sum();
-        let total = muscles + b.gravity_nm[k] + b.bushing_nm[k];
-        assert!(total.abs() < 1e-8, "coordinate {k} off by {total} N·m");
-    }
+    let (k, total) = common::worst_imbalance_nm(&b);
+    assert!(total.abs() < 1e-8, "coordinate {k} off by {total} N·m");
     for i in 0..m.muscles.len() {
         let t = b.activation[i] * b.full_force_n[i] + b.passive_force_n[i];
         assert!((b.force_n[i] - t).abs() < 1e-9);

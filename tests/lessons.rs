@@ -350,13 +350,7 @@ fn a_dropped_lesson_file_starts_or_says_where_it_is_wrong() {
 
 /// The app on a phone's screen (390×844 points).
 fn phone_harness() -> egui_kittest::Harness<'static, neckload::app::NeckloadApp> {
-    egui_kittest::Harness::builder()
-        .with_size(egui::vec2(390.0, 844.0))
-        .wgpu()
-        .build_eframe(|cc| {
-            neckload::app::NeckloadApp::new_at_quality(cc, Some(neckload::render::Quality::Full))
-                .expect("the built-in model loads")
-        })
+    ui_common::app_harness_sized([390.0, 844.0])
 }
 
 #[test]

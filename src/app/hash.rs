@@ -183,7 +183,8 @@ impl HashState {
     }
 }
 
-fn fmt(v: f64) -> String {
+/// A number for a link: at most three decimals, no "-0".
+pub(super) fn fmt(v: f64) -> String {
     let r = (v * 1000.0).round() / 1000.0;
     let s = format!("{r}");
     if s == "-0" {

@@ -6,32 +6,8 @@
 //! coordinate was set on its own, the six coordinates
 //! `#model=hyoid12&pitch2=10&roll2=0&yaw2=0&pitch1=5&roll1=0&yaw1=0`.
 
-use super::hash::{parse_hash, to_hash};
+use super::hash::{fmt as num, parse_hash, to_hash};
 use super::{ModelChoice, NeckloadApp};
-
-/// Three numbers `x,y,z`.
-fn vec3_of(s: &str) -> Option<[f64; 3]> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|p| p.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .ok()?;
-    match v.as_slice() {
-        [x, y, z] if v.iter().all(|c| c.is_finite()) => Some([*x, *y, *z]),
-        _ => None,
-    }
-}
-
-/// A number for a link: up to three decimals, no trailing zeros, no "-0".
-fn num(v: f64) -> String {
-    let t = format!("{:.3}", v + 0.0);
-    let t = t.trim_end_matches('0').trim_end_matches('.');
-    if t == "-0" || t.is_empty() {
-        "0".into()
-    } else {
-        t.to_string()
-    }
-}
 
 impl NeckloadApp {
     /// Applies a link: `model=hyoid12` shows HYOID 1.2 and reads its
@@ -143,8 +119,8 @@ impl NeckloadApp {
                 continue;
             }
             if *key == "helmet_at" {
-                match vec3_of(value) {
-                    Some(v) => c.helmet_at_mm = v,
+                match crate::core::ids::parse_vec3(value).filter(|v| v.is_finite()) {
+                    Some(v) => c.helmet_at_mm = v.to_array(),
                     None => notices.push(format!(
                         "helmet_at={value} is not three numbers x,y,z in mm: ignored"
                     )),

@@ -28,8 +28,6 @@ pub mod study;
 pub mod view3d;
 mod widgets;
 
-use egui::RichText;
-
 pub use choice::ModelChoice;
 pub use inputs::{Inputs, Pilot, Preset, PRESETS};
 pub use narrow::{narrow, NarrowTab, NARROW_BELOW_PX};
@@ -305,10 +303,7 @@ impl NeckloadApp {
             if !note.is_empty() {
                 text = format!("{text} · {note}");
             }
-            ui.horizontal(|ui| {
-                self.zoom_control(ui);
-                ui.label(RichText::new(text).small());
-            });
+            self.status_line(ui, text);
         });
         self.receive_plot_png(ui.ctx());
         if self.study.open {

@@ -121,14 +121,4 @@ impl LoadArgs {
     }
 }
 
-pub fn parse_vec3(s: &str) -> Option<DVec3> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|p| p.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .ok()?;
-    match v.as_slice() {
-        [x, y, z] => Some(DVec3::new(*x, *y, *z)),
-        _ => None,
-    }
-}
+pub use crate::core::ids::parse_vec3;

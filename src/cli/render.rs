@@ -104,7 +104,6 @@ fn render_to_png(
     sol: &Solution,
     job: RenderJob<'_>,
 ) -> Result<(), String> {
-    use crate::render::offscreen::{self, Gpu};
     let camera = crate::scene::Camera::preset(job.view);
     let img = if job.ui {
         let mut inputs = crate::app::Inputs::defaults(model);
@@ -112,20 +111,45 @@ fn render_to_png(
         inputs.set_loads(&sol.loads);
         crate::app::headless::render_ui(model.clone(), inputs, Some(camera), job.width, job.height)?
     } else {
-        let gpu = Gpu::headless()?;
-        let bones = crate::scene::anatomy::build_bones(model);
-        let mut renderer = crate::render::Renderer::new(
-            &gpu.device,
-            crate::render::COLOR_FORMAT,
-            offscreen::sample_count(&gpu.adapter),
-            &bones,
-        );
-        let scene =
-            crate::scene::build_scene(model, &bones, sol, crate::scene::SceneStyle::default());
-        offscreen::render_image(&gpu, &mut renderer, &scene, &camera, job.width, job.height)?
+        render_view(model, &camera, &job, |bones| {
+            Ok(crate::scene::build_scene(
+                model,
+                bones,
+                sol,
+                crate::scene::SceneStyle::default(),
+            ))
+        })?
     };
-    let png = offscreen::encode_png(&img)?;
-    std::fs::write(job.path, png).map_err(|e| format!("cannot write {}: {e}", job.path.display()))
+    write_png(&img, job.path)
+}
+
+/// The 3D view alone, off-screen: the bones loaded once, the scene built
+/// on them by `scene_of`.
+#[cfg(feature = "app")]
+fn render_view(
+    model: &Model,
+    camera: &crate::scene::Camera,
+    job: &RenderJob<'_>,
+    scene_of: impl FnOnce(&[crate::scene::anatomy::Bone]) -> Result<crate::scene::Scene, String>,
+) -> Result<crate::render::offscreen::Image, String> {
+    use crate::render::offscreen::{self, Gpu};
+    let gpu = Gpu::headless()?;
+    let bones = crate::scene::anatomy::build_bones(model);
+    let mut renderer = crate::render::Renderer::new(
+        &gpu.device,
+        crate::render::COLOR_FORMAT,
+        offscreen::sample_count(&gpu.adapter),
+        &bones,
+    );
+    let scene = scene_of(&bones)?;
+    offscreen::render_image(&gpu, &mut renderer, &scene, camera, job.width, job.height)
+}
+
+/// An image to a PNG file.
+#[cfg(feature = "app")]
+fn write_png(img: &crate::render::offscreen::Image, path: &std::path::Path) -> Result<(), String> {
+    let png = crate::render::offscreen::encode_png(img)?;
+    std::fs::write(path, png).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 /// A chain model's pose to a PNG: its own bones and muscles, or the whole
@@ -140,7 +164,6 @@ fn render_chain_png(
     head_deg: [f64; 3],
     job: RenderJob<'_>,
 ) -> Result<(), String> {
-    use crate::render::offscreen::{self, Gpu};
     let camera = crate::scene::Camera::preset(job.view);
     let q_deg: Vec<f64> = q_rad.iter().map(|r| r.to_degrees()).collect();
     let img = if job.ui {
@@ -158,29 +181,20 @@ fn render_chain_png(
         crate::app::headless::render_app(model.clone(), &setup, job.width, job.height)?
     } else {
         let solved = crate::app::chain::solve_at(chain, &q_deg, &loads, criterion)?;
-        let gpu = Gpu::headless()?;
-        let bones = crate::scene::anatomy::build_bones(model);
-        let mut renderer = crate::render::Renderer::new(
-            &gpu.device,
-            crate::render::COLOR_FORMAT,
-            offscreen::sample_count(&gpu.adapter),
-            &bones,
-        );
-        let placed = crate::scene::chain::chain_bones(chain, &bones);
-        let pose = crate::scene::chain::ChainPose {
-            model: chain,
-            solution: &solved.solution,
-            reactions: &solved.reactions,
-        };
-        let scene = crate::scene::chain::build_chain_scene(
-            pose,
-            &placed,
-            crate::scene::SceneStyle::default(),
-        );
-        offscreen::render_image(&gpu, &mut renderer, &scene, &camera, job.width, job.height)?
+        render_view(model, &camera, &job, |bones| {
+            let pose = crate::scene::chain::ChainPose {
+                model: chain,
+                solution: &solved.solution,
+                reactions: &solved.reactions,
+            };
+            Ok(crate::scene::chain::build_chain_scene(
+                pose,
+                &crate::scene::chain::chain_bones(chain, bones),
+                crate::scene::SceneStyle::default(),
+            ))
+        })?
     };
-    let png = offscreen::encode_png(&img)?;
-    std::fs::write(job.path, png).map_err(|e| format!("cannot write {}: {e}", job.path.display()))
+    write_png(&img, job.path)
 }
 
 #[cfg(not(feature = "app"))]

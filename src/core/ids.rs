@@ -130,3 +130,17 @@ pub struct AngleRange {
     pub min_deg: f64,
     pub max_deg: f64,
 }
+
+/// Three numbers `x,y,z` (a point or a vector, as the command line and the
+/// links write one); `None` unless there are exactly three numbers.
+pub fn parse_vec3(s: &str) -> Option<glam::DVec3> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .ok()?;
+    match v.as_slice() {
+        [x, y, z] => Some(glam::DVec3::new(*x, *y, *z)),
+        _ => None,
+    }
+}

@@ -10,8 +10,8 @@ use glam::Mat4;
 
 use super::anatomy::Bone;
 use super::{
-    brighten, mat4, muscle_radius_mm, push_arrow, Marker, MeshInstance, Pick, Scene, SceneStyle,
-    Tube, BONE_RGBA, FR_RGBA, INACTIVE_RGBA,
+    bone_instance, brighten, mat4, muscle_radius_mm, push_arrow, Marker, Pick, Scene, SceneStyle,
+    Tube, FR_RGBA, INACTIVE_RGBA,
 };
 use crate::core::chain::kinematics::OSIM_FROM_MODEL_AXES;
 use crate::core::chain::model::ChainModel;
@@ -77,16 +77,8 @@ pub fn build_chain_scene(
     let kin = &pose.solution.kinematics;
     for (i, b) in bones.iter().enumerate() {
         let Some(b) = b else { continue };
-        let color = if style.highlight == Some(Pick::Bone(i)) {
-            brighten(BONE_RGBA)
-        } else {
-            BONE_RGBA
-        };
-        scene.bones.push(MeshInstance {
-            mesh: i,
-            world_from_mesh: mat4(&kin.world_from_body[b.body]) * b.neutral_from_mesh,
-            color,
-        });
+        let world_from_mesh = mat4(&kin.world_from_body[b.body]) * b.neutral_from_mesh;
+        scene.bones.push(bone_instance(i, world_from_mesh, style));
     }
     if style.show_muscles {
         push_chain_muscles(&mut scene, pose, style);

@@ -179,16 +179,25 @@ pub fn build_scene(model: &Model, bones: &[Bone], sol: &Solution, style: SceneSt
 /// Each bone placed by its body, the one under the mouse brightened.
 fn push_bones(scene: &mut Scene, bones: &[Bone], sol: &Solution, style: SceneStyle) {
     for (i, b) in bones.iter().enumerate() {
-        let color = if style.highlight == Some(Pick::Bone(i)) {
-            brighten(BONE_RGBA)
-        } else {
-            BONE_RGBA
-        };
-        scene.bones.push(MeshInstance {
-            mesh: i,
-            world_from_mesh: mat4(&sol.kin.world_from_body[b.body]),
-            color,
-        });
+        scene.bones.push(bone_instance(
+            i,
+            mat4(&sol.kin.world_from_body[b.body]),
+            style,
+        ));
+    }
+}
+
+/// Bone `i` placed at `world_from_mesh`, brightened under the mouse.
+pub(crate) fn bone_instance(i: usize, world_from_mesh: Mat4, style: SceneStyle) -> MeshInstance {
+    let color = if style.highlight == Some(Pick::Bone(i)) {
+        brighten(BONE_RGBA)
+    } else {
+        BONE_RGBA
+    };
+    MeshInstance {
+        mesh: i,
+        world_from_mesh,
+        color,
     }
 }
 

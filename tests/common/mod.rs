@@ -113,3 +113,23 @@ pub fn hyoid_q(
         })
         .collect()
 }
+
+/// A chain solution's largest imbalance over its coordinates: the
+/// coordinate and Σ muscles + gravity + bushings there (N·m).
+pub fn worst_imbalance_nm(s: &neckload::core::chain::statics::ChainSolution) -> (usize, f64) {
+    (0..s.gravity_nm.len())
+        .map(|k| {
+            let muscles: f64 = s
+                .paths
+                .moment_arm_mm
+                .iter()
+                .zip(&s.force_n)
+                .map(|(arms, f)| arms[k] / 1000.0 * f)
+                .sum();
+            (k, muscles + s.gravity_nm[k] + s.bushing_nm[k])
+        })
+        .fold(
+            (0, 0.0),
+            |w, (k, t)| if t.abs() > w.1.abs() { (k, t) } else { w },
+        )
+}

@@ -18,8 +18,13 @@ pub fn snapshot_options() -> SnapshotOptions {
 /// CI) at full quality, as on a GPU (the snapshots show what most users see;
 /// `render::Quality` lightens the view on a software rasteriser otherwise).
 pub fn app_harness() -> Harness<'static, NeckloadApp> {
+    app_harness_sized(UI_SIZE)
+}
+
+/// [`app_harness`] on a screen of `size` points (a phone's, a projector's).
+pub fn app_harness_sized(size: [f32; 2]) -> Harness<'static, NeckloadApp> {
     Harness::builder()
-        .with_size(egui::vec2(UI_SIZE[0], UI_SIZE[1]))
+        .with_size(egui::vec2(size[0], size[1]))
         .wgpu()
         .build_eframe(|cc| {
             NeckloadApp::new_at_quality(cc, Some(neckload::render::Quality::Full))

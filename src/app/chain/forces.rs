@@ -21,31 +21,46 @@ struct ActivationBar<'a> {
     width: f32,
 }
 
+/// A bar `width` wide filled to `fraction` (0…1) in `fill`, with `text`
+/// on it (also its accessible name).
+fn labelled_bar(
+    ui: &mut egui::Ui,
+    width: f32,
+    fraction: f64,
+    fill: Color32,
+    text: &str,
+) -> egui::Response {
+    let (rect, resp) = ui.allocate_exact_size(egui::vec2(width, 18.0), egui::Sense::hover());
+    let p = ui.painter();
+    p.rect_filled(rect, 2.0, Color32::from_gray(38));
+    let w = rect.width() * fraction.clamp(0.0, 1.0) as f32;
+    p.rect_filled(
+        egui::Rect::from_min_size(rect.min, egui::vec2(w, rect.height())),
+        2.0,
+        fill,
+    );
+    p.text(
+        rect.left_center() + egui::vec2(4.0, 0.0),
+        egui::Align2::LEFT_CENTER,
+        text,
+        egui::FontId::proportional(11.0),
+        Color32::WHITE,
+    );
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, text));
+    resp
+}
+
 impl ActivationBar<'_> {
     fn show(self, ui: &mut egui::Ui) {
-        let (rect, resp) =
-            ui.allocate_exact_size(egui::vec2(self.width, 18.0), egui::Sense::hover());
-        let p = ui.painter();
-        p.rect_filled(rect, 2.0, Color32::from_gray(38));
         let a = self.activation.clamp(0.0, 1.0);
-        let bar =
-            egui::Rect::from_min_size(rect.min, egui::vec2(rect.width() * a as f32, rect.height()));
         let c = activation_rgba(a, self.minimum);
         let fill = Color32::from_rgb(
             (c[0] * 255.0) as u8,
             (c[1] * 255.0) as u8,
             (c[2] * 255.0) as u8,
         );
-        p.rect_filled(bar, 2.0, fill);
         let text = format!("{} {:.1} N · {:.0} %", self.name, self.force_n, a * 100.0);
-        resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
-        p.text(
-            rect.left_center() + egui::vec2(4.0, 0.0),
-            egui::Align2::LEFT_CENTER,
-            &text,
-            egui::FontId::proportional(11.0),
-            Color32::WHITE,
-        );
+        let resp = labelled_bar(ui, self.width, a, fill, &text);
         let passive = if self.passive_n > 0.0 {
             format!(" + {:.2} N passive", self.passive_n)
         } else {
@@ -113,24 +128,8 @@ impl ChainState {
             let name = joint_label(&self.model, r.child);
             let f = r.force_n.length();
             let (comp, shear) = compression_shear_n(&self.model, &s.solution, r);
-            let (rect, resp) = ui.allocate_exact_size(egui::vec2(full, 18.0), egui::Sense::hover());
-            let p = ui.painter();
-            p.rect_filled(rect, 2.0, Color32::from_gray(38));
-            let w = rect.width() * (f / scale).clamp(0.0, 1.0) as f32;
-            p.rect_filled(
-                egui::Rect::from_min_size(rect.min, egui::vec2(w, rect.height())),
-                2.0,
-                palette::reaction(2),
-            );
             let text = format!("{name} {f:.0} N · compression {comp:.0} · shear {shear:.0}");
-            resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
-            p.text(
-                rect.left_center() + egui::vec2(4.0, 0.0),
-                egui::Align2::LEFT_CENTER,
-                &text,
-                egui::FontId::proportional(11.0),
-                Color32::WHITE,
-            );
+            let resp = labelled_bar(ui, full, f / scale, palette::reaction(2), &text);
             resp.on_hover_text(format!(
                 "{name}: the force of the lower body on the upper, {f:.1} N; compression {comp:.1} N along the upper body's axis (+ presses), AP shear {shear:.1} N (+ forward); moment {:.2} N·m",
                 r.moment_nm.length()

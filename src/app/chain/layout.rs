@@ -65,10 +65,7 @@ impl NeckloadApp {
             let text = self.hover_text.clone().unwrap_or_else(|| {
                 "Drag to orbit · right-drag or Shift-drag to pan · scroll or pinch to zoom · hover a bone or muscle to name it".into()
             });
-            ui.horizontal(|ui| {
-                self.zoom_control(ui);
-                ui.label(RichText::new(text).small());
-            });
+            self.status_line(ui, text);
         });
         self.central_view(ui, render_state);
     }

@@ -2,8 +2,6 @@
 //! view (the plots below if the step opens them), or, with "all
 //! controls", the expert panels with the lesson in a window.
 
-use egui::RichText;
-
 use crate::app::NeckloadApp;
 
 impl NeckloadApp {
@@ -46,10 +44,7 @@ impl NeckloadApp {
             let text = self.hover_text.clone().unwrap_or_else(|| {
                 "Drag to orbit · scroll or pinch to zoom · hover a bone or muscle to name it".into()
             });
-            ui.horizontal(|ui| {
-                self.zoom_control(ui);
-                ui.label(RichText::new(text).small());
-            });
+            self.status_line(ui, text);
         });
         self.central_view(ui, render_state);
     }

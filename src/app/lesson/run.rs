@@ -59,6 +59,9 @@ pub struct LessonRun {
     pub answers: Vec<Option<Answer>>,
     /// Whether each step's answer was revealed.
     pub revealed: Vec<bool>,
+    /// Whether each answered step was right, recorded when the step is
+    /// left (the current step's is computed live).
+    results: Vec<Option<bool>>,
     /// The state before the first step (the app's defaults).
     base: Inputs,
     /// The pose animation: from, to (degrees), start (s).
@@ -116,6 +119,7 @@ impl LessonRun {
             step: 0,
             answers: vec![None; n],
             revealed: vec![false; n],
+            results: vec![None; n],
             base,
             anim: None,
             target: None,
@@ -141,6 +145,10 @@ impl LessonRun {
     ///
     /// Returns: the step's state (the pose its end).
     pub fn enter(&mut self, model: &Model, k: usize, from_deg: [f64; 3], now_s: f64) -> Inputs {
+        let left = self.step;
+        if self.target.is_some() {
+            self.results[left] = self.correct(model);
+        }
         self.step = k.min(self.lesson.steps.len() - 1);
         let to = self.inputs_at(self.step);
         self.target = solve(model, &to);
@@ -211,31 +219,20 @@ impl LessonRun {
         })
     }
 
-    /// How many questions were answered right, of how many answered.
+    /// How many questions were answered right, of how many answered:
+    /// the steps left as recorded, this one as it stands (no step is
+    /// solved again).
     pub fn score(&self, model: &Model) -> (usize, usize) {
-        let mut probe = LessonRun {
-            lesson: self.lesson.clone(),
-            step: 0,
-            answers: self.answers.clone(),
-            revealed: self.revealed.clone(),
-            base: self.base,
-            anim: None,
-            target: None,
-            prev: None,
-        };
         let (mut right, mut asked) = (0, 0);
         for k in 0..self.lesson.steps.len() {
-            if self.answers[k].is_none() {
-                continue;
-            }
-            probe.step = k;
-            probe.target = solve(model, &probe.inputs_at(k));
-            probe.prev = (k > 0)
-                .then(|| solve(model, &probe.inputs_at(k - 1)))
-                .flatten();
-            asked += 1;
-            if probe.correct(model) == Some(true) {
-                right += 1;
+            let r = if k == self.step {
+                self.correct(model)
+            } else {
+                self.results[k]
+            };
+            if self.answers[k].is_some() {
+                asked += 1;
+                right += usize::from(r == Some(true));
             }
         }
         (right, asked)

@@ -54,8 +54,16 @@ impl NeckloadApp {
         }
     }
 
+    /// The status bar's line: the zoom, then `text`.
+    pub(in crate::app) fn status_line(&mut self, ui: &mut egui::Ui, text: String) {
+        ui.horizontal(|ui| {
+            self.zoom_control(ui);
+            ui.label(RichText::new(text).small());
+        });
+    }
+
     /// The zoom of the whole window, for the status bar.
-    pub(in crate::app) fn zoom_control(&mut self, ui: &mut egui::Ui) {
+    fn zoom_control(&mut self, ui: &mut egui::Ui) {
         let mut pct = (self.zoom * 100.0).round();
         let resp = ui
             .add(egui::DragValue::new(&mut pct).range(50.0..=300.0).speed(1.0).suffix(" %").prefix("zoom "))
