@@ -165,7 +165,8 @@ fn render_chain_png(
     job: RenderJob<'_>,
 ) -> Result<(), String> {
     let camera = crate::scene::Camera::preset(job.view);
-    let q_deg: Vec<f64> = q_rad.iter().map(|r| r.to_degrees()).collect();
+    // `+ 0.0`: no −0.0° on a slider.
+    let q_deg: Vec<f64> = q_rad.iter().map(|r| r.to_degrees() + 0.0).collect();
     let img = if job.ui {
         let setup = |app: &mut crate::app::NeckloadApp| {
             app.show_chain(chain.clone());
