@@ -86,6 +86,16 @@ fn apply_hash(app: &mut NeckloadApp, hash: &str) {
 /// Called once when the app is created.
 fn on_start(w: &mut WebApp, ctx: &egui::Context) {
     CONTEXT.with(|c| *c.borrow_mut() = Some(ctx.clone()));
+    // The page's address without its hash, for "copy link".
+    w.app.page_url = window().and_then(|w| {
+        let l = w.location();
+        Some(format!(
+            "{}{}{}",
+            l.origin().ok()?,
+            l.pathname().ok()?,
+            l.search().ok()?
+        ))
+    });
     apply_hash(&mut w.app, &location_hash());
     let flag = w.web.hash_changed.clone();
     let ctx2 = ctx.clone();
@@ -259,6 +269,30 @@ impl WebHandle {
             .runner
             .app_mut::<WebApp>()
             .map(|w| w.app.lesson_state_json())
+            .unwrap_or_else(|| "null".into());
+        js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
+    }
+
+    /// Compare mode: pins what is set now as A (the paper's model).
+    #[wasm_bindgen(js_name = pinA)]
+    pub fn pin_a(&self) -> bool {
+        self.with_app(|app, _| app.pin_a())
+    }
+
+    /// Ends compare mode.
+    pub fn unpin(&self) -> bool {
+        self.with_app(|app, _| app.unpin())
+    }
+
+    /// Compare mode's state (`null` when nothing is pinned): `a` (A's
+    /// link value), `differences`, and `forces` with each force's `b_n`,
+    /// `a_n`, `diff_n` and `ratio`.
+    #[wasm_bindgen(js_name = compareState)]
+    pub fn compare_state(&self) -> JsValue {
+        let text = self
+            .runner
+            .app_mut::<WebApp>()
+            .map(|w| w.app.compare_state_json())
             .unwrap_or_else(|| "null".into());
         js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
     }

@@ -434,3 +434,93 @@ fn a_phone_shows_hyoid_in_tabs_too() {
     assert!(h.query_by_label_contains("Forces (HYOID 1.2)").is_some());
     h.snapshot_options("ui_phone_hyoid", &snapshot_options());
 }
+
+#[test]
+fn a_lessons_controls_are_finger_sized() {
+    use egui::accesskit::Role;
+    use egui_kittest::kittest::Queryable;
+    use neckload::app::lesson::LESSON_TARGET_PT;
+    // A choice question (radio buttons), and a comparison (three labels to tap).
+    for (id, step) in [("neutral", 2), ("phone", 2)] {
+        let h = at_step(id, step);
+        let mut seen = 0;
+        for role in [
+            Role::Button,
+            Role::RadioButton,
+            Role::CheckBox,
+            Role::SpinButton,
+        ] {
+            for n in h.query_all_by_role(role) {
+                let r = n.rect();
+                // The lesson panel: left of the 3D view, under the top bar,
+                // above the status bar.
+                if r.left() < 380.0 && r.top() > 40.0 && r.bottom() < 690.0 {
+                    seen += 1;
+                    assert!(
+                        r.height() >= LESSON_TARGET_PT - 0.5,
+                        "{id} step {step}: {:?} {:?} is {:.1} pt tall",
+                        role,
+                        format!("{n:?}").chars().take(120).collect::<String>(),
+                        r.height()
+                    );
+                }
+            }
+        }
+        assert!(seen >= 5, "{id} step {step}: {seen} controls checked");
+    }
+}
+
+#[test]
+fn copy_link_and_a_lesson_file_opened_from_disk() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = at_step("turning", 3);
+    h.get_by_label("copy link").click();
+    h.run();
+    let notice = h.state().notice.clone().unwrap_or_default();
+    assert!(
+        notice.starts_with("copied #lesson=turning&step=3"),
+        "{notice}"
+    );
+    // In the browser the page's address goes first.
+    h.state_mut().page_url = Some("https://example.org/neckload/".into());
+    h.get_by_label("copy link").click();
+    h.run();
+    let notice = h.state().notice.clone().unwrap_or_default();
+    assert_eq!(
+        notice,
+        "copied https://example.org/neckload/#lesson=turning&step=3"
+    );
+    // A lesson file from disk: a good one starts and has no link; a bad
+    // one is named at its line and column and the lesson shown stays.
+    let dir = std::env::temp_dir().join(format!("neckload-lesson-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let good = dir.join("mine.toml");
+    std::fs::write(&good, neckload::app::lesson::BUILTIN[0].1).expect("write");
+    assert!(h.state_mut().open_lesson_file(&good));
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    h.run_steps(3);
+    assert!(h.state().lesson.as_ref().is_some_and(|l| l.from_file));
+    // Its "copy link" is disabled: a click copies nothing.
+    h.get_by_label("copy link").click();
+    h.run();
+    assert!(!h
+        .state()
+        .notice
+        .clone()
+        .unwrap_or_default()
+        .starts_with("copied"));
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "title = \"x\"\ngoal = 3\n").expect("write");
+    assert!(!h.state_mut().open_lesson_file(&bad));
+    let notice = h.state().notice.clone().unwrap_or_default();
+    assert!(notice.contains("bad.toml:2:"), "{notice}");
+    assert!(h.state().lesson.as_ref().is_some_and(|l| l.from_file));
+    assert!(!h.state_mut().open_lesson_file(&dir.join("missing.toml")));
+    assert!(h
+        .state()
+        .notice
+        .clone()
+        .unwrap_or_default()
+        .starts_with("cannot read"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -125,6 +125,115 @@ fn hovering_names_the_bone_or_muscle_under_the_mouse() {
 }
 
 #[test]
+fn a_tap_names_the_muscle_after_the_finger_lifts() {
+    use egui_kittest::kittest::Queryable;
+    let mut h = app_harness();
+    h.run();
+    let m = neckload::core::Model::builtin().expect("model");
+    let k = neckload::core::Kinematics::new(&m, neckload::core::Pose::NEUTRAL).expect("pose");
+    let tr = &m.muscles[m.muscle_id("FTRL").expect("FTRL")];
+    let mid = ((k.points_mm[tr.points[0]] + k.points_mm[tr.points[1]]) * 0.5).as_vec3();
+    let rect = egui::Rect::from_min_max(egui::pos2(308.0, 34.0), egui::pos2(912.0, 692.0));
+    let clip = neckload::scene::Camera::preset(neckload::scene::View::Oblique)
+        .clip_from_world(rect.width() / rect.height())
+        .project_point3(mid);
+    let at = egui::pos2(
+        rect.left() + (clip.x + 1.0) * 0.5 * rect.width(),
+        rect.top() + (1.0 - clip.y) * 0.5 * rect.height(),
+    );
+    // A tap as a touch screen gives it: press and release in place, then
+    // the pointer is gone (no hover).
+    let tap = |h: &mut egui_kittest::Harness<'static, neckload::app::NeckloadApp>, pos| {
+        h.event(egui::Event::PointerMoved(pos));
+        for pressed in [true, false] {
+            h.event(egui::Event::PointerButton {
+                pos,
+                button: egui::PointerButton::Primary,
+                pressed,
+                modifiers: Default::default(),
+            });
+            h.run();
+        }
+        h.event(egui::Event::PointerGone);
+        h.run();
+        h.run();
+    };
+    tap(&mut h, at);
+    assert!(
+        h.query_all_by_label_contains("FTRL — m. trapezius left")
+            .count()
+            >= 1,
+        "a tap names the muscle, and the name stays after the finger lifts"
+    );
+    // A tap on the background clears it.
+    tap(&mut h, egui::pos2(330.0, 60.0));
+    assert_eq!(
+        h.query_all_by_label_contains("FTRL — m. trapezius left")
+            .count(),
+        0
+    );
+}
+
+#[test]
+fn tab_reaches_every_kind_of_control_and_arrows_move_a_focused_slider() {
+    use egui_kittest::kittest::{By, Queryable};
+    let mut h = app_harness();
+    h.run();
+    let focused = |h: &egui_kittest::Harness<'static, neckload::app::NeckloadApp>| {
+        h.query(By::new().predicate(|n| n.is_focused()))
+            .map(|n| format!("{n:?}"))
+            .unwrap_or_default()
+    };
+    let mut seen: Vec<String> = Vec::new();
+    let mut beta_focused = false;
+    for _ in 0..120 {
+        h.key_press(egui::Key::Tab);
+        h.run();
+        let f = focused(&h);
+        if f.contains("β flexion") {
+            beta_focused = true;
+            break;
+        }
+        seen.push(f);
+    }
+    let all = seen.join("\n");
+    for want in [
+        "Lessons",
+        "New here? Start the first lesson",
+        "view",
+        "plots",
+        "screenshot",
+    ] {
+        assert!(
+            all.contains(&format!("label: \"{want}\"")),
+            "Tab never reached {want}:\n{all}"
+        );
+    }
+    assert!(beta_focused, "Tab never reached the β slider:\n{all}");
+    let before = h.state().inputs.angles_deg[0];
+    for _ in 0..3 {
+        h.key_press(egui::Key::ArrowRight);
+        h.run();
+    }
+    let after = h.state().inputs.angles_deg[0];
+    assert!(
+        after > before,
+        "→ on the focused β slider: {before} → {after}"
+    );
+    // Further on, the forces panel's compare button.
+    let mut rest = Vec::new();
+    for _ in 0..60 {
+        h.key_press(egui::Key::Tab);
+        h.run();
+        rest.push(focused(&h));
+    }
+    assert!(
+        rest.iter().any(|f| f.contains("Pin as A (compare)")),
+        "Tab never reached the compare button"
+    );
+}
+
+#[test]
 fn the_paths_switch_re_solves_bars_and_picture_at_once() {
     use egui_kittest::kittest::Queryable;
     let mut h = app_harness();

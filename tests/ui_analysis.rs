@@ -302,6 +302,9 @@ fn the_sensitivity_window_draws_a_tornado_and_runs_random_samples_with_progress(
     let (_, setup, effects) = st.study.oat.as_ref().expect("one-at-a-time ran on opening");
     assert_eq!(effects.len(), setup.params.len());
     h.state_mut().study.samples = 300;
+    // Below the tornado, in the window's scroll area.
+    h.get_by_label("run").scroll_to_me();
+    h.run();
     h.get_by_label("run").click();
     h.run();
     let r = h.state().study.random.as_ref().expect("started");

@@ -6,6 +6,7 @@
 //! coordinate was set on its own, the six coordinates
 //! `#model=hyoid12&pitch2=10&roll2=0&yaw2=0&pitch1=5&roll1=0&yaw1=0`.
 
+use super::compare::{compare_value, parse_compare, Pinned};
 use super::hash::{fmt as num, parse_hash, to_hash};
 use super::{ModelChoice, NeckloadApp};
 
@@ -78,18 +79,34 @@ impl NeckloadApp {
         if choice == ModelChoice::Hyoid12 {
             notices.extend(self.apply_chain_link(&parts));
         } else {
-            let rest: Vec<String> = parts
-                .iter()
-                .filter(|(k, _)| *k != "model")
-                .map(|(k, v)| format!("{k}={v}"))
-                .collect();
-            let (st, n) = parse_hash(&self.model, &rest.join("&"));
-            super::hash::apply(&st, &mut self.inputs, &mut self.plots.open);
-            notices.extend(n);
+            notices.extend(self.apply_paper_link(&parts));
         }
         if !notices.is_empty() {
             self.notice = Some(notices.join("; "));
         }
+    }
+
+    /// The paper's model's part of a link (and compare mode's A); the
+    /// notices.
+    fn apply_paper_link(&mut self, parts: &[(&str, &str)]) -> Vec<String> {
+        let mut notices = Vec::new();
+        let rest: Vec<String> = parts
+            .iter()
+            .filter(|(k, _)| *k != "model" && *k != "compare")
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect();
+        let (st, n) = parse_hash(&self.model, &rest.join("&"));
+        super::hash::apply(&st, &mut self.inputs, &mut self.plots.open);
+        notices.extend(n);
+        // A link sets the whole state: compare mode only if it has A.
+        self.compare = None;
+        if let Some((_, v)) = parts.iter().find(|(k, _)| *k == "compare") {
+            let (a, n) = parse_compare(&self.model, &self.default_inputs, v);
+            self.compare = Some(Pinned::new(&self.model, a));
+            notices.extend(n);
+        }
+        self.view.mark_dirty();
+        notices
     }
 
     /// HYOID's part of a link; the notices.
@@ -202,7 +219,14 @@ impl NeckloadApp {
             return format!("#lesson={}&step={}", run.lesson.id, run.step + 1);
         }
         let Some(c) = self.active_chain() else {
-            return to_hash(&self.inputs, &self.default_inputs, self.plots.open);
+            let mut link = to_hash(&self.inputs, &self.default_inputs, self.plots.open);
+            if let Some(p) = &self.compare {
+                link += &format!(
+                    "&compare={}",
+                    compare_value(&p.inputs, &self.default_inputs)
+                );
+            }
+            return link;
         };
         let mut parts = vec!["model=hyoid12".to_string()];
         if c.moved_alone {

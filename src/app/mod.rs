@@ -10,6 +10,7 @@
 mod actions;
 pub mod chain;
 mod choice;
+pub mod compare;
 pub mod export;
 pub mod hash;
 #[cfg(not(target_arch = "wasm32"))]
@@ -52,6 +53,13 @@ pub struct NeckloadApp {
     pub lesson: Option<lesson::LessonRun>,
     /// In a lesson: the expert panels shown too.
     pub all_controls: bool,
+    /// The page's address without its hash, in the browser (for "copy
+    /// link"); `None` natively.
+    pub page_url: Option<String>,
+    /// The path typed in the Lessons menu's "open a lesson file" (native).
+    pub lesson_path: String,
+    /// The state pinned as A in compare mode.
+    pub compare: Option<compare::Pinned>,
     /// The tab a narrow screen shows under the 3D view.
     pub narrow_tab: NarrowTab,
     /// A dropped file's name and text once the browser has read it.
@@ -167,6 +175,9 @@ impl NeckloadApp {
             lessons: None,
             lesson: None,
             all_controls: false,
+            compare: None,
+            page_url: None,
+            lesson_path: String::new(),
             narrow_tab: NarrowTab::Main,
             dropped_text: Default::default(),
             play: None,
@@ -328,9 +339,15 @@ impl NeckloadApp {
             .resizable(false)
             .exact_size(height)
             .show(ui, |ui| {
-                action =
-                    self.plots
-                        .show(ui, &self.model, &self.inputs, self.solution.as_ref().ok());
+                action = self.plots.show(
+                    ui,
+                    &self.model,
+                    &self.inputs,
+                    self.solution.as_ref().ok(),
+                    self.compare
+                        .as_ref()
+                        .and_then(|p| Some((&p.inputs, p.solution.as_ref().ok()?))),
+                );
             });
         if let Some(a) = action {
             self.plot_action(ui.ctx(), a);
@@ -392,17 +409,19 @@ impl NeckloadApp {
                 None => {
                     let (model, bones, style) = (&self.model, &self.bones, self.style);
                     let sol = self.solution.as_ref().ok();
+                    let pinned = self.compare.as_ref().and_then(|p| p.solution.as_ref().ok());
                     let build = |h| {
                         sol.map(|s| {
-                            build_scene(
-                                model,
-                                bones,
-                                s,
-                                SceneStyle {
-                                    highlight: h,
-                                    ..style
-                                },
-                            )
+                            let style = SceneStyle {
+                                highlight: h,
+                                ..style
+                            };
+                            let mut scene = build_scene(model, bones, s, style);
+                            if let Some(a) = pinned {
+                                let a = build_scene(model, bones, a, style);
+                                crate::scene::ghost::add_ghosts(&mut scene, &a);
+                            }
+                            scene
                         })
                         .unwrap_or_default()
                     };
@@ -418,7 +437,9 @@ impl NeckloadApp {
             self.hover_text = hover;
             if let Some(text) = &self.hover_text {
                 // Name what is under the mouse right there, too.
-                if let Some(pos) = ui.ctx().pointer_hover_pos() {
+                // (or where a finger tapped it, once the finger has lifted).
+                let tap = self.view.tap_pos();
+                if let Some(pos) = ui.ctx().pointer_hover_pos().or(tap) {
                     egui::Area::new(egui::Id::unique("neckload pick label"))
                         .fixed_pos(pos + egui::vec2(14.0, 10.0))
                         .order(egui::Order::Tooltip)

@@ -62,10 +62,15 @@ impl NeckloadApp {
                 ui.separator();
                 if self.narrow_tab == NarrowTab::Plots {
                     self.plots.update(&self.model, &self.inputs);
-                    if let Some(a) =
-                        self.plots
-                            .show(ui, &self.model, &self.inputs, self.solution.as_ref().ok())
-                    {
+                    if let Some(a) = self.plots.show(
+                        ui,
+                        &self.model,
+                        &self.inputs,
+                        self.solution.as_ref().ok(),
+                        self.compare
+                            .as_ref()
+                            .and_then(|p| Some((&p.inputs, p.solution.as_ref().ok()?))),
+                    ) {
                         self.plot_action(ui.ctx(), a);
                     }
                     return;

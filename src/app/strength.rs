@@ -171,8 +171,8 @@ fn polar_chart(ui: &mut egui::Ui, plane: Plane, values: &[Option<f64>]) {
         .allow_boxed_zoom(false)
         .show_axes([false, false])
         .show_grid([false, false])
-        .include_x(-75.0)
-        .include_x(75.0)
+        .include_x(-88.0)
+        .include_x(88.0)
         .include_y(-75.0)
         .include_y(75.0)
         .show(ui, |plot| {
@@ -226,7 +226,7 @@ fn rings_and_axes(plot: &mut egui_plot::PlotUi, plane: Plane) {
             .unwrap_or(p);
         for (sign, q) in [(1.0, p), (-1.0, opposite)] {
             let pos = PlotPoint::new(
-                sign * x * 62.0,
+                sign * x * 60.0,
                 sign * y * 70.0 + if y == 0.0 { 6.0 } else { 0.0 },
             );
             plot.text(

@@ -393,7 +393,7 @@ fn tornado(ui: &mut egui::Ui, setup: &StudySetup, effects: &[Effect], pose: usiz
             rect.left_center(),
             egui::Align2::LEFT_CENTER,
             &param.name,
-            egui::FontId::proportional(11.0),
+            egui::FontId::proportional(crate::app::widgets::SMALL_PT),
             Color32::WHITE,
         );
         let mid = rect.left() + label_w + half;
@@ -426,7 +426,7 @@ fn tornado(ui: &mut egui::Ui, setup: &StudySetup, effects: &[Effect], pose: usiz
             egui::pos2(rect.right(), rect.center().y),
             egui::Align2::RIGHT_CENTER,
             format!("{:.0} %", 100.0 * e.finite_size(o)),
-            egui::FontId::proportional(11.0),
+            egui::FontId::proportional(crate::app::widgets::SMALL_PT),
             Color32::from_gray(210),
         );
         resp.on_hover_text(format!(
@@ -462,7 +462,7 @@ fn tornado_bar(
             egui::pos2(mid, rect.center().y),
             egui::Align2::CENTER_CENTER,
             "×",
-            egui::FontId::proportional(11.0),
+            egui::FontId::proportional(crate::app::widgets::SMALL_PT),
             color,
         );
     }

@@ -38,6 +38,9 @@ pub struct View3d {
     scene: Scene,
     dirty: bool,
     hover: Option<Pick>,
+    /// What a tap (or click) named, and where: it stays named after the
+    /// finger lifts, until the next tap or drag.
+    tapped: Option<(Pick, egui::Pos2)>,
     last_camera: Option<Camera>,
     screenshot_wanted: bool,
     pending: Option<Pending>,
@@ -66,6 +69,7 @@ impl View3d {
             scene: Scene::default(),
             dirty: true,
             hover: None,
+            tapped: None,
             last_camera: None,
             screenshot_wanted: false,
             pending: None,
@@ -107,7 +111,17 @@ impl View3d {
         let size = ui.available_size().max(Vec2::splat(16.0));
         let (rect, resp) = ui.allocate_exact_size(size, Sense::click_and_drag());
         orbit_pan_zoom(ui, &resp, rect, camera);
-        let hover = self.pick(&resp, rect, camera);
+        if resp.clicked() {
+            self.tapped = resp
+                .interact_pointer_pos()
+                .and_then(|p| Some((self.pick_at(p, rect, camera)?, p)));
+        } else if resp.drag_started() {
+            self.tapped = None;
+        }
+        let hover = resp
+            .hover_pos()
+            .and_then(|p| self.pick_at(p, rect, camera))
+            .or(self.tapped.map(|t| t.0));
         if hover != self.hover {
             self.hover = hover;
             self.dirty = true;
@@ -161,17 +175,21 @@ impl View3d {
         hover
     }
 
-    /// What the mouse is over, picked against the scene last drawn.
-    fn pick(&self, resp: &egui::Response, rect: egui::Rect, camera: &Camera) -> Option<Pick> {
+    /// Where the last tap named something, while it stays named and no
+    /// mouse hovers the view (the name's label goes there).
+    pub fn tap_pos(&self) -> Option<egui::Pos2> {
+        self.tapped.map(|t| t.1)
+    }
+
+    /// What lies under `p`, picked against the scene last drawn.
+    fn pick_at(&self, p: egui::Pos2, rect: egui::Rect, camera: &Camera) -> Option<Pick> {
         let aspect = rect.width() / rect.height().max(1.0);
-        resp.hover_pos().and_then(|p| {
-            let ndc = glam::Vec2::new(
-                (p.x - rect.left()) / rect.width() * 2.0 - 1.0,
-                1.0 - (p.y - rect.top()) / rect.height() * 2.0,
-            );
-            let (o, d) = camera.ray(ndc, aspect);
-            self.picker.pick(&self.scene, o, d).map(|(p, _)| p)
-        })
+        let ndc = glam::Vec2::new(
+            (p.x - rect.left()) / rect.width() * 2.0 - 1.0,
+            1.0 - (p.y - rect.top()) / rect.height() * 2.0,
+        );
+        let (o, d) = camera.ray(ndc, aspect);
+        self.picker.pick(&self.scene, o, d).map(|(p, _)| p)
     }
 
     /// Starts a screenshot when asked, and finishes it once the copy is mapped.

@@ -10,8 +10,9 @@ use crate::scene::View;
 /// ([`crate::scene::palette`]).
 pub mod palette {
     use crate::scene::palette::{
-        LIGAMENT_UI_SRGB, REACTIONS_UI_SRGB, STRENGTH_GRID_UI_SRGB, STRENGTH_MEAN_UI_SRGB,
-        STRENGTH_MEASURED_UI_SRGB, STRENGTH_MODEL_UI_SRGB, WARNING_UI_SRGB,
+        LIGAMENT_UI_SRGB, PINNED_MARK_UI_SRGB, PINNED_UI_SRGB, REACTIONS_UI_SRGB,
+        STRENGTH_GRID_UI_SRGB, STRENGTH_MEAN_UI_SRGB, STRENGTH_MEASURED_UI_SRGB,
+        STRENGTH_MODEL_UI_SRGB, WARNING_UI_SRGB,
     };
     use egui::Color32;
 
@@ -37,6 +38,9 @@ pub mod palette {
     pub const GRID: Color32 = rgb(STRENGTH_GRID_UI_SRGB);
     pub const GRID_LABEL: Color32 = Color32::from_gray(150);
     pub const WARNING: Color32 = rgb(WARNING_UI_SRGB);
+    /// Compare mode's A: its bars, and its marker on the plots.
+    pub const PINNED: Color32 = rgb(PINNED_UI_SRGB);
+    pub const PINNED_MARK: Color32 = rgb(PINNED_MARK_UI_SRGB);
 }
 
 /// A horizontal bar: name, a bar to `scale_n`, and the value in N and in
@@ -51,13 +55,22 @@ pub(super) struct ForceBar<'a> {
     pub width: f32,
     /// The muscle's capacity, for the % used and the over-capacity frame.
     pub capacity: Option<MuscleCapacity>,
+    /// In compare mode, A's value under B's bar (`Some(None)`: A did not
+    /// solve it); `None` outside compare mode.
+    pub pinned: Option<Option<f64>>,
 }
 
 impl ForceBar<'_> {
     pub fn show(self, ui: &mut egui::Ui) {
         let (name, w) = (self.name, self.head_weight_n);
-        let (rect, resp) =
-            ui.allocate_exact_size(egui::vec2(self.width, 18.0), egui::Sense::hover());
+        let height = if self.pinned.is_some() {
+            2.0 * BAR_PT + 1.0
+        } else {
+            BAR_PT
+        };
+        let (full, resp) =
+            ui.allocate_exact_size(egui::vec2(self.width, height), egui::Sense::hover());
+        let rect = egui::Rect::from_min_size(full.min, egui::vec2(full.width(), BAR_PT));
         let p = ui.painter();
         p.rect_filled(rect, 2.0, Color32::from_gray(38));
         let v = if self.solved && self.value_n.is_finite() {
@@ -85,25 +98,31 @@ impl ForceBar<'_> {
                 egui::StrokeKind::Inside,
             );
         }
-        let pct = used.map_or(String::new(), |u| format!(" · {:.0} %", u * 100.0));
-        let text = if !self.solved {
-            format!("{name}  —")
-        } else if w > 0.0 {
-            format!("{name} {v:.1} N · {:.2} W{pct}", v / w)
-        } else {
-            format!("{name} {v:.1} N{pct}")
+        let (text, shorter) = bar_texts(name, self.solved, v, w, used);
+        let spoken = match self.pinned {
+            Some(a) => format!("{text} · {}", super::compare::against_text(v, a)),
+            None => text.clone(),
         };
-        p.text(
-            rect.left_center() + egui::vec2(4.0, 0.0),
-            egui::Align2::LEFT_CENTER,
-            text,
-            egui::FontId::proportional(11.5),
-            if self.solved {
-                Color32::WHITE
-            } else {
-                Color32::from_gray(150)
-            },
-        );
+        resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &spoken));
+        let color = if self.solved {
+            Color32::WHITE
+        } else {
+            Color32::from_gray(150)
+        };
+        // Bars side by side (left and right) leave out the head weights
+        // alike, so that a pair reads the same.
+        let side_by_side = self.width < 220.0;
+        let fitting = std::iter::once(text)
+            .filter(|_| !side_by_side)
+            .chain(shorter);
+        fitted_text(p, rect, fitting, color);
+        if let Some(a) = self.pinned {
+            let row = egui::Rect::from_min_size(
+                rect.left_bottom() + egui::vec2(0.0, 1.0),
+                egui::vec2(rect.width(), BAR_PT),
+            );
+            pinned_row(p, row, v, a, self.scale_n);
+        }
         resp.on_hover_text(if self.solved {
             match self.capacity {
                 Some(c) => format!(
@@ -120,6 +139,76 @@ impl ForceBar<'_> {
             format!("{name}: not solved in this pose")
         });
     }
+}
+
+/// A force bar's text, and shorter ones for a narrow bar: without the
+/// head weights, then the force alone.
+fn bar_texts(name: &str, solved: bool, v: f64, w: f64, used: Option<f64>) -> (String, [String; 2]) {
+    let pct = used.map_or(String::new(), |u| format!(" · {:.0} %", u * 100.0));
+    let text = if !solved {
+        format!("{name}  —")
+    } else if w > 0.0 {
+        format!("{name} {v:.1} N · {:.2} W{pct}", v / w)
+    } else {
+        format!("{name} {v:.1} N{pct}")
+    };
+    let shorter = if solved {
+        [format!("{name} {v:.1} N{pct}"), format!("{name} {v:.1} N")]
+    } else {
+        [text.clone(), text.clone()]
+    };
+    (text, shorter)
+}
+
+/// A force bar's height, points (its text is [`BAR_TEXT_PT`]).
+pub const BAR_PT: f32 = 20.0;
+/// The text on a force bar, points: a label that carries a number.
+pub const BAR_TEXT_PT: f32 = SMALL_PT;
+
+/// The first of `texts` that fits in `rect` (the last one if none does),
+/// painted at its left.
+fn fitted_text(
+    p: &egui::Painter,
+    rect: egui::Rect,
+    texts: impl Iterator<Item = String>,
+    color: Color32,
+) {
+    let font = egui::FontId::proportional(BAR_TEXT_PT);
+    let mut galley = None;
+    for t in texts {
+        let g = p.layout_no_wrap(t, font.clone(), color);
+        let fits = g.size().x <= rect.width() - 8.0;
+        galley = Some(g);
+        if fits {
+            break;
+        }
+    }
+    if let Some(g) = galley {
+        let pos = rect.left_center() + egui::vec2(4.0, -g.size().y / 2.0);
+        p.with_clip_rect(rect).galley(pos, g, color);
+    }
+}
+
+/// A's bar and "A 130.0 N · +46.0 N · ×1.35" under B's bar (shorter if
+/// that does not fit).
+fn pinned_row(p: &egui::Painter, row: egui::Rect, b_n: f64, a_n: Option<f64>, scale_n: f64) {
+    p.rect_filled(row, 2.0, Color32::from_gray(30));
+    if let Some(a) = a_n {
+        let frac = (a.max(0.0) / scale_n.max(1e-9)).clamp(0.0, 1.0) as f32;
+        let bar = egui::Rect::from_min_size(row.min, egui::vec2(row.width() * frac, row.height()));
+        p.rect_filled(bar, 2.0, super::palette::PINNED);
+    }
+    let full = super::compare::against_text(b_n, a_n);
+    let ratio = full.rsplit(" · ").next().unwrap_or_default().to_string();
+    let short = match a_n {
+        Some(a) if full.contains('×') || full.ends_with("new in B") => {
+            format!("A {a:.1} N · {ratio}")
+        }
+        _ => full.clone(),
+    };
+    let value = a_n.map_or(full.clone(), |a| format!("A {a:.1} N"));
+    let texts = [full, short, value].into_iter();
+    fitted_text(p, row, texts, Color32::from_gray(225));
 }
 
 /// Three drag values for x, y, z within ±`limit`.
@@ -176,6 +265,41 @@ pub(super) fn style(ctx: &egui::Context) {
     ctx.set_theme(egui::ThemePreference::Dark);
     ctx.set_visuals(egui::Visuals::dark());
     ctx.set_fonts(fonts());
+    ctx.all_styles_mut(|style| style.text_styles = text_styles());
+}
+
+/// Text sizes, points: every label that carries a number is at least
+/// 14 px at 100 % (readable at 3 m on a 1024×768 projector), small text
+/// included; headings stand out above the body.
+pub const SMALL_PT: f32 = 14.0;
+pub const BODY_PT: f32 = 15.0;
+pub const HEADING_PT: f32 = 20.0;
+
+fn text_styles() -> std::collections::BTreeMap<egui::TextStyle, egui::FontId> {
+    use egui::{FontFamily, FontId, TextStyle};
+    [
+        (
+            TextStyle::Small,
+            FontId::new(SMALL_PT, FontFamily::Proportional),
+        ),
+        (
+            TextStyle::Body,
+            FontId::new(BODY_PT, FontFamily::Proportional),
+        ),
+        (
+            TextStyle::Button,
+            FontId::new(BODY_PT, FontFamily::Proportional),
+        ),
+        (
+            TextStyle::Heading,
+            FontId::new(HEADING_PT, FontFamily::Proportional),
+        ),
+        (
+            TextStyle::Monospace,
+            FontId::new(SMALL_PT, FontFamily::Monospace),
+        ),
+    ]
+    .into()
 }
 
 /// Ubuntu-Light cut to Latin, Greek, punctuation and the mathematical

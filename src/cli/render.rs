@@ -32,6 +32,11 @@ pub struct RenderCommand {
     /// Render the whole window (panels and force bars), not only the 3D view.
     #[arg(long)]
     pub ui: bool,
+    /// With --ui: open the window as this link does, after the other
+    /// options (e.g. '#lesson=phone&step=2', '#beta=40&compare=beta:0',
+    /// '#model=hyoid12&plots=1'; the page's hash, docs/lessons.md).
+    #[arg(long, value_name = "HASH", requires = "ui")]
+    pub link: Option<String>,
 }
 
 impl RenderCommand {
@@ -56,6 +61,11 @@ impl RenderCommand {
             path: &self.out,
             ui: self.ui,
         };
+        if let Some(link) = &self.link {
+            render_link_png(model, link, job)?;
+            return writeln!(out, "wrote {width}×{height} px to {}", self.out.display())
+                .map_err(io_error);
+        }
         match &ctx.chain {
             Some(chain) => {
                 let q = super::chain::chain_coordinates(chain, &self.pose, &[])?;
@@ -85,6 +95,10 @@ impl RenderCommand {
         .map_err(io_error)
     }
 }
+
+/// Why a build without the GUI cannot render.
+#[cfg(not(feature = "app"))]
+const NO_APP: &str = "this neckload was built without the `app` feature, so it cannot render: build with default features";
 
 /// What `neckload render` draws and where.
 #[cfg_attr(not(feature = "app"), allow(dead_code))]
@@ -121,6 +135,32 @@ fn render_to_png(
         })?
     };
     write_png(&img, job.path)
+}
+
+/// The whole window as a link opens it.
+///
+/// Returns: an error naming what the link could not set (its notice).
+#[cfg(feature = "app")]
+fn render_link_png(model: &Model, link: &str, job: RenderJob<'_>) -> Result<(), String> {
+    let img = crate::app::headless::render_app(
+        model.clone(),
+        &|app| {
+            app.apply_link(link);
+            app.finish_step_animation();
+            match app.notice.take() {
+                Some(n) if !n.starts_with("lesson ") => Err(format!("--link: {n}")),
+                _ => Ok(()),
+            }
+        },
+        job.width,
+        job.height,
+    )?;
+    write_png(&img, job.path)
+}
+
+#[cfg(not(feature = "app"))]
+fn render_link_png(_: &Model, _: &str, _: RenderJob<'_>) -> Result<(), String> {
+    Err(NO_APP.into())
 }
 
 /// The 3D view alone, off-screen: the bones loaded once, the scene built
@@ -208,10 +248,10 @@ fn render_chain_png(
     _: [f64; 3],
     _: RenderJob<'_>,
 ) -> Result<(), String> {
-    Err("this neckload was built without the `app` feature, so it cannot render: build with default features".into())
+    Err(NO_APP.into())
 }
 
 #[cfg(not(feature = "app"))]
 fn render_to_png(_: &Model, _: &PoseArgs, _: &Solution, _: RenderJob<'_>) -> Result<(), String> {
-    Err("this neckload was built without the `app` feature, so it cannot render: build with default features".into())
+    Err(NO_APP.into())
 }

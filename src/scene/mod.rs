@@ -5,6 +5,7 @@
 pub mod anatomy;
 pub mod chain;
 pub mod emphasis;
+pub mod ghost;
 
 use emphasis::dim;
 pub use emphasis::Emphasis;

@@ -25,6 +25,12 @@ pub const SURFACE_RGBA: Rgba = [0.35, 0.62, 0.95, 0.28];
 /// Colour of the tangent points where a path meets or leaves a surface.
 pub const TANGENT_RGBA: Rgba = [0.10, 0.45, 0.95, 1.0];
 
+/// Compare mode's A: its muscles and arrows as translucent ghosts (linear
+/// RGBA), and its bars and plot markers in the UI (sRGB).
+pub const PINNED_GHOST_RGBA: Rgba = [0.55, 0.75, 1.0, 0.30];
+pub const PINNED_UI_SRGB: [u8; 3] = [70, 105, 150];
+pub const PINNED_MARK_UI_SRGB: [u8; 3] = [140, 190, 255];
+
 /// FN, FK, FR in the UI (sRGB), in step order.
 pub const REACTIONS_UI_SRGB: [[u8; 3]; 3] = [[70, 130, 255], [40, 200, 220], [170, 90, 250]];
 /// FT, the ligament force, in the UI (sRGB).

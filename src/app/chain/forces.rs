@@ -30,7 +30,10 @@ fn labelled_bar(
     fill: Color32,
     text: &str,
 ) -> egui::Response {
-    let (rect, resp) = ui.allocate_exact_size(egui::vec2(width, 18.0), egui::Sense::hover());
+    let (rect, resp) = ui.allocate_exact_size(
+        egui::vec2(width, crate::app::widgets::BAR_PT),
+        egui::Sense::hover(),
+    );
     let p = ui.painter();
     p.rect_filled(rect, 2.0, Color32::from_gray(38));
     let w = rect.width() * fraction.clamp(0.0, 1.0) as f32;
@@ -43,7 +46,7 @@ fn labelled_bar(
         rect.left_center() + egui::vec2(4.0, 0.0),
         egui::Align2::LEFT_CENTER,
         text,
-        egui::FontId::proportional(11.0),
+        egui::FontId::proportional(crate::app::widgets::SMALL_PT),
         Color32::WHITE,
     );
     resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, text));

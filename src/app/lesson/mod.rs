@@ -9,7 +9,9 @@
 
 pub mod file;
 mod layout;
+mod opening;
 mod panel;
+pub use panel::LESSON_TARGET_PT;
 pub mod run;
 
 pub use file::{parse_lesson, Lesson, Quantity, Question, Step};

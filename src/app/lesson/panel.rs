@@ -84,12 +84,24 @@ impl NeckloadApp {
         }
     }
 
+    /// Ends a step's animation at once, at its pose (off-screen pictures
+    /// show where the step goes).
+    pub fn finish_step_animation(&mut self) {
+        if let Some(p) = self.lesson.as_mut().and_then(|r| r.tick(f64::INFINITY)) {
+            self.inputs.angles_deg = p;
+        }
+    }
+
     /// The lesson panel.
     pub(in crate::app) fn lesson_panel(&mut self, ui: &mut egui::Ui) {
         let Some(run) = self.lesson.as_ref() else {
             return;
         };
         let (n, k) = (run.lesson.steps.len(), run.step);
+        // Every control of a lesson is at least 32 points tall: a finger's
+        // target on a tablet or a phone.
+        ui.spacing_mut().interact_size.y = LESSON_TARGET_PT;
+        ui.spacing_mut().button_padding.y = 6.0;
         ui.heading(&run.lesson.title);
         ui.label(RichText::new(&run.lesson.goal).italics());
         ui.label(RichText::new(format!("step {} of {n}", k + 1)).strong());
@@ -186,6 +198,7 @@ impl NeckloadApp {
             return;
         };
         let (n, k) = (run.lesson.steps.len(), run.step);
+        let from_file = run.from_file;
         let big = |t: &str| {
             egui::Button::new(RichText::new(t).size(16.0)).min_size(egui::vec2(90.0, 34.0))
         };
@@ -228,11 +241,21 @@ impl NeckloadApp {
             if ui.button("leave the lesson").clicked() {
                 self.leave_lesson();
             }
+            let copy = ui
+                .add_enabled(!from_file, egui::Button::new("copy link"))
+                .on_hover_text("a link to this step, to share with a class")
+                .on_disabled_hover_text("a lesson from a file has no link: share the file");
+            if copy.clicked() {
+                self.copy_link(ui.ctx());
+            }
             ui.toggle_value(&mut self.all_controls, "all controls")
                 .on_hover_text("the expert panels: every slider and force");
         });
     }
 }
+
+/// The least height of a lesson's controls, points.
+pub const LESSON_TARGET_PT: f32 = 32.0;
 
 /// The widgets to give an answer.
 fn answer_widgets(ui: &mut egui::Ui, run: &mut LessonRun, q: &Question) {
@@ -385,73 +408,5 @@ impl NeckloadApp {
             "text": render_text(&run.current().text, &self.model, self.solution.as_ref().ok(), run.prev.as_ref()),
         })
         .to_string()
-    }
-}
-
-impl NeckloadApp {
-    /// A lesson file dropped on the window: checked and started, or its
-    /// error (`FILE:LINE:COL: …`) in the notice. Nothing is lost either way.
-    /// In the browser the file is read asynchronously and taken up on a
-    /// later frame.
-    pub(in crate::app) fn take_dropped_lesson(&mut self, ctx: &egui::Context) {
-        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
-        for f in dropped {
-            let name = f.path().display().to_string();
-            #[cfg(not(target_arch = "wasm32"))]
-            match f.bytes() {
-                Ok(b) => {
-                    self.open_lesson_text(&String::from_utf8_lossy(&b), &name);
-                }
-                Err(e) => self.notice = Some(format!("cannot read {name}: {e}")),
-            }
-            #[cfg(target_arch = "wasm32")]
-            {
-                let slot = self.dropped_text.clone();
-                let repaint = ctx.clone();
-                wasm_bindgen_futures::spawn_local(async move {
-                    let text = f
-                        .bytes_async()
-                        .await
-                        .map(|b| String::from_utf8_lossy(&b).into_owned());
-                    if let Ok(mut s) = slot.lock() {
-                        *s = Some((name, text));
-                    }
-                    repaint.request_repaint();
-                });
-            }
-        }
-        let arrived = self.dropped_text.lock().ok().and_then(|mut s| s.take());
-        if let Some((name, text)) = arrived {
-            match text {
-                Ok(t) => {
-                    self.open_lesson_text(&t, &name);
-                }
-                Err(e) => self.notice = Some(format!("cannot read {name}: {e}")),
-            }
-        }
-    }
-
-    /// Checks a lesson file's text and starts it.
-    ///
-    /// Returns: whether it started; otherwise the notice says why, at the
-    /// file's line and column.
-    pub fn open_lesson_text(&mut self, text: &str, name: &str) -> bool {
-        match super::parse_lesson(text, name, &self.model) {
-            Ok(lesson) => {
-                let _ = self.set_model(crate::app::ModelChoice::Snijders1991);
-                self.notice = Some(format!(
-                    "lesson {:?} from {name}: {} steps (a link reopens only the built-in lessons)",
-                    lesson.title,
-                    lesson.steps.len()
-                ));
-                self.lesson = Some(LessonRun::new(lesson, self.default_inputs));
-                self.go_to_step(0);
-                true
-            }
-            Err(e) => {
-                self.notice = Some(format!("this lesson file cannot be used: {e}"));
-                false
-            }
-        }
     }
 }

@@ -69,6 +69,8 @@ pub struct LessonRun {
     /// This step's and the previous step's solutions at their final state.
     pub target: Option<Solution>,
     pub prev: Option<Solution>,
+    /// A teacher's own file (dropped or opened), which no link reopens.
+    pub from_file: bool,
 }
 
 fn solve(model: &Model, i: &Inputs) -> Option<Solution> {
@@ -124,6 +126,7 @@ impl LessonRun {
             anim: None,
             target: None,
             prev: None,
+            from_file: false,
         }
     }
 

@@ -15,6 +15,7 @@ use crate::scene::{muscle_solved, Pick};
 impl NeckloadApp {
     pub(in crate::app) fn forces_panel(&mut self, ui: &mut egui::Ui) {
         ui.heading("Forces");
+        self.compare_row(ui);
         let sol = match &self.solution {
             Ok(s) => s,
             Err(e) => {
@@ -23,7 +24,10 @@ impl NeckloadApp {
             }
         };
         self.forces_status(ui, sol);
-        let scale = bar_scale_n(self, sol);
+        let mut scale = bar_scale_n(self, sol);
+        if let Some(a) = self.pinned_solution() {
+            scale = scale.max(bar_scale_n(self, a));
+        }
         ui.label(
             RichText::new(format!(
                 "bars to a common scale of {scale:.0} N; W = head weight {:.0} N",
@@ -145,6 +149,9 @@ impl NeckloadApp {
                         color: muscle_color(f, w),
                         width,
                         capacity: self.capacity.get(i.index()).copied().flatten(),
+                        pinned: self.pinned_value(|a| {
+                            muscle_solved(model, a, i.index()).then(|| a.muscle_n[i])
+                        }),
                     }
                     .show(ui);
                 }
@@ -168,6 +175,7 @@ impl NeckloadApp {
                 color: palette::reaction(si),
                 width: full,
                 capacity: None,
+                pinned: self.pinned_value(|a| a.steps[si].map(|r| r.reaction_n.length())),
             }
             .show(ui);
             if let Some(j) = sol.joint_load(model, si) {
@@ -192,9 +200,21 @@ impl NeckloadApp {
                 color: palette::ligament(),
                 width: full,
                 capacity: None,
+                pinned: self.pinned_value(|a| {
+                    a.solved(model, Unknown::Ligament(ci))
+                        .then(|| a.ligament_n[ci].abs())
+                }),
             }
             .show(ui);
         }
+    }
+
+    /// In compare mode, A's value of one force (`Some(None)` if A did
+    /// not solve it); `None` outside compare mode.
+    fn pinned_value(&self, f: impl Fn(&Solution) -> Option<f64>) -> Option<Option<f64>> {
+        self.compare
+            .as_ref()
+            .map(|p| p.solution.as_ref().ok().and_then(&f))
     }
 
     /// What the mouse is over, in words.

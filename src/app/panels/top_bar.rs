@@ -9,6 +9,9 @@ use crate::scene::{Camera, View};
 /// The credit for HYOID 1.2, on hover of the model's name.
 const HYOID_CREDIT: &str = "HYOID 1.2: Mortensen, Vasavada and Merryweather, PLOS ONE 13(6): e0199912 (2018), credit Jonathan Mortensen, University of Utah; MIT licence (assets/models/LICENSE-hyoid12). Imported from its OpenSim file by `neckload import-osim` and checked against OpenSim 4.6 (docs/validation.md §HYOID).";
 
+/// The width the top bar needs with the views and layers unfolded, points.
+const TOP_BAR_UNFOLDED_PT: f32 = 1500.0;
+
 impl NeckloadApp {
     /// The model switch: the paper's model or HYOID 1.2, with the credit.
     fn model_switch(&mut self, ui: &mut egui::Ui) {
@@ -88,6 +91,8 @@ impl NeckloadApp {
                     ui.close();
                 }
             }
+            ui.separator();
+            self.lesson_file_ui(ui);
         })
         .response
         .on_hover_text("guided lessons: predict, then see what the model says");
@@ -96,6 +101,34 @@ impl NeckloadApp {
                 self.notice = Some(e);
             }
         }
+    }
+
+    /// The Lessons menu's way to a teacher's own lesson file: a path to
+    /// open natively; in the browser, dropping the file on the page.
+    fn lesson_file_ui(&mut self, ui: &mut egui::Ui) {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            ui.label("your own lesson file (TOML, docs/lessons.md):");
+            let mut open = false;
+            ui.horizontal(|ui| {
+                let edit = ui.add(
+                    egui::TextEdit::singleline(&mut self.lesson_path)
+                        .hint_text("path/to/lesson.toml")
+                        .desired_width(220.0),
+                );
+                open = ui.button("open").clicked()
+                    || (edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)));
+            });
+            if open && !self.lesson_path.trim().is_empty() {
+                let path = std::path::PathBuf::from(self.lesson_path.trim());
+                if self.open_lesson_file(&path) {
+                    ui.close();
+                }
+            }
+            ui.label(egui::RichText::new("or drop the file on the window").small());
+        }
+        #[cfg(target_arch = "wasm32")]
+        ui.label("your own lesson: drop its TOML file on the page (docs/lessons.md)");
     }
 
     /// The plot, sensitivity and strength toggles (HYOID: the plots only).
@@ -125,8 +158,9 @@ impl NeckloadApp {
                 self.model_switch(ui);
                 self.lessons_menu(ui);
                 ui.separator();
-                // On a narrow screen the views and layers fold into a menu.
-                if super::super::narrow(ui.ctx()) {
+                // Where the bar would not fit on one line, the views and
+                // layers fold into a menu.
+                if ui.ctx().content_rect().width() < TOP_BAR_UNFOLDED_PT {
                     ui.menu_button("view", |ui| self.view_controls(ui));
                 } else {
                     self.view_controls(ui);

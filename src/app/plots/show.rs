@@ -25,6 +25,7 @@ impl PlotPanel {
         model: &Model,
         inputs: &Inputs,
         current: Option<&Solution>,
+        pinned: Option<(&Inputs, &Solution)>,
     ) -> Option<Action> {
         self.rect = Some(ui.max_rect());
         let mut action = self.header(ui, model, inputs);
@@ -53,6 +54,7 @@ impl PlotPanel {
             model,
             inputs,
             current,
+            pinned,
             react,
             musc,
             height,
@@ -152,7 +154,7 @@ impl PlotPanel {
     /// Figure `fi`: its title and CSV button, and its two plots.
     fn figure(&mut self, ui: &mut egui::Ui, fi: usize, f: &Figure) -> Option<Action> {
         let (angle, fig, title) = &FIGURES[fi];
-        let (model, inputs, current) = (f.model, f.inputs, f.current);
+        let (model, inputs, current, pinned) = (f.model, f.inputs, f.current, f.pinned);
         let (react, musc, height) = (&f.react, &f.musc, f.height);
         let mut action = None;
         ui.horizontal(|ui| {
@@ -199,6 +201,11 @@ impl PlotPanel {
                         .color(Color32::from_rgb(255, 220, 90))
                         .width(1.5),
                 );
+                if let Some((a_inputs, a)) = pinned {
+                    let a_deg = a_inputs.angles_deg[angle.index()];
+                    let points = current_points(model, a, pi, shown, a_deg, reading);
+                    draw_pinned(pui, a_deg, points);
+                }
                 if let Some(sol) = current {
                     let points = current_points(model, sol, pi, shown, current_deg, reading);
                     if !points.is_empty() {
@@ -224,11 +231,31 @@ impl PlotPanel {
     }
 }
 
+/// Compare mode's A on a plot: a dashed line at its angle, and its forces.
+fn draw_pinned(pui: &mut egui_plot::PlotUi, a_deg: f64, points: Vec<[f64; 2]>) {
+    let mark = crate::app::palette::PINNED_MARK;
+    pui.add(
+        VLine::new("A (pinned)", a_deg)
+            .color(mark)
+            .style(LineStyle::dashed_loose())
+            .width(1.5),
+    );
+    if !points.is_empty() {
+        pui.add(
+            egui_plot::Points::new("A (pinned)", points)
+                .radius(3.0)
+                .color(mark),
+        );
+    }
+}
+
 /// What every figure of one frame shares.
 struct Figure<'a> {
     model: &'a Model,
     inputs: &'a Inputs,
     current: Option<&'a Solution>,
+    /// Compare mode's A: its inputs and solution.
+    pinned: Option<(&'a Inputs, &'a Solution)>,
     react: AxisRange,
     musc: AxisRange,
     height: f32,
