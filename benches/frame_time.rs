@@ -1,7 +1,10 @@
 //! `cargo bench --bench frame_time`: the CPU cost of one frame of the app
 //! when the pose changes — solve, scene update and the whole egui UI at
 //! 1280×720, without the GPU (no renderer). Budgets: 4 ms, and 16 ms with
-//! the plot panel open, in a release build; reported, not asserted.
+//! the plot panel open, in a release build; reported, not asserted. Then an
+//! animation of β with the plots open (issue 14): its CPU time a frame, and
+//! the whole frame drawn by wgpu on this machine's adapter (Mesa's software
+//! Vulkan without a GPU) and read back.
 
 use neckload::app::NeckloadApp;
 
@@ -45,6 +48,12 @@ fn main() {
         "frame with a new pose and the plots open (3 sweeps of 443 poses + UI, no GPU): median {median:.2} ms, 95th percentile {p95:.2} ms (budget {BUDGET_PLOTS_MS} ms: {})",
         verdict(median, BUDGET_PLOTS_MS)
     );
+    // The same measurement as `neckload bench` (one implementation).
+    let model = neckload::core::Model::builtin().expect("model");
+    match neckload::cli::bench::animation_line(&model, 120) {
+        Ok(line) => println!("{line}"),
+        Err(e) => println!("animation: not timed ({e})"),
+    }
     if cfg!(debug_assertions) {
         println!("note: a debug build; the budgets are for `cargo bench --bench frame_time`");
     }

@@ -524,3 +524,26 @@ fn copy_link_and_a_lesson_file_opened_from_disk() {
         .starts_with("cannot read"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_tablet_works_in_either_orientation() {
+    use egui_kittest::kittest::Queryable;
+    // Landscape 1024×768: the side panels beside the 3D view.
+    let mut h = ui_common::app_harness_sized([1024.0, 768.0]);
+    h.run();
+    assert!(h.query_by_label("Forces").is_some() && h.query_by_label("Posture").is_some());
+    assert!(!neckload::app::narrow(&h.ctx));
+    // Portrait 768×1024: tabs under the 3D view, a lesson one tap away.
+    let mut h = ui_common::app_harness_sized([768.0, 1024.0]);
+    h.run();
+    assert!(neckload::app::narrow(&h.ctx));
+    h.get_by_label("forces").click();
+    h.run();
+    assert!(h.query_by_label("Forces").is_some());
+    h.state_mut().start_lesson("turning", 1).expect("a lesson");
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    h.run_steps(3);
+    h.get_by_label("lesson").click();
+    h.run_steps(2);
+    assert!(h.query_by_label_contains("step 1 of").is_some());
+}

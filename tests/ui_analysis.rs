@@ -475,3 +475,37 @@ fn poses_between_the_sliders_steps_are_kept_and_a_drag_moves_in_half_degrees() {
     assert_eq!((beta * 2.0).fract(), 0.0, "β = {beta}");
     assert_eq!(h.state().inputs.angles_deg[1..], [-7.25, 33.3]);
 }
+
+#[test]
+fn an_animation_sweeps_one_figure_a_frame_and_the_plots_catch_up_after() {
+    use neckload::core::Angle;
+    let mut h = app_harness();
+    h.run();
+    h.state_mut().apply_link("#beta=0&plots=1&play=beta");
+    h.step();
+    let mut most = 0;
+    for _ in 0..12 {
+        let before = h.state().plots.sweeps_computed;
+        h.step();
+        most = most.max(h.state().plots.sweeps_computed - before);
+    }
+    assert_eq!(most, 1, "one sweep a frame while β moves");
+    // Paused: every figure's sweep is of the pose shown, within a few frames.
+    h.state_mut().play = None;
+    h.run();
+    let beta = h.state().inputs.angles_deg[0];
+    assert!(beta.abs() > 0.1, "β moved: {beta}");
+    for (fi, angle) in [(1, Angle::Gamma), (2, Angle::Alpha)] {
+        let s = h.state().plots.sweep(fi).expect("swept");
+        assert_eq!(s.angle, angle);
+        let held = s.sols[0].kin.pose.deg(Angle::Beta);
+        assert!(
+            (held - beta).abs() < 1e-9,
+            "figure {fi} swept at β {held}, shown {beta}"
+        );
+        assert!(
+            s.labelled(),
+            "figure {fi}: every pose labelled (its bands drawn)"
+        );
+    }
+}

@@ -137,9 +137,11 @@ pub fn against_text(b_n: f64, a_n: Option<f64>) -> String {
     let Some(a) = a_n else {
         return "A not solved".into();
     };
+    // What prints as 0.0 is 0 (no "−0.0"); 0.0 on both sides is the same.
+    let zero = |v: f64| if v.abs() < 0.05 { 0.0 } else { v };
+    let (a, b_n) = (zero(a), zero(b_n));
     let d = b_n - a;
-    // What prints as 0.0 on both sides is the same (no "−0.0").
-    if a.abs() < 0.05 && b_n.abs() < 0.05 {
+    if a == 0.0 && b_n == 0.0 {
         return "A 0.0 N · same".into();
     }
     let ratio = if a.abs() < 1e-6 {
@@ -315,5 +317,6 @@ mod tests {
         assert_eq!(against_text(-0.01, Some(0.01)), "A 0.0 N · same");
         assert_eq!(against_text(10.0, Some(10.01)), "A 10.0 N · +0.0 N · ×1.00");
         assert_eq!(against_text(1.0, None), "A not solved");
+        assert_eq!(against_text(5.0, Some(-0.0)), "A 0.0 N · +5.0 N · new in B");
     }
 }

@@ -49,6 +49,72 @@ pub fn render_app(
     paint(&ctx, &rs, out, width, height)
 }
 
+/// Frame times of an animation, ms: the app's update (solve, scene,
+/// plots, layout) and the whole frame (update, tessellation, the 3D view
+/// and the UI drawn by wgpu, read back).
+pub struct FrameTimes {
+    pub update_ms: Vec<f64>,
+    pub frame_ms: Vec<f64>,
+    /// The adapter that drew them and the 3D view's quality on it.
+    pub adapter: String,
+}
+
+/// Times `frames` frames of an animation of β with the plot panel open at
+/// `width`×`height` pixels, at the quality the adapter suits (as a window
+/// on this machine would draw them), after a few frames to settle.
+pub fn time_animation(
+    model: Model,
+    frames: usize,
+    width: u32,
+    height: u32,
+) -> Result<FrameTimes, String> {
+    let rs = render_state()?;
+    let info = rs.adapter.get_info();
+    let ctx = egui::Context::default();
+    let mut app = NeckloadApp::build(&ctx, Some(&rs), model, None);
+    app.apply_link("#beta=0&plots=1&play=beta");
+    let screen =
+        egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(width as f32, height as f32));
+    run_frames(&ctx, &rs, &mut app, screen)?;
+    let mut times = FrameTimes {
+        update_ms: Vec::new(),
+        frame_ms: Vec::new(),
+        adapter: format!(
+            "{} ({:?}), 3D view {:?}",
+            info.name,
+            info.device_type,
+            app.quality()
+        ),
+    };
+    for i in 0..frames {
+        let input = egui::RawInput {
+            screen_rect: Some(screen),
+            time: Some(i as f64 / 60.0),
+            ..Default::default()
+        };
+        let t0 = std::time::Instant::now();
+        let mut out = ctx.run_ui(input, |ui| app.draw(ui, Some(&rs)));
+        times.update_ms.push(t0.elapsed().as_secs_f64() * 1e3);
+        upload_textures(&rs, &mut out);
+        paint(&ctx, &rs, out, width, height)?;
+        times.frame_ms.push(t0.elapsed().as_secs_f64() * 1e3);
+    }
+    Ok(times)
+}
+
+/// Uploads (and frees) the textures a frame's output changed.
+fn upload_textures(rs: &egui_wgpu::RenderState, out: &mut egui::FullOutput) {
+    let mut r = rs.renderer.write();
+    for (id, deltas) in out.textures_delta.set.drain() {
+        for delta in &deltas {
+            r.update_texture(&rs.device, &rs.queue, id, delta);
+        }
+    }
+    for id in out.textures_delta.free.drain() {
+        r.free_texture(&id);
+    }
+}
+
 /// A headless wgpu device with egui's renderer (Mesa's software Vulkan on a
 /// machine without a GPU).
 fn render_state() -> Result<egui_wgpu::RenderState, String> {
@@ -85,17 +151,7 @@ fn run_frames(
             ..Default::default()
         };
         let mut out = ctx.run_ui(input, |ui| app.draw(ui, Some(rs)));
-        {
-            let mut r = rs.renderer.write();
-            for (id, deltas) in out.textures_delta.set.drain() {
-                for delta in &deltas {
-                    r.update_texture(&rs.device, &rs.queue, id, delta);
-                }
-            }
-            for id in out.textures_delta.free.drain() {
-                r.free_texture(&id);
-            }
-        }
+        upload_textures(rs, &mut out);
         output = Some(out);
     }
     output.ok_or_else(|| "no frame".to_string())

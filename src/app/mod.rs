@@ -330,7 +330,7 @@ impl NeckloadApp {
     /// The plot panel (Figs. 7, 8, 10) at the bottom, a fixed share of the
     /// window.
     fn plot_panel(&mut self, ui: &mut egui::Ui) {
-        self.plots.update(&self.model, &self.inputs);
+        self.update_plots(ui.ctx());
         let mut action = None;
         // A fixed share of the window: the plots fill the panel, so a
         // panel sized to its content would shrink frame by frame.
@@ -351,6 +351,18 @@ impl NeckloadApp {
             });
         if let Some(a) = action {
             self.plot_action(ui.ctx(), a);
+        }
+    }
+
+    /// Brings the plots' sweeps up to date; while the body moves (an
+    /// animation, a lesson's step) one sweep a frame, the rest on the
+    /// frames after, so that a frame stays short.
+    pub(in crate::app) fn update_plots(&mut self, ctx: &egui::Context) {
+        let moving = self.play.is_some_and(|p| !p.paused)
+            || self.lesson.as_ref().is_some_and(|l| l.animating());
+        let budget = if moving { 1 } else { usize::MAX };
+        if self.plots.update_within(&self.model, &self.inputs, budget) {
+            ctx.request_repaint();
         }
     }
 

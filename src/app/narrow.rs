@@ -61,7 +61,7 @@ impl NeckloadApp {
                 });
                 ui.separator();
                 if self.narrow_tab == NarrowTab::Plots {
-                    self.plots.update(&self.model, &self.inputs);
+                    self.update_plots(ui.ctx());
                     if let Some(a) = self.plots.show(
                         ui,
                         &self.model,

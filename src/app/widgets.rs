@@ -73,8 +73,9 @@ impl ForceBar<'_> {
         let rect = egui::Rect::from_min_size(full.min, egui::vec2(full.width(), BAR_PT));
         let p = ui.painter();
         p.rect_filled(rect, 2.0, Color32::from_gray(38));
-        let v = if self.solved && self.value_n.is_finite() {
-            self.value_n.max(0.0)
+        // A muscle only pulls: nothing below zero, and no "−0.0".
+        let v = if self.solved && self.value_n.is_finite() && self.value_n > 0.0 {
+            self.value_n
         } else {
             0.0
         };

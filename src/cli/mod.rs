@@ -5,7 +5,7 @@
 //! Errors are printed once, here, to stderr with exit code 2.
 
 mod args;
-mod bench;
+pub mod bench;
 mod chain;
 mod import_bones;
 mod import_osim;

@@ -6,6 +6,8 @@
 //  - window.neckload.setPose() works, a bad hash is ignored with a notice;
 //  - #model=hyoid12 shows HYOID 1.2, whose solution equals the native one;
 //  - #lesson=…&step=… opens a lesson, and answering through the JS API reveals;
+//  - compare mode from a link, a dropped lesson file's error, #zoom=1.5,
+//    the phone layout, and two-finger pan and pinch;
 //  - a browser without WebGL gets a readable message, not a blank page.
 // Usage: node browser-test.mjs [DIST_DIR] [NECKLOAD_BIN]
 // Timings (first frame, frame times) are printed as "time" lines and never
@@ -196,7 +198,7 @@ try {
   const dl = page.waitForEvent("download", { timeout: 10000 }).catch(() => null);
   // The button's place in the top bar at 1280×720 (as in
   // tests/snapshots/ui_neutral.png: after "plots", "sensitivity", "strength").
-  await page.mouse.click(1157, 12);
+  await page.mouse.click(741, 13);
   const download = await dl;
   check(download !== null && /^neckload-b.*\.png$/.test(download.suggestedFilename()), "the screenshot button downloads a PNG", download ? download.suggestedFilename() : "no download");
 
@@ -324,6 +326,64 @@ try {
     await page.waitForTimeout(1000);
     await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "lesson-1280x720.png") });
   }
+  // Compare mode from a link: B (β 40°) against A (neutral), the numbers
+  // of the native command line for both.
+  await page.evaluate(() => { location.hash = "#beta=40&compare=beta:0"; });
+  const cmp = await page.waitForFunction(() => {
+    const s = window.neckload.compareState();
+    return s && s.forces && window.neckload.solution().pose.beta_deg === 40 ? s : null;
+  }, null, { timeout: 10000 }).then((h) => h.jsonValue(), () => null);
+  const nativeFr = (beta) => JSON.parse(execFileSync(bin, ["solve", "--beta", String(beta), "--json"]).toString()).forces.find((f) => f.name === "FR").value_n;
+  const [frA, frB] = [nativeFr(0), nativeFr(40)];
+  const cfr = cmp && cmp.forces.find((f) => f.name === "FR");
+  check(cfr && Math.abs(cfr.a_n - frA) < 1e-9 && Math.abs(cfr.b_n - frB) < 1e-9 && Math.abs(cfr.ratio - frB / frA) < 1e-9 && cmp.a === "beta:0,alpha:0,gamma:0"
+    && (await page.evaluate(() => location.hash)).includes("&compare=beta:0,alpha:0,gamma:0"),
+    "#…&compare=beta:0 pins A: FR of B against A and B/A equal the native solves, and the link keeps A",
+    cfr ? `FR ${cfr.b_n.toFixed(1)} N against ${cfr.a_n.toFixed(1)} N, ×${cfr.ratio.toFixed(2)}; ${cmp.differences}` : "no compare state");
+  await page.waitForTimeout(800);
+  if (process.env.NECKLOAD_SHOTS) {
+    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "compare-1280x720.png") });
+  }
+  const unpinned = await page.evaluate(() => window.neckload.unpin() && window.neckload.compareState() === null);
+  const repinned = await page.evaluate(() => window.neckload.pinA() && window.neckload.compareState().differences.startsWith("A and B are the same"));
+  check(unpinned && repinned, "window.neckload.unpin() ends compare mode and pinA() pins what is set");
+
+  // A teacher's lesson file with an error, dropped on the page: its
+  // FILE:LINE:COL in the notice, and the lesson shown stays.
+  await page.evaluate(() => { location.hash = "#lesson=neutral&step=1"; });
+  await page.waitForFunction(() => window.neckload.lessonState()?.lesson === "neutral", null, { timeout: 10000 }).catch(() => null);
+  await page.evaluate(() => {
+    const dt = new DataTransfer();
+    dt.items.add(new File(['schema = 1\nid = "mine"\ntitle = "Mine"\ngoal = "g"\n[[step]]\ntext = "t"\nhighlight = ["FTRX"]\n'], "mine.toml", { type: "text/plain" }));
+    const canvas = document.getElementById("neckload_canvas");
+    for (const type of ["dragenter", "dragover", "drop"]) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+    }
+  });
+  const dropNotice = await page.waitForFunction(() => {
+    const n = window.neckload.notice();
+    return n.includes("mine.toml") ? n : null;
+  }, null, { timeout: 10000 }).then((h) => h.jsonValue(), () => page.evaluate(() => window.neckload.notice()));
+  const still = await page.evaluate(() => window.neckload.lessonState()?.lesson);
+  check(/mine\.toml:7:\d+: .*FTRX/.test(dropNotice) && still === "neutral",
+    "a dropped lesson file with an unknown force is named at its line and column, and the lesson shown stays", dropNotice.slice(0, 140));
+
+  // #zoom=1.5 scales the whole UI.
+  await page.evaluate(() => { location.hash = "#beta=0"; });
+  await page.waitForTimeout(800);
+  const unzoomed = await analyse(page, await page.screenshot());
+  await page.evaluate(() => { location.hash = "#beta=0&zoom=1.5"; });
+  await page.waitForFunction(() => Math.abs(window.neckload.zoom() - 1.5) < 1e-3, null, { timeout: 10000 }).catch(() => null);
+  await page.waitForTimeout(1000);
+  const zoomed = await analyse(page, await page.screenshot());
+  const z = await page.evaluate(() => window.neckload.zoom());
+  check(Math.abs(z - 1.5) < 1e-3 && differ(unzoomed, zoomed) > 0.05, "#zoom=1.5 scales the UI", `zoom ${z}, ${(differ(unzoomed, zoomed) * 100).toFixed(1)} % of sampled pixels changed`);
+  if (process.env.NECKLOAD_SHOTS) {
+    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "zoom-1280x720.png") });
+  }
+  await page.evaluate(() => { location.hash = "#beta=0&zoom=1"; });
+  await page.waitForTimeout(500);
+
   // An animation with the plots open: frames drawn per second (reported).
   await page.evaluate(() => { location.hash = "#beta=0&plots=1&play=beta&zoom=1.25"; });
   await page.waitForTimeout(1500);
@@ -348,11 +408,54 @@ try {
   }
   const wide = await page.evaluate(() => document.documentElement.scrollWidth);
   check(wide <= 390, "a 390×844 phone viewport has no horizontal scroll", `scroll width ${wide} px`);
+  // The 3D view is visible there: bone-coloured pixels in the upper half.
+  const bone = await page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = "data:image/png;base64," + b64;
+    await img.decode();
+    const c = document.createElement("canvas");
+    [c.width, c.height] = [img.width, img.height];
+    const g = c.getContext("2d");
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height / 2).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] > 140 && d[i + 1] > 120 && d[i + 2] > 80 && d[i] > d[i + 2] + 20) n++;
+    return n / (d.length / 4);
+  }, (await page.screenshot()).toString("base64"));
+  check(bone > 0.05, "on a 390×844 phone the 3D view shows the body in the upper half", `${(bone * 100).toFixed(1)} % of its pixels bone-coloured`);
   await page.setViewportSize({ width: 1280, height: 720 });
   await page.evaluate(() => { location.hash = "#beta=5"; });
   const back = await page.waitForFunction(() => window.neckload.model() === "snijders1991" && window.neckload.solution().pose.beta_deg === 5, null, { timeout: 10000 }).then(() => true, () => false);
   check(back, "a link without model= shows the paper's model again");
   check(errors.length === 0, "no page errors", errors.join("; "));
+  // Touch: two fingers pan the 3D view, a pinch zooms it (Chromium's touch
+  // events through the DevTools protocol, as a tablet sends them).
+  const touchPage = await browser.newPage({ viewport: { width: 1280, height: 720 }, hasTouch: true });
+  await touchPage.goto(base + "#beta=0", { waitUntil: "load" });
+  await touchPage.waitForFunction(() => document.body.dataset.neckloadReady === "1", null, { timeout: 60000 });
+  const cdp = await touchPage.context().newCDPSession(touchPage);
+  const touch = async (type, points) => {
+    await cdp.send("Input.dispatchTouchEvent", { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+    await touchPage.waitForTimeout(60);
+  };
+  const gesture = async (from, to, steps = 8) => {
+    await touch("touchStart", from);
+    for (let k = 1; k <= steps; k++) {
+      await touch("touchMove", from.map(([x, y], i) => [x + ((to[i][0] - x) * k) / steps, y + ((to[i][1] - y) * k) / steps]));
+    }
+    await touch("touchEnd", []);
+    await touchPage.waitForTimeout(300);
+  };
+  const cam0 = await touchPage.evaluate(() => window.neckload.camera());
+  await gesture([[560, 360], [660, 360]], [[460, 360], [760, 360]]);
+  const cam1 = await touchPage.evaluate(() => window.neckload.camera());
+  await gesture([[560, 300], [660, 300]], [[560, 400], [660, 400]]);
+  const cam2 = await touchPage.evaluate(() => window.neckload.camera());
+  const moved = (a, b) => Math.hypot(...a.target_mm.map((v, i) => v - b.target_mm[i]));
+  check(cam1.distance_mm < cam0.distance_mm * 0.9 && moved(cam1, cam2) > 5 && Math.abs(cam2.distance_mm - cam1.distance_mm) < 0.05 * cam1.distance_mm,
+    "touch: a pinch out brings the camera closer and two fingers moving together pan it",
+    `distance ${cam0.distance_mm.toFixed(0)} → ${cam1.distance_mm.toFixed(0)} mm, target moved ${moved(cam1, cam2).toFixed(0)} mm`);
+  await touchPage.close();
   // Warm: the same page loaded again in this browser (its files cached).
   const warmPage = await browser.newPage({ viewport: { width: 1280, height: 720 } });
   await warmPage.goto(base, { waitUntil: "load" });

@@ -192,7 +192,9 @@ impl NeckloadApp {
                 );
             }
             if let Some(n) = self.notice.clone() {
-                ui.horizontal(|ui| {
+                // Wrapped: a long notice (a lesson file's error) stays on
+                // a phone's screen.
+                ui.horizontal_wrapped(|ui| {
                     ui.label(
                         RichText::new(format!("Note: {n}")).color(Color32::from_rgb(255, 210, 120)),
                     );

@@ -119,9 +119,32 @@ pub struct Computed {
     pub x_deg: Vec<f64>,
     pub sols: Vec<Solution>,
     /// Each pose's label (docs/model.md §Validity); `None` where it cannot
-    /// be computed.
+    /// be computed, or is not yet (the first `labelled` are done).
     pub validity: Vec<Option<Validity>>,
+    labelled: usize,
 }
+
+impl Computed {
+    /// Labels up to `budget` more poses; how many it labelled.
+    fn label_more(&mut self, model: &Model, budget: usize) -> usize {
+        let end = self.sols.len().min(self.labelled.saturating_add(budget));
+        for k in self.labelled..end {
+            self.validity[k] = label(model, &self.sols[k]).ok();
+        }
+        let n = end - self.labelled;
+        self.labelled = end;
+        n
+    }
+
+    /// Whether every pose is labelled.
+    pub fn labelled(&self) -> bool {
+        self.labelled == self.sols.len()
+    }
+}
+
+/// While the body moves, how many poses a frame labels (each is a small
+/// programme, about 0.13 ms: `neckload bench`'s "validity of one pose").
+const LABELS_PER_MOVING_FRAME: usize = 30;
 
 /// The panel's state.
 pub struct PlotPanel {
@@ -139,6 +162,9 @@ pub struct PlotPanel {
     pub error: Option<String>,
     /// How many sweeps were computed (a test checks they are cached).
     pub sweeps_computed: u64,
+    /// The figure whose stale sweep goes first when a frame computes only
+    /// some (round robin, so that none waits behind another).
+    next_figure: usize,
     /// The panel's rectangle last frame (for its PNG).
     pub rect: Option<egui::Rect>,
     /// Per figure, the reactions plot's transform last frame (tests click
@@ -184,6 +210,7 @@ impl PlotPanel {
             second: [None, None, None],
             error: None,
             sweeps_computed: 0,
+            next_figure: 0,
             rect: None,
             transforms: [None; 3],
         }
@@ -201,8 +228,23 @@ impl PlotPanel {
 
     /// Recomputes the sweeps whose inputs changed.
     pub fn update(&mut self, model: &Model, inputs: &Inputs) {
+        self.update_within(model, inputs, usize::MAX);
+    }
+
+    /// Recomputes at most `max_sweeps` of the sweeps whose inputs changed,
+    /// the figures in turn (an animation computes one a frame, so that a
+    /// frame stays short; the others show their last sweep meanwhile), and
+    /// labels their poses, all of them or, with a budget, a few a frame.
+    ///
+    /// Returns: whether some are still out of date (for a later frame).
+    pub fn update_within(&mut self, model: &Model, inputs: &Inputs, max_sweeps: usize) -> bool {
         self.error = None;
-        for (fi, (angle, _, _)) in FIGURES.iter().enumerate() {
+        let (mut done, mut stale) = (0, false);
+        let n = FIGURES.len();
+        let mut next = self.next_figure;
+        for k in 0..n {
+            let fi = (self.next_figure + k) % n;
+            let angle = FIGURES[fi].0;
             let mut key_inputs = *inputs;
             key_inputs.angles_deg[angle.index()] = 0.0;
             let main_key = Key {
@@ -224,7 +266,13 @@ impl PlotPanel {
                 if slot.as_ref().is_some_and(|c| c.key == key) {
                     continue;
                 }
-                match compute(model, inputs, *angle, key) {
+                if done >= max_sweeps {
+                    stale = true;
+                    continue;
+                }
+                done += 1;
+                next = (fi + 1) % n;
+                match compute(model, inputs, angle, key) {
                     Ok(c) => {
                         *slot = Some(c);
                         self.sweeps_computed += 1;
@@ -236,6 +284,18 @@ impl PlotPanel {
                 }
             }
         }
+        self.next_figure = next;
+        // Then the poses' labels (the orange bands), the figures in order.
+        let mut budget = if max_sweeps == usize::MAX {
+            usize::MAX
+        } else {
+            LABELS_PER_MOVING_FRAME
+        };
+        for c in self.main.iter_mut().chain(self.second.iter_mut()).flatten() {
+            budget -= c.label_more(model, budget);
+            stale |= !c.labelled();
+        }
+        stale
     }
 }
 
@@ -253,13 +313,13 @@ fn compute(model: &Model, inputs: &Inputs, angle: Angle, key: Key) -> Result<Com
     let base = inputs.pose().with(angle, 0.0);
     let sols =
         sweep::run(model, &options, base, inputs.loads(), spec).map_err(|e| e.to_string())?;
-    let validity = sols.iter().map(|s| label(model, s).ok()).collect();
     Ok(Computed {
         key,
         angle,
         x_deg,
+        validity: vec![None; sols.len()],
         sols,
-        validity,
+        labelled: 0,
     })
 }
 

@@ -1,0 +1,75 @@
+// Where a software rasteriser spends a frame: every WebGL call of the page
+// timed with gl.finish() after it (slow, for a profile only, not a test).
+// Usage: node glprof.mjs DIST [W H]
+import { chromium } from "playwright-core";
+import { createServer } from "node:http";
+import { readFileSync, existsSync, statSync } from "node:fs";
+import { join, extname } from "node:path";
+const dist = process.argv[2] || "dist";
+const [W, H] = [Number(process.argv[3] || 1280), Number(process.argv[4] || 720)];
+const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css" };
+const server = createServer((req, res) => {
+  const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
+  const file = join(dist, path === "/" ? "index.html" : path);
+  if (!existsSync(file) || statSync(file).isDirectory()) { res.writeHead(404); res.end(); return; }
+  res.writeHead(200, { "Content-Type": types[extname(file)] || "application/octet-stream" });
+  res.end(readFileSync(file));
+});
+await new Promise((r) => server.listen(0, "127.0.0.1", r));
+const base = `http://127.0.0.1:${server.address().port}/`;
+const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", headless: true,
+  args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"] });
+const page = await browser.newPage({ viewport: { width: W, height: H } });
+await page.addInitScript(() => {
+  const stats = (window.__glstats = { on: false, calls: {} });
+  const orig = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (type, attrs) {
+    const gl = orig.call(this, type, attrs);
+    if (!gl || type !== "webgl2" || gl.__wrapped) return gl;
+    gl.__wrapped = true;
+    window.__glattrs = JSON.stringify(gl.getContextAttributes());
+    const proto = Object.getPrototypeOf(gl);
+    for (const name of Object.getOwnPropertyNames(proto)) {
+      const f = proto[name];
+      if (typeof f !== "function" || name === "finish" || name.startsWith("get") || name.startsWith("is")) continue;
+      gl[name] = function (...args) {
+        if (!stats.on) return f.apply(gl, args);
+        gl.finish();
+        const t0 = performance.now();
+        const r = f.apply(gl, args);
+        gl.finish();
+        const dt = performance.now() - t0;
+        let key = name;
+        if (name.startsWith("draw")) key += ` n=${args[1] ?? ""}`;
+        if (name === "blitFramebuffer") key += ` ${args.slice(0, 8).join(",")}`;
+        if (name === "clear") key += ` ${args[0]}`;
+        const s = (stats.calls[key] ||= { n: 0, ms: 0 });
+        s.n++;
+        s.ms += dt;
+        return r;
+      };
+    }
+    return gl;
+  };
+});
+await page.goto(base + "#beta=0", { waitUntil: "load" });
+await page.waitForFunction(() => document.body.dataset.neckloadReady === "1", null, { timeout: 60000 });
+await page.waitForTimeout(1500);
+const out = await page.evaluate(async () => {
+  const next = () => new Promise((r) => requestAnimationFrame(() => r()));
+  const frames = 6;
+  const t0 = performance.now();
+  for (let i = 0; i < frames; i++) { window.neckload.showPlots(false); await next(); await next(); }
+  const plain = (performance.now() - t0) / frames;
+  window.__glstats.on = true;
+  const t1 = performance.now();
+  for (let i = 0; i < frames; i++) { window.neckload.showPlots(false); await next(); await next(); }
+  const profiled = (performance.now() - t1) / frames;
+  window.__glstats.on = false;
+  const rows = Object.entries(window.__glstats.calls).map(([k, v]) => [k, v.n / frames, v.ms / frames]).sort((a, b) => b[2] - a[2]);
+  return { plain, profiled, attrs: window.__glattrs, rows: rows.slice(0, 25) };
+});
+console.log(`${W}×${H}: a repaint ${out.plain.toFixed(0)} ms plain, ${out.profiled.toFixed(0)} ms profiled; context ${out.attrs}`);
+for (const [k, n, ms] of out.rows) console.log(`${ms.toFixed(2).padStart(8)} ms  ${n.toFixed(1).padStart(6)}×  ${k}`);
+await browser.close();
+server.close();
