@@ -279,6 +279,17 @@ fn an_animation_sweeps_an_angle_back_and_forth_within_its_range() {
     h.step();
     h.step();
     assert_eq!(h.state().inputs.angles_deg[0], at);
+    // And steps one degree at a time, by its buttons.
+    use egui_kittest::kittest::Queryable;
+    h.get_by_label("step +").click();
+    h.step();
+    h.step();
+    let want = (at + 1.0).min(r.max_deg);
+    assert!((h.state().inputs.angles_deg[0] - want).abs() < 1e-9);
+    h.get_by_label("step −").click();
+    h.step();
+    h.step();
+    assert!((h.state().inputs.angles_deg[0] - (want - 1.0)).abs() < 1e-9);
 }
 
 #[test]

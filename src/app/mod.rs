@@ -157,6 +157,9 @@ impl NeckloadApp {
                 Quality::for_adapter(&rs.adapter.get_info())
             })
         });
+        if quality == Quality::Software {
+            widgets::software_style(ctx);
+        }
         let view = view3d::View3d::new(render_state, &bones, quality);
         let inputs = Inputs::defaults(&model);
         let solution = Solution::solve_with(
@@ -471,5 +474,11 @@ impl eframe::App for NeckloadApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let rs = frame.wgpu_render_state().cloned();
         self.draw(ui, rs.as_ref());
+    }
+
+    /// The panels' colour, opaque: on a software rasteriser the panels
+    /// leave their background to it.
+    fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
+        widgets::CLEAR_SRGB.to_normalized_gamma_f32()
     }
 }

@@ -72,6 +72,23 @@ impl NeckloadApp {
         self.play = Some(Play::new(what));
     }
 
+    /// While paused: moves what is animated one step (1°, or 0.25 G) up
+    /// (`sign` > 0) or down, within its range.
+    pub fn play_step(&mut self, sign: f64) {
+        let Some(p) = self.play else {
+            return;
+        };
+        let (lo, hi) = self.play_range(p.what);
+        let (v, step) = match p.what {
+            Played::Angle(a) => (&mut self.inputs.angles_deg[a.index()], 1.0),
+            Played::Gz => (&mut self.inputs.g[2], 0.25),
+        };
+        *v = (*v + sign.signum() * step).clamp(lo, hi);
+        if p.what == Played::Gz {
+            self.pilot.gz = *v;
+        }
+    }
+
     /// Advances the animation by `dt_s` seconds, turning at the range's
     /// ends; asks for the next frame while it plays.
     pub(in crate::app) fn play_tick(&mut self, ctx: &egui::Context) {
@@ -125,10 +142,22 @@ impl NeckloadApp {
                     }
                 }
             }
+            let mut step = 0.0;
             if let Some(p) = self.play.as_mut() {
                 let text = if p.paused { "resume" } else { "pause" };
                 if ui.button(text).clicked() {
                     p.paused = !p.paused;
+                }
+                if p.paused {
+                    for (label, sign) in [("step −", -1.0), ("step +", 1.0)] {
+                        if ui
+                            .button(label)
+                            .on_hover_text("paused: one step (1°, or 0.25 G)")
+                            .clicked()
+                        {
+                            step = sign;
+                        }
+                    }
                 }
                 let unit = if p.what == Played::Gz {
                     " G/s"
@@ -142,6 +171,9 @@ impl NeckloadApp {
                         .suffix(unit),
                 )
                 .on_hover_text("speed");
+            }
+            if step != 0.0 {
+                self.play_step(step);
             }
         });
         if ui.input(|i| i.key_pressed(egui::Key::Space))

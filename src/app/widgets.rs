@@ -269,6 +269,19 @@ pub(super) fn style(ctx: &egui::Context) {
     ctx.all_styles_mut(|style| style.text_styles = text_styles());
 }
 
+/// On a software rasteriser the panels draw no background of their own:
+/// the frame's clear colour ([`CLEAR_SRGB`], the dark theme's panel
+/// colour) shows through, the same picture without filling every pixel a
+/// second time (SwiftShader fills egui's panels at about 15 megapixels a
+/// second: docs/ci.md §Software rendering).
+pub(super) fn software_style(ctx: &egui::Context) {
+    ctx.all_styles_mut(|style| style.visuals.panel_fill = Color32::TRANSPARENT);
+}
+
+/// The colour the window is cleared to before egui draws: the dark
+/// theme's panel colour.
+pub const CLEAR_SRGB: Color32 = Color32::from_gray(27);
+
 /// Text sizes, points: every label that carries a number is at least
 /// 14 px at 100 % (readable at 3 m on a 1024×768 projector), small text
 /// included; headings stand out above the body.

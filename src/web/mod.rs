@@ -32,6 +32,10 @@ impl eframe::App for WebApp {
         after_frame(self);
     }
 
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        self.app.clear_color(visuals)
+    }
+
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(&mut *self)
     }
@@ -178,7 +182,12 @@ pub fn start() {
             .runner
             .start(
                 canvas,
-                eframe::WebOptions::default(),
+                // No dithering: egui draws no gradients, and on a software
+                // rasteriser every fragment's noise costs.
+                eframe::WebOptions {
+                    dithering: false,
+                    ..Default::default()
+                },
                 Box::new(|cc| {
                     let mut w = WebApp {
                         app: NeckloadApp::new(cc)?,

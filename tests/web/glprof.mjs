@@ -29,18 +29,24 @@ await page.addInitScript(() => {
     gl.__wrapped = true;
     window.__glattrs = JSON.stringify(gl.getContextAttributes());
     const proto = Object.getPrototypeOf(gl);
-    for (const name of Object.getOwnPropertyNames(proto)) {
+    const origRead = proto.readPixels;
+    const wanted = ["drawElements", "drawArrays", "drawElementsInstanced", "drawArraysInstanced", "drawRangeElements", "clear", "clearBufferfv", "clearBufferfi", "blitFramebuffer", "texSubImage2D", "texImage2D", "bufferData", "bufferSubData", "invalidateFramebuffer", "useProgram", "bindFramebuffer", "flush", "clientWaitSync", "getError", "getParameter", "getSyncParameter", "getBufferSubData", "fenceSync", "deleteSync", "checkFramebufferStatus", "getQueryParameter", "getProgramParameter", "getShaderParameter", "framebufferTexture2D", "framebufferRenderbuffer", "viewport", "scissor", "bindTexture", "activeTexture", "uniform1i", "bindBufferRange", "bindVertexArray", "vertexAttribPointer", "enableVertexAttribArray", "colorMask", "depthMask", "enable", "disable", "blendFuncSeparate", "drawBuffers"];
+    for (const name of wanted) {
       const f = proto[name];
-      if (typeof f !== "function" || name === "finish" || name.startsWith("get") || name.startsWith("is")) continue;
+      if (typeof f !== "function") continue;
+      const px = new Uint8Array(16);
+      // Chrome's WebGL finish() is a flush: a one-pixel readPixels is what
+      // waits for the rasteriser.
+      const sync = () => { try { origRead.call(gl, 0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); } catch (e) {} };
       gl[name] = function (...args) {
         if (!stats.on) return f.apply(gl, args);
-        gl.finish();
+        sync();
         const t0 = performance.now();
         const r = f.apply(gl, args);
-        gl.finish();
+        sync();
         const dt = performance.now() - t0;
         let key = name;
-        if (name.startsWith("draw")) key += ` n=${args[1] ?? ""}`;
+        if (name.startsWith("draw")) key += ` n=${args[1] ?? ""}` + (args[1] <= 6 ? ` scissor ${Array.from(gl.getParameter(gl.SCISSOR_BOX)).join(",")} fb ${gl.getParameter(gl.DRAW_FRAMEBUFFER_BINDING) ? "off" : "canvas"}` : "");
         if (name === "blitFramebuffer") key += ` ${args.slice(0, 8).join(",")}`;
         if (name === "clear") key += ` ${args[0]}`;
         const s = (stats.calls[key] ||= { n: 0, ms: 0 });
@@ -52,8 +58,10 @@ await page.addInitScript(() => {
     return gl;
   };
 });
+page.on("pageerror", (e) => console.log("pageerror", String(e)));
+page.on("console", (m) => { if (m.type() === "error" || m.type() === "warning") console.log("console", m.text().slice(0, 300)); });
 await page.goto(base + "#beta=0", { waitUntil: "load" });
-await page.waitForFunction(() => document.body.dataset.neckloadReady === "1", null, { timeout: 60000 });
+await page.waitForFunction(() => document.body.dataset.neckloadReady === "1", null, { timeout: 20000 });
 await page.waitForTimeout(1500);
 const out = await page.evaluate(async () => {
   const next = () => new Promise((r) => requestAnimationFrame(() => r()));
