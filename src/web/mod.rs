@@ -103,7 +103,9 @@ fn on_start(w: &mut WebApp, ctx: &egui::Context) {
             l.search().ok()?
         ))
     });
-    apply_hash(&mut w.app, &location_hash());
+    let start = location_hash();
+    apply_hash(&mut w.app, &start);
+    w.web.last_hash = start;
     let flag = w.web.hash_changed.clone();
     let ctx2 = ctx.clone();
     let listener = Closure::<dyn FnMut()>::new(move || {
@@ -122,6 +124,7 @@ fn before_frame(w: &mut WebApp) {
         let h = location_hash();
         if h != w.web.last_hash {
             apply_hash(&mut w.app, &h);
+            w.web.last_hash = h;
         }
     }
 }
@@ -134,7 +137,18 @@ fn after_frame(wa: &mut WebApp) {
     // Not every frame of an animation: browsers throttle history updates.
     let moving =
         app.play.is_some_and(|p| !p.paused) || app.lesson.as_ref().is_some_and(|l| l.animating());
-    if h != wa.web.last_hash && !moving {
+    // A link set since this app last read or wrote the hash (its
+    // hashchange event may not have arrived yet) is not overwritten: the
+    // next frame applies it.
+    let current = location_hash();
+    if current != wa.web.last_hash && current != h {
+        wa.web.hash_changed.set(true);
+        CONTEXT.with(|c| {
+            if let Some(ctx) = c.borrow().as_ref() {
+                ctx.request_repaint();
+            }
+        });
+    } else if h != wa.web.last_hash && !moving {
         if let Some(hist) = window().and_then(|w| w.history().ok()) {
             let _ = hist.replace_state_with_url(&JsValue::NULL, "", Some(&h));
         }

@@ -422,7 +422,8 @@ try {
     for (let i = 0; i < d.length; i += 4) if (d[i] > 140 && d[i + 1] > 120 && d[i + 2] > 80 && d[i] > d[i + 2] + 20) n++;
     return n / (d.length / 4);
   }, (await page.screenshot()).toString("base64"));
-  check(bone > 0.05, "on a 390×844 phone the 3D view shows the body in the upper half", `${(bone * 100).toFixed(1)} % of its pixels bone-coloured`);
+  // (About 5 % when it shows; a hidden or sliver view gives none.)
+  check(bone > 0.02, "on a 390×844 phone the 3D view shows the body in the upper half", `${(bone * 100).toFixed(1)} % of its pixels bone-coloured`);
   await page.setViewportSize({ width: 1280, height: 720 });
   await page.evaluate(() => { location.hash = "#beta=5"; });
   const back = await page.waitForFunction(() => window.neckload.model() === "snijders1991" && window.neckload.solution().pose.beta_deg === 5, null, { timeout: 10000 }).then(() => true, () => false);
