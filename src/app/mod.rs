@@ -451,10 +451,9 @@ impl NeckloadApp {
             };
             self.hover_text = hover;
             if let Some(text) = &self.hover_text {
-                // Name what is under the mouse right there, too.
-                // (or where a finger tapped it, once the finger has lifted).
-                let tap = self.view.tap_pos();
-                if let Some(pos) = ui.ctx().pointer_hover_pos().or(tap) {
+                // Name what is under the mouse right there, too (or where
+                // a finger tapped it, once the finger has lifted).
+                if let Some(pos) = self.view.label_pos() {
                     egui::Area::new(egui::Id::unique("neckload pick label"))
                         .fixed_pos(pos + egui::vec2(14.0, 10.0))
                         .order(egui::Order::Tooltip)

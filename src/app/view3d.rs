@@ -41,6 +41,7 @@ pub struct View3d {
     /// What a tap (or click) named, and where: it stays named after the
     /// finger lifts, until the next tap or drag.
     tapped: Option<(Pick, egui::Pos2)>,
+    label_at: Option<egui::Pos2>,
     last_camera: Option<Camera>,
     screenshot_wanted: bool,
     pending: Option<Pending>,
@@ -70,6 +71,7 @@ impl View3d {
             dirty: true,
             hover: None,
             tapped: None,
+            label_at: None,
             last_camera: None,
             screenshot_wanted: false,
             pending: None,
@@ -118,10 +120,13 @@ impl View3d {
         } else if resp.drag_started() {
             self.tapped = None;
         }
-        let hover = resp
-            .hover_pos()
-            .and_then(|p| self.pick_at(p, rect, camera))
-            .or(self.tapped.map(|t| t.0));
+        // A mouse over the view names what is under it; without one (a
+        // lifted finger, the mouse elsewhere) the last tap's stays named.
+        let (hover, label_at) = match resp.hover_pos() {
+            Some(p) => (self.pick_at(p, rect, camera), Some(p)),
+            None => (self.tapped.map(|t| t.0), self.tapped.map(|t| t.1)),
+        };
+        self.label_at = label_at;
         if hover != self.hover {
             self.hover = hover;
             self.dirty = true;
@@ -175,10 +180,10 @@ impl View3d {
         hover
     }
 
-    /// Where the last tap named something, while it stays named and no
-    /// mouse hovers the view (the name's label goes there).
-    pub fn tap_pos(&self) -> Option<egui::Pos2> {
-        self.tapped.map(|t| t.1)
+    /// Where the name of what is picked goes: the mouse, or where the last
+    /// tap was while no mouse is over the view.
+    pub fn label_pos(&self) -> Option<egui::Pos2> {
+        self.label_at
     }
 
     /// What lies under `p`, picked against the scene last drawn.
