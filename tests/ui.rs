@@ -85,6 +85,24 @@ fn bad_pose_values_are_clamped_or_ignored_with_a_notice() {
     assert!(h.query_by_label_contains("Note:").is_some());
 }
 
+/// The middle of the left trapezius's line, projected into the 3D view in
+/// the neutral pose and the oblique view (the view's rectangle as laid out
+/// at 1280×720, see ui_neutral.png).
+fn ftrl_on_screen() -> egui::Pos2 {
+    let m = neckload::core::Model::builtin().expect("model");
+    let k = neckload::core::Kinematics::new(&m, neckload::core::Pose::NEUTRAL).expect("pose");
+    let tr = &m.muscles[m.muscle_id("FTRL").expect("FTRL")];
+    let mid = ((k.points_mm[tr.points[0]] + k.points_mm[tr.points[1]]) * 0.5).as_vec3();
+    let rect = egui::Rect::from_min_max(egui::pos2(308.0, 34.0), egui::pos2(912.0, 692.0));
+    let clip = neckload::scene::Camera::preset(neckload::scene::View::Oblique)
+        .clip_from_world(rect.width() / rect.height())
+        .project_point3(mid);
+    egui::pos2(
+        rect.left() + (clip.x + 1.0) * 0.5 * rect.width(),
+        rect.top() + (1.0 - clip.y) * 0.5 * rect.height(),
+    )
+}
+
 #[test]
 fn hovering_names_the_bone_or_muscle_under_the_mouse() {
     use egui_kittest::kittest::Queryable;
@@ -98,20 +116,8 @@ fn hovering_names_the_bone_or_muscle_under_the_mouse() {
         h.query_all_by_label_contains("skull C0").count() >= 1,
         "hovering the cranium names it"
     );
-    // The left trapezius: project the middle of its line into the 3D view
-    // (the view's rectangle as laid out at 1280×720, see ui_neutral.png).
-    let m = neckload::core::Model::builtin().expect("model");
-    let k = neckload::core::Kinematics::new(&m, neckload::core::Pose::NEUTRAL).expect("pose");
-    let tr = &m.muscles[m.muscle_id("FTRL").expect("FTRL")];
-    let mid = ((k.points_mm[tr.points[0]] + k.points_mm[tr.points[1]]) * 0.5).as_vec3();
-    let rect = egui::Rect::from_min_max(egui::pos2(308.0, 34.0), egui::pos2(912.0, 692.0));
-    let clip = neckload::scene::Camera::preset(neckload::scene::View::Oblique)
-        .clip_from_world(rect.width() / rect.height())
-        .project_point3(mid);
-    let at = egui::pos2(
-        rect.left() + (clip.x + 1.0) * 0.5 * rect.width(),
-        rect.top() + (1.0 - clip.y) * 0.5 * rect.height(),
-    );
+    // The left trapezius.
+    let at = ftrl_on_screen();
     h.hover_at(at);
     h.run();
     h.run();
@@ -129,18 +135,7 @@ fn a_tap_names_the_muscle_after_the_finger_lifts() {
     use egui_kittest::kittest::Queryable;
     let mut h = app_harness();
     h.run();
-    let m = neckload::core::Model::builtin().expect("model");
-    let k = neckload::core::Kinematics::new(&m, neckload::core::Pose::NEUTRAL).expect("pose");
-    let tr = &m.muscles[m.muscle_id("FTRL").expect("FTRL")];
-    let mid = ((k.points_mm[tr.points[0]] + k.points_mm[tr.points[1]]) * 0.5).as_vec3();
-    let rect = egui::Rect::from_min_max(egui::pos2(308.0, 34.0), egui::pos2(912.0, 692.0));
-    let clip = neckload::scene::Camera::preset(neckload::scene::View::Oblique)
-        .clip_from_world(rect.width() / rect.height())
-        .project_point3(mid);
-    let at = egui::pos2(
-        rect.left() + (clip.x + 1.0) * 0.5 * rect.width(),
-        rect.top() + (1.0 - clip.y) * 0.5 * rect.height(),
-    );
+    let at = ftrl_on_screen();
     // A tap as a touch screen gives it: press and release in place, then
     // the pointer is gone (no hover).
     let tap = |h: &mut egui_kittest::Harness<'static, neckload::app::NeckloadApp>, pos| {

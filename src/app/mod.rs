@@ -342,19 +342,22 @@ impl NeckloadApp {
             .resizable(false)
             .exact_size(height)
             .show(ui, |ui| {
-                action = self.plots.show(
-                    ui,
-                    &self.model,
-                    &self.inputs,
-                    self.solution.as_ref().ok(),
-                    self.compare
-                        .as_ref()
-                        .and_then(|p| Some((&p.inputs, p.solution.as_ref().ok()?))),
-                );
+                action = self.plots_ui(ui);
             });
         if let Some(a) = action {
             self.plot_action(ui.ctx(), a);
         }
+    }
+
+    /// The plot panel's figures, with compare mode's A if pinned.
+    pub(in crate::app) fn plots_ui(&mut self, ui: &mut egui::Ui) -> Option<plots::Action> {
+        let pinned = self
+            .compare
+            .as_ref()
+            .and_then(|p| Some((&p.inputs, p.solution.as_ref().ok()?)));
+        let current = self.solution.as_ref().ok();
+        self.plots
+            .show(ui, &self.model, &self.inputs, current, pinned)
     }
 
     /// Brings the plots' sweeps up to date; while the body moves (an

@@ -62,15 +62,7 @@ impl NeckloadApp {
                 ui.separator();
                 if self.narrow_tab == NarrowTab::Plots {
                     self.update_plots(ui.ctx());
-                    if let Some(a) = self.plots.show(
-                        ui,
-                        &self.model,
-                        &self.inputs,
-                        self.solution.as_ref().ok(),
-                        self.compare
-                            .as_ref()
-                            .and_then(|p| Some((&p.inputs, p.solution.as_ref().ok()?))),
-                    ) {
+                    if let Some(a) = self.plots_ui(ui) {
                         self.plot_action(ui.ctx(), a);
                     }
                     return;

@@ -14,6 +14,17 @@ pub struct WebHandle {
 }
 
 impl WebHandle {
+    /// The JSON text `f` gives of the app, as a JS value (`null` before
+    /// the app runs or if it is not JSON).
+    fn json_of(&self, f: impl FnOnce(&NeckloadApp) -> String) -> JsValue {
+        let text = self
+            .runner
+            .app_mut::<WebApp>()
+            .map(|w| f(&w.app))
+            .unwrap_or_else(|| "null".into());
+        js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
+    }
+
     /// Runs `f` on the app and the egui context, then asks for a frame;
     /// false if the app is not running yet.
     fn with_app(&self, f: impl FnOnce(&mut NeckloadApp, &egui::Context)) -> bool {
@@ -118,12 +129,7 @@ impl WebHandle {
     /// question, answered, revealed, correct, model_answer, text.
     #[wasm_bindgen(js_name = lessonState)]
     pub fn lesson_state(&self) -> JsValue {
-        let text = self
-            .runner
-            .app_mut::<WebApp>()
-            .map(|w| w.app.lesson_state_json())
-            .unwrap_or_else(|| "null".into());
-        js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
+        self.json_of(NeckloadApp::lesson_state_json)
     }
 
     /// Compare mode: pins what is set now as A (the paper's model).
@@ -142,12 +148,7 @@ impl WebHandle {
     /// `a_n`, `diff_n` and `ratio`.
     #[wasm_bindgen(js_name = compareState)]
     pub fn compare_state(&self) -> JsValue {
-        let text = self
-            .runner
-            .app_mut::<WebApp>()
-            .map(|w| w.app.compare_state_json())
-            .unwrap_or_else(|| "null".into());
-        js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
+        self.json_of(NeckloadApp::compare_state_json)
     }
 
     /// The UI's zoom (1 = 100 %).
@@ -160,18 +161,16 @@ impl WebHandle {
     /// The 3D view's camera: `{distance_mm, target_mm: [x, y, z], yaw_deg,
     /// pitch_deg}` (`null` before the app runs).
     pub fn camera(&self) -> JsValue {
-        let Some(w) = self.runner.app_mut::<WebApp>() else {
-            return JsValue::NULL;
-        };
-        let c = w.app.camera;
-        let text = serde_json::json!({
-            "distance_mm": c.distance_mm,
-            "target_mm": c.target_mm.to_array(),
-            "yaw_deg": c.yaw_rad.to_degrees(),
-            "pitch_deg": c.pitch_rad.to_degrees(),
+        self.json_of(|app| {
+            let c = app.camera;
+            serde_json::json!({
+                "distance_mm": c.distance_mm,
+                "target_mm": c.target_mm.to_array(),
+                "yaw_deg": c.yaw_rad.to_degrees(),
+                "pitch_deg": c.pitch_rad.to_degrees(),
+            })
+            .to_string()
         })
-        .to_string();
-        js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
     }
 
     /// The notice line's text ("" without one): what a link ignored, a
