@@ -327,6 +327,60 @@ fn a_software_rasteriser_gets_the_lighter_3d_view_and_a_note() {
     assert!(full.query_by_label_contains("software renderer").is_none());
 }
 
+/// The software path draws the 3D view through its own blit (not egui's
+/// image shader): the window shows the same neck as at full quality, at
+/// half the resolution, not a blank or a wrongly coloured view.
+#[test]
+fn the_software_blit_shows_the_same_view_as_full_quality() {
+    use neckload::render::Quality;
+    let shot = |quality| {
+        let mut h = egui_kittest::Harness::builder()
+            .with_size(egui::vec2(ui_common::UI_SIZE[0], ui_common::UI_SIZE[1]))
+            .wgpu()
+            .build_eframe(move |cc| {
+                neckload::app::NeckloadApp::new_at_quality(cc, Some(quality))
+                    .expect("the built-in model loads")
+            });
+        h.run();
+        h.render().expect("the UI renders")
+    };
+    let (full, soft) = (shot(Quality::Full), shot(Quality::Software));
+    assert_eq!(full.dimensions(), soft.dimensions());
+    // The middle of the window is the 3D view: count the pixels that are
+    // not its background, and how far the two pictures are apart there.
+    let (w, h) = full.dimensions();
+    // The view's background (render::BACKGROUND as egui shows it).
+    let background = |p: &[u8; 3]| p.iter().zip([8u8, 9, 12]).all(|(&c, b)| c.abs_diff(b) <= 3);
+    let on_screen = |p: &image::Rgba<u8>| [p.0[0], p.0[1], p.0[2]];
+    let (mut drawn_full, mut drawn_soft, mut diff, mut n) = (0u32, 0u32, 0u64, 0u64);
+    for y in h / 5..h * 4 / 5 {
+        for x in w * 2 / 5..w * 3 / 5 {
+            let (a, b) = (
+                on_screen(full.get_pixel(x, y)),
+                on_screen(soft.get_pixel(x, y)),
+            );
+            drawn_full += u32::from(!background(&a));
+            drawn_soft += u32::from(!background(&b));
+            diff += (0..3).map(|c| u64::from(a[c].abs_diff(b[c]))).sum::<u64>();
+            n += 3;
+        }
+    }
+    let mean = diff as f64 / n as f64;
+    assert!(
+        drawn_full > 10_000,
+        "the full view shows the neck ({drawn_full} pixels)"
+    );
+    let ratio = f64::from(drawn_soft) / f64::from(drawn_full);
+    assert!(
+        (0.9..1.1).contains(&ratio),
+        "the software view covers as much ({drawn_soft} against {drawn_full})"
+    );
+    assert!(
+        mean < 6.0,
+        "the two views agree: mean difference {mean:.2} of 255"
+    );
+}
+
 /// Every character the program can show (string literals in `src/`, the
 /// model file's labels and sources) is in the UI's fonts, so no text shows
 /// a missing glyph now that only Ubuntu-Light and egui's icons are embedded.

@@ -8,7 +8,7 @@ use egui::{Sense, Vec2};
 use super::pick::Picker;
 use crate::core::Solution;
 use crate::render::offscreen;
-use crate::render::{Quality, Renderer, COLOR_FORMAT};
+use crate::render::{Blit, Quality, Renderer, COLOR_FORMAT};
 use crate::scene::anatomy::Bone;
 use crate::scene::{Camera, Pick, Scene};
 
@@ -17,6 +17,25 @@ struct Target {
     view: wgpu::TextureView,
     id: egui::TextureId,
     size: [u32; 2],
+    /// On a software rasteriser: the texture bound for [`Blit`], which
+    /// draws it instead of egui's image shader.
+    blit: Option<wgpu::BindGroup>,
+}
+
+/// Paints the view's texture with [`Blit`] inside egui's pass.
+struct BlitCallback(wgpu::BindGroup);
+
+impl egui_wgpu::CallbackTrait for BlitCallback {
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(blit) = resources.get::<Blit>() {
+            blit.draw(pass, &self.0);
+        }
+    }
 }
 
 /// A pending screenshot: the frame is copied to a buffer, which maps
@@ -53,6 +72,13 @@ pub struct View3d {
 
 impl View3d {
     pub fn new(rs: Option<&egui_wgpu::RenderState>, bones: &[Bone], quality: Quality) -> View3d {
+        if let (Some(rs), Quality::Software) = (rs, quality) {
+            let mut egui_renderer = rs.renderer.write();
+            if egui_renderer.callback_resources.get::<Blit>().is_none() {
+                let blit = Blit::new(&rs.device, rs.target_format);
+                egui_renderer.callback_resources.insert(blit);
+            }
+        }
         let renderer = rs.map(|rs| {
             Renderer::with_quality(
                 &rs.device,
@@ -152,7 +178,7 @@ impl View3d {
             self.dirty = false;
             return hover;
         };
-        if ensure_target(&mut self.target, rs, px) {
+        if ensure_target(&mut self.target, rs, px, self.quality) {
             self.dirty = true;
         }
         let Some(target) = &self.target else {
@@ -170,12 +196,7 @@ impl View3d {
             self.dirty = false;
             self.renders += 1;
         }
-        ui.painter().image(
-            target.id,
-            rect,
-            egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-            egui::Color32::WHITE,
-        );
+        show_target(ui, rect, target);
         self.screenshot(ui.ctx(), rs, shot_name);
         hover
     }
@@ -245,9 +266,33 @@ impl View3d {
     }
 }
 
+/// Shows the rendered view in `rect`: by [`Blit`] on a software rasteriser,
+/// as an egui image otherwise.
+fn show_target(ui: &egui::Ui, rect: egui::Rect, target: &Target) {
+    match &target.blit {
+        Some(group) => {
+            let paint = egui_wgpu::Callback::new_paint_callback(rect, BlitCallback(group.clone()));
+            ui.painter().add(paint);
+        }
+        None => {
+            ui.painter().image(
+                target.id,
+                rect,
+                egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                egui::Color32::WHITE,
+            );
+        }
+    }
+}
+
 /// (Re)creates the target texture when the view's size in pixels changed;
 /// true if it did.
-fn ensure_target(target: &mut Option<Target>, rs: &egui_wgpu::RenderState, px: [u32; 2]) -> bool {
+fn ensure_target(
+    target: &mut Option<Target>,
+    rs: &egui_wgpu::RenderState,
+    px: [u32; 2],
+    quality: Quality,
+) -> bool {
     if target.as_ref().map(|t| t.size) == Some(px) {
         return false;
     }
@@ -266,11 +311,19 @@ fn ensure_target(target: &mut Option<Target>, rs: &egui_wgpu::RenderState, px: [
         }
         None => egui_renderer.register_native_texture(&rs.device, &view, wgpu::FilterMode::Linear),
     };
+    let blit = match quality {
+        Quality::Software => egui_renderer
+            .callback_resources
+            .get::<Blit>()
+            .map(|b| b.bind(&rs.device, &view)),
+        Quality::Full => None,
+    };
     *target = Some(Target {
         texture,
         view,
         id,
         size: px,
+        blit,
     });
     true
 }

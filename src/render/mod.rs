@@ -8,11 +8,13 @@
 //! uniform and the instance buffer are written.
 
 mod batch;
+mod blit;
 mod meshes;
 pub mod offscreen;
 mod pipeline;
 mod quality;
 
+pub use blit::Blit;
 pub use meshes::{unit_cone, unit_cylinder, unit_sphere};
 pub use quality::Quality;
 

@@ -34,7 +34,7 @@ impl WebHandle {
         CONTEXT.with(|c| match c.borrow().as_ref() {
             Some(ctx) => {
                 f(&mut w.app, ctx);
-                ctx.request_repaint();
+                super::repaint_once(ctx);
                 true
             }
             None => false,
@@ -54,7 +54,7 @@ impl WebHandle {
         w.app.set_head_deg(beta, alpha, gamma);
         CONTEXT.with(|c| {
             if let Some(ctx) = c.borrow().as_ref() {
-                ctx.request_repaint();
+                super::repaint_once(ctx);
             }
         });
         true
@@ -303,6 +303,15 @@ impl WebHandle {
             .app_mut::<WebApp>()
             .map(|w| w.web.adapter.clone())
             .unwrap_or_default()
+    }
+
+    /// How many frames the app has drawn (for the frame-time report: how
+    /// many paints one change costs).
+    #[wasm_bindgen(js_name = framesDrawn)]
+    pub fn frames_drawn(&self) -> f64 {
+        self.runner
+            .app_mut::<WebApp>()
+            .map_or(0.0, |w| w.web.frames as f64)
     }
 
     /// Whether the app has drawn its first frame.

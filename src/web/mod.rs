@@ -27,6 +27,7 @@ impl eframe::App for WebApp {
         // eframe's CPU time of the previous frame (the app's update and
         // egui's tessellation, not the GPU's drawing).
         self.web.last_cpu_s = frame.info().cpu_usage;
+        self.web.frames += 1;
         before_frame(self);
         self.app.ui(ui, frame);
         after_frame(self);
@@ -51,6 +52,8 @@ struct WebState {
     hash_changed: Rc<Cell<bool>>,
     first_frame_done: bool,
     last_cpu_s: Option<f32>,
+    /// Frames drawn so far.
+    frames: u64,
     /// The GPU adapter eframe runs on: name, backend, and the 3D view's
     /// quality on it.
     adapter: String,
@@ -85,6 +88,15 @@ fn show_error(message: &str) {
     }
 }
 
+/// Asks for one frame, not egui's two: `request_repaint` (a zero delay)
+/// paints the frame after as well, to let layouts settle, which a change
+/// from outside (the JS API, a link) does not need; on a software
+/// rasteriser that second paint is a whole frame's time (docs/ci.md
+/// §Software rendering).
+pub(crate) fn repaint_once(ctx: &egui::Context) {
+    ctx.request_repaint_after(std::time::Duration::from_millis(1));
+}
+
 /// Applies the hash to the app; returns the notices about ignored parts.
 fn apply_hash(app: &mut NeckloadApp, hash: &str) {
     app.apply_link(hash);
@@ -110,7 +122,7 @@ fn on_start(w: &mut WebApp, ctx: &egui::Context) {
     let ctx2 = ctx.clone();
     let listener = Closure::<dyn FnMut()>::new(move || {
         flag.set(true);
-        ctx2.request_repaint();
+        repaint_once(&ctx2);
     });
     if let Some(w) = window() {
         let _ = w.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref());

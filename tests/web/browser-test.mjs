@@ -174,10 +174,22 @@ try {
       panel.push(performance.now() - t);
     }
     panel.sort((x, y) => x - y);
-    return { median: times[6], max: times[11], panelMedian: panel[6], cpuMedian: cpu[6], renderer: window.neckload.adapterInfo() };
+    // How many frames one change from the JS API draws, once all is still.
+    const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+    const drawn = [];
+    for (let i = 0; i < 5; i++) {
+      await sleep(300);
+      const f0 = window.neckload.framesDrawn();
+      window.neckload.setPose(20 + i, 0, 0);
+      await sleep(400);
+      drawn.push(window.neckload.framesDrawn() - f0);
+    }
+    drawn.sort((x, y) => x - y);
+    return { median: times[6], max: times[11], panelMedian: panel[6], cpuMedian: cpu[6], drawn, renderer: window.neckload.adapterInfo() };
   });
   report("a frame with a new pose at 1280×720", `median ${frames.median.toFixed(0)} ms, slowest ${frames.max.toFixed(0)} ms of 12, of which CPU (update + tessellation) median ${frames.cpuMedian.toFixed(1)} ms (${frames.renderer})`);
   report("a repaint without a new pose (panels only) at 1280×720", `median ${frames.panelMedian.toFixed(0)} ms of 12`);
+  check(frames.drawn[2] === 1, "a new pose from the JS API draws one frame, not egui's two", `frames drawn per change: ${frames.drawn.join(", ")}`);
 
   const set = await page.evaluate(() => window.neckload.setPose(-40, 5, -20));
   await page.waitForTimeout(300);

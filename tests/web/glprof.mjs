@@ -1,12 +1,15 @@
 // Where a software rasteriser spends a frame: every WebGL call of the page
 // timed with gl.finish() after it (slow, for a profile only, not a test).
-// Usage: node glprof.mjs DIST [W H]
+// Usage: node glprof.mjs DIST [W H] [pose]
+// (pose: each frame sets a new pose, so the 3D view is drawn again;
+// otherwise only the panels change)
 import { chromium } from "playwright-core";
 import { createServer } from "node:http";
 import { readFileSync, existsSync, statSync } from "node:fs";
 import { join, extname } from "node:path";
 const dist = process.argv[2] || "dist";
 const [W, H] = [Number(process.argv[3] || 1280), Number(process.argv[4] || 720)];
+const pose = process.argv[5] === "pose";
 const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css" };
 const server = createServer((req, res) => {
   const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
@@ -63,21 +66,22 @@ page.on("console", (m) => { if (m.type() === "error" || m.type() === "warning") 
 await page.goto(base + "#beta=0", { waitUntil: "load" });
 await page.waitForFunction(() => document.body.dataset.neckloadReady === "1", null, { timeout: 20000 });
 await page.waitForTimeout(1500);
-const out = await page.evaluate(async () => {
+const out = await page.evaluate(async (pose) => {
+  const change = (i) => (pose ? window.neckload.setPose(5 + i, 0, 0) : window.neckload.showPlots(false));
   const next = () => new Promise((r) => requestAnimationFrame(() => r()));
   const frames = 6;
   const t0 = performance.now();
-  for (let i = 0; i < frames; i++) { window.neckload.showPlots(false); await next(); await next(); }
+  for (let i = 0; i < frames; i++) { change(i); await next(); await next(); }
   const plain = (performance.now() - t0) / frames;
   window.__glstats.on = true;
   const t1 = performance.now();
-  for (let i = 0; i < frames; i++) { window.neckload.showPlots(false); await next(); await next(); }
+  for (let i = 0; i < frames; i++) { change(i + frames); await next(); await next(); }
   const profiled = (performance.now() - t1) / frames;
   window.__glstats.on = false;
   const rows = Object.entries(window.__glstats.calls).map(([k, v]) => [k, v.n / frames, v.ms / frames]).sort((a, b) => b[2] - a[2]);
-  return { plain, profiled, attrs: window.__glattrs, rows: rows.slice(0, 25) };
-});
-console.log(`${W}×${H}: a repaint ${out.plain.toFixed(0)} ms plain, ${out.profiled.toFixed(0)} ms profiled; context ${out.attrs}`);
+  return { plain, profiled, cpu: window.neckload.lastFrameCpuMs(), attrs: window.__glattrs, rows: rows.slice(0, 25) };
+}, pose);
+console.log(`${W}×${H}: ${pose ? "a new pose" : "a repaint"} ${out.plain.toFixed(0)} ms plain, ${out.profiled.toFixed(0)} ms profiled, last frame's CPU ${out.cpu.toFixed(1)} ms; context ${out.attrs}`);
 for (const [k, n, ms] of out.rows) console.log(`${ms.toFixed(2).padStart(8)} ms  ${n.toFixed(1).padStart(6)}×  ${k}`);
 await browser.close();
 server.close();
