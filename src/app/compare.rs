@@ -21,14 +21,7 @@ pub struct Pinned {
 impl Pinned {
     /// Pins `inputs`, solving them on `model`.
     pub fn new(model: &Model, inputs: Inputs) -> Pinned {
-        let solution = Solution::solve_with(
-            model,
-            inputs.pose(),
-            inputs.loads(),
-            &inputs.options,
-            &mut PathCache::default(),
-        )
-        .map_err(|e| e.to_string());
+        let solution = inputs.solve(model, &mut PathCache::default());
         Pinned { inputs, solution }
     }
 }

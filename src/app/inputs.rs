@@ -2,7 +2,8 @@
 //! conversion each to and from the core's [`Loads`] and [`SolveOptions`]),
 //! the posture presets and the pilot preset.
 
-use crate::core::{Helmet, Loads, Model, Pose, SolveOptions};
+use crate::core::wrap::path::PathCache;
+use crate::core::{Helmet, Loads, Model, Pose, Solution, SolveOptions};
 
 /// A named posture.
 pub struct Preset {
@@ -115,6 +116,13 @@ impl Inputs {
 
     pub fn pose(&self) -> Pose {
         Pose::from_deg(self.angles_deg[0], self.angles_deg[1], self.angles_deg[2])
+    }
+
+    /// Solves what is set on `model` (`cache` keeps wrapped paths between
+    /// neighbouring poses); an input error as its message.
+    pub fn solve(&self, model: &Model, cache: &mut PathCache) -> Result<Solution, String> {
+        Solution::solve_with(model, self.pose(), self.loads(), &self.options, cache)
+            .map_err(|e| e.to_string())
     }
 
     /// The loads as the core takes them (the one conversion to the core's

@@ -43,14 +43,7 @@ impl NeckloadApp {
         if self.solved_for == Some(self.inputs) {
             return;
         }
-        self.solution = Solution::solve_with(
-            &self.model,
-            self.inputs.pose(),
-            self.inputs.loads(),
-            &self.inputs.options,
-            &mut self.path_cache,
-        )
-        .map_err(|e| e.to_string());
+        self.solution = self.inputs.solve(&self.model, &mut self.path_cache);
         self.without_segments = self.inputs.segment_weights.then(|| {
             let loads = Loads {
                 segment_weights: false,

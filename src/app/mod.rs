@@ -162,14 +162,7 @@ impl NeckloadApp {
         }
         let view = view3d::View3d::new(render_state, &bones, quality);
         let inputs = Inputs::defaults(&model);
-        let solution = Solution::solve_with(
-            &model,
-            inputs.pose(),
-            inputs.loads(),
-            &inputs.options,
-            &mut PathCache::default(),
-        )
-        .map_err(|e| e.to_string());
+        let solution = inputs.solve(&model, &mut PathCache::default());
         let model_for_panels = model.clone();
         #[allow(unused_mut)]
         let mut app = NeckloadApp {

@@ -176,9 +176,10 @@ fn fitted_text(
 ) {
     let font = egui::FontId::proportional(BAR_TEXT_PT);
     let mut galley = None;
+    let mut fits = false;
     for t in texts {
         let g = p.layout_no_wrap(t, font.clone(), color);
-        let fits = g.size().x <= rect.width() - 8.0;
+        fits = g.size().x <= rect.width() - 8.0;
         galley = Some(g);
         if fits {
             break;
@@ -186,7 +187,14 @@ fn fitted_text(
     }
     if let Some(g) = galley {
         let pos = rect.left_center() + egui::vec2(4.0, -g.size().y / 2.0);
-        p.with_clip_rect(rect).galley(pos, g, color);
+        // Clipped to the bar only when even the shortest text overflows: a
+        // clip rectangle of its own makes each bar a separate draw, which
+        // a software rasteriser pays for (docs/ci.md §Software rendering).
+        if fits {
+            p.galley(pos, g, color);
+        } else {
+            p.with_clip_rect(rect).galley(pos, g, color);
+        }
     }
 }
 

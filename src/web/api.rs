@@ -48,16 +48,7 @@ impl WebHandle {
     /// false if the app is not running yet.
     #[wasm_bindgen(js_name = setPose)]
     pub fn set_pose(&self, beta: f64, alpha: f64, gamma: f64) -> bool {
-        let Some(mut w) = self.runner.app_mut::<WebApp>() else {
-            return false;
-        };
-        w.app.set_head_deg(beta, alpha, gamma);
-        CONTEXT.with(|c| {
-            if let Some(ctx) = c.borrow().as_ref() {
-                super::repaint_once(ctx);
-            }
-        });
-        true
+        self.with_app(|app, _| app.set_head_deg(beta, alpha, gamma))
     }
 
     /// The current solution, the same JSON as `neckload solve --json`, as a
@@ -269,20 +260,17 @@ impl WebHandle {
     /// "elapsed_s" }` (`null` if none was started).
     #[wasm_bindgen(js_name = sensitivityStatus)]
     pub fn sensitivity_status(&self) -> JsValue {
-        let Some(w) = self.runner.app_mut::<WebApp>() else {
-            return JsValue::NULL;
-        };
-        let Some(r) = &w.app.study.random else {
-            return JsValue::NULL;
-        };
-        let text = serde_json::json!({
-            "done": r.done(),
-            "samples": r.samples.len(),
-            "total": r.total,
-            "elapsed_s": r.elapsed_s,
+        self.json_of(|app| {
+            app.study.random.as_ref().map_or("null".into(), |r| {
+                serde_json::json!({
+                    "done": r.done(),
+                    "samples": r.samples.len(),
+                    "total": r.total,
+                    "elapsed_s": r.elapsed_s,
+                })
+                .to_string()
+            })
         })
-        .to_string();
-        js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
     }
 
     /// The CPU time of the last frame drawn, ms (the app's update and

@@ -15,16 +15,14 @@
 // is slow. Only a generous smoke bound (a first frame within 30 s) is checked.
 // Prints "N passed, N failed" last; exits 1 on any failure.
 
-import { chromium } from "playwright-core";
 import { spawn, execFileSync } from "node:child_process";
-import { createServer } from "node:http";
-import { readFileSync, existsSync, statSync, readdirSync } from "node:fs";
-import { join, extname } from "node:path";
+import { readFileSync, readdirSync } from "node:fs";
+import { join } from "node:path";
 import { gzipSync } from "node:zlib";
+import { serveDist, launchChromium } from "./serve.mjs";
 
 const dist = process.argv[2] || "dist";
 const bin = process.argv[3] || "target/debug/neckload";
-const chromiumPath = process.env.CHROMIUM || "/usr/bin/chromium";
 const FIRST_FRAME_SMOKE_MS = 30000;
 const report = (what, detail) => console.log(`time ${what} — ${detail}`);
 
@@ -40,21 +38,7 @@ const check = (ok, what, detail = "") => {
   }
 };
 
-// A small static server on loopback.
-const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css", ".svg": "image/svg+xml", ".json": "application/json" };
-const server = createServer((req, res) => {
-  const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
-  let file = join(dist, path === "/" ? "index.html" : path);
-  if (!existsSync(file) || statSync(file).isDirectory()) {
-    res.writeHead(404);
-    res.end("not found");
-    return;
-  }
-  res.writeHead(200, { "Content-Type": types[extname(file)] || "application/octet-stream" });
-  res.end(readFileSync(file));
-});
-await new Promise((r) => server.listen(0, "127.0.0.1", r));
-const base = `http://127.0.0.1:${server.address().port}/`;
+const { server, base } = await serveDist(dist);
 
 const wasm = readdirSync(dist).find((f) => f.endsWith(".wasm"));
 const wasmBytes = readFileSync(join(dist, wasm));
@@ -63,11 +47,7 @@ const gzMb = gzipSync(wasmBytes, { level: 9 }).length / 1e6;
 check(wasmMb < 6.0, "wasm under 6 MB", `${wasmMb.toFixed(2)} MB`);
 check(gzMb < 2.5, "wasm under 2.5 MB gzipped", `${gzMb.toFixed(2)} MB`);
 
-const flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
-
-async function launch(extra = []) {
-  return chromium.launch({ executablePath: chromiumPath, headless: true, args: [...flags, ...extra] });
-}
+const launch = launchChromium;
 
 // Pixels of a screenshot that differ from its top-left pixel, decoded in the page.
 async function analyse(page, png) {

@@ -8,25 +8,12 @@
 //  - dragging in the 3D view (orbit): frames drawn per second while the
 //    mouse moves, and the longest gap between two frames;
 //  - an animation of β with the plots open: frames per second.
-import { chromium } from "playwright-core";
-import { createServer } from "node:http";
-import { readFileSync, existsSync, statSync } from "node:fs";
-import { join, extname } from "node:path";
+import { serveDist, launchChromium } from "./serve.mjs";
 
 const dist = process.argv[2] || "dist";
 const [W, H] = [Number(process.argv[3] || 1366), Number(process.argv[4] || 768)];
-const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css" };
-const server = createServer((req, res) => {
-  const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
-  const file = join(dist, path === "/" ? "index.html" : path);
-  if (!existsSync(file) || statSync(file).isDirectory()) { res.writeHead(404); res.end(); return; }
-  res.writeHead(200, { "Content-Type": types[extname(file)] || "application/octet-stream" });
-  res.end(readFileSync(file));
-});
-await new Promise((r) => server.listen(0, "127.0.0.1", r));
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || "/usr/bin/chromium", headless: true,
-  args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"] });
+const { server, base } = await serveDist(dist);
+const browser = await launchChromium();
 const page = await browser.newPage({ viewport: { width: W, height: H } });
 page.on("pageerror", (e) => console.log("pageerror", String(e)));
 await page.goto(base + "#beta=0", { waitUntil: "load" });

@@ -3,25 +3,12 @@
 // Usage: node glprof.mjs DIST [W H] [pose]
 // (pose: each frame sets a new pose, so the 3D view is drawn again;
 // otherwise only the panels change)
-import { chromium } from "playwright-core";
-import { createServer } from "node:http";
-import { readFileSync, existsSync, statSync } from "node:fs";
-import { join, extname } from "node:path";
+import { serveDist, launchChromium } from "./serve.mjs";
 const dist = process.argv[2] || "dist";
 const [W, H] = [Number(process.argv[3] || 1280), Number(process.argv[4] || 720)];
 const pose = process.argv[5] === "pose";
-const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css" };
-const server = createServer((req, res) => {
-  const path = decodeURIComponent(new URL(req.url, "http://x").pathname);
-  const file = join(dist, path === "/" ? "index.html" : path);
-  if (!existsSync(file) || statSync(file).isDirectory()) { res.writeHead(404); res.end(); return; }
-  res.writeHead(200, { "Content-Type": types[extname(file)] || "application/octet-stream" });
-  res.end(readFileSync(file));
-});
-await new Promise((r) => server.listen(0, "127.0.0.1", r));
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", headless: true,
-  args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"] });
+const { server, base } = await serveDist(dist);
+const browser = await launchChromium();
 const page = await browser.newPage({ viewport: { width: W, height: H } });
 await page.addInitScript(() => {
   const stats = (window.__glstats = { on: false, calls: {} });

@@ -14,11 +14,9 @@ impl NeckloadApp {
         for f in dropped {
             let name = f.path().display().to_string();
             #[cfg(not(target_arch = "wasm32"))]
-            match f.bytes() {
-                Ok(b) => {
-                    self.open_lesson_text(&String::from_utf8_lossy(&b), &name);
-                }
-                Err(e) => self.notice = Some(format!("cannot read {name}: {e}")),
+            {
+                let text = f.bytes().map(|b| String::from_utf8_lossy(&b).into_owned());
+                self.open_read_lesson(&name, text);
             }
             #[cfg(target_arch = "wasm32")]
             {
@@ -38,12 +36,17 @@ impl NeckloadApp {
         }
         let arrived = self.dropped_text.lock().ok().and_then(|mut s| s.take());
         if let Some((name, text)) = arrived {
-            match text {
-                Ok(t) => {
-                    self.open_lesson_text(&t, &name);
-                }
-                Err(e) => self.notice = Some(format!("cannot read {name}: {e}")),
+            self.open_read_lesson(&name, text);
+        }
+    }
+
+    /// A dropped file's text, or why it could not be read, as the notice.
+    fn open_read_lesson<E: std::fmt::Display>(&mut self, name: &str, text: Result<String, E>) {
+        match text {
+            Ok(t) => {
+                self.open_lesson_text(&t, name);
             }
+            Err(e) => self.notice = Some(format!("cannot read {name}: {e}")),
         }
     }
 

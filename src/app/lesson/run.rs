@@ -74,14 +74,7 @@ pub struct LessonRun {
 }
 
 fn solve(model: &Model, i: &Inputs) -> Option<Solution> {
-    Solution::solve_with(
-        model,
-        i.pose(),
-        i.loads(),
-        &i.options,
-        &mut PathCache::default(),
-    )
-    .ok()
+    i.solve(model, &mut PathCache::default()).ok()
 }
 
 /// `i` with `step`'s settings applied.
