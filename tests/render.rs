@@ -56,6 +56,48 @@ fn the_3d_view_is_not_blank_and_changing_beta_changes_it() {
     assert!(a.differing_pixels(&c, 2) < 20);
 }
 
+/// The 3D view saved on its own (the screenshot button's and `neckload
+/// render`'s path) has the colours the window shows it in: the view's
+/// background is the same pixel in both.
+#[test]
+fn the_saved_3d_view_has_the_windows_colours() {
+    let m = Model::builtin().expect("model");
+    let gpu = Gpu::headless().expect("a GPU adapter (CI installs mesa-vulkan-drivers)");
+    let bones = build_bones(&m);
+    let mut r = Renderer::new(
+        &gpu.device,
+        COLOR_FORMAT,
+        offscreen::sample_count(&gpu.adapter),
+        &bones,
+    );
+    let s =
+        Solution::solve(&m, Pose::from_deg(0.0, 0.0, 0.0), Loads::default_for(&m)).expect("solves");
+    let scene = build_scene(&m, &bones, &s, SceneStyle::default());
+    let cam = Camera::preset(View::Oblique);
+    let view = offscreen::render_image(&gpu, &mut r, &scene, &cam, 320, 240).expect("renders");
+    let window = neckload::app::headless::render_ui(
+        m.clone(),
+        neckload::app::Inputs::defaults(&m),
+        None,
+        1280,
+        720,
+    )
+    .expect("renders");
+    let px = |img: &offscreen::Image, x: u32, y: u32| {
+        let i = ((y * img.width + x) * 4) as usize;
+        [img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]]
+    };
+    let bg = neckload::render::BACKGROUND;
+    let expected = [bg.r, bg.g, bg.b].map(|c| (c * 255.0).round() as u8);
+    assert_eq!(px(&view, 2, 2), expected, "the saved view's background");
+    // A corner of the window's 3D view (right of the left panel, below the top bar).
+    assert_eq!(
+        px(&window, 320, 50),
+        expected,
+        "the window's view background"
+    );
+}
+
 #[test]
 fn the_full_ui_renders_off_screen() {
     let m = Model::builtin().expect("model");

@@ -33,8 +33,17 @@ pub const SHADER_WGSL: &str = include_str!("shader.wgsl");
 /// Depth format of the 3D view.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 /// Colour format the renderer draws into by default (what egui samples).
-pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-/// Background, linear RGB.
+///
+/// Not sRGB: egui shows a texture's values as they are stored (it reads
+/// its textures as gamma-encoded), so an sRGB texture, decoded on
+/// sampling, showed in the window darker than the same texture saved by
+/// the screenshot button or `neckload render` (the view's background 8, 9,
+/// 12 on screen and 48, 53, 62 in the PNG). Stored as the shader writes
+/// them, the window and every export show the same colours
+/// (`tests/render.rs`), and the blending of the translucent layer and the
+/// MSAA resolve act on the same values as before.
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// Background, RGB as shown.
 pub const BACKGROUND: wgpu::Color = wgpu::Color {
     r: 0.030,
     g: 0.036,

@@ -1,14 +1,14 @@
-//! One palette for the whole picture: the 3D view's colours (linear RGBA,
-//! lit by the shader) and the UI's flat colours for the same forces (sRGB
+//! One palette for the whole picture: the 3D view's colours (RGBA 0–1,
+//! lit by the shader and shown as it writes them: `render::COLOR_FORMAT`) and the UI's flat colours for the same forces (sRGB
 //! bytes, used by the force bars and the plots through
 //! `app::widgets::palette`). The two sets name the same forces with
 //! different numbers on purpose: a lit arrow and a flat bar of one colour
 //! do not look alike, and these are the values the snapshots hold.
 
-/// Linear RGBA.
+/// RGBA, 0–1, as the shader writes it.
 pub type Rgba = [f32; 4];
 
-/// Bone colour (ivory), linear RGB.
+/// Bone colour (ivory), RGB.
 pub const BONE_RGBA: Rgba = [0.78, 0.72, 0.58, 1.0];
 /// An inactive muscle.
 pub const INACTIVE_RGBA: Rgba = [0.28, 0.29, 0.31, 1.0];
@@ -25,8 +25,8 @@ pub const SURFACE_RGBA: Rgba = [0.35, 0.62, 0.95, 0.28];
 /// Colour of the tangent points where a path meets or leaves a surface.
 pub const TANGENT_RGBA: Rgba = [0.10, 0.45, 0.95, 1.0];
 
-/// Compare mode's A: its muscles and arrows as translucent ghosts (linear
-/// RGBA), and its bars and plot markers in the UI (sRGB).
+/// Compare mode's A: its muscles and arrows as translucent ghosts (RGBA),
+/// and its bars and plot markers in the UI (sRGB).
 pub const PINNED_GHOST_RGBA: Rgba = [0.55, 0.75, 1.0, 0.30];
 pub const PINNED_UI_SRGB: [u8; 3] = [70, 105, 150];
 pub const PINNED_MARK_UI_SRGB: [u8; 3] = [140, 190, 255];
