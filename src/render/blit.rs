@@ -1,12 +1,13 @@
 //! Drawing the 3D view's texture into egui's frame on a software
 //! rasteriser.
 //!
-//! Behavior: egui's own shader pays, on every pixel, for branches it does
-//! not take (its software texture filter, its dithering); SwiftShader runs
-//! both sides of such a branch, so egui drawing the view's image cost about
-//! 39 ms of a 1366×768 frame (docs/ci.md §Software rendering). This draws
-//! the same texture, scaled to the view's rectangle with the same linear
-//! filter, by a shader that samples once and blends nothing.
+//! Behavior: draws the view's texture, scaled to the view's rectangle with
+//! the same linear filter as egui's image, by a shader that samples once
+//! and blends nothing. Before egui's shader was patched
+//! (vendor/egui-wgpu/NECKLOAD.md) its untaken branches made egui's image of
+//! the view cost about 39 ms of a 1366×768 frame in SwiftShader; with the
+//! patch this blit is still about 5 ms cheaper there, the blending it skips
+//! (docs/ci.md §Software rendering).
 //!
 //! Returns: [`Blit`], built once per egui renderer (kept in its callback
 //! resources), and [`Blit::bind`] for a target texture.
