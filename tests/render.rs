@@ -4,8 +4,28 @@
 use neckload::core::{Loads, Model, Pose, Solution};
 use neckload::render::offscreen::{self, Gpu};
 use neckload::render::{Renderer, COLOR_FORMAT, SHADER_WGSL};
-use neckload::scene::anatomy::build_bones;
+use neckload::scene::anatomy::{build_bones, Bone};
 use neckload::scene::{build_scene, Camera, SceneStyle, View};
+
+/// The headless GPU (Vulkan's software rasteriser in CI), the model's
+/// bones and a renderer of them.
+fn headless_renderer(m: &Model) -> (Gpu, Vec<Bone>, Renderer) {
+    let gpu = Gpu::headless().expect("a GPU adapter (CI installs mesa-vulkan-drivers)");
+    let bones = build_bones(m);
+    let r = Renderer::new(
+        &gpu.device,
+        COLOR_FORMAT,
+        offscreen::sample_count(&gpu.adapter),
+        &bones,
+    );
+    (gpu, bones, r)
+}
+
+/// A pixel's red, green and blue.
+fn rgb_at(img: &offscreen::Image, x: u32, y: u32) -> [u8; 3] {
+    let i = ((y * img.width + x) * 4) as usize;
+    [img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]]
+}
 
 #[test]
 fn wgsl_is_valid() {
@@ -20,16 +40,9 @@ fn wgsl_is_valid() {
 
 #[test]
 fn the_3d_view_is_not_blank_and_changing_beta_changes_it() {
-    let gpu = Gpu::headless().expect("a GPU adapter (CI installs mesa-vulkan-drivers)");
-    println!("adapter: {}", gpu.describe());
     let m = Model::builtin().expect("model");
-    let bones = build_bones(&m);
-    let mut r = Renderer::new(
-        &gpu.device,
-        COLOR_FORMAT,
-        offscreen::sample_count(&gpu.adapter),
-        &bones,
-    );
+    let (gpu, bones, mut r) = headless_renderer(&m);
+    println!("adapter: {}", gpu.describe());
     let cam = Camera::preset(View::Lateral);
     let mut shot = |beta: f64| {
         let s = Solution::solve(&m, Pose::from_deg(beta, 0.0, 0.0), Loads::default_for(&m))
@@ -62,14 +75,7 @@ fn the_3d_view_is_not_blank_and_changing_beta_changes_it() {
 #[test]
 fn the_saved_3d_view_has_the_windows_colours() {
     let m = Model::builtin().expect("model");
-    let gpu = Gpu::headless().expect("a GPU adapter (CI installs mesa-vulkan-drivers)");
-    let bones = build_bones(&m);
-    let mut r = Renderer::new(
-        &gpu.device,
-        COLOR_FORMAT,
-        offscreen::sample_count(&gpu.adapter),
-        &bones,
-    );
+    let (gpu, bones, mut r) = headless_renderer(&m);
     let s =
         Solution::solve(&m, Pose::from_deg(0.0, 0.0, 0.0), Loads::default_for(&m)).expect("solves");
     let scene = build_scene(&m, &bones, &s, SceneStyle::default());
@@ -83,16 +89,12 @@ fn the_saved_3d_view_has_the_windows_colours() {
         720,
     )
     .expect("renders");
-    let px = |img: &offscreen::Image, x: u32, y: u32| {
-        let i = ((y * img.width + x) * 4) as usize;
-        [img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]]
-    };
     let bg = neckload::render::BACKGROUND;
     let expected = [bg.r, bg.g, bg.b].map(|c| (c * 255.0).round() as u8);
-    assert_eq!(px(&view, 2, 2), expected, "the saved view's background");
+    assert_eq!(rgb_at(&view, 2, 2), expected, "the saved view's background");
     // A corner of the window's 3D view (right of the left panel, below the top bar).
     assert_eq!(
-        px(&window, 320, 50),
+        rgb_at(&window, 320, 50),
         expected,
         "the window's view background"
     );
@@ -108,13 +110,9 @@ fn the_full_ui_renders_off_screen() {
     let drawn = img.non_background_pixels(8);
     assert!(drawn > 1280 * 720 / 4, "only {drawn} pixels drawn");
     // The panels are there: the left panel's background differs from the 3D view's.
-    let px = |x: u32, y: u32| {
-        let i = ((y * img.width + x) * 4) as usize;
-        [img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]]
-    };
     assert_ne!(
-        px(150, 700),
-        px(600, 680),
+        rgb_at(&img, 150, 700),
+        rgb_at(&img, 600, 680),
         "panel and 3D view look the same"
     );
 }
