@@ -41,8 +41,10 @@ fn pinning_shows_b_against_a_in_every_bar() {
     b_in.angles_deg[0] = 40.0;
     let fr = |s: &Solution| s.steps[2].expect("FR solved").reaction_n.length();
     let (a, b) = (fr(&solve(&m, &a_in)), fr(&solve(&m, &b_in)));
-    let want = compare::against_text(b, Some(a));
-    assert!(want.contains(&format!("×{:.2}", b / a)), "{want}");
+    // The bar's text, written here from the two numbers (not by the
+    // function that writes it): A, B − A and B / A.
+    let want = format!("A {a:.1} N · {:+.1} N · ×{:.2}", b - a, b / a);
+    assert_eq!(compare::against_text(b, Some(a)), want);
     assert!(
         h.query_by_label_contains(&want).is_some(),
         "FR's bar says {want}"

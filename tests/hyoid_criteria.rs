@@ -118,6 +118,7 @@ fn a_helmets_generalised_force_is_the_slope_of_its_potential_energy() {
         acceleration_g: glam::DVec3::new(0.5, -0.3, 4.0),
         helmet: Some(helmet),
         passive_fibres: false,
+        ..ChainLoads::default()
     };
     let without = ChainLoads {
         helmet: None,

@@ -15,12 +15,17 @@ use neckload::core::chain::model::{ChainModel, HYOID12_TOML};
 
 const OSIM: &str = "../shared/models/hyoid-1.2/HYOID_1.2_ScaledStrenght_UpdatedInertia.osim";
 
+/// The HYOID 1.2 `.osim` beside the checkout (CI lays `../shared` beside
+/// its clone): its absence is a failure that says what is missing.
+fn osim_text() -> String {
+    std::fs::read_to_string(OSIM).unwrap_or_else(|e| {
+        panic!("{OSIM}: {e}. The importer's tests read HYOID 1.2's OpenSim file from ../shared (the project's shared folder beside this checkout): put it there")
+    })
+}
+
 #[test]
 fn importing_hyoid_again_gives_the_committed_file() {
-    if !Path::new(OSIM).exists() {
-        println!("{OSIM} is not here (a clean CI clone): the committed file is checked by the other tests");
-        return;
-    }
+    osim_text();
     let text = neckload::import::import_osim(Path::new(OSIM)).unwrap_or_else(|e| panic!("{e}"));
     assert!(text == HYOID12_TOML, "assets/models/hyoid12.toml differs from what import-osim writes: run `neckload import-osim {OSIM}`");
 }
@@ -113,7 +118,7 @@ fn what_the_importer_cannot_represent_is_named_with_its_line() {
         .expect_err("a wrap object is refused")
         .to_string();
     assert!(
-        e.contains("wrap.osim:31:1: <WrapCylinder> is not read"),
+        e.contains("wrap.osim:31:1: <WrapCylinder> in <ForceSet> is not read"),
         "{e}"
     );
     // A passive curve with its own properties: refused, at its muscle.
@@ -194,7 +199,8 @@ fn the_command_line_solves_hyoid() {
     ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
-    assert_eq!(v["schema"], 1);
+    assert_eq!(v["schema"], 2);
+    assert_eq!(v["status"], "ok");
     assert_eq!(v["muscles"].as_array().map(Vec::len), Some(72));
     assert!((v["coordinates_deg"]["yaw1"].as_f64().expect("yaw1") - 10.0).abs() < 1e-9);
     let (code, out, err) = neckload(&[
@@ -210,7 +216,9 @@ fn the_command_line_solves_hyoid() {
     let rows: Vec<&str> = out.lines().collect();
     assert!(
         rows[0].starts_with("beta_deg,alpha_deg,gamma_deg,pitch2_deg")
-            && rows[0].contains("C7-T1_compression_n"),
+            && rows[0].contains("C7-T1_compression_n")
+            && rows[0].contains("C7-T1_shear_ap_n")
+            && rows[0].contains("C7-T1_shear_lateral_n"),
         "{}",
         rows[0]
     );
@@ -282,5 +290,263 @@ fn the_command_line_says_what_hyoid_does_not_take() {
         let (code, _, err) = neckload(&args);
         assert_eq!(code, 2, "{args:?}");
         assert!(err.contains(want), "{args:?}: {err}");
+    }
+}
+
+/// Writes `text` as `name` in a fresh folder and imports it.
+fn import_text(name: &str, text: &str) -> Result<String, String> {
+    let dir = std::env::temp_dir().join(format!("neckload-osim-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temp folder");
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("written");
+    neckload::import::import_osim(&path).map_err(|e| e.to_string())
+}
+
+/// The line (1-based) of the first occurrence of `needle` in `text`.
+fn line_of(text: &str, needle: &str) -> usize {
+    let at = text
+        .find(needle)
+        .unwrap_or_else(|| panic!("{needle:?} not in the text"));
+    text[..at].matches('\n').count() + 1
+}
+
+#[test]
+fn the_importer_reads_an_allow_list_and_names_what_else_it_meets() {
+    let thelen = "<Thelen2003Muscle name=\"t\"><max_isometric_force>100</max_isometric_force></Thelen2003Muscle>";
+    let limit =
+        "<CoordinateLimitForce name=\"l\"><coordinate>pitch</coordinate></CoordinateLimitForce>";
+    for (what, extra, want) in [
+        (
+            "thelen",
+            thelen,
+            "<Thelen2003Muscle> in <ForceSet> is not read",
+        ),
+        (
+            "limit",
+            limit,
+            "<CoordinateLimitForce> in <ForceSet> is not read",
+        ),
+    ] {
+        let e = import_text(&format!("{what}.osim"), &synthetic(extra)).expect_err(what);
+        assert!(e.contains(&format!("{what}.osim:31:1: {want}")), "{e}");
+        assert!(e.contains("appliesForce"), "says how to leave it out: {e}");
+    }
+    // Switched off, it is left out, as OpenSim leaves it out.
+    let off = thelen.replace(
+        "<max_isometric_force>",
+        "<appliesForce>false</appliesForce><max_isometric_force>",
+    );
+    let text = import_text("off.osim", &synthetic(&off)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(text.matches("[[muscle]]").count(), 1);
+    // A property of a Millard muscle it does not know.
+    let odd = synthetic("").replace(
+        "<minimum_activation>",
+        "<tendon_strain>0.1</tendon_strain><minimum_activation>",
+    );
+    let e = import_text("odd.osim", &odd).expect_err("an unknown muscle property");
+    assert!(
+        e.contains("odd.osim:")
+            && e.contains("<tendon_strain> in <Millard2012EquilibriumMuscle> is not read"),
+        "{e}"
+    );
+    // A constraint other than a coupler.
+    let weld = synthetic("").replace(
+        "<ForceSet>",
+        "<ConstraintSet><objects><WeldConstraint name=\"w\"/></objects></ConstraintSet><ForceSet>",
+    );
+    let e = import_text("weld.osim", &weld).expect_err("a weld constraint");
+    assert!(
+        e.contains("<WeldConstraint> in <ConstraintSet> is not read"),
+        "{e}"
+    );
+    // OpenSim's default minimum activation is 0.01.
+    let text = import_text(
+        "minact.osim",
+        &synthetic("").replace("<minimum_activation>0.01</minimum_activation>", ""),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert!(text.contains("minimum_activation = 0.01\n"), "{text}");
+}
+
+#[test]
+fn the_importer_honours_couplers_switches_and_scale_factors() {
+    let osim = osim_text();
+    let coordinates = |toml: &str| -> Vec<String> {
+        ChainModel::from_toml(toml, "t.toml")
+            .unwrap_or_else(|e| panic!("{e}"))
+            .coordinates
+            .iter()
+            .map(|c| c.name.clone())
+            .collect()
+    };
+    let base = coordinates(HYOID12_TOML);
+    // A coupler not enforced: its dependent coordinate is free, as in OpenSim.
+    let off = osim.replacen(
+        "<isEnforced>true</isEnforced>",
+        "<isEnforced>false</isEnforced>",
+        1,
+    );
+    let t = import_text("free.osim", &off).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(coordinates(&t).len(), base.len() + 1, "aux7jnt_r1 is free");
+    assert!(coordinates(&t).contains(&"aux7jnt_r1".to_string()));
+    // scale_factor multiplies the coupler's function.
+    let scaled = osim.replacen(
+        "<dependent_coordinate_name>aux7jnt_r1</dependent_coordinate_name>",
+        "<dependent_coordinate_name>aux7jnt_r1</dependent_coordinate_name><scale_factor>2</scale_factor>",
+        1,
+    );
+    let t = import_text("scaled.osim", &scaled).unwrap_or_else(|e| panic!("{e}"));
+    let slope = |toml: &str| {
+        let m = ChainModel::from_toml(toml, "t.toml").unwrap_or_else(|e| panic!("{e}"));
+        m.couplers
+            .iter()
+            .find(|c| c.name == "aux7jnt_r1")
+            .map(|c| c.slope)
+            .expect("the coupler")
+    };
+    assert!((slope(&t) - 2.0 * slope(HYOID12_TOML)).abs() < 1e-15);
+    // Bushing damping and the muscles' dynamics are kept.
+    let m = common::hyoid();
+    assert_eq!(
+        m.bushings[0].damping_nm_s_per_rad,
+        glam::DVec3::new(2.75, 1.375, 2.75)
+    );
+    assert_eq!(m.muscles[0].dynamics.force_velocity[5], 1.4);
+    assert_eq!(
+        m.muscles.iter().filter(|m| m.dynamics.rigid_tendon).count(),
+        0
+    );
+}
+
+/// Damaged copies of the HYOID file, as a new user might make them: each
+/// is refused at the `.osim`'s own line (never at the TOML the importer
+/// would write), or imports with the same six coordinates; none crashes.
+#[test]
+fn damaged_copies_of_hyoid_are_refused_at_their_own_line_or_import_unchanged() {
+    let osim = osim_text();
+    let base: Vec<String> = common::hyoid()
+        .coordinates
+        .iter()
+        .map(|c| c.name.clone())
+        .collect();
+    let deep = format!("{}{}", "<a>".repeat(100_000), "</a>".repeat(100_000));
+    let mut cases: Vec<(String, String, Option<usize>)> = vec![
+        (
+            "deep".into(),
+            osim.replacen("<credits>", &format!("{deep}<credits>"), 1),
+            None,
+        ),
+        (
+            "dependent".into(),
+            osim.replacen(
+                "<dependent_coordinate_name>aux7jnt_r1<",
+                "<dependent_coordinate_name>zzaux7jnt_r1<",
+                1,
+            ),
+            Some(line_of(&osim, "<dependent_coordinate_name>aux7jnt_r1<")),
+        ),
+        (
+            "independent".into(),
+            osim.replacen(
+                "<independent_coordinate_names>roll2<",
+                "<independent_coordinate_names>roll9<",
+                1,
+            ),
+            Some(line_of(&osim, "<independent_coordinate_names>roll2<")),
+        ),
+        (
+            "bushing frame".into(),
+            osim.replacen(
+                "<socket_frame2>/bodyset/cerv7<",
+                "<socket_frame2>/bodyset/cerv77<",
+                1,
+            ),
+            Some(line_of(&osim, "<socket_frame2>/bodyset/cerv7<")),
+        ),
+        (
+            "path body".into(),
+            osim.replacen(
+                "<socket_parent_frame>/bodyset/skull</socket_parent_frame>",
+                "<socket_parent_frame>/bodyset/skul</socket_parent_frame>",
+                1,
+            ),
+            Some(line_of(
+                &osim,
+                "<socket_parent_frame>/bodyset/skull</socket_parent_frame>",
+            )),
+        ),
+        ("truncated".into(), osim[..osim.len() / 2].to_string(), None),
+        ("not xml".into(), "this is not an OpenSim file".into(), None),
+        ("empty".into(), String::new(), None),
+    ];
+    // Each number of a muscle, a body or a bushing made absurd.
+    for tag in [
+        "max_isometric_force",
+        "optimal_fiber_length",
+        "tendon_slack_length",
+        "mass",
+        "pennation_angle_at_optimal",
+        "rotational_stiffness",
+        "minimum_activation",
+        "rotational_damping",
+    ] {
+        for bad in ["nan", "1e999", "-1", "abc"] {
+            let open = format!("<{tag}>");
+            let Some(at) = osim.find(&open) else {
+                panic!("no {open}")
+            };
+            let end = at + osim[at..].find("</").expect("a closing tag");
+            let text = format!("{}{open}{bad}{}", &osim[..at], &osim[end..]);
+            let line = osim[..at].matches('\n').count() + 1;
+            // −1 is a fine minimum … no: every one of these is out of range.
+            cases.push((format!("{tag}={bad}"), text, Some(line)));
+        }
+    }
+    // A zero where a length or force must be positive.
+    for tag in [
+        "optimal_fiber_length",
+        "tendon_slack_length",
+        "max_isometric_force",
+    ] {
+        let text = osim
+            .replacen(&format!("<{tag}>"), &format!("<{tag}>0<!--"), 1)
+            .replacen(&format!("</{tag}>"), &format!("--></{tag}>"), 1);
+        cases.push((
+            format!("{tag}=0"),
+            text,
+            Some(line_of(&osim, &format!("<{tag}>"))),
+        ));
+    }
+    // A second body of one name.
+    let dup = osim.replacen("<Body name=\"cerv6\">", "<Body name=\"cerv7\">", 1);
+    cases.push((
+        "duplicate body".into(),
+        dup,
+        Some(line_of(&osim, "<Body name=\"cerv6\">")),
+    ));
+    println!("{} damaged copies", cases.len());
+    for (what, text, line) in &cases {
+        match import_text("damaged.osim", text) {
+            Err(e) => {
+                assert!(e.contains("damaged.osim:"), "{what}: {e}");
+                assert!(
+                    !e.contains(".toml"),
+                    "{what}: the error points into the TOML: {e}"
+                );
+                if let Some(l) = line {
+                    assert!(
+                        e.contains(&format!("damaged.osim:{l}:")),
+                        "{what}: wanted line {l}: {e}"
+                    );
+                }
+            }
+            Ok(toml) => {
+                let m = ChainModel::from_toml(&toml, "t.toml")
+                    .unwrap_or_else(|e| panic!("{what}: {e}"));
+                let names: Vec<String> = m.coordinates.iter().map(|c| c.name.clone()).collect();
+                assert_eq!(names, base, "{what}: imported with other coordinates");
+                panic!("{what}: a damaged copy imported without a word");
+            }
+        }
     }
 }

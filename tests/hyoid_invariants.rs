@@ -102,6 +102,7 @@ fn static_optimisation_at_random_poses_and_loads() {
                 com_mm: glam::DVec3::new(60.0, 0.0, 200.0),
             }),
             passive_fibres: case % 2 == 1,
+            ..ChainLoads::default()
         };
         let kin = ChainKinematics::new(&m, &q).unwrap_or_else(|e| panic!("{e}"));
         let feasible = ChainStrength::new(&m, &kin, &loads)

@@ -8,7 +8,7 @@ use serde_json::Value;
 
 mod common;
 
-use common::{hyoid as model, hyoid_q as q_of};
+use common::{hyoid as model, hyoid_q as q_of, tol};
 
 const REFERENCE: &str = include_str!("reference/hyoid/static_optimisation.json");
 
@@ -44,7 +44,7 @@ use neckload::core::chain::kinematics::ChainKinematics;
 use neckload::core::chain::model::ChainModel;
 use neckload::core::chain::statics::{
     bushing_generalised_nm, full_activation_force_n, gravity_generalised_nm, solve_chain,
-    ChainLoads,
+    ChainLoads, FibreForce,
 };
 
 const KINEMATICS: &str = include_str!("reference/hyoid/kinematics.json");
@@ -96,63 +96,66 @@ fn gravity_and_bushings_match_opensims_inverse_dynamics() {
     assert!(worst.0 < 1e-9 && worst.1 < 1e-9, "{worst:?}");
 }
 
+/// OpenSim 4.6's full-activation force, reproduced with its own
+/// expression (its pennation angle from the normalised fibre length), to
+/// 1e-9 of the maximum isometric force; the true along-tendon force is
+/// lower, by 1 − cos φ (docs/model.md §HYOID statics).
 #[test]
 fn full_activation_forces_match_opensim() {
     let (m, r) = (model(), reference());
-    let mut worst = 0.0f64;
-    for pose in r["poses"].as_array().expect("poses") {
+    let (mut worst, mut worst_true, mut trap_cl_ratio) = (0.0f64, 0.0f64, 0.0);
+    for (p, pose) in r["poses"].as_array().expect("poses").iter().enumerate() {
         let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
         let paths = neckload::core::chain::paths::chain_paths(&m, &kin);
         for (i, mu) in m.muscles.iter().enumerate() {
-            let ours = full_activation_force_n(mu, paths.length_mm[i]);
+            let ours = full_activation_force_n(mu, paths.length_mm[i], FibreForce::OpenSim);
+            let along = full_activation_force_n(mu, paths.length_mm[i], FibreForce::AlongTendon);
             let want = f(&pose["full_activation_force_n"][&mu.name]);
-            let d = (ours - want).abs() / mu.max_isometric_force_n;
-            if d > 1e-6 && std::env::var("HYOID_DEBUG").is_ok() {
-                let along = paths.length_mm[i] - mu.tendon_slack_length_mm;
-                let h = mu.optimal_fibre_length_mm * mu.pennation_at_optimal_rad.sin();
-                let fibre = (along * along + h * h).sqrt();
-                let no_cos =
-                    mu.max_isometric_force_n * mu.curve.value(fibre / mu.optimal_fibre_length_mm);
-                println!("{}: ours {ours:.4} OpenSim {want:.4} no-cos {no_cos:.4} (L {:.5} mm, slack {:.5}, opt {:.5})", mu.name, paths.length_mm[i], mu.tendon_slack_length_mm, mu.optimal_fibre_length_mm);
+            worst = worst.max((ours - want).abs() / mu.max_isometric_force_n);
+            worst_true = worst_true.max((along - want).abs() / mu.max_isometric_force_n);
+            if p == 0 && mu.name == "trap_cl" {
+                trap_cl_ratio = along / ours;
             }
-            worst = worst.max(d);
         }
     }
-    println!("full-activation force: worst {worst:.3e} of the maximum isometric force");
-    assert!(worst < 2e-3, "{worst:e}");
+    println!(
+        "full-activation force: OpenSim's expression worst {worst:.3e} of F_max; along the tendon worst {worst_true:.3e}; trap_cl at neutral along/OpenSim {trap_cl_ratio:.4}"
+    );
+    assert!(worst < tol::OPENSIM_FORCE_REL, "{worst:e}");
+    // The true cos φ is far from OpenSim's: it must not pass as OpenSim's.
+    assert!(worst_true > 1e-2, "{worst_true:e}");
+    assert!((trap_cl_ratio - 0.888).abs() < 2e-3, "{trap_cl_ratio}");
 }
 
+/// Static optimisation's activations equal OpenSim's to its printed
+/// precision (8 decimals, its optimiser's own convergence).
 #[test]
-fn static_optimisation_matches_opensim_within_one_percent() {
+fn static_optimisation_matches_opensim() {
     let (m, r) = (model(), reference());
+    let mut worst = (0.0f64, String::new());
     for (p, pose) in r["poses"].as_array().expect("poses").iter().enumerate() {
         let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
         let s = solve_chain(&m, kin, &ChainLoads::default())
             .unwrap_or_else(|e| panic!("pose {p}: {e}"));
-        let mut worst = (0.0f64, String::new());
         for (i, mu) in m.muscles.iter().enumerate() {
             let want = f(&pose["activations"][&mu.name]);
-            // Relative to the activation, or to 1 % of full activation
-            // for the smallest (OpenSim prints 8 decimals, converges to
-            // its own tolerance).
-            let d = (s.activation[i] - want).abs() / want.max(0.01);
+            let d = (s.activation[i] - want).abs();
             if d > worst.0 {
                 worst = (
                     d,
                     format!(
-                        "{}: ours {:.6}, OpenSim {:.6}",
+                        "pose {p} {}: ours {:.9}, OpenSim {:.9}",
                         mu.name, s.activation[i], want
                     ),
                 );
             }
         }
-        println!(
-            "pose {p}: worst activation difference {:.3} % ({})",
-            100.0 * worst.0,
-            worst.1
-        );
-        assert!(worst.0 < 0.01, "pose {p}: {}", worst.1);
     }
+    println!(
+        "static optimisation: worst activation difference {:.3e} ({})",
+        worst.0, worst.1
+    );
+    assert!(worst.0 < tol::OPENSIM_ACTIVATION, "{}", worst.1);
 }
 
 #[test]
@@ -216,18 +219,88 @@ fn joint_reactions_match_opensim_within_one_percent() {
     assert!(worst.0 < 0.01 && worst.1 < 0.01, "{}", worst.2);
 }
 
+/// HYOID's strength against what bounds it, computed here by hand from
+/// the moment arms, the forces at full activation and gravity (not by the
+/// programme): the all-levels answer is at most each coordinate's own
+/// ceiling, its activations balance every coordinate, and Mortensen
+/// 2018's 29.4 N·m of flexion lies between the lower neck's one-level sum
+/// of arm × force at the pose's force–length and with F_max.
 #[test]
-fn strength_in_the_six_directions() {
+fn hyoid_strength_is_bounded_by_each_coordinate_and_mortensen_fits_the_lower_neck() {
     use neckload::core::chain::strength::ChainStrength;
-    use neckload::core::strength::Principal;
+    use neckload::core::strength::{measured, Principal};
     let m = model();
     let kin = ChainKinematics::new(&m, &[0.0; 6]).expect("neutral");
-    let st = ChainStrength::new(&m, &kin, &ChainLoads::default()).expect("a skull");
-    for p in Principal::ALL {
-        let (t, _) = st
-            .along(p.moment_dir())
-            .unwrap_or_else(|e| panic!("{p:?}: {e}"));
-        println!("HYOID strength {}: {t:.1} N·m", p.label());
+    let loads = ChainLoads::default();
+    let st = ChainStrength::new(&m, &kin, &loads).expect("a skull");
+    let paths = neckload::core::chain::paths::chain_paths(&m, &kin);
+    let full: Vec<f64> = m
+        .muscles
+        .iter()
+        .zip(&paths.length_mm)
+        .map(|(mu, l)| full_activation_force_n(mu, *l, FibreForce::OpenSim))
+        .collect();
+    let g = gravity_generalised_nm(&m, &kin, &loads);
+    let skull = m.body("skull").expect("skull");
+    let arm = |i: usize, k: usize| paths.moment_arm_mm[i][k] / 1000.0;
+    for p in [Principal::Flexion, Principal::Extension] {
+        let u = p.moment_dir();
+        let (t, x) = st.along(u).unwrap_or_else(|e| panic!("{e}"));
+        let w: Vec<f64> = kin.twists[skull]
+            .iter()
+            .map(|tw| -u.dot(tw.angular))
+            .collect();
+        for k in 0..m.coordinates.len() {
+            let moment: f64 = (0..m.muscles.len())
+                .map(|i| arm(i, k) * full[i] * x[i])
+                .sum();
+            assert!(
+                (moment + w[k] * t + g[k]).abs() < 1e-6,
+                "{p:?}: coordinate {k} out of balance"
+            );
+            if w[k].abs() < 0.5 {
+                continue;
+            }
+            let best: f64 = (0..m.muscles.len())
+                .map(|i| {
+                    let a = arm(i, k) * full[i];
+                    if -w[k].signum() * a > 0.0 {
+                        a
+                    } else {
+                        m.muscles[i].minimum_activation * a
+                    }
+                })
+                .sum();
+            let ceiling = (-g[k] - best) / w[k];
+            println!(
+                "{p:?}: all levels {t:.3} N·m, {} alone {ceiling:.3}",
+                m.coordinates[k].name
+            );
+            assert!(
+                t <= ceiling + 1e-9,
+                "{p:?}: {t} above {}'s ceiling {ceiling}",
+                m.coordinates[k].name
+            );
+        }
+        let k2 = m.coordinate("pitch2").expect("pitch2");
+        let helps = |force: &dyn Fn(usize) -> f64| -> f64 {
+            (0..m.muscles.len())
+                .map(|i| (-w[k2].signum() * arm(i, k2) * force(i)).max(0.0))
+                .sum()
+        };
+        let (at_fl, at_max) = (
+            helps(&|i| full[i]),
+            helps(&|i| m.muscles[i].max_isometric_force_n),
+        );
+        let mortensen = measured(p)
+            .find(|r| r.source.starts_with("Mortensen"))
+            .map(|r| r.mean_nm)
+            .expect("Mortensen's figure");
+        println!("{p:?}: about pitch2 alone Σ arm × force {at_fl:.2} (F_max {at_max:.2}) N·m; Mortensen {mortensen}");
+        match p {
+            Principal::Flexion => assert!(at_fl < mortensen && mortensen < at_max),
+            _ => assert!((at_fl - mortensen).abs() / mortensen < 0.07),
+        }
     }
 }
 

@@ -24,6 +24,8 @@ const LAYERS: &[(&str, usize, &str)] = &[
     ("core::muscle", 3, "model"),
     ("core::chain::file", 3, "model"),
     ("core::chain::model", 3, "model"),
+    ("core::chain::check", 3, "model"),
+    ("core::chain::load", 3, "model"),
     ("core::chain::millard", 3, "model"),
     ("core::chain::kinematics", 4, "kinematics"),
     ("core::chain::pose", 4, "kinematics"),

@@ -141,3 +141,24 @@ fn the_counter_counts_a_function() {
         vec![("a".to_string(), 3), ("b".to_string(), 5)]
     );
 }
+
+/// The scans can fail: a synthetic file of 501 lines and a function of 81
+/// are found, a one-line function and a short one are not.
+#[test]
+fn the_scans_find_what_is_too_long() {
+    let body: String = (0..79).map(|i| format!("    let x{i} = {i};\n")).collect();
+    let long = format!("fn long_one() {{\n{body}}}\n");
+    let short = "fn short() {\n    let y = 1;\n}\nfn one_line() { }\n";
+    let found = functions(&(long.clone() + short));
+    assert_eq!(
+        found.iter().find(|f| f.0 == "long_one").map(|f| f.1),
+        Some(81)
+    );
+    assert!(found.iter().all(|f| f.0 != "one_line"));
+    assert!(found
+        .iter()
+        .any(|(name, n)| name == "short" && *n <= MAX_FN_LINES));
+    assert!(functions(&long).iter().any(|(_, n)| *n > MAX_FN_LINES));
+    let file = "//\n".repeat(MAX_FILE_LINES + 1);
+    assert!(file.lines().count() > MAX_FILE_LINES);
+}

@@ -1,6 +1,7 @@
 //! HYOID 1.2 in the app: the model switch, its panels, its bones placed by
 //! its own kinematics, its link, its JSON and CSV, and a snapshot.
 
+mod common;
 #[path = "common/ui.rs"]
 mod ui_common;
 
@@ -222,7 +223,7 @@ fn json_and_csv_of_hyoid_are_the_command_lines() {
     assert_eq!(json["kind"], "chain");
     assert_eq!(json["muscles"].as_array().map(|m| m.len()), Some(72));
     let model = ChainModel::hyoid12().expect("model");
-    let cli = {
+    let core = {
         use neckload::core::chain::{
             kinematics::ChainKinematics,
             pose::HeadAngles,
@@ -243,6 +244,20 @@ fn json_and_csv_of_hyoid_are_the_command_lines() {
         let r = joint_reactions(&model, &s, &loads);
         neckload::core::report::chain::chain_json(&model, &s, &r, &loads)
     };
+    // The command line's own JSON for the same head angles.
+    let (code, out, err) = common::neckload(&[
+        "--model-name",
+        "hyoid12",
+        "solve",
+        "--json",
+        "--beta",
+        "10",
+        "--alpha",
+        "5",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let cli: serde_json::Value = serde_json::from_str(&out).expect("the CLI's JSON");
+    assert_eq!(cli, core, "the command line prints the core's document");
     let (a, b) = (&json["muscles"], &cli["muscles"]);
     for i in 0..72 {
         let (x, y) = (

@@ -49,6 +49,21 @@ pub struct LoadArgs {
     /// force (OpenSim's static optimisation leaves it out).
     #[arg(long)]
     pub passive: bool,
+    /// HYOID: each muscle's force at full activation as OpenSim 4.6
+    /// computes it (`opensim`, the default) or truly along its tendon
+    /// (`along-tendon`: times the fibre's cos(pennation); docs/model.md
+    /// §HYOID statics).
+    #[arg(long, value_name = "HOW", default_value = "opensim")]
+    pub fibre_force: crate::core::chain::statics::FibreForce,
+}
+
+impl ValueEnum for crate::core::chain::statics::FibreForce {
+    fn value_variants<'a>() -> &'a [Self] {
+        &crate::core::chain::statics::FibreForce::ALL
+    }
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.name()).help(self.label()))
+    }
 }
 
 impl ValueEnum for PathMode {
@@ -97,6 +112,9 @@ impl LoadArgs {
     pub fn loads(&self, model: &Model) -> Result<Loads, String> {
         if self.passive {
             return Err("--passive applies to HYOID (--model-name hyoid12); the 1991 model's passive force comes with its muscle curve: --muscle-curve 003".into());
+        }
+        if self.fibre_force != crate::core::chain::statics::FibreForce::OpenSim {
+            return Err("--fibre-force applies to HYOID (--model-name hyoid12): the 1991 model's muscles have no pennation".into());
         }
         let helmet_com = match &self.helmet_com {
             None => None,

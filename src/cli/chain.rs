@@ -13,7 +13,7 @@ use crate::core::chain::model::{ChainModel, HYOID12_NAME, HYOID12_TOML};
 use crate::core::chain::pose::HeadAngles;
 use crate::core::chain::reactions::joint_reactions;
 use crate::core::chain::statics::{solve_chain_with, ChainHelmet, ChainLoads};
-use crate::core::chain::strength::ChainStrength;
+use crate::core::chain::strength::{ChainPush, ChainStrength};
 use crate::core::report::chain::{chain_json, chain_text};
 use crate::core::strength::Principal;
 
@@ -125,6 +125,7 @@ pub fn chain_loads(model: &ChainModel, loads: &LoadArgs) -> Result<ChainLoads, S
         acceleration_g: glam::DVec3::new(loads.gx, loads.gy, loads.gz),
         helmet,
         passive_fibres: loads.passive,
+        fibre_force: loads.fibre_force,
     };
     l.check()
         .map_err(|e| format!("{e}: give --gx, --gy, --gz, --helmet-mass within range"))?;
@@ -186,12 +187,14 @@ pub fn solve(
     }
 }
 
-/// `neckload strength` for a chain model: the six principal directions,
-/// then the weakest and strongest of `directions` over the sphere.
+/// `neckload strength` for a chain model: the six principal directions
+/// (the programme over every coordinate, then each coordinate's own
+/// bound), then the weakest and strongest of `directions` over the sphere.
 pub fn strength(
     model: &ChainModel,
     pose: &PoseArgs,
     loads: &LoadArgs,
+    push: ChainPush,
     directions: usize,
     out: &mut dyn Write,
 ) -> Result<(), String> {
@@ -199,22 +202,55 @@ pub fn strength(
     let q = chain_coordinates(model, pose, &[])?;
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
     let st = ChainStrength::new(model, &kin, &loads).ok_or("the model has no body named skull")?;
+    let unit = match push {
+        ChainPush::Moment => "N·m",
+        ChainPush::Pad { .. } => "N",
+    };
+    let what = match push {
+        ChainPush::Moment => "the largest moment the muscles exert on the skull".to_string(),
+        ChainPush::Pad { skull_mm } => format!(
+            "the largest force the muscles push with on a pad at ({:.0}, {:.0}, {:.0}) mm of the skull",
+            skull_mm.x, skull_mm.y, skull_mm.z
+        ),
+    };
     writeln!(
         out,
-        "{}: the largest moment the muscles exert on the skull, every coordinate in balance (N·m)",
+        "{}: {what}, every coordinate in balance ({unit})",
         model.name
     )
     .map_err(io_error)?;
+    writeln!(
+        out,
+        "  then each coordinate alone: the push its own balance allows (helping muscles at full activation, the others at their minimum, the loads acting) / the muscles' moment about it alone, Σ arm × force (with F_max), N·m"
+    )
+    .map_err(io_error)?;
     for p in Principal::ALL {
-        let text = match st.along(p.moment_dir()) {
-            Ok((t, _)) => format!("{t:.1}"),
-            Err(e) => e.to_string(),
+        let u = p.moment_dir();
+        let text = match st.along_push(push, u) {
+            None => "the pad cannot push this way (its lever is along the direction)".to_string(),
+            Some(Ok((t, _))) => format!("{t:.1}"),
+            Some(Err(e)) => e.to_string(),
         };
-        writeln!(out, "  {:24} {text}", p.label()).map_err(io_error)?;
+        let ceilings = st
+            .ceilings(push, u)
+            .unwrap_or_default()
+            .iter()
+            .map(|c| {
+                format!(
+                    "{} {:.1} / {:.1} ({:.1})",
+                    model.coordinates[c.coordinate].name, c.balance, c.muscles_nm, c.muscles_max_nm
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(" · ");
+        writeln!(out, "  {:24} {text:>8}   {ceilings}", p.label()).map_err(io_error)?;
     }
     let over: Vec<(glam::DVec3, f64)> = crate::core::strength::sphere(directions)
         .into_iter()
-        .filter_map(|u| st.along(u).ok().map(|(t, _)| (u, t)))
+        .filter_map(|u| match st.along_push(push, u) {
+            Some(Ok((t, _))) => Some((u, t)),
+            _ => None,
+        })
         .collect();
     let pick = |better: fn(f64, f64) -> bool| {
         over.iter()
@@ -226,7 +262,7 @@ pub fn strength(
         let dir = |u: glam::DVec3| format!("({:+.2}, {:+.2}, {:+.2})", u.x, u.y, u.z);
         writeln!(
             out,
-            "over {} directions of the sphere (the muscles' moment's unit axis, x ventral, y left, z cranial): weakest {:.1} N·m about {}, strongest {:.1} N·m about {}, mean {mean:.1} N·m",
+            "over {} directions of the sphere (the muscles' moment's unit axis, x ventral, y left, z cranial): weakest {:.1} {unit} about {}, strongest {:.1} {unit} about {}, mean {mean:.1} {unit}",
             over.len(),
             weak.1,
             dir(weak.0),

@@ -50,8 +50,8 @@ impl StrengthCommand {
             }
         };
         if let Some(chain) = &ctx.chain {
-            if self.pad.is_some() || self.json || self.stress != 50 {
-                return Err("for HYOID, strength takes --at and --gz only, for now (a pure moment, the model's own muscle forces)".into());
+            if self.json || self.stress != 50 {
+                return Err("for HYOID, strength takes --at, --gz and --pad only, for now (the model's own muscle forces, text output)".into());
             }
             let deg = |r: f64| r.to_degrees();
             let at = super::args::PoseArgs {
@@ -65,7 +65,15 @@ impl StrengthCommand {
                     self.directions
                 ));
             }
-            return super::chain::strength(chain, &at, &self.loads, self.directions, out);
+            let push = match &self.pad {
+                None => crate::core::chain::strength::ChainPush::Moment,
+                Some(s) => crate::core::chain::strength::ChainPush::Pad {
+                    skull_mm: parse_vec3(s).ok_or_else(|| {
+                        format!("--pad '{s}' is not three numbers: write it as X,Y,Z in mm of the model frame at neutral (origin T1–C7), e.g. 110,0,210")
+                    })?,
+                },
+            };
+            return super::chain::strength(chain, &at, &self.loads, push, self.directions, out);
         }
         let push = match &self.pad {
             None => Push::Moment,

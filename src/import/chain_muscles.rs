@@ -163,10 +163,47 @@ pub(super) fn muscle_table(
     for (body, p) in points {
         let _ = writeln!(s, "  {{ body = \"{body}\", xyz_mm = {} }},", arr(p));
     }
-    let _ = writeln!(
-        s,
-        "]\nsource = \"Millard2012EquilibriumMuscle {}\"",
-        mu.name
-    );
+    s.push_str("]\n");
+    dynamics_lines(s, &mu.dynamics);
+    let _ = writeln!(s, "source = \"Millard2012EquilibriumMuscle {}\"", mu.name);
     Ok(())
+}
+
+/// The properties only a forward simulation uses, as the `.osim` gives
+/// them (OpenSim's defaults where it leaves one out).
+fn dynamics_lines(s: &mut String, d: &super::osim_model::OsimMuscleDynamics) {
+    let f = d.force_velocity;
+    let _ = write!(
+        s,
+        "# Dynamics only (the statics use none of these): the tendon, Millard2012's\n\
+         # time constants, damping and ForceVelocityCurve (concentric slope at and near\n\
+         # v_max, isometric slope, eccentric slope at and near v_max, eccentric force\n\
+         # multiplier, concentric and eccentric curviness).\n\
+         tendon = \"{}\"\ntendon_strain_at_one_norm_force = {:?}\n\
+         max_contraction_velocity_per_s = {:?}\nactivation_time_constant_s = {:?}\n\
+         deactivation_time_constant_s = {:?}\nactivation_dynamics = {}\ndefault_activation = {:?}\n\
+         fibre_damping = {:?}\nmaximum_pennation_rad = {:?}\n\
+         force_velocity = [{:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}, {:?}]\n",
+        if d.ignore_tendon_compliance {
+            "rigid"
+        } else {
+            "compliant"
+        },
+        d.tendon_strain_at_one_norm_force,
+        d.max_contraction_velocity,
+        d.activation_time_constant,
+        d.deactivation_time_constant,
+        !d.ignore_activation_dynamics,
+        d.default_activation,
+        d.fiber_damping,
+        d.maximum_pennation_angle,
+        f[0],
+        f[1],
+        f[2],
+        f[3],
+        f[4],
+        f[5],
+        f[6],
+        f[7],
+    );
 }

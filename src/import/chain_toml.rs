@@ -72,6 +72,54 @@ fn fixed(m: &OsimModel, body: &str) -> bool {
         .is_some_and(|j| !moves(j) && fixed(m, &j.parent))
 }
 
+/// Each moving joint's centre at neutral (model frame, mm), by its child.
+fn joint_centres(
+    m: &OsimModel,
+    placed: &BTreeMap<String, DAffine3>,
+    to_model: &dyn Fn(DVec3) -> DVec3,
+) -> BTreeMap<String, DVec3> {
+    m.joints
+        .iter()
+        .filter(|j| moves(j))
+        .map(|j| {
+            let at = (placed[&j.parent] * j.parent_from_frame).translation;
+            (j.child.clone(), to_model(at))
+        })
+        .collect()
+}
+
+/// The compression axis of each moving joint (by its child body): the
+/// normalised sum of the centre lines of the body below and the body above
+/// (each from its own joint's centre to the next joint's centre up the
+/// chain), or the one of them that exists — the mid-plane normal of the
+/// disc between two end plates each normal to its body's centre line.
+fn compression_axes(
+    m: &OsimModel,
+    placed: &BTreeMap<String, DAffine3>,
+    to_model: &dyn Fn(DVec3) -> DVec3,
+) -> BTreeMap<String, DVec3> {
+    let centres = joint_centres(m, placed, to_model);
+    let line = |body: &str| -> Option<DVec3> {
+        let own = centres.get(body)?;
+        let above = m
+            .joints
+            .iter()
+            .find(|j| j.parent == body && centres.contains_key(&j.child))?;
+        (centres[&above.child] - *own).try_normalize()
+    };
+    let mut out = BTreeMap::new();
+    for j in m.joints.iter().filter(|j| moves(j)) {
+        let sum = [line(&j.parent), line(&j.child)]
+            .into_iter()
+            .flatten()
+            .fold(DVec3::ZERO, |a, b| a + b);
+        if let Some(n) = sum.try_normalize() {
+            out.insert(j.child.clone(), n);
+        }
+    }
+    out
+}
+
 /// The model file's text for `m`, read from `file_name`.
 ///
 /// Returns: the text, or what the chain format cannot hold (a
@@ -89,8 +137,19 @@ pub fn chain_toml(m: &OsimModel, file_name: &str) -> Result<String, String> {
     let mut s = String::new();
     header(&mut s, m, file_name, origin_m);
     coordinates(&mut s, m)?;
+    let axes = compression_axes(m, &placed, &to_model);
     for body in &m.bodies {
         body_table(&mut s, m, body, &placed, &to_model)?;
+        if let Some(n) = axes.get(&body.name) {
+            let _ = writeln!(
+                s,
+                "# The compression axis of its joint with its parent at neutral: the mean of\n\
+                 # the two bodies' centre lines (joint centre to joint centre), the normal of\n\
+                 # the disc's mid-plane as the 1991 model takes C2's and C7's from their axes\n\
+                 # (docs/model.md §Joint frames).\ncompression_axis = {}",
+                arr(*n)
+            );
+        }
     }
     for mu in &m.muscles {
         super::chain_muscles::muscle_table(&mut s, mu, &placed, &to_model)?;
@@ -301,9 +360,9 @@ fn bushing_table(
     b: &super::osim_model::OsimBushing,
     placed: &BTreeMap<String, DAffine3>,
 ) -> Result<(), String> {
-    if b.translational_stiffness != DVec3::ZERO {
+    if b.translational_stiffness != DVec3::ZERO || b.translational_damping != DVec3::ZERO {
         return Err(format!(
-            "bushing {}: translational stiffness is not read",
+            "bushing {}: translational stiffness and damping are not read",
             b.name
         ));
     }
@@ -319,7 +378,7 @@ fn bushing_table(
     let axes = MODEL_FROM_OSIM_AXES * f1.matrix3;
     let _ = write!(
         s,
-        "\n[[bushing]]\nname = \"{}\"\nparent = \"{}\"\nchild = \"{}\"\n# The bushing frame's x, y and z in this model's frame; its rotation is read\n# as body-fixed x-y-z angles of the child's frame in the parent's.\naxes = [{}, {}, {}]\nrotational_stiffness_nm_per_rad = {}\nsource = \"BushingForce {}\"\n",
+        "\n[[bushing]]\nname = \"{}\"\nparent = \"{}\"\nchild = \"{}\"\n# The bushing frame's x, y and z in this model's frame; its rotation is read\n# as body-fixed x-y-z angles of the child's frame in the parent's.\naxes = [{}, {}, {}]\nrotational_stiffness_nm_per_rad = {}\nrotational_damping_nm_s_per_rad = {}\nsource = \"BushingForce {}\"\n",
         b.name,
         b.frame1,
         b.frame2,
@@ -327,6 +386,7 @@ fn bushing_table(
         arr(axes.y_axis),
         arr(axes.z_axis),
         arr(b.rotational_stiffness),
+        arr(b.rotational_damping),
         b.name
     );
     Ok(())

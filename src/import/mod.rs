@@ -14,7 +14,10 @@ pub mod chain_toml;
 pub mod fit;
 pub mod meshfile;
 pub mod osim;
+pub mod osim_doc;
 pub mod osim_model;
+pub mod osim_read;
+pub mod osim_schema;
 pub mod register;
 pub mod table;
 pub mod write;
@@ -86,9 +89,19 @@ pub const MODEL_FROM_OSIM_AXES: DMat3 = DMat3::from_cols(
 pub fn import_osim(path: &Path) -> Result<String, ImportError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| ImportError::at(path, format!("cannot read: {e}")))?;
+    if let Some((row, col)) = osim_schema::nesting_depth(&text, osim_schema::MAX_DEPTH) {
+        return Err(ImportError::at_pos(
+            path,
+            roxmltree::TextPos { row, col },
+            format!(
+                "elements nested deeper than {} levels: this is not an OpenSim model",
+                osim_schema::MAX_DEPTH
+            ),
+        ));
+    }
     let doc = roxmltree::Document::parse(&text)
-        .map_err(|e| ImportError::at(path, format!("XML: {e}")))?;
-    let model = osim_model::read_model(&doc).map_err(|(p, m)| ImportError::at_pos(path, p, m))?;
+        .map_err(|e| ImportError::at_pos(path, e.pos(), format!("XML: {e}")))?;
+    let model = osim_doc::read_model(&doc).map_err(|(p, m)| ImportError::at_pos(path, p, m))?;
     let file_name = path
         .file_name()
         .map(|f| f.to_string_lossy().into_owned())

@@ -8,6 +8,16 @@ pub const FORCE_TOL_N: f64 = 1e-6;
 /// Equilibrium tolerance for moments, N·mm (the 1e-6).
 pub const MOMENT_TOL_NMM: f64 = 1e-6;
 
+/// Tolerances against OpenSim 4.6's reference data (tests/reference/hyoid).
+pub mod tol {
+    /// A muscle's force at full activation, relative to its maximum
+    /// isometric force (OpenSim prints 17 digits; our expression is its own).
+    pub const OPENSIM_FORCE_REL: f64 = 1e-9;
+    /// An activation from static optimisation: OpenSim's optimiser
+    /// converges to its own tolerance and prints 8 decimals.
+    pub const OPENSIM_ACTIVATION: f64 = 2e-7;
+}
+
 /// The project's seeded generator (`neckload::core::rng`, SplitMix64),
 /// with helpers for random poses and loads.
 pub struct Rng(neckload::core::rng::SplitMix64);

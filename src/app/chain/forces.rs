@@ -6,8 +6,10 @@
 use egui::{Color32, RichText};
 
 use super::{ChainSolved, ChainState};
+use crate::app::panels::forces::joint_load_text;
 use crate::app::widgets::{palette, warning};
-use crate::core::report::chain::{compression_shear_n, is_welded, joint_label};
+use crate::core::chain::reactions::joint_load;
+use crate::core::report::chain::{is_welded, joint_label};
 use crate::scene::chain::activation_rgba;
 
 /// One muscle bar: `activation` of the bar's width, the force in N.
@@ -117,7 +119,7 @@ impl ChainState {
 
     /// A bar per joint, to the largest reaction, with compression and shear.
     fn reaction_bars(&self, ui: &mut egui::Ui, s: &ChainSolved) {
-        ui.label(RichText::new("Joint reactions (on the upper body)").strong());
+        ui.label(RichText::new("Joint loads (the body above on the one below)").strong());
         let scale = s
             .reactions
             .iter()
@@ -130,11 +132,15 @@ impl ChainState {
             }
             let name = joint_label(&self.model, r.child);
             let f = r.force_n.length();
-            let (comp, shear) = compression_shear_n(&self.model, &s.solution, r);
-            let text = format!("{name} {f:.0} N · compression {comp:.0} · shear {shear:.0}");
+            let l = joint_load(&self.model, &s.solution, r);
+            let text = format!(
+                "{name} {f:.0} N · compression {:.0} · shear {:.0}",
+                l.compression_n, l.shear_ap_n
+            );
             let resp = labelled_bar(ui, full, f / scale, palette::reaction(2), &text);
             resp.on_hover_text(format!(
-                "{name}: the force of the lower body on the upper, {f:.1} N; compression {comp:.1} N along the upper body's axis (+ presses), AP shear {shear:.1} N (+ forward); moment {:.2} N·m",
+                "{name}: {f:.1} N between the bodies; {} (the load of the body above on the one below, along the disc's axis: + compression squeezes, anterior shear: the body above pushes the one below forward); moment {:.2} N·m",
+                joint_load_text(&l),
                 r.moment_nm.length()
             ));
         }

@@ -218,7 +218,7 @@ impl ChainState {
             ))
             .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}")),
             Err(e) => serde_json::json!({
-                "schema": 1, "model": self.model.name, "kind": "chain",
+                "schema": crate::core::report::JSON_SCHEMA, "model": self.model.name, "kind": "chain",
                 "status": "beyond-strength", "message": e,
             })
             .to_string(),

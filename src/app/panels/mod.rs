@@ -2,7 +2,7 @@
 //! loads and forces. Each is an `impl NeckloadApp` block that draws its
 //! panel and changes only the app's inputs, style or camera.
 
-mod forces;
+pub(in crate::app) mod forces;
 mod loads;
 mod model;
 pub(in crate::app) mod posture;

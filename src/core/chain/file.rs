@@ -88,6 +88,11 @@ pub(crate) struct RawBody {
     pub(crate) frame: RawFrame,
     #[serde(default)]
     pub(crate) joint: Vec<Spanned<RawMotion>>,
+    /// The compression axis of its joint with its parent at neutral
+    /// (model frame; docs/model.md §Joint frames). None: the body frame's
+    /// y axis.
+    #[serde(default)]
+    pub(crate) compression_axis: Option<Spanned<[f64; 3]>>,
     #[allow(dead_code)]
     pub(crate) source: String,
 }
@@ -110,9 +115,30 @@ pub(crate) struct RawMuscle {
     pub(crate) optimal_fibre_length_mm: f64,
     pub(crate) tendon_slack_length_mm: f64,
     pub(crate) pennation_at_optimal_rad: f64,
-    #[serde(default)]
+    #[serde(default = "defaults::minimum_activation")]
     pub(crate) minimum_activation: f64,
     pub(crate) active_force_length: [f64; 5],
+    /// "rigid" or "compliant" (OpenSim's `ignore_tendon_compliance`).
+    #[serde(default = "compliant")]
+    pub(crate) tendon: Spanned<String>,
+    #[serde(default = "defaults::max_contraction_velocity")]
+    pub(crate) max_contraction_velocity_per_s: f64,
+    #[serde(default = "defaults::activation_time_constant")]
+    pub(crate) activation_time_constant_s: f64,
+    #[serde(default = "defaults::deactivation_time_constant")]
+    pub(crate) deactivation_time_constant_s: f64,
+    #[serde(default = "yes")]
+    pub(crate) activation_dynamics: bool,
+    #[serde(default = "defaults::default_activation")]
+    pub(crate) default_activation: f64,
+    #[serde(default = "defaults::fibre_damping")]
+    pub(crate) fibre_damping: f64,
+    #[serde(default = "defaults::maximum_pennation")]
+    pub(crate) maximum_pennation_rad: f64,
+    #[serde(default = "defaults::force_velocity")]
+    pub(crate) force_velocity: [f64; 8],
+    #[serde(default = "defaults::tendon_strain")]
+    pub(crate) tendon_strain_at_one_norm_force: f64,
     pub(crate) path: Vec<RawPathPoint>,
     #[allow(dead_code)]
     pub(crate) source: String,
@@ -126,6 +152,53 @@ pub(crate) struct RawBushing {
     pub(crate) child: Spanned<String>,
     pub(crate) axes: [[f64; 3]; 3],
     pub(crate) rotational_stiffness_nm_per_rad: [f64; 3],
+    #[serde(default)]
+    pub(crate) rotational_damping_nm_s_per_rad: [f64; 3],
     #[allow(dead_code)]
     pub(crate) source: String,
+}
+
+fn compliant() -> Spanned<String> {
+    Spanned::new(0..0, "compliant".to_string())
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// OpenSim 4.6's defaults for a Millard2012EquilibriumMuscle's properties
+/// a file leaves out (Muscle.cpp, Millard2012EquilibriumMuscle.cpp,
+/// ForceVelocityCurve.cpp, TendonForceLengthCurve.cpp `constructProperties`).
+pub mod defaults {
+    pub fn max_contraction_velocity() -> f64 {
+        10.0
+    }
+    pub fn activation_time_constant() -> f64 {
+        0.010
+    }
+    pub fn deactivation_time_constant() -> f64 {
+        0.040
+    }
+    pub fn default_activation() -> f64 {
+        0.05
+    }
+    pub fn fibre_damping() -> f64 {
+        0.1
+    }
+    pub fn maximum_pennation() -> f64 {
+        0.1f64.acos()
+    }
+    /// Concentric slope at and near v_max, isometric slope, eccentric
+    /// slope at and near v_max, the eccentric force multiplier, concentric
+    /// and eccentric curviness.
+    pub fn force_velocity() -> [f64; 8] {
+        [0.0, 0.25, 5.0, 0.0, 0.15, 1.4, 0.6, 0.9]
+    }
+    pub fn tendon_strain() -> f64 {
+        0.049
+    }
+    /// OpenSim's default minimum activation.
+    pub fn minimum_activation() -> f64 {
+        0.01
+    }
 }

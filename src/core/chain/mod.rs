@@ -8,9 +8,11 @@
 //! (4) → `paths` (5) (tests/layers.rs).
 
 pub mod boxqp;
+mod check;
 pub mod criterion;
 pub mod file;
 pub mod kinematics;
+mod load;
 pub mod millard;
 pub mod model;
 pub mod paths;

@@ -5,10 +5,11 @@
 //! bodies beyond it (muscle segments that leave that part of the chain,
 //! gravity on it, bushings that cross into it).
 
-use glam::DVec3;
+use glam::{DMat3, DVec3};
 
 use super::model::ChainModel;
 use super::statics::{bushing_moments_nm, weights, ChainLoads, ChainSolution};
+use crate::core::statics::JointLoad;
 
 /// The load one joint carries.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -85,4 +86,44 @@ pub fn joint_reactions(
             })
         })
         .collect()
+}
+
+/// A joint's reaction as a load in the joint's own frame, with the same
+/// meanings as the lumped model's ([`JointLoad`]; docs/model.md §Joint
+/// frames): the load the child (the body above) puts on its parent (the
+/// body below), `−force_n`; compression + when it squeezes the joint,
+/// anterior shear + when the body above pushes the one below forward,
+/// lateral shear + when it pushes it to the left.
+///
+/// The frame: the compression axis n is the body's `compression_axis`
+/// (the normal of the disc between the two bodies at neutral, from the
+/// model file) turned half way between parent and child, so that it
+/// follows the disc's mid-plane; without one, the child's OpenSim y axis.
+/// Anterior is the mean of the two bodies' OpenSim x axes made
+/// perpendicular to n; left is n × anterior.
+pub fn joint_load(model: &ChainModel, s: &ChainSolution, j: &JointReaction) -> JointLoad {
+    let kin = &s.kinematics;
+    let body = &model.bodies[j.child];
+    let turn = |b: usize| kin.world_from_body[b].matrix3;
+    let (r_child, r_parent) = (
+        turn(j.child),
+        body.parent.map_or(DMat3::IDENTITY, |p| turn(p)),
+    );
+    let n = match body.compression_axis {
+        Some(n0) => (r_child * n0 + r_parent * n0).normalize_or_zero(),
+        None => r_child * body.frame_axes.y_axis,
+    };
+    let x0 = body.frame_axes.x_axis;
+    let x = r_child * x0 + r_parent * x0;
+    let ap = (x - n * x.dot(n)).normalize_or_zero();
+    let left = n.cross(ap);
+    let load = -j.force_n;
+    JointLoad {
+        compression_n: -load.dot(n),
+        shear_ap_n: load.dot(ap),
+        shear_lateral_n: load.dot(left),
+        normal: n,
+        anterior: ap,
+        left,
+    }
 }

@@ -47,6 +47,10 @@ pub struct ChainLoads {
     /// optimisation leaves it out (false, the default; docs/model.md
     /// §HYOID statics).
     pub passive_fibres: bool,
+    /// How the force at full activation is taken along the tendon
+    /// (OpenSim's expression by default). A solve option, kept beside
+    /// `passive_fibres` as the chain's loads carry its options today.
+    pub fibre_force: FibreForce,
 }
 
 impl Default for ChainLoads {
@@ -55,6 +59,7 @@ impl Default for ChainLoads {
             acceleration_g: DVec3::Z,
             helmet: None,
             passive_fibres: false,
+            fibre_force: FibreForce::OpenSim,
         }
     }
 }
@@ -115,25 +120,87 @@ pub fn weights(
     out
 }
 
+/// How a muscle's force at full activation is taken along its tendon.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FibreForce {
+    /// As OpenSim 4.6's static optimisation computes it (the default, for
+    /// parity): `calcInextensibleTendonActiveFiberForce(s, 1)` calls
+    /// `calcActiveFiberForceAlongTendon`, which passes the *normalised*
+    /// fibre length to `calcPennationAngle`, where metres are expected, so
+    /// its cos φ is that of asin(h / l̃) with h the fibre height in metres
+    /// and l̃ ≈ 1 — nearly 1 (docs/model.md §HYOID statics).
+    #[default]
+    OpenSim,
+    /// The force along the tendon as the pennation model means it:
+    /// F_max · f_L(l̃) · cos φ, sin φ = h / l (both in mm).
+    AlongTendon,
+}
+
+impl FibreForce {
+    pub const ALL: [FibreForce; 2] = [FibreForce::OpenSim, FibreForce::AlongTendon];
+
+    /// Its name on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            FibreForce::OpenSim => "opensim",
+            FibreForce::AlongTendon => "along-tendon",
+        }
+    }
+
+    /// What it means, in words.
+    pub fn label(self) -> &'static str {
+        match self {
+            FibreForce::OpenSim => "as OpenSim 4.6 computes it (its pennation angle from the normalised fibre length: cos φ ≈ 1)",
+            FibreForce::AlongTendon => "along the tendon (the fibre force times the true cos φ)",
+        }
+    }
+
+    /// The value of a name.
+    pub fn parse(name: &str) -> Option<FibreForce> {
+        FibreForce::ALL.into_iter().find(|f| f.name() == name)
+    }
+}
+
 /// The force a muscle of path length `length_mm` exerts at full
-/// activation, at rest, as OpenSim 4.6's static optimisation takes it
-/// (`calcInextensibleTendonActiveFiberForce(s, 1)`): the maximum
-/// isometric force times the active force–length factor at the fibre
-/// length a rigid tendon allows (constant fibre height). Zero when the
-/// path is no longer than the tendon.
+/// activation, at rest, with a rigid tendon (constant fibre height h):
+/// F_max · f_L(l / l_opt) · cos φ, zero when the path is no longer than the
+/// tendon or the fibre is at or below its shortest length
+/// (max(f_L's lowest length, h / sin φ_max), as Millard2012's).
 ///
-/// OpenSim's value agrees with this to 1.2e-3 of the maximum force at
-/// every reference pose, and not with the same times cos(pennation),
-/// which is up to 3 % lower (tests/hyoid_statics.rs; docs/model.md
-/// §HYOID statics).
-pub fn full_activation_force_n(m: &Muscle, length_mm: f64) -> f64 {
+/// `how` picks φ: [`FibreForce::OpenSim`] reproduces OpenSim 4.6's
+/// expression to 1e-9 of F_max (sin φ = h_m / l̃, h in metres over the
+/// normalised length; tests/hyoid_statics.rs); [`FibreForce::AlongTendon`]
+/// the true one (sin φ = h / l), 10.8 % lower for trap_cl at neutral.
+pub fn full_activation_force_n(m: &Muscle, length_mm: f64, how: FibreForce) -> f64 {
     let along = length_mm - m.tendon_slack_length_mm;
     if along <= 0.0 {
         return 0.0;
     }
-    let height = m.optimal_fibre_length_mm * m.pennation_at_optimal_rad.sin();
+    let l_opt = m.optimal_fibre_length_mm;
+    let height = l_opt * m.pennation_at_optimal_rad.sin();
     let fibre = (along * along + height * height).sqrt();
-    m.max_isometric_force_n * m.curve.value(fibre / m.optimal_fibre_length_mm)
+    let max_pennation = m.dynamics.maximum_pennation_rad;
+    let shortest = (m.active_force_length[0] * l_opt).max(height / max_pennation.sin());
+    if fibre <= shortest {
+        return 0.0;
+    }
+    let norm = fibre / l_opt;
+    // MuscleFixedWidthPennationModel::calcPennationAngle(x): asin(h / x),
+    // h in metres, capped at the maximum pennation.
+    let pennation = |x: f64, height: f64| {
+        if m.pennation_at_optimal_rad <= f64::EPSILON {
+            0.0
+        } else if height / x < max_pennation.sin() {
+            (height / x).asin()
+        } else {
+            max_pennation
+        }
+    };
+    let phi = match how {
+        FibreForce::OpenSim => pennation(norm, height / 1000.0),
+        FibreForce::AlongTendon => pennation(fibre, height),
+    };
+    m.max_isometric_force_n * m.curve.value(norm) * phi.cos()
 }
 
 /// The passive force a muscle of path length `length_mm` exerts along its
@@ -186,12 +253,16 @@ pub fn muscle_generalised_nm(paths: &ChainPaths, force_n: &[f64], coordinates: u
 }
 
 /// [`full_activation_force_n`] of every muscle along its path in `paths`.
-pub fn full_activation_forces_n(model: &ChainModel, paths: &ChainPaths) -> Vec<f64> {
+pub fn full_activation_forces_n(
+    model: &ChainModel,
+    paths: &ChainPaths,
+    how: FibreForce,
+) -> Vec<f64> {
     model
         .muscles
         .iter()
         .zip(&paths.length_mm)
-        .map(|(m, &l)| full_activation_force_n(m, l))
+        .map(|(m, &l)| full_activation_force_n(m, l, how))
         .collect()
 }
 
@@ -315,7 +386,7 @@ pub fn solve_chain_with(
     criterion: ChainCriterion,
 ) -> Result<ChainSolution, ChainStaticsError> {
     let paths = chain_paths(model, &kin);
-    let full = full_activation_forces_n(model, &paths);
+    let full = full_activation_forces_n(model, &paths, loads.fibre_force);
     let gravity = gravity_generalised_nm(model, &kin, loads);
     let bushing = bushing_generalised_nm(model, &kin);
     let passive = passive_forces_n(model, &paths, loads);

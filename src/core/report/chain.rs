@@ -1,24 +1,15 @@
 //! Reports of a chain model's solution (HYOID): the readable table of
 //! `neckload solve --model-name hyoid12` and its JSON (docs/json.md
-//! §Chain models; schema 1, the lumped model's fields that apply plus the
-//! chain's own).
+//! §Chain models; schema 2, the lumped model's fields that apply plus the
+//! chain's own, with the same meanings: compression and shear as
+//! [`joint_load`] gives them).
 
 use serde_json::{json, Value};
 
+use super::json::JSON_SCHEMA;
 use crate::core::chain::model::ChainModel;
-use crate::core::chain::reactions::JointReaction;
+use crate::core::chain::reactions::{joint_load, JointReaction};
 use crate::core::chain::statics::{ChainLoads, ChainSolution};
-
-/// Compression (N, + when the joint presses on the child from below, along
-/// its long axis) and anteroposterior shear (N, + when the joint pushes the
-/// child forward) of a joint reaction, in the child's frame: its OpenSim
-/// y axis (cranial at neutral) and x axis (ventral at neutral), as they
-/// are turned now.
-pub fn compression_shear_n(model: &ChainModel, s: &ChainSolution, j: &JointReaction) -> (f64, f64) {
-    let b = &model.bodies[j.child];
-    let r = s.kinematics.world_from_body[j.child].matrix3 * b.frame_axes;
-    (j.force_n.dot(r.y_axis), j.force_n.dot(r.x_axis))
-}
 
 /// Whether the joint of `child` is welded (no coordinate moves it: the
 /// mandible on the skull), so that panels and plots may leave it out.
@@ -59,18 +50,20 @@ pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReact
         let deg = if deg.abs() < 0.005 { 0.0 } else { deg };
         out += &format!(" {} {deg:.2}°", c.name);
     }
-    out += "\n\njoint                     force N   compression N   AP shear N   moment N·m\n";
+    out += "\n\njoint                     force N   compression N   AP shear N   lateral shear N   moment N·m\n";
     for j in reactions {
-        let (c, sh) = compression_shear_n(model, s, j);
+        let l = joint_load(model, s, j);
         out += &format!(
-            "{:24} {:8.1} {:15.1} {:12.1} {:12.2}\n",
+            "{:24} {:8.1} {:15.1} {:12.1} {:17.1} {:12.2}\n",
             joint_label(model, j.child),
             j.force_n.length(),
-            c,
-            sh,
+            l.compression_n,
+            l.shear_ap_n,
+            l.shear_lateral_n,
             j.moment_nm.length()
         );
     }
+    out += "(compression + squeezes the joint; shear: + when the body above pushes the one below forward / to the left)\n";
     out += "\nmuscle (above its minimum activation)         activation   force N   of full N\n";
     for (i, m) in model.muscles.iter().enumerate() {
         if s.activation[i] > m.minimum_activation + 1e-6 {
@@ -90,7 +83,7 @@ pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReact
     out
 }
 
-/// The JSON document (schema 1).
+/// The JSON document (schema 2; docs/json.md §Chain models).
 pub fn chain_json(
     model: &ChainModel,
     s: &ChainSolution,
@@ -119,18 +112,24 @@ pub fn chain_json(
     let joints: Vec<Value> = reactions
         .iter()
         .map(|j| {
-            let (c, sh) = compression_shear_n(model, s, j);
+            let l = joint_load(model, s, j);
             json!({
                 "joint": joint_label(model, j.child), "child": model.bodies[j.child].name,
                 "centre_mm": j.centre_mm.to_array(), "force_n": j.force_n.to_array(),
-                "moment_nm": j.moment_nm.to_array(), "compression_n": c, "ap_shear_n": sh,
+                "moment_nm": j.moment_nm.to_array(),
+                "joint_load": {
+                    "compression_n": l.compression_n, "shear_ap_n": l.shear_ap_n,
+                    "shear_lateral_n": l.shear_lateral_n,
+                    "normal": l.normal.to_array(), "anterior": l.anterior.to_array(),
+                },
             })
         })
         .collect();
     json!({
-        "schema": 1,
+        "schema": JSON_SCHEMA,
         "model": model.name,
         "kind": "chain",
+        "status": "ok",
         "criterion": s.criterion.name(),
         "coordinates_deg": coordinates,
         "loads": {
@@ -138,6 +137,7 @@ pub fn chain_json(
             "acceleration_g": loads.acceleration_g.to_array(),
             "helmet": loads.helmet.map(|h| json!({ "mass_kg": h.mass_kg, "com_mm": h.com_mm.to_array() })),
             "passive_fibres": loads.passive_fibres,
+            "fibre_force": loads.fibre_force.name(),
         },
         "muscles": muscles,
         "joints": joints,
@@ -146,7 +146,7 @@ pub fn chain_json(
 
 /// The CSV header of a chain model's sweep: the head angles, every
 /// coordinate, the status, every muscle's force, every joint's force,
-/// compression and AP shear.
+/// compression, AP and lateral shear (the lumped model's column names).
 pub fn chain_csv_header(model: &ChainModel, joints: &[String]) -> String {
     let mut cols: Vec<String> = vec!["beta_deg".into(), "alpha_deg".into(), "gamma_deg".into()];
     cols.extend(model.coordinates.iter().map(|c| format!("{}_deg", c.name)));
@@ -155,7 +155,8 @@ pub fn chain_csv_header(model: &ChainModel, joints: &[String]) -> String {
     for j in joints {
         cols.push(format!("{j}_force_n"));
         cols.push(format!("{j}_compression_n"));
-        cols.push(format!("{j}_ap_shear_n"));
+        cols.push(format!("{j}_shear_ap_n"));
+        cols.push(format!("{j}_shear_lateral_n"));
     }
     cols.join(",") + "\n"
 }
@@ -199,17 +200,18 @@ pub fn chain_csv_row(
             cells.push("ok".into());
             cells.extend(s.force_n.iter().map(|f| num(*f)));
             for j in reactions {
-                let (c, sh) = compression_shear_n(model, s, j);
+                let l = joint_load(model, s, j);
                 cells.push(num(j.force_n.length()));
-                cells.push(num(c));
-                cells.push(num(sh));
+                cells.push(num(l.compression_n));
+                cells.push(num(l.shear_ap_n));
+                cells.push(num(l.shear_lateral_n));
             }
         }
         None => {
             cells.push("beyond-strength".into());
             cells.extend(std::iter::repeat_n(
                 String::new(),
-                model.muscles.len() + 3 * joints,
+                model.muscles.len() + 4 * joints,
             ));
         }
     }

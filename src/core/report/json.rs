@@ -1,4 +1,4 @@
-//! The versioned JSON of a solution (docs/json.md; schema 1).
+//! The versioned JSON of a solution (docs/json.md; schema 2).
 
 use std::collections::BTreeMap;
 
@@ -13,7 +13,7 @@ use crate::core::statics::{ForceKind, Solution, Status};
 use crate::core::validity::Validity;
 
 /// Version of the JSON schema (docs/json.md).
-pub const JSON_SCHEMA: u32 = 1;
+pub const JSON_SCHEMA: u32 = 2;
 
 #[derive(Serialize)]
 pub struct SolutionJson<'m> {
