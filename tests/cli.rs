@@ -39,7 +39,7 @@ fn solve_json_follows_the_schema_and_balances() {
     ]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("valid JSON");
-    assert_eq!(v["schema"], 1);
+    assert_eq!(v["schema"], 2);
     assert_eq!(v["status"], "ok");
     assert_eq!(v["pose"]["beta_deg"], -40.0);
     assert_eq!(v["loads"]["acceleration_g"][2], 3.0);

@@ -550,3 +550,77 @@ fn damaged_copies_of_hyoid_are_refused_at_their_own_line_or_import_unchanged() {
         }
     }
 }
+
+/// Seeded random damage: a text value or a name of the HYOID file turned
+/// into another number, nothing, or a misspelt name. Each copy is refused
+/// at the `.osim` (never by the loader behind it) or imports with the same
+/// six coordinates; none crashes.
+#[test]
+fn random_damage_to_hyoid_never_crashes_nor_changes_its_coordinates_silently() {
+    let osim = osim_text();
+    let base: Vec<String> = common::hyoid()
+        .coordinates
+        .iter()
+        .map(|c| c.name.clone())
+        .collect();
+    let doc = roxmltree::Document::parse(&osim).expect("the file parses");
+    // Every text value and every name attribute, as byte ranges.
+    let mut spots: Vec<std::ops::Range<usize>> = Vec::new();
+    for n in doc.descendants() {
+        if n.is_text() && n.text().is_some_and(|t| !t.trim().is_empty()) {
+            spots.push(n.range());
+        }
+        if let Some(a) = n.attributes().find(|a| a.name() == "name") {
+            spots.push(a.range_value());
+        }
+    }
+    // NECKLOAD_FUZZ_CASES=1000 NECKLOAD_FUZZ_SEED=7 for a longer hunt.
+    let env = |k: &str, d: u64| {
+        std::env::var(k)
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(d)
+    };
+    let (cases, seed) = (
+        env("NECKLOAD_FUZZ_CASES", 60),
+        env("NECKLOAD_FUZZ_SEED", 26),
+    );
+    let mut rng = common::Rng::new(seed);
+    let (mut refused, mut imported) = (0, 0);
+    for case in 0..cases {
+        let spot = spots[rng.below(spots.len())].clone();
+        let old = &osim[spot.clone()];
+        let new = match rng.below(5) {
+            0 => "nan".to_string(),
+            1 => "1e400".to_string(),
+            2 => String::new(),
+            3 => format!("-{}", old.trim()),
+            _ => format!("{}x", old.trim()),
+        };
+        let text = format!("{}{new}{}", &osim[..spot.start], &osim[spot.end..]);
+        match import_text("random.osim", &text) {
+            Err(e) => {
+                refused += 1;
+                assert!(
+                    e.contains("random.osim:"),
+                    "case {case} ({old:?} → {new:?}): {e}"
+                );
+                assert!(
+                    !e.contains("refused by the loader"),
+                    "case {case} ({old:?} → {new:?}): the reader let it through: {e}"
+                );
+            }
+            Ok(toml) => {
+                imported += 1;
+                let m = ChainModel::from_toml(&toml, "t.toml")
+                    .unwrap_or_else(|e| panic!("case {case}: {e}"));
+                let names: Vec<String> = m.coordinates.iter().map(|c| c.name.clone()).collect();
+                assert_eq!(
+                    names, base,
+                    "case {case} ({old:?} → {new:?}): other coordinates"
+                );
+            }
+        }
+    }
+    println!("{cases} random damages (seed {seed}): {refused} refused at their line, {imported} imported with the same coordinates");
+}

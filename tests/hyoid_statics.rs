@@ -104,6 +104,8 @@ fn gravity_and_bushings_match_opensims_inverse_dynamics() {
 fn full_activation_forces_match_opensim() {
     let (m, r) = (model(), reference());
     let (mut worst, mut worst_true, mut trap_cl_ratio) = (0.0f64, 0.0f64, 0.0);
+    // Schema 1's expression, F_max · f_L with no cos φ, for the record.
+    let mut worst_no_cos = 0.0f64;
     for (p, pose) in r["poses"].as_array().expect("poses").iter().enumerate() {
         let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
         let paths = neckload::core::chain::paths::chain_paths(&m, &kin);
@@ -113,13 +115,23 @@ fn full_activation_forces_match_opensim() {
             let want = f(&pose["full_activation_force_n"][&mu.name]);
             worst = worst.max((ours - want).abs() / mu.max_isometric_force_n);
             worst_true = worst_true.max((along - want).abs() / mu.max_isometric_force_n);
+            let slack = paths.length_mm[i] - mu.tendon_slack_length_mm;
+            let h = mu.optimal_fibre_length_mm * mu.pennation_at_optimal_rad.sin();
+            let no_cos = if slack > 0.0 {
+                mu.max_isometric_force_n
+                    * mu.curve
+                        .value((slack * slack + h * h).sqrt() / mu.optimal_fibre_length_mm)
+            } else {
+                0.0
+            };
+            worst_no_cos = worst_no_cos.max((no_cos - want).abs() / mu.max_isometric_force_n);
             if p == 0 && mu.name == "trap_cl" {
                 trap_cl_ratio = along / ours;
             }
         }
     }
     println!(
-        "full-activation force: OpenSim's expression worst {worst:.3e} of F_max; along the tendon worst {worst_true:.3e}; trap_cl at neutral along/OpenSim {trap_cl_ratio:.4}"
+        "full-activation force: OpenSim's expression worst {worst:.3e} of F_max (no cos φ: {worst_no_cos:.3e}); along the tendon worst {worst_true:.3e}; trap_cl at neutral along/OpenSim {trap_cl_ratio:.4}"
     );
     assert!(worst < tol::OPENSIM_FORCE_REL, "{worst:e}");
     // The true cos φ is far from OpenSim's: it must not pass as OpenSim's.

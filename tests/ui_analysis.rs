@@ -389,7 +389,7 @@ fn every_export_button_writes_its_file() {
     assert_eq!(json.len(), 1, "{json:?}");
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json[0]).expect("read")).expect("json");
-    assert_eq!(v["schema"], 1);
+    assert_eq!(v["schema"], 2);
     assert_eq!(v["pose"]["beta_deg"], 30.0);
     assert!(v["capacity"].as_array().is_some_and(|c| c.len() == 14));
     // CSV of the β sweep (the first figure's button).

@@ -124,24 +124,7 @@ impl NeckloadApp {
         let mut head = [0.0; 3];
         let mut coords: Vec<(usize, f64)> = Vec::new();
         for (key, value) in parts.iter().filter(|(k, _)| *k != "model") {
-            if *key == "criterion" {
-                use crate::core::chain::criterion::ChainCriterion;
-                match ChainCriterion::parse(value) {
-                    Some(cr) => c.criterion = cr,
-                    None => notices.push(format!(
-                        "criterion={value} is not one of HYOID's: use {}",
-                        ChainCriterion::ALL.map(|c| c.name()).join(", ")
-                    )),
-                }
-                continue;
-            }
-            if *key == "helmet_at" {
-                match crate::core::ids::parse_vec3(value).filter(|v| v.is_finite()) {
-                    Some(v) => c.helmet_at_mm = v.to_array(),
-                    None => notices.push(format!(
-                        "helmet_at={value} is not three numbers x,y,z in mm: ignored"
-                    )),
-                }
+            if text_setting(c, key, value, &mut notices) {
                 continue;
             }
             let Ok(v) = value.parse::<f64>().map_err(|_| ()).and_then(|v: f64| {
@@ -166,7 +149,7 @@ impl NeckloadApp {
                 "plots" => c.plot.open = v != 0.0,
                 k => match c.model.coordinate(k) {
                     Some(i) => coords.push((i, v)),
-                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gx, gy, gz, helmet, helmet_at, passive, criterion, plots and its coordinates)")),
+                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gx, gy, gz, helmet, helmet_at, passive, fibre_force, criterion, plots and its coordinates)")),
                 },
             }
         }
@@ -255,6 +238,9 @@ impl NeckloadApp {
         }
         if c.loads.passive_fibres {
             parts.push("passive=1".into());
+        }
+        if c.loads.fibre_force != Default::default() {
+            parts.push(format!("fibre_force={}", c.loads.fibre_force.name()));
         }
         if c.criterion != Default::default() {
             parts.push(format!("criterion={}", c.criterion.name()));
@@ -348,4 +334,46 @@ impl NeckloadApp {
             },
         );
     }
+}
+
+/// A HYOID link setting whose value is text (`criterion`, `fibre_force`,
+/// `helmet_at`): applied, or a notice; false for any other key.
+fn text_setting(
+    c: &mut super::chain::ChainState,
+    key: &str,
+    value: &str,
+    notices: &mut Vec<String>,
+) -> bool {
+    if key == "criterion" {
+        use crate::core::chain::criterion::ChainCriterion;
+        match ChainCriterion::parse(value) {
+            Some(cr) => c.criterion = cr,
+            None => notices.push(format!(
+                "criterion={value} is not one of HYOID's: use {}",
+                ChainCriterion::ALL.map(|c| c.name()).join(", ")
+            )),
+        }
+        return true;
+    }
+    if key == "fibre_force" {
+        use crate::core::chain::statics::FibreForce;
+        match FibreForce::parse(value) {
+            Some(f) => c.loads.fibre_force = f,
+            None => notices.push(format!(
+                "fibre_force={value} is not one of {}: ignored",
+                FibreForce::ALL.map(|f| f.name()).join(", ")
+            )),
+        }
+        return true;
+    }
+    if key == "helmet_at" {
+        match crate::core::ids::parse_vec3(value).filter(|v| v.is_finite()) {
+            Some(v) => c.helmet_at_mm = v.to_array(),
+            None => notices.push(format!(
+                "helmet_at={value} is not three numbers x,y,z in mm: ignored"
+            )),
+        }
+        return true;
+    }
+    false
 }

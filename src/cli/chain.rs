@@ -245,6 +245,17 @@ pub fn strength(
             .join(" · ");
         writeln!(out, "  {:24} {text:>8}   {ceilings}", p.label()).map_err(io_error)?;
     }
+    sphere_summary(&st, push, directions, unit, out)
+}
+
+/// The weakest, strongest and mean push over `directions` of the sphere.
+fn sphere_summary(
+    st: &ChainStrength,
+    push: ChainPush,
+    directions: usize,
+    unit: &str,
+    out: &mut dyn Write,
+) -> Result<(), String> {
     let over: Vec<(glam::DVec3, f64)> = crate::core::strength::sphere(directions)
         .into_iter()
         .filter_map(|u| match st.along_push(push, u) {

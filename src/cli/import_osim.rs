@@ -36,7 +36,7 @@ fn run_import(cmd: &ImportOsimCommand, out: &mut dyn Write) -> Result<(), String
     let text = crate::import::import_osim(&cmd.file).map_err(|e| e.to_string())?;
     let name = cmd.out.display().to_string();
     let model = crate::core::chain::model::ChainModel::from_toml(&text, &name)
-        .map_err(|e| format!("the importer wrote a file the loader refuses: {e}"))?;
+        .map_err(|e| format!("the importer wrote a file the loader refuses: {e}"))?; // checked in import_osim already
     std::fs::write(&cmd.out, text.as_bytes()).map_err(|e| format!("cannot write {name}: {e}"))?;
     writeln!(
         out,

@@ -106,5 +106,14 @@ pub fn import_osim(path: &Path) -> Result<String, ImportError> {
         .file_name()
         .map(|f| f.to_string_lossy().into_owned())
         .unwrap_or_default();
-    chain_toml::chain_toml(&model, &file_name).map_err(|m| ImportError::at(path, m))
+    let text = chain_toml::chain_toml(&model, &file_name).map_err(|m| ImportError::at(path, m))?;
+    // The reader checks what it reads; the loader's checks are the last
+    // line (a failure here is a check the reader lacks).
+    crate::core::chain::model::ChainModel::from_toml(&text, "the written model file").map_err(|e| {
+        ImportError::at(
+            path,
+            format!("the importer's output is refused by the loader ({e}): this .osim holds something the importer does not check yet; please report it"),
+        )
+    })?;
+    Ok(text)
 }

@@ -203,24 +203,30 @@ fn function_value(f: Node, q: f64) -> Result<f64, String> {
 /// SimmSpline, NaturalCubicSpline and PiecewiseLinearFunction are straight
 /// lines through two points).
 pub(super) fn linear_function(f: Node) -> Result<(f64, f64), String> {
-    let nums = |tag: &str| -> Vec<f64> {
+    let nums = |tag: &str| -> Result<Vec<f64>, String> {
         child_text(f, tag)
             .unwrap_or_default()
             .split_whitespace()
-            .filter_map(|t| t.parse().ok())
+            .map(|t| match t.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(format!(
+                    "<{tag}> of a {}: {t:?} is not a finite number",
+                    f.tag_name().name()
+                )),
+            })
             .collect()
     };
     match f.tag_name().name() {
-        "Constant" => Ok((0.0, nums("value").first().copied().unwrap_or(0.0))),
+        "Constant" => Ok((0.0, nums("value")?.first().copied().unwrap_or(0.0))),
         "LinearFunction" => {
-            let c = nums("coefficients");
+            let c = nums("coefficients")?;
             Ok((
                 c.first().copied().unwrap_or(0.0),
                 c.get(1).copied().unwrap_or(0.0),
             ))
         }
         "SimmSpline" | "NaturalCubicSpline" | "PiecewiseLinearFunction" => {
-            let (x, y) = (nums("x"), nums("y"));
+            let (x, y) = (nums("x")?, nums("y")?);
             match (x.as_slice(), y.as_slice()) {
                 ([x0, x1], [y0, y1]) if x1 != x0 => {
                     // The offset as one quotient, so that a spline through

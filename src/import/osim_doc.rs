@@ -171,11 +171,27 @@ fn read_joint(j: Node, at: At) -> Result<OsimJoint, Located> {
     for ax in j.descendants().filter(|n| n.has_tag_name("TransformAxis")) {
         axes.push(read_axis(ax, at).map_err(|(p, e)| (p, format!("joint {name}: {e}")))?);
     }
-    let coordinates = j
+    let coordinates: Vec<OsimCoordinate> = j
         .descendants()
         .filter(|n| n.has_tag_name("Coordinate"))
         .map(|c| read_coordinate(c, at))
         .collect::<Result<_, _>>()?;
+    // Every axis driven by a coordinate names one of this joint's own.
+    for (ax, a) in j
+        .descendants()
+        .filter(|n| n.has_tag_name("TransformAxis"))
+        .zip(&axes)
+    {
+        if let Some(c) = a.coordinate.as_ref() {
+            if !coordinates.iter().any(|k| &k.name == c) {
+                let place = child(ax, "coordinates").unwrap_or(ax);
+                return Err(at(
+                    place,
+                    format!("joint {name}: no coordinate named {c:?} in its <coordinates>"),
+                ));
+            }
+        }
+    }
     Ok(OsimJoint {
         name,
         kind: j.tag_name().name().to_string(),
@@ -315,13 +331,13 @@ fn read_muscle(m: Node, bodies: &[String], at: At) -> Result<OsimMuscle, Located
     let num = |n: Node, tag: &str, range: Range, default: Option<f64>| {
         number_at(n, tag, range, default, at)
     };
-    let half_pi = std::f64::consts::FRAC_PI_2;
     Ok(OsimMuscle {
         name: name_of(m),
         path,
         max_isometric_force_n: num(m, "max_isometric_force", Range::Positive, Some(1000.0))?,
         optimal_fiber_length_m: num(m, "optimal_fiber_length", Range::Positive, Some(0.1))?,
         tendon_slack_length_m: num(m, "tendon_slack_length", Range::Positive, Some(0.2))?,
+        // Below π/2, as the chain file's check asks.
         pennation_at_optimal_rad: num(
             m,
             "pennation_angle_at_optimal",
@@ -335,37 +351,28 @@ fn read_muscle(m: Node, bodies: &[String], at: At) -> Result<OsimMuscle, Located
             Range::Within(0.0, 0.99),
             Some(0.01),
         )?,
-        active_force_length: [
-            num(
-                afl,
-                "min_norm_active_fiber_length",
-                Range::Finite,
-                Some(0.4441),
-            )?,
-            num(
-                afl,
-                "transition_norm_fiber_length",
-                Range::Finite,
-                Some(0.73),
-            )?,
-            num(
-                afl,
-                "max_norm_active_fiber_length",
-                Range::Finite,
-                Some(1.8123),
-            )?,
-            num(afl, "shallow_ascending_slope", Range::Finite, Some(0.8616))?,
-            num(afl, "minimum_value", Range::Finite, Some(0.1))?,
-        ],
+        active_force_length: read_active_curve(afl, at)?,
         dynamics: read_dynamics(m, at)?,
     })
-    .and_then(|mu| {
-        if mu.pennation_at_optimal_rad >= half_pi {
-            Err(at(m, "pennation must be below π/2".into()))
-        } else {
-            Ok(mu)
-        }
-    })
+}
+
+/// An ActiveForceLengthCurve's five properties (OpenSim's defaults where
+/// absent), checked as Millard 2012's curve needs them.
+fn read_active_curve(afl: Node, at: At) -> Result<[f64; 5], Located> {
+    let num = |tag: &str, d: f64| number_at(afl, tag, Range::Finite, Some(d), at);
+    let v = [
+        num("min_norm_active_fiber_length", 0.4441)?,
+        num("transition_norm_fiber_length", 0.73)?,
+        num("max_norm_active_fiber_length", 1.8123)?,
+        num("shallow_ascending_slope", 0.8616)?,
+        num("minimum_value", 0.1)?,
+    ];
+    let [x0, x1, x3, slope, low] = v;
+    if 0.0 <= x0 && x0 < x1 && x1 < 0.95 && x3 > 1.05 && slope >= 0.0 && (0.0..1.0).contains(&low) {
+        Ok(v)
+    } else {
+        Err(at(afl, "an ActiveForceLengthCurve needs 0 ≤ min_norm_active_fiber_length < transition_norm_fiber_length < 0.95, max_norm_active_fiber_length > 1.05, shallow_ascending_slope ≥ 0 and 0 ≤ minimum_value < 1 (Millard 2012's curve)".into()))
+    }
 }
 
 /// A muscle's dynamic properties, OpenSim 4.6's defaults where absent

@@ -222,7 +222,7 @@ try {
   };
   await take("the JSON button downloads the solution", () => window.neckload.exportJson(), /^neckload-b-40-a5-g-20\.json$/, (b) => {
     const v = JSON.parse(b.toString());
-    return v.schema === 1 && v.pose.beta_deg === -40 && v.capacity.length === 14 ? `criterion ${v.criterion}` : null;
+    return v.schema === 2 && v.pose.beta_deg === -40 && v.capacity.length === 14 ? `criterion ${v.criterion}` : null;
   });
   await page.evaluate(() => window.neckload.showPlots(true));
   await page.waitForTimeout(1500);

@@ -82,27 +82,7 @@ pub(super) fn muscle(
             format!("muscle {}: a path needs two points or more", m.name),
         ));
     }
-    let path = m
-        .path
-        .iter()
-        .map(|p| {
-            if !finite_all(&p.xyz_mm) {
-                return Err(at.err(
-                    p.body.span(),
-                    format!("muscle {}: a path point must be finite", m.name),
-                ));
-            }
-            Ok(PathPoint {
-                body: body_index(bodies, p.body.get_ref()).ok_or_else(|| {
-                    at.err(
-                        p.body.span(),
-                        format!("unknown body {:?}", p.body.get_ref()),
-                    )
-                })?,
-                xyz_mm: DVec3::from(p.xyz_mm),
-            })
-        })
-        .collect::<Result<_, ModelError>>()?;
+    let path = path_points(m, bodies, at)?;
     Ok(Muscle {
         name: m.name.clone(),
         label: m.label.clone(),
@@ -171,4 +151,28 @@ fn dynamics(
         force_velocity: m.force_velocity,
         tendon_strain_at_one_norm_force: m.tendon_strain_at_one_norm_force,
     })
+}
+
+/// A muscle's path points, each finite and on a body of the file.
+fn path_points(m: &RawMuscle, bodies: &[Body], at: &At) -> Result<Vec<PathPoint>, ModelError> {
+    m.path
+        .iter()
+        .map(|p| {
+            if !finite_all(&p.xyz_mm) {
+                return Err(at.err(
+                    p.body.span(),
+                    format!("muscle {}: a path point must be finite", m.name),
+                ));
+            }
+            Ok(PathPoint {
+                body: body_index(bodies, p.body.get_ref()).ok_or_else(|| {
+                    at.err(
+                        p.body.span(),
+                        format!("unknown body {:?}", p.body.get_ref()),
+                    )
+                })?,
+                xyz_mm: DVec3::from(p.xyz_mm),
+            })
+        })
+        .collect::<Result<_, ModelError>>()
 }

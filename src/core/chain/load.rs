@@ -222,33 +222,7 @@ fn body(
             )
         })?),
     };
-    let mut joint = Vec::new();
-    for m in &b.joint {
-        let mm = m.get_ref();
-        let name = mm.coordinate.get_ref();
-        let (independent, slope, offset) =
-            if let Some(i) = coords.iter().position(|c| &c.name == name) {
-                (i, mm.scale, mm.offset)
-            } else if let Some(c) = couplers.iter().find(|c| &c.name == name) {
-                (
-                    c.independent,
-                    mm.scale * c.slope,
-                    mm.scale * c.offset + mm.offset,
-                )
-            } else {
-                return Err(at.err(mm.coordinate.span(), format!("unknown coordinate {name:?}")));
-            };
-        let axis = DVec3::from(mm.rotation.direction)
-            .try_normalize()
-            .ok_or_else(|| at.err(m.span(), "a rotation needs a direction".into()))?;
-        joint.push(Rotation {
-            independent,
-            slope,
-            offset,
-            axis,
-            through_mm: DVec3::from(mm.rotation.through_mm),
-        });
-    }
+    let joint = rotations(b, coords, couplers, at)?;
     let f = &b.frame;
     let numbers: Vec<f64> = [b.mass_kg]
         .into_iter()
@@ -294,4 +268,49 @@ fn body(
         joint,
         compression_axis,
     })
+}
+
+/// A body's joint: each rotation's independent coordinate, slope, offset
+/// and unit axis, through couplers where it names one.
+fn rotations(
+    b: &RawBody,
+    coords: &[Coordinate],
+    couplers: &[Coupler],
+    at: &At,
+) -> Result<Vec<Rotation>, ModelError> {
+    let mut joint = Vec::new();
+    for m in &b.joint {
+        let mm = m.get_ref();
+        let name = mm.coordinate.get_ref();
+        let (independent, slope, offset) =
+            if let Some(i) = coords.iter().position(|c| &c.name == name) {
+                (i, mm.scale, mm.offset)
+            } else if let Some(c) = couplers.iter().find(|c| &c.name == name) {
+                (
+                    c.independent,
+                    mm.scale * c.slope,
+                    mm.scale * c.offset + mm.offset,
+                )
+            } else {
+                return Err(at.err(mm.coordinate.span(), format!("unknown coordinate {name:?}")));
+            };
+        let axis = DVec3::from(mm.rotation.direction)
+            .try_normalize()
+            .ok_or_else(|| at.err(m.span(), "a rotation needs a direction".into()))?;
+        if !finite_all(&mm.rotation.through_mm) || !(mm.scale.is_finite() && mm.offset.is_finite())
+        {
+            return Err(at.err(
+                m.span(),
+                "a rotation's centre, scale and offset must be finite".into(),
+            ));
+        }
+        joint.push(Rotation {
+            independent,
+            slope,
+            offset,
+            axis,
+            through_mm: DVec3::from(mm.rotation.through_mm),
+        });
+    }
+    Ok(joint)
 }
