@@ -293,6 +293,11 @@ fn the_command_line_says_what_hyoid_does_not_take() {
     }
 }
 
+/// A model's independent coordinates by name.
+fn coordinate_names(m: &ChainModel) -> Vec<String> {
+    m.coordinates.iter().map(|c| c.name.clone()).collect()
+}
+
 /// Writes `text` as `name` in a fresh folder and imports it.
 fn import_text(name: &str, text: &str) -> Result<String, String> {
     let dir = std::env::temp_dir().join(format!("neckload-osim-{}-{name}", std::process::id()));
@@ -424,11 +429,7 @@ fn the_importer_honours_couplers_switches_and_scale_factors() {
 #[test]
 fn damaged_copies_of_hyoid_are_refused_at_their_own_line_or_import_unchanged() {
     let osim = osim_text();
-    let base: Vec<String> = common::hyoid()
-        .coordinates
-        .iter()
-        .map(|c| c.name.clone())
-        .collect();
+    let base = coordinate_names(&common::hyoid());
     let deep = format!("{}{}", "<a>".repeat(100_000), "</a>".repeat(100_000));
     let mut cases: Vec<(String, String, Option<usize>)> = vec![
         (
@@ -543,7 +544,7 @@ fn damaged_copies_of_hyoid_are_refused_at_their_own_line_or_import_unchanged() {
             Ok(toml) => {
                 let m = ChainModel::from_toml(&toml, "t.toml")
                     .unwrap_or_else(|e| panic!("{what}: {e}"));
-                let names: Vec<String> = m.coordinates.iter().map(|c| c.name.clone()).collect();
+                let names = coordinate_names(&m);
                 assert_eq!(names, base, "{what}: imported with other coordinates");
                 panic!("{what}: a damaged copy imported without a word");
             }
@@ -558,11 +559,7 @@ fn damaged_copies_of_hyoid_are_refused_at_their_own_line_or_import_unchanged() {
 #[test]
 fn random_damage_to_hyoid_never_crashes_nor_changes_its_coordinates_silently() {
     let osim = osim_text();
-    let base: Vec<String> = common::hyoid()
-        .coordinates
-        .iter()
-        .map(|c| c.name.clone())
-        .collect();
+    let base = coordinate_names(&common::hyoid());
     let doc = roxmltree::Document::parse(&osim).expect("the file parses");
     // Every text value and every name attribute, as byte ranges.
     let mut spots: Vec<std::ops::Range<usize>> = Vec::new();
@@ -614,7 +611,7 @@ fn random_damage_to_hyoid_never_crashes_nor_changes_its_coordinates_silently() {
                 imported += 1;
                 let m = ChainModel::from_toml(&toml, "t.toml")
                     .unwrap_or_else(|e| panic!("case {case}: {e}"));
-                let names: Vec<String> = m.coordinates.iter().map(|c| c.name.clone()).collect();
+                let names = coordinate_names(&m);
                 assert_eq!(
                     names, base,
                     "case {case} ({old:?} → {new:?}): other coordinates"

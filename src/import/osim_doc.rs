@@ -13,7 +13,7 @@ use super::osim_model::{
     OsimMuscle, OsimMuscleDynamics,
 };
 use super::osim_read::{child, flag, number_at, numbers_at, vec3_at, vec3_in, Range};
-use super::osim_schema::{check_model, switched_off};
+use super::osim_schema::{check_model, switched_off, FORCE_VELOCITY};
 
 type At<'a> = &'a dyn Fn(Node, String) -> Located;
 
@@ -380,19 +380,9 @@ fn read_active_curve(afl: Node, at: At) -> Result<[f64; 5], Located> {
 /// TendonForceLengthCurve.cpp).
 fn read_dynamics(m: Node, at: At) -> Result<OsimMuscleDynamics, Located> {
     let d = crate::core::chain::file::defaults::force_velocity();
-    let fv_tags = [
-        "concentric_slope_at_vmax",
-        "concentric_slope_near_vmax",
-        "isometric_slope",
-        "eccentric_slope_at_vmax",
-        "eccentric_slope_near_vmax",
-        "max_eccentric_velocity_force_multiplier",
-        "concentric_curviness",
-        "eccentric_curviness",
-    ];
     let mut force_velocity = d;
     if let Some(fv) = child(m, "ForceVelocityCurve") {
-        for (k, tag) in fv_tags.iter().enumerate() {
+        for (k, tag) in FORCE_VELOCITY.iter().enumerate() {
             force_velocity[k] = number_at(fv, tag, Range::Finite, Some(d[k]), at)?;
         }
     }

@@ -20,6 +20,19 @@ use super::osim_model::Located;
 /// The deepest nesting of elements the importer reads (HYOID's is 11).
 pub const MAX_DEPTH: usize = 64;
 
+/// A ForceVelocityCurve's properties, in the order of the chain file's
+/// `force_velocity`.
+pub const FORCE_VELOCITY: [&str; 8] = [
+    "concentric_slope_at_vmax",
+    "concentric_slope_near_vmax",
+    "isometric_slope",
+    "eccentric_slope_at_vmax",
+    "eccentric_slope_near_vmax",
+    "max_eccentric_velocity_force_multiplier",
+    "concentric_curviness",
+    "eccentric_curviness",
+];
+
 /// The children `<Model>` may have.
 const MODEL: &[&str] = &[
     "Ground",
@@ -146,19 +159,7 @@ const CHILDREN: &[(&str, &[&str])] = &[
             "minimum_value",
         ],
     ),
-    (
-        "ForceVelocityCurve",
-        &[
-            "concentric_slope_at_vmax",
-            "concentric_slope_near_vmax",
-            "isometric_slope",
-            "eccentric_slope_at_vmax",
-            "eccentric_slope_near_vmax",
-            "max_eccentric_velocity_force_multiplier",
-            "concentric_curviness",
-            "eccentric_curviness",
-        ],
-    ),
+    ("ForceVelocityCurve", &FORCE_VELOCITY),
     (
         "TendonForceLengthCurve",
         &[

@@ -117,13 +117,5 @@ pub fn joint_load(model: &ChainModel, s: &ChainSolution, j: &JointReaction) -> J
     let x = r_child * x0 + r_parent * x0;
     let ap = (x - n * x.dot(n)).normalize_or_zero();
     let left = n.cross(ap);
-    let load = -j.force_n;
-    JointLoad {
-        compression_n: -load.dot(n),
-        shear_ap_n: load.dot(ap),
-        shear_lateral_n: load.dot(left),
-        normal: n,
-        anterior: ap,
-        left,
-    }
+    JointLoad::of(-j.force_n, n, ap, left)
 }

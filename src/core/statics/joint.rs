@@ -27,6 +27,19 @@ pub struct JointLoad {
 }
 
 impl JointLoad {
+    /// `load` (what the body above presses on the one below) in the frame
+    /// (normal, anterior, left): compression + along −normal.
+    pub fn of(load: DVec3, normal: DVec3, anterior: DVec3, left: DVec3) -> JointLoad {
+        JointLoad {
+            compression_n: -load.dot(normal),
+            shear_ap_n: load.dot(anterior),
+            shear_lateral_n: load.dot(left),
+            normal,
+            anterior,
+            left,
+        }
+    }
+
     /// |shear| in the joint's plane (N).
     pub fn shear_n(&self) -> f64 {
         self.shear_ap_n.hypot(self.shear_lateral_n)
@@ -54,14 +67,6 @@ impl Solution {
         let reaction = self.steps.get(si)?.as_ref()?.reaction_n;
         let (n, ap, left) = self.joint_axes(frame);
         // What the body above presses on the one below.
-        let load = -reaction;
-        Some(JointLoad {
-            compression_n: -load.dot(n),
-            shear_ap_n: load.dot(ap),
-            shear_lateral_n: load.dot(left),
-            normal: n,
-            anterior: ap,
-            left,
-        })
+        Some(JointLoad::of(-reaction, n, ap, left))
     }
 }
