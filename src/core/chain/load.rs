@@ -297,8 +297,7 @@ fn rotations(
         let axis = DVec3::from(mm.rotation.direction)
             .try_normalize()
             .ok_or_else(|| at.err(m.span(), "a rotation needs a direction".into()))?;
-        if !finite_all(&mm.rotation.through_mm) || !(mm.scale.is_finite() && mm.offset.is_finite())
-        {
+        if !(finite_all(&mm.rotation.through_mm) && mm.scale.is_finite() && mm.offset.is_finite()) {
             return Err(at.err(
                 m.span(),
                 "a rotation's centre, scale and offset must be finite".into(),

@@ -105,10 +105,7 @@ pub fn joint_load(model: &ChainModel, s: &ChainSolution, j: &JointReaction) -> J
     let kin = &s.kinematics;
     let body = &model.bodies[j.child];
     let turn = |b: usize| kin.world_from_body[b].matrix3;
-    let (r_child, r_parent) = (
-        turn(j.child),
-        body.parent.map_or(DMat3::IDENTITY, |p| turn(p)),
-    );
+    let (r_child, r_parent) = (turn(j.child), body.parent.map_or(DMat3::IDENTITY, turn));
     let n = match body.compression_axis {
         Some(n0) => (r_child * n0 + r_parent * n0).normalize_or_zero(),
         None => r_child * body.frame_axes.y_axis,
