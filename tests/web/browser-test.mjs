@@ -296,7 +296,7 @@ try {
   const tCsv = Date.now();
   await take("HYOID's plot CSV button downloads its sweep", () => window.neckload.exportCsv(0), /^neckload-hyoid12-sweep-beta\.csv$/, (b) => {
     const lines = b.toString().trim().split("\n");
-    return lines[0].startsWith("beta_deg,") && lines.length === 62 && lines[0].split(",").length === 3 + 6 + 1 + 72 + 27 ? `${lines.length - 1} poses` : null;
+    return lines[0].startsWith("beta_deg,") && lines[0].includes("C7-T1_shear_ap_n,C7-T1_shear_lateral_n") && lines.length === 62 && lines[0].split(",").length === 3 + 6 + 1 + 72 + 9 * 4 ? `${lines.length - 1} poses` : null;
   });
   report("HYOID's 61-pose sweep CSV in the browser", `${Date.now() - tCsv} ms from the call to the download`);
   await take("HYOID's JSON button downloads its solution", () => window.neckload.exportJson(), /^neckload-hyoid12-coordinates\.json$/, (b) => {

@@ -133,9 +133,12 @@ impl ChainState {
             let name = joint_label(&self.model, r.child);
             let f = r.force_n.length();
             let l = joint_load(&self.model, &s.solution, r);
+            // No "-0" for what rounds to zero.
+            let z = |v: f64| if v.abs() < 0.5 { 0.0 } else { v };
             let text = format!(
                 "{name} {f:.0} N · compression {:.0} · shear {:.0}",
-                l.compression_n, l.shear_ap_n
+                z(l.compression_n),
+                z(l.shear_ap_n)
             );
             let resp = labelled_bar(ui, full, f / scale, palette::reaction(2), &text);
             resp.on_hover_text(format!(

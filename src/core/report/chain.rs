@@ -53,13 +53,15 @@ pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReact
     out += "\n\njoint                     force N   compression N   AP shear N   lateral shear N   moment N·m\n";
     for j in reactions {
         let l = joint_load(model, s, j);
+        // No "-0.0" for a value that prints as zero.
+        let z = |v: f64| if v.abs() < 0.05 { 0.0 } else { v };
         out += &format!(
             "{:24} {:8.1} {:15.1} {:12.1} {:17.1} {:12.2}\n",
             joint_label(model, j.child),
             j.force_n.length(),
-            l.compression_n,
-            l.shear_ap_n,
-            l.shear_lateral_n,
+            z(l.compression_n),
+            z(l.shear_ap_n),
+            z(l.shear_lateral_n),
             j.moment_nm.length()
         );
     }
