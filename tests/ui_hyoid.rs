@@ -191,6 +191,36 @@ fn the_link_round_trips_and_bad_values_are_named() {
         c.solved.as_ref().map(|s| s.solution.criterion),
         Ok(neckload::core::chain::criterion::ChainCriterion::MinMaxActivation)
     );
+    // The force along the tendon: lower full-activation forces than
+    // OpenSim's expression, and a link that keeps the choice.
+    let full = |app: &neckload::app::NeckloadApp| -> f64 {
+        let c = app.chain.as_ref().expect("state");
+        c.solved
+            .as_ref()
+            .expect("solves")
+            .solution
+            .full_force_n
+            .iter()
+            .sum()
+    };
+    app.apply_link("#model=hyoid12&beta=5");
+    let opensim = full(app);
+    app.apply_link("#model=hyoid12&beta=5&fibre_force=along-tendon");
+    assert_eq!(app.link(), "#model=hyoid12&beta=5&fibre_force=along-tendon");
+    let along = full(app);
+    assert!(
+        along < 0.99 * opensim,
+        "along the tendon {along} N, OpenSim's {opensim} N"
+    );
+    app.notice = None;
+    app.apply_link("#model=hyoid12&fibre_force=sideways");
+    assert!(
+        app.notice
+            .as_deref()
+            .is_some_and(|n| n.contains("fibre_force=sideways")),
+        "{:?}",
+        app.notice
+    );
     app.apply_link("#model=hyoid12&gx=0.5&gz=4&helmet=1.5&helmet_at=70,0,210");
     assert_eq!(
         app.link(),

@@ -104,9 +104,15 @@ impl ChainState {
         } else {
             ""
         };
+        let along =
+            if self.loads.fibre_force == crate::core::chain::statics::FibreForce::AlongTendon {
+                " (its force along the tendon, × cos pennation)"
+            } else {
+                ""
+            };
         ui.label(
             RichText::new(format!(
-                "every coordinate in balance: {}, each muscle between its minimum activation and 1{passive}",
+                "every coordinate in balance: {}, each muscle between its minimum activation and 1{passive}{along}",
                 s.solution.criterion.label()
             ))
             .color(Color32::from_rgb(120, 220, 140)),
