@@ -1,8 +1,55 @@
 //! `window.neckload`: the page's handle on the app, the JS API the
 //! browser test and a page's own script use (pose, solution, exports,
 //! models, lessons, compare mode, the camera and the notice).
+//!
+//! Every parameter is a `JsValue`, checked here: a caller may pass
+//! anything, and a value of the wrong type is a `TypeError` that names
+//! the function, the parameter and what it takes — never a string handed
+//! to wasm-bindgen's glue unchecked (which traps with "memory access out
+//! of bounds" on a number, an object or null).
 
 use wasm_bindgen::prelude::*;
+
+/// A `TypeError` for `neckload.function`'s `param`, which takes `takes`.
+fn type_error(function: &str, param: &str, takes: &str, got: &JsValue) -> JsValue {
+    let got = if got.is_null() {
+        "null".to_string()
+    } else if got.is_undefined() {
+        "undefined".to_string()
+    } else if js_sys::Array::is_array(got) {
+        "an array".to_string()
+    } else {
+        match got.js_typeof().as_string().as_deref() {
+            Some("string") => "a string".to_string(),
+            Some("number") => format!("the number {}", got.as_f64().unwrap_or(f64::NAN)),
+            Some(t) => format!("a {t}"),
+            None => "something else".to_string(),
+        }
+    };
+    js_sys::TypeError::new(&format!(
+        "neckload.{function}: {param} must be {takes}, not {got}"
+    ))
+    .into()
+}
+
+/// A string argument.
+fn text(v: &JsValue, function: &str, param: &str, takes: &str) -> Result<String, JsValue> {
+    v.as_string()
+        .ok_or_else(|| type_error(function, param, takes, v))
+}
+
+/// A finite number argument.
+fn number(v: &JsValue, function: &str, param: &str) -> Result<f64, JsValue> {
+    v.as_f64()
+        .filter(|x| x.is_finite())
+        .ok_or_else(|| type_error(function, param, "a finite number", v))
+}
+
+/// A boolean argument.
+fn boolean(v: &JsValue, function: &str, param: &str) -> Result<bool, JsValue> {
+    v.as_bool()
+        .ok_or_else(|| type_error(function, param, "true or false", v))
+}
 
 use super::{WebApp, CONTEXT};
 use crate::app::NeckloadApp;
@@ -47,8 +94,14 @@ impl WebHandle {
     /// Sets the pose in degrees (clamped to the model's ranges); returns
     /// false if the app is not running yet.
     #[wasm_bindgen(js_name = setPose)]
-    pub fn set_pose(&self, beta: f64, alpha: f64, gamma: f64) -> bool {
-        self.with_app(|app, _| app.set_head_deg(beta, alpha, gamma))
+    pub fn set_pose(&self, beta: JsValue, alpha: JsValue, gamma: JsValue) -> Result<bool, JsValue> {
+        let f = "setPose";
+        let (b, a, g) = (
+            number(&beta, f, "beta (degrees)")?,
+            number(&alpha, f, "alpha (degrees)")?,
+            number(&gamma, f, "gamma (degrees)")?,
+        );
+        Ok(self.with_app(|app, _| app.set_head_deg(b, a, g)))
     }
 
     /// The current solution, the same JSON as `neckload solve --json`, as a
@@ -72,8 +125,9 @@ impl WebHandle {
 
     /// Opens or closes the plot panel (Figs. 7, 8, 10).
     #[wasm_bindgen(js_name = showPlots)]
-    pub fn show_plots(&self, open: bool) -> bool {
-        self.with_app(|app, _| {
+    pub fn show_plots(&self, open: JsValue) -> Result<bool, JsValue> {
+        let open = boolean(&open, "showPlots", "open")?;
+        Ok(self.with_app(|app, _| {
             match app
                 .chain
                 .as_mut()
@@ -82,38 +136,58 @@ impl WebHandle {
                 Some(c) => c.plot.open = open,
                 None => app.plots.open = open,
             }
-        })
+        }))
     }
 
     /// Shows a built-in model: `"snijders1991"` or `"hyoid12"`; false if
     /// the name is neither (or the app is not running yet).
     #[wasm_bindgen(js_name = setModel)]
-    pub fn set_model(&self, name: &str) -> bool {
-        let Some(choice) = crate::app::ModelChoice::parse(name) else {
-            return false;
+    pub fn set_model(&self, name: JsValue) -> Result<bool, JsValue> {
+        let name = text(
+            &name,
+            "setModel",
+            "name",
+            "a model's name, \"snijders1991\" or \"hyoid12\"",
+        )?;
+        let Some(choice) = crate::app::ModelChoice::parse(&name) else {
+            return Ok(false);
         };
         let mut ok = false;
-        self.with_app(|app, _| ok = app.set_model(choice).is_ok()) && ok
+        Ok(self.with_app(|app, _| ok = app.set_model(choice).is_ok()) && ok)
     }
 
     /// Starts built-in lesson `id` at step `step` (from 1); false if there
     /// is no such lesson (the notice names them).
     #[wasm_bindgen(js_name = startLesson)]
-    pub fn start_lesson(&self, id: &str, step: f64) -> bool {
-        let mut ok = false;
-        let step = if step.is_finite() {
-            step.max(1.0) as usize
+    pub fn start_lesson(&self, id: JsValue, step: JsValue) -> Result<bool, JsValue> {
+        let id = text(&id, "startLesson", "id", "a lesson's id, e.g. \"pilot\"")?;
+        let step = if step.is_undefined() {
+            1.0
         } else {
-            1
+            number(&step, "startLesson", "step (from 1)")?
         };
-        self.with_app(|app, _| ok = app.start_lesson(id, step).is_ok()) && ok
+        let step = step.clamp(1.0, 1000.0) as usize;
+        let mut ok = false;
+        Ok(self.with_app(|app, _| ok = app.start_lesson(&id, step).is_ok()) && ok)
     }
 
     /// Answers the lesson step's question and reveals the model's answer:
     /// `"higher"`, `"lower"`, `"same"`, a choice's index or a number.
-    pub fn answer(&self, value: &str) -> bool {
+    pub fn answer(&self, value: JsValue) -> Result<bool, JsValue> {
+        let value = match (value.as_string(), value.as_f64()) {
+            (Some(t), _) => t,
+            (None, Some(x)) if x.is_finite() => format!("{x}"),
+            _ => {
+                return Err(type_error(
+                    "answer",
+                    "value",
+                    "a choice's text (\"higher\", \"lower\", \"same\"), its index or a number",
+                    &value,
+                ))
+            }
+        };
         let mut ok = false;
-        self.with_app(|app, _| ok = app.answer_lesson(value)) && ok
+        Ok(self.with_app(|app, _| ok = app.answer_lesson(&value)) && ok)
     }
 
     /// The lesson's state (`null` without one): lesson, step, steps,
@@ -184,9 +258,12 @@ impl WebHandle {
     /// HYOID 1.2: sets one coordinate (`"pitch1"` …) in degrees, clamped to
     /// its range; false if HYOID is not shown or has no such coordinate.
     #[wasm_bindgen(js_name = setCoordinate)]
-    pub fn set_coordinate(&self, name: &str, deg: f64) -> bool {
+    pub fn set_coordinate(&self, name: JsValue, deg: JsValue) -> Result<bool, JsValue> {
+        let f = "setCoordinate";
+        let name = text(&name, f, "name", "a coordinate's name, e.g. \"pitch1\"")?;
+        let deg = number(&deg, f, "deg (degrees)")?;
         let mut ok = false;
-        self.with_app(|app, _| ok = app.set_coordinate_deg(name, deg)) && ok
+        Ok(self.with_app(|app, _| ok = app.set_coordinate_deg(&name, deg)) && ok)
     }
 
     /// Saves (downloads) the current solution as JSON, as the JSON button.
@@ -198,15 +275,25 @@ impl WebHandle {
     /// Saves (downloads) figure `figure`'s sweep (0 β, 1 γ, 2 α) as CSV, as
     /// its CSV button.
     #[wasm_bindgen(js_name = exportCsv)]
-    pub fn export_csv(&self, figure: usize) -> bool {
-        self.with_app(|app, ctx| {
+    pub fn export_csv(&self, figure: JsValue) -> Result<bool, JsValue> {
+        let figure = number(&figure, "exportCsv", "figure (0 β, 1 γ, 2 α)")?;
+        if !(0.0..=2.0).contains(&figure) || figure.fract() != 0.0 {
+            return Err(type_error(
+                "exportCsv",
+                "figure",
+                "0 (β), 1 (γ) or 2 (α)",
+                &JsValue::from_f64(figure),
+            ));
+        }
+        let figure = figure as usize;
+        Ok(self.with_app(|app, ctx| {
             if app.active_chain().is_some() {
                 app.export_chain_csv();
                 return;
             }
             app.plots.update(&app.model, &app.inputs);
             app.plot_action(ctx, crate::app::plots::Action::Csv(figure));
-        })
+        }))
     }
 
     /// Saves (downloads) the plot panel as PNG, as its PNG button (the
@@ -219,20 +306,33 @@ impl WebHandle {
     /// Starts the sensitivity window's random study of `samples` samples at
     /// the current pose, run in chunks between frames like its button.
     #[wasm_bindgen(js_name = runSensitivity)]
-    pub fn run_sensitivity(&self, samples: f64) -> bool {
-        self.with_app(|app, _| {
+    pub fn run_sensitivity(&self, samples: JsValue) -> Result<bool, JsValue> {
+        let samples = number(&samples, "runSensitivity", "samples (10 … 100000)")?;
+        Ok(self.with_app(|app, _| {
             app.study.open = true;
             app.study.samples = samples.clamp(10.0, 100_000.0) as u64;
             let (model, inputs) = (app.model.clone(), app.inputs);
             app.study.start_random(&model, &inputs);
-        })
+        }))
     }
 
     /// Runs `samples` random sensitivity samples at the current pose at
     /// once (blocking, no frames drawn) and returns the seconds taken: the
     /// browser's compute speed, for comparison with the chunked run.
     #[wasm_bindgen(js_name = sensitivityComputeSeconds)]
-    pub fn sensitivity_compute_seconds(&self, samples: f64) -> f64 {
+    pub fn sensitivity_compute_seconds(&self, samples: JsValue) -> Result<f64, JsValue> {
+        let samples = number(
+            &samples,
+            "sensitivityComputeSeconds",
+            "samples (1 … 100000)",
+        )?;
+        Ok(self.compute_seconds(samples))
+    }
+}
+
+impl WebHandle {
+    /// [`WebHandle::sensitivity_compute_seconds`] of a checked number.
+    fn compute_seconds(&self, samples: f64) -> f64 {
         let Some(w) = self.runner.app_mut::<WebApp>() else {
             return f64::NAN;
         };
@@ -255,7 +355,10 @@ impl WebHandle {
         std::hint::black_box(n);
         crate::app::study::now_s() - t0
     }
+}
 
+#[wasm_bindgen]
+impl WebHandle {
     /// The random study's progress: `{ "done", "samples", "total",
     /// "elapsed_s" }` (`null` if none was started).
     #[wasm_bindgen(js_name = sensitivityStatus)]

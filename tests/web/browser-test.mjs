@@ -420,6 +420,59 @@ try {
   await page.evaluate(() => { location.hash = "#beta=5"; });
   const back = await page.waitForFunction(() => window.neckload.model() === "snijders1991" && window.neckload.solution().pose.beta_deg === 5, null, { timeout: 10000 }).then(() => true, () => false);
   check(back, "a link without model= shows the paper's model again");
+  // Every exported function with every kind of value a caller might pass:
+  // a wrong type is a TypeError naming the parameter, never a wasm trap
+  // (RuntimeError), another error, or a solution gone missing.
+  const battery = await page.evaluate(async () => {
+    const big = "x".repeat(200 * 1024);
+    const values = [0, 1.5, -1, NaN, Infinity, "x", "", null, undefined, {}, [], [1, 2], true, big];
+    // Arity, and a valid argument list to pair junk with from the second on.
+    const api = {
+      setPose: [10, 0, 0], solution: [], solutionJson: [], showPlots: [false], setModel: ["snijders1991"],
+      startLesson: ["pilot", 1], answer: ["higher"], lessonState: [], pinA: [], unpin: [], compareState: [],
+      zoom: [], camera: [], notice: [], model: [], setCoordinate: ["pitch1", 5], exportJson: [], exportCsv: [0],
+      exportPlotPng: [], runSensitivity: [10], sensitivityComputeSeconds: [1], sensitivityStatus: [],
+      lastFrameCpuMs: [], adapterInfo: [], framesDrawn: [], ready: [],
+    };
+    const out = { calls: 0, typeErrors: 0, traps: [], others: [], missing: [], unnamed: [] };
+    const names = Object.getOwnPropertyNames(Object.getPrototypeOf(window.neckload)).filter((n) => n !== "constructor" && n !== "free" && !n.startsWith("__") && typeof window.neckload[n] === "function");
+    out.missing = names.filter((n) => !(n in api));
+    for (const [name, valid] of Object.entries(api)) {
+      const lists = valid.length === 0 ? values.map((v) => [v]) : values.flatMap((v) => [valid.map(() => v), ...valid.slice(1).map((_, k) => valid.map((x, i) => (i === k + 1 ? v : x)))]);
+      for (const args of lists) {
+        out.calls++;
+        try {
+          window.neckload[name](...args);
+        } catch (e) {
+          if (e instanceof WebAssembly.RuntimeError) out.traps.push(`${name}(${args.map((a) => typeof a).join(", ")}): ${e.message}`);
+          else if (e instanceof TypeError) {
+            out.typeErrors++;
+            if (!e.message.startsWith(`neckload.${name}:`)) out.unnamed.push(`${name}: ${e.message.slice(0, 120)}`);
+          } else out.others.push(`${name}: ${String(e).slice(0, 120)}`);
+        }
+      }
+    }
+    window.neckload.unpin();
+    window.neckload.setModel("snijders1991");
+    window.neckload.setPose(5, 0, 0);
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const sol = window.neckload.solution();
+    out.solution = sol && sol.pose ? sol.pose.beta_deg : null;
+    out.names = names.length;
+    return out;
+  });
+  check(battery.traps.length === 0 && battery.others.length === 0 && battery.unnamed.length === 0 && battery.missing.length === 0,
+    "every JS API function takes numbers, strings, null, undefined, objects, arrays and a 200 kB string without a wasm trap",
+    `${battery.calls} calls to ${battery.names} functions, ${battery.typeErrors} TypeErrors naming their parameter` +
+      (battery.traps.length ? `; traps: ${battery.traps.slice(0, 3).join("; ")}` : "") +
+      (battery.others.length ? `; other errors: ${battery.others.slice(0, 3).join("; ")}` : "") +
+      (battery.unnamed.length ? `; unnamed: ${battery.unnamed.slice(0, 3).join("; ")}` : "") +
+      (battery.missing.length ? `; not in the battery: ${battery.missing.join(", ")}` : ""));
+  // (A lesson the battery started may still be moving the pose: the check is
+  // that a solution is there, not where the pose is.)
+  check(Number.isFinite(battery.solution), "after them the app still solves", `solution().pose.beta_deg = ${battery.solution}`);
+  const typed = await page.evaluate(() => { try { window.neckload.answer(null); return "no error"; } catch (e) { return `${e.constructor.name}: ${e.message}`; } });
+  check(typed.startsWith("TypeError: neckload.answer: value must be"), "a wrong type says what the parameter takes", typed);
   check(errors.length === 0, "no page errors", errors.join("; "));
   // Touch: two fingers pan the 3D view, a pinch zooms it (Chromium's touch
   // events through the DevTools protocol, as a tablet sends them).

@@ -352,6 +352,10 @@ impl NeckloadApp {
             return false;
         };
         let t = text.trim().to_lowercase();
+        if t.is_empty() {
+            // No answer given (an empty text would match every label's end).
+            return false;
+        }
         let a = match run.current().question {
             Some(Question::Compare { .. }) => Trend::ALL
                 .into_iter()
