@@ -239,6 +239,41 @@ fn the_command_line_solves_hyoid() {
     let (code, out, err) = neckload(&["--model-name", "hyoid12", "strength"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("extension") && out.contains("N·m"), "{out}");
+    // Each coordinate's own ceiling beside the programme's answer.
+    assert!(
+        out.contains("pitch2 28.9 / 28.5 (30.0)") && out.contains("pitch1 21.4 / 21.3 (22.3)"),
+        "{out}"
+    );
+    let (code, out, err) = neckload(&["--model-name", "hyoid12", "strength", "--pad", "110,0,210"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("pad at (110, 0, 210) mm")
+            && out.contains("(N)")
+            && out.contains("cannot push"),
+        "{out}"
+    );
+    // The force along the tendon: lower forces at full activation.
+    let full = |args: &[&str]| -> f64 {
+        let (code, out, err) = neckload(args);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+        v["muscles"]
+            .as_array()
+            .expect("muscles")
+            .iter()
+            .map(|m| m["full_activation_force_n"].as_f64().expect("a force"))
+            .sum()
+    };
+    let opensim = full(&["--model-name", "hyoid12", "solve", "--json"]);
+    let along = full(&[
+        "--model-name",
+        "hyoid12",
+        "solve",
+        "--json",
+        "--fibre-force",
+        "along-tendon",
+    ]);
+    assert!(along < 0.99 * opensim, "{along} against {opensim}");
 }
 
 #[test]
@@ -285,6 +320,10 @@ fn the_command_line_says_what_hyoid_does_not_take() {
         (
             vec!["solve", "--coordinate", "pitch1=3"],
             "use it with --model-name hyoid12",
+        ),
+        (
+            vec!["solve", "--fibre-force", "along-tendon"],
+            "--fibre-force applies to HYOID",
         ),
     ] {
         let (code, _, err) = neckload(&args);
