@@ -6,6 +6,7 @@
 //! them, relative to the defaults as the link itself is).
 
 use super::hash::{fmt, parse_hash, to_hash};
+pub use super::widgets::against_text;
 use super::{Inputs, NeckloadApp};
 use crate::core::wrap::path::PathCache;
 use crate::core::{Model, Solution};
@@ -123,27 +124,6 @@ fn key_label(k: &str) -> &str {
         "segments" => "segment weights",
         other => other,
     }
-}
-
-/// A value of B against A: "A 130.0 N · +46.0 N · ×1.35".
-pub fn against_text(b_n: f64, a_n: Option<f64>) -> String {
-    let Some(a) = a_n else {
-        return "A not solved".into();
-    };
-    // What prints as 0.0 is 0 (no "−0.0"); 0.0 on both sides is the same.
-    let zero = |v: f64| if v.abs() < 0.05 { 0.0 } else { v };
-    let (a, b_n) = (zero(a), zero(b_n));
-    let d = b_n - a;
-    if a == 0.0 && b_n == 0.0 {
-        return "A 0.0 N · same".into();
-    }
-    let ratio = if a.abs() < 1e-6 {
-        "new in B".to_string()
-    } else {
-        format!("×{:.2}", b_n / a)
-    };
-    let d = if d.abs() < 0.05 { 0.0 } else { d };
-    format!("A {a:.1} N · {d:+.1} N · {ratio}")
 }
 
 impl NeckloadApp {

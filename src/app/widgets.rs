@@ -101,7 +101,7 @@ impl ForceBar<'_> {
         }
         let (text, shorter) = bar_texts(name, self.solved, v, w, used);
         let spoken = match self.pinned {
-            Some(a) => format!("{text} · {}", super::compare::against_text(v, a)),
+            Some(a) => format!("{text} · {}", against_text(v, a)),
             None => text.clone(),
         };
         resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &spoken));
@@ -207,7 +207,7 @@ fn pinned_row(p: &egui::Painter, row: egui::Rect, b_n: f64, a_n: Option<f64>, sc
         let bar = egui::Rect::from_min_size(row.min, egui::vec2(row.width() * frac, row.height()));
         p.rect_filled(bar, 2.0, super::palette::PINNED);
     }
-    let full = super::compare::against_text(b_n, a_n);
+    let full = against_text(b_n, a_n);
     let ratio = full.rsplit(" · ").next().unwrap_or_default().to_string();
     let short = match a_n {
         Some(a) if full.contains('×') || full.ends_with("new in B") => {
@@ -355,4 +355,25 @@ pub fn fonts() -> egui::FontDefinitions {
         .insert(FontFamily::Proportional, family.clone());
     fonts.families.insert(FontFamily::Monospace, family);
     fonts
+}
+
+/// A value of B against A: "A 130.0 N · +46.0 N · ×1.35".
+pub fn against_text(b_n: f64, a_n: Option<f64>) -> String {
+    let Some(a) = a_n else {
+        return "A not solved".into();
+    };
+    // What prints as 0.0 is 0 (no "−0.0"); 0.0 on both sides is the same.
+    let zero = |v: f64| if v.abs() < 0.05 { 0.0 } else { v };
+    let (a, b_n) = (zero(a), zero(b_n));
+    let d = b_n - a;
+    if a == 0.0 && b_n == 0.0 {
+        return "A 0.0 N · same".into();
+    }
+    let ratio = if a.abs() < 1e-6 {
+        "new in B".to_string()
+    } else {
+        format!("×{:.2}", b_n / a)
+    };
+    let d = if d.abs() < 0.05 { 0.0 } else { d };
+    format!("A {a:.1} N · {d:+.1} N · {ratio}")
 }

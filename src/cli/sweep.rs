@@ -7,6 +7,12 @@ use clap::Args;
 
 use super::args::{LoadArgs, PoseArgs};
 use super::{io_error, Context};
+use crate::core::chain::criterion::ChainCriterion;
+use crate::core::chain::kinematics::ChainKinematics;
+use crate::core::chain::model::ChainModel;
+use crate::core::chain::pose::HeadAngles;
+use crate::core::chain::reactions::joint_reactions;
+use crate::core::chain::statics::solve_chain_with;
 use crate::core::sweep::{self, SweepSpec};
 use crate::core::Angle;
 
@@ -38,7 +44,7 @@ pub struct SweepCommand {
 impl SweepCommand {
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
         if let Some(chain) = &ctx.chain {
-            let text = super::chain::sweep(chain, ctx.chain_criterion, self)?;
+            let text = chain_sweep(chain, ctx.chain_criterion, self)?;
             let rows = text.lines().count().saturating_sub(1);
             let beyond = text
                 .lines()
@@ -87,4 +93,49 @@ impl SweepCommand {
             None => write!(out, "{text}").map_err(io_error),
         }
     }
+}
+
+/// `neckload sweep` for a chain model (here, so that `chain.rs` needs
+/// nothing of this command): one head angle stepped (split over
+/// the coordinates as `solve` splits it), one CSV row per pose.
+fn chain_sweep(
+    model: &ChainModel,
+    criterion: ChainCriterion,
+    cmd: &SweepCommand,
+) -> Result<String, String> {
+    use crate::core::report::chain::{chain_csv_header, chain_csv_row, csv_joint_names};
+    let loads = super::chain::chain_loads(model, &cmd.loads)?;
+    let split = HeadAngles::new(model).ok_or("the model has no body named skull")?;
+    let ai = crate::core::Angle::ALL
+        .iter()
+        .position(|a| *a == cmd.angle)
+        .unwrap_or(0);
+    let (lo, hi) = split.ranges_deg[ai];
+    let spec = SweepSpec {
+        angle: cmd.angle,
+        from_deg: cmd.from.unwrap_or(lo),
+        to_deg: cmd.to.unwrap_or(hi),
+        step_deg: cmd.step,
+    };
+    let values = spec.values_deg().map_err(|e| e.to_string())?;
+    let joints = csv_joint_names(model);
+    let mut text = chain_csv_header(model, &joints);
+    for v in &values {
+        let mut angles = [cmd.pose.beta, cmd.pose.alpha, cmd.pose.gamma];
+        angles[ai] = *v;
+        let q = split
+            .coordinates(angles[0], angles[1], angles[2])
+            .map_err(|e| e.to_string())?;
+        let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
+        match solve_chain_with(model, kin, &loads, criterion) {
+            Ok(s) => {
+                let r = joint_reactions(model, &s, &loads);
+                text += &chain_csv_row(model, angles, &q, Some((&s, &r)), joints.len());
+            }
+            Err(_) => {
+                text += &chain_csv_row(model, angles, &q, None, joints.len());
+            }
+        }
+    }
+    Ok(text)
 }

@@ -7,8 +7,8 @@ use std::fmt::Write as _;
 
 use glam::{DAffine3, DVec3};
 
-use super::chain_toml::arr;
 use super::osim_model::OsimMuscle;
+use super::toml_text::arr;
 
 /// HYOID's muscle names by prefix: (prefix, group, label).
 const MUSCLES: &[(&str, &str, &str)] = &[

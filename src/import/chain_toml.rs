@@ -10,6 +10,7 @@ use std::fmt::Write as _;
 use glam::{DAffine3, DMat3, DVec3};
 
 use super::osim_model::{OsimJoint, OsimModel};
+use super::toml_text::arr;
 use super::{model_from_osim, MODEL_FROM_OSIM_AXES};
 
 /// Each body's place in ground at the zero of every coordinate.
@@ -390,10 +391,4 @@ fn bushing_table(
         b.name
     );
     Ok(())
-}
-
-/// A vector as a TOML array, each number in its shortest round-trip form.
-pub(super) fn arr(v: DVec3) -> String {
-    let z = |x: f64| if x == 0.0 { 0.0 } else { x };
-    format!("[{:?}, {:?}, {:?}]", z(v.x), z(v.y), z(v.z))
 }

@@ -20,6 +20,7 @@ pub mod osim_read;
 pub mod osim_schema;
 pub mod register;
 pub mod table;
+mod toml_text;
 pub mod write;
 
 use std::fmt;
