@@ -1,8 +1,9 @@
 //! The physics core's layers import one way, bottom to top
 //! (ARCHITECTURE.md §Layers): every `crate::core::…` and `super::…` path in
 //! a file of `src/core` must name a module of its own layer or one below.
-//! Also: no import circle between the core's modules, and the app never
-//! names the web shell (the shell knows the app, not the reverse).
+//! Also: no import circle between the core's modules, no two files
+//! anywhere in `src` that import each other, and the app never names the
+//! web shell (the shell knows the app, not the reverse).
 
 use std::collections::{BTreeMap, BTreeSet};
 #[path = "common/source.rs"]
@@ -140,8 +141,8 @@ fn references(me: &str, code: &str) -> BTreeSet<String> {
             out.insert(m.join("::"));
         }
     };
-    for (i, _) in code.match_indices("crate::core::") {
-        push(vec!["core".into()], &code[i + "crate::core::".len()..]);
+    for (i, _) in code.match_indices("crate::") {
+        push(Vec::new(), &code[i + "crate::".len()..]);
     }
     let me_parts: Vec<&str> = me.split("::").collect();
     let mut i = 0;
@@ -290,6 +291,60 @@ fn no_two_files_of_the_core_import_each_other() {
             files.entry(from).or_default().insert(to);
         }
     }
+    if let Some(c) = find_cycle(&files) {
+        panic!("import circle between files: {}", c.join(" → "));
+    }
+}
+
+/// Every file-to-file reference in `src` (the crate root and `main.rs`
+/// aside), as module paths.
+fn src_references() -> (BTreeSet<String>, Vec<(String, String)>) {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let files = rust_files(&src);
+    let modules: BTreeSet<String> = files.iter().map(|f| module_of(&src, f)).collect();
+    let mut edges = Vec::new();
+    for f in files {
+        let me = module_of(&src, &f);
+        if me == "lib" || me == "main" {
+            continue;
+        }
+        let text = std::fs::read_to_string(&f).expect("readable source");
+        let text = text.split("#[cfg(test)]").next().unwrap_or("").to_string();
+        for r in references(&me, &code_only(&text)) {
+            edges.push((me.clone(), r));
+        }
+    }
+    (modules, edges)
+}
+
+#[test]
+fn no_two_files_anywhere_in_src_import_each_other() {
+    // As for the core: a module and its own folder's mod.rs aside.
+    let (modules, edges) = src_references();
+    let file_of = |m: &str| {
+        let mut m = m.to_string();
+        while !modules.contains(&m) {
+            match m.rfind("::") {
+                Some(i) => m.truncate(i),
+                None => return None,
+            }
+        }
+        Some(m)
+    };
+    let nested =
+        |a: &str, b: &str| a.starts_with(&format!("{b}::")) || b.starts_with(&format!("{a}::"));
+    let mut files: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for (from, to) in edges {
+        let Some(to) = file_of(&to) else { continue };
+        if from != to && !nested(&from, &to) {
+            files.entry(from).or_default().insert(to);
+        }
+    }
+    assert!(
+        files.len() > 100,
+        "the scan found {} files that import others",
+        files.len()
+    );
     if let Some(c) = find_cycle(&files) {
         panic!("import circle between files: {}", c.join(" → "));
     }
