@@ -263,15 +263,13 @@ fn the_core_modules_import_each_other_without_a_circle() {
     }
 }
 
-#[test]
-fn no_two_files_of_the_core_import_each_other() {
-    // Between files, a module and its own parent aside (a folder's mod.rs
-    // declares its files, which use its types).
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let modules: BTreeSet<String> = rust_files(&src.join("core"))
-        .iter()
-        .map(|f| module_of(&src, f))
-        .collect();
+/// File → the files it imports, from module references: each reference
+/// resolved to the file that holds it, a module and its own parent aside
+/// (a folder's mod.rs declares its files, which use its types).
+fn file_graph(
+    modules: &BTreeSet<String>,
+    edges: Vec<(String, String)>,
+) -> BTreeMap<String, BTreeSet<String>> {
     let file_of = |m: &str| {
         let mut m = m.to_string();
         while !modules.contains(&m) {
@@ -285,12 +283,23 @@ fn no_two_files_of_the_core_import_each_other() {
     let nested =
         |a: &str, b: &str| a.starts_with(&format!("{b}::")) || b.starts_with(&format!("{a}::"));
     let mut files: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
-    for (from, to) in core_references() {
+    for (from, to) in edges {
         let Some(to) = file_of(&to) else { continue };
         if from != to && !nested(&from, &to) {
             files.entry(from).or_default().insert(to);
         }
     }
+    files
+}
+
+#[test]
+fn no_two_files_of_the_core_import_each_other() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let modules: BTreeSet<String> = rust_files(&src.join("core"))
+        .iter()
+        .map(|f| module_of(&src, f))
+        .collect();
+    let files = file_graph(&modules, core_references());
     if let Some(c) = find_cycle(&files) {
         panic!("import circle between files: {}", c.join(" → "));
     }
@@ -321,25 +330,7 @@ fn src_references() -> (BTreeSet<String>, Vec<(String, String)>) {
 fn no_two_files_anywhere_in_src_import_each_other() {
     // As for the core: a module and its own folder's mod.rs aside.
     let (modules, edges) = src_references();
-    let file_of = |m: &str| {
-        let mut m = m.to_string();
-        while !modules.contains(&m) {
-            match m.rfind("::") {
-                Some(i) => m.truncate(i),
-                None => return None,
-            }
-        }
-        Some(m)
-    };
-    let nested =
-        |a: &str, b: &str| a.starts_with(&format!("{b}::")) || b.starts_with(&format!("{a}::"));
-    let mut files: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
-    for (from, to) in edges {
-        let Some(to) = file_of(&to) else { continue };
-        if from != to && !nested(&from, &to) {
-            files.entry(from).or_default().insert(to);
-        }
-    }
+    let files = file_graph(&modules, edges);
     assert!(
         files.len() > 100,
         "the scan found {} files that import others",

@@ -33,10 +33,8 @@ impl ImportOsimCommand {
 #[cfg(feature = "app")]
 fn run_import(cmd: &ImportOsimCommand, out: &mut dyn Write) -> Result<(), String> {
     use super::io_error;
-    let text = crate::import::import_osim(&cmd.file).map_err(|e| e.to_string())?;
+    let (text, model) = crate::import::import_osim_model(&cmd.file).map_err(|e| e.to_string())?;
     let name = cmd.out.display().to_string();
-    let model = crate::core::chain::model::ChainModel::from_toml(&text, &name)
-        .map_err(|e| format!("the importer wrote a file the loader refuses: {e}"))?; // checked in import_osim already
     std::fs::write(&cmd.out, text.as_bytes()).map_err(|e| format!("cannot write {name}: {e}"))?;
     writeln!(
         out,

@@ -88,6 +88,14 @@ pub const MODEL_FROM_OSIM_AXES: DMat3 = DMat3::from_cols(
 /// Returns: the text, or an [`ImportError`] naming the file, and the line
 /// and column where the `.osim` holds what the chain format cannot.
 pub fn import_osim(path: &Path) -> Result<String, ImportError> {
+    import_osim_model(path).map(|(text, _)| text)
+}
+
+/// [`import_osim`], with the model the text loads as (the loader's checks
+/// run once, here).
+pub fn import_osim_model(
+    path: &Path,
+) -> Result<(String, crate::core::chain::model::ChainModel), ImportError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| ImportError::at(path, format!("cannot read: {e}")))?;
     if let Some((row, col)) = osim_schema::nesting_depth(&text, osim_schema::MAX_DEPTH) {
@@ -110,11 +118,11 @@ pub fn import_osim(path: &Path) -> Result<String, ImportError> {
     let text = chain_toml::chain_toml(&model, &file_name).map_err(|m| ImportError::at(path, m))?;
     // The reader checks what it reads; the loader's checks are the last
     // line (a failure here is a check the reader lacks).
-    crate::core::chain::model::ChainModel::from_toml(&text, "the written model file").map_err(|e| {
+    let model = crate::core::chain::model::ChainModel::from_toml(&text, "the written model file").map_err(|e| {
         ImportError::at(
             path,
             format!("the importer's output is refused by the loader ({e}): this .osim holds something the importer does not check yet; please report it"),
         )
     })?;
-    Ok(text)
+    Ok((text, model))
 }

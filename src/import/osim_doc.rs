@@ -167,21 +167,15 @@ fn read_joint(j: Node, at: At) -> Result<OsimJoint, Located> {
     };
     let (parent, parent_from_frame) = pick("socket_parent_frame")?;
     let (child_body, child_from_frame) = pick("socket_child_frame")?;
-    let mut axes = Vec::new();
-    for ax in j.descendants().filter(|n| n.has_tag_name("TransformAxis")) {
-        axes.push(read_axis(ax, at).map_err(|(p, e)| (p, format!("joint {name}: {e}")))?);
-    }
     let coordinates: Vec<OsimCoordinate> = j
         .descendants()
         .filter(|n| n.has_tag_name("Coordinate"))
         .map(|c| read_coordinate(c, at))
         .collect::<Result<_, _>>()?;
-    // Every axis driven by a coordinate names one of this joint's own.
-    for (ax, a) in j
-        .descendants()
-        .filter(|n| n.has_tag_name("TransformAxis"))
-        .zip(&axes)
-    {
+    let mut axes = Vec::new();
+    for ax in j.descendants().filter(|n| n.has_tag_name("TransformAxis")) {
+        let a = read_axis(ax, at).map_err(|(p, e)| (p, format!("joint {name}: {e}")))?;
+        // An axis driven by a coordinate names one of this joint's own.
         if let Some(c) = a.coordinate.as_ref() {
             if !coordinates.iter().any(|k| &k.name == c) {
                 let place = child(ax, "coordinates").unwrap_or(ax);
@@ -191,6 +185,7 @@ fn read_joint(j: Node, at: At) -> Result<OsimJoint, Located> {
                 ));
             }
         }
+        axes.push(a);
     }
     Ok(OsimJoint {
         name,
@@ -344,12 +339,11 @@ fn read_muscle(m: Node, bodies: &[String], at: At) -> Result<OsimMuscle, Located
             Range::Within(0.0, 1.5),
             Some(0.0),
         )?,
-        // OpenSim's default minimum activation is 0.01.
         minimum_activation: num(
             m,
             "minimum_activation",
             Range::Within(0.0, 0.99),
-            Some(0.01),
+            Some(crate::core::chain::file::defaults::minimum_activation()),
         )?,
         active_force_length: read_active_curve(afl, at)?,
         dynamics: read_dynamics(m, at)?,
@@ -367,8 +361,7 @@ fn read_active_curve(afl: Node, at: At) -> Result<[f64; 5], Located> {
         num("shallow_ascending_slope", 0.8616)?,
         num("minimum_value", 0.1)?,
     ];
-    let [x0, x1, x3, slope, low] = v;
-    if 0.0 <= x0 && x0 < x1 && x1 < 0.95 && x3 > 1.05 && slope >= 0.0 && (0.0..1.0).contains(&low) {
+    if crate::core::chain::millard::ActiveForceLength::valid_parameters(v) {
         Ok(v)
     } else {
         Err(at(afl, "an ActiveForceLengthCurve needs 0 ≤ min_norm_active_fiber_length < transition_norm_fiber_length < 0.95, max_norm_active_fiber_length > 1.05, shallow_ascending_slope ≥ 0 and 0 ≤ minimum_value < 1 (Millard 2012's curve)".into()))
@@ -379,7 +372,8 @@ fn read_active_curve(afl: Node, at: At) -> Result<[f64; 5], Located> {
 /// (Muscle.cpp, Millard2012EquilibriumMuscle.cpp, ForceVelocityCurve.cpp,
 /// TendonForceLengthCurve.cpp).
 fn read_dynamics(m: Node, at: At) -> Result<OsimMuscleDynamics, Located> {
-    let d = crate::core::chain::file::defaults::force_velocity();
+    use crate::core::chain::file::defaults;
+    let d = defaults::force_velocity();
     let mut force_velocity = d;
     if let Some(fv) = child(m, "ForceVelocityCurve") {
         for (k, tag) in FORCE_VELOCITY.iter().enumerate() {
@@ -399,16 +393,36 @@ fn read_dynamics(m: Node, at: At) -> Result<OsimMuscleDynamics, Located> {
     let num = |tag: &str, range: Range, default: f64| number_at(m, tag, range, Some(default), at);
     Ok(OsimMuscleDynamics {
         ignore_tendon_compliance: flag(m, "ignore_tendon_compliance", false, at)?,
-        max_contraction_velocity: num("max_contraction_velocity", Range::Positive, 10.0)?,
-        activation_time_constant: num("activation_time_constant", Range::Positive, 0.010)?,
-        deactivation_time_constant: num("deactivation_time_constant", Range::Positive, 0.040)?,
+        max_contraction_velocity: num(
+            "max_contraction_velocity",
+            Range::Positive,
+            defaults::max_contraction_velocity(),
+        )?,
+        activation_time_constant: num(
+            "activation_time_constant",
+            Range::Positive,
+            defaults::activation_time_constant(),
+        )?,
+        deactivation_time_constant: num(
+            "deactivation_time_constant",
+            Range::Positive,
+            defaults::deactivation_time_constant(),
+        )?,
         ignore_activation_dynamics: flag(m, "ignore_activation_dynamics", false, at)?,
-        default_activation: num("default_activation", Range::Within(0.0, 1.0), 0.05)?,
-        fiber_damping: num("fiber_damping", Range::NonNegative, 0.1)?,
+        default_activation: num(
+            "default_activation",
+            Range::Within(0.0, 1.0),
+            defaults::default_activation(),
+        )?,
+        fiber_damping: num(
+            "fiber_damping",
+            Range::NonNegative,
+            defaults::fibre_damping(),
+        )?,
         maximum_pennation_angle: num(
             "maximum_pennation_angle",
             Range::Within(1e-9, std::f64::consts::FRAC_PI_2 - 1e-9),
-            0.1f64.acos(),
+            defaults::maximum_pennation(),
         )?,
         force_velocity,
         tendon_strain_at_one_norm_force: tendon_strain,

@@ -140,7 +140,7 @@ impl ChainState {
             let f = r.force_n.length();
             let l = joint_load(&self.model, &s.solution, r);
             // No "-0" for what rounds to zero.
-            let z = |v: f64| if v.abs() < 0.5 { 0.0 } else { v };
+            let z = |v: f64| crate::core::report::clean(v, 0);
             let text = format!(
                 "{name} {f:.0} N · compression {:.0} · shear {:.0}",
                 z(l.compression_n),

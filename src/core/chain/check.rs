@@ -49,10 +49,7 @@ pub(super) fn muscle(
         m.optimal_fibre_length_mm,
         m.tendon_slack_length_mm,
     ];
-    let [x0, x1, x3, slope, low] = m.active_force_length;
-    let curve_ok =
-        0.0 <= x0 && x0 < x1 && x1 < 0.95 && 1.05 < x3 && slope >= 0.0 && (0.0..1.0).contains(&low);
-    if !curve_ok || !finite_all(&m.active_force_length) {
+    if !ActiveForceLength::valid_parameters(m.active_force_length) {
         return Err(at.err(
             span,
             format!("muscle {}: active_force_length must be [min < transition < 0.95, max > 1.05, slope ≥ 0, 0 ≤ minimum < 1]", m.name),

@@ -85,6 +85,20 @@ fn corner(p0: (f64, f64, f64), p1: (f64, f64, f64), c: f64) -> Segment {
 }
 
 impl ActiveForceLength {
+    /// Whether `[min, transition, max, shallow_slope, minimum]` make a
+    /// curve: 0 ≤ min < transition < 0.95, max > 1.05, slope ≥ 0 and
+    /// 0 ≤ minimum < 1, all finite (the loader and the importer both ask).
+    pub fn valid_parameters(p: [f64; 5]) -> bool {
+        let [x0, x1, x3, slope, low] = p;
+        p.iter().all(|v| v.is_finite())
+            && 0.0 <= x0
+            && x0 < x1
+            && x1 < 0.95
+            && 1.05 < x3
+            && slope >= 0.0
+            && (0.0..1.0).contains(&low)
+    }
+
     /// The curve of `[min, transition, max, shallow_slope, minimum]`
     /// (the file's `active_force_length`); optimal length 1.
     pub fn new(p: [f64; 5]) -> ActiveForceLength {

@@ -141,14 +141,10 @@ impl ChainStrength {
     /// Can the muscles hold the pose's own loads, with no push? (The
     /// programme with the push decoupled: unbounded when they can.)
     pub fn holds(&self) -> bool {
-        let lp = Lp {
-            a: self.rows.clone(),
-            b: vec![0.0; self.rows.len()],
-            c: self.rhs.clone(),
-            lower: self.lower.clone(),
-            upper: vec![1.0; self.lower.len()],
-        };
-        !matches!(lp.solve(), Err(LpError::Infeasible))
+        !matches!(
+            self.lp(vec![0.0; self.rows.len()]).solve(),
+            Err(LpError::Infeasible)
+        )
     }
 
     /// The largest moment (N·m) the muscles can exert on the skull along
@@ -213,15 +209,19 @@ impl ChainStrength {
         }
     }
 
-    fn solve(&self, column: Vec<f64>) -> Result<(f64, Vec<f64>), LpError> {
-        let lp = Lp {
+    /// The programme with the push's column `b`.
+    fn lp(&self, b: Vec<f64>) -> Lp {
+        Lp {
             a: self.rows.clone(),
-            b: column,
+            b,
             c: self.rhs.clone(),
             lower: self.lower.clone(),
             upper: vec![1.0; self.lower.len()],
-        };
-        let s = lp.solve()?;
+        }
+    }
+
+    fn solve(&self, column: Vec<f64>) -> Result<(f64, Vec<f64>), LpError> {
+        let s = self.lp(column).solve()?;
         Ok((s.t, s.x))
     }
 

@@ -54,7 +54,7 @@ pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReact
     for j in reactions {
         let l = joint_load(model, s, j);
         // No "-0.0" for a value that prints as zero.
-        let z = |v: f64| if v.abs() < 0.05 { 0.0 } else { v };
+        let z = |v: f64| super::clean(v, 1);
         out += &format!(
             "{:24} {:8.1} {:15.1} {:12.1} {:17.1} {:12.2}\n",
             joint_label(model, j.child),
