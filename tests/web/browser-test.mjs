@@ -382,14 +382,21 @@ try {
   const fps = await page.evaluate(async () => {
     const t0 = performance.now();
     let n = 0;
+    let lo = Infinity;
+    let hi = -Infinity;
     while (performance.now() - t0 < 3000) {
       await new Promise((r) => requestAnimationFrame(() => r()));
+      const b = window.neckload.solution().pose.beta_deg;
+      lo = Math.min(lo, b);
+      hi = Math.max(hi, b);
       n++;
     }
-    return { n, s: (performance.now() - t0) / 1000, beta: window.neckload.solution().pose.beta_deg };
+    return { n, s: (performance.now() - t0) / 1000, lo, hi };
   });
   report("an animation of β with the plots open at 1280×720", `${(fps.n / fps.s).toFixed(1)} frames per second (${fps.n} in ${fps.s.toFixed(1)} s)`);
-  check(Math.abs(fps.beta) > 0.5, "#play=beta animates the pose", `β = ${fps.beta.toFixed(1)}° after ${fps.s.toFixed(1)} s`);
+  // β is read every frame: where the sweep is at one instant depends on the
+  // frame rate (a slow machine can catch it passing 0°), its span does not.
+  check(fps.hi - fps.lo > 5, "#play=beta animates the pose", `β swept ${fps.lo.toFixed(1)}° to ${fps.hi.toFixed(1)}° in ${fps.s.toFixed(1)} s`);
   if (process.env.NECKLOAD_SHOTS) {
     await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "play-zoom-1280x720.png") });
   }
