@@ -48,6 +48,7 @@ const LAYERS: &[(&str, usize, &str)] = &[
     ("core::sensitivity", 7, "analyses"),
     ("core::table1", 7, "analyses"),
     ("core::report", 8, "report"),
+    ("core::models", 9, "the model interface"),
 ];
 
 fn layer_of(module: &str) -> Option<(usize, &'static str, &'static str)> {

@@ -5,8 +5,11 @@ use clap::builder::PossibleValue;
 use clap::{Args, ValueEnum};
 use glam::DVec3;
 
+use crate::core::models::{
+    snijders_loads, snijders_options, Request, RequestLoads, RequestOptions,
+};
 use crate::core::wrap::PathMode;
-use crate::core::{Angle, Criterion, Helmet, Loads, Model, Pose};
+use crate::core::{Angle, Criterion, Loads, Model, Pose};
 
 #[derive(Args, Debug, Clone, Copy)]
 pub struct PoseArgs {
@@ -109,32 +112,64 @@ impl PoseArgs {
 }
 
 impl LoadArgs {
+    /// The 1991 model's loads (its head weight, a helmet at TC where no
+    /// centre is given).
     pub fn loads(&self, model: &Model) -> Result<Loads, String> {
-        if self.passive {
-            return Err("--passive applies to HYOID (--model-name hyoid12); the 1991 model's passive force comes with its muscle curve: --muscle-curve 003".into());
-        }
-        if self.fibre_force != crate::core::chain::statics::FibreForce::OpenSim {
-            return Err("--fibre-force applies to HYOID (--model-name hyoid12): the 1991 model's muscles have no pennation".into());
-        }
-        let helmet_com = match &self.helmet_com {
+        snijders_options(model, &self.options(&RequestOptions::default()))?;
+        snijders_loads(model, &self.request_loads()?)
+    }
+
+    /// The loads as a request gives them to any model.
+    pub fn request_loads(&self) -> Result<RequestLoads, String> {
+        let helmet_com_mm = match &self.helmet_com {
             None => None,
             Some(s) => Some(parse_vec3(s).ok_or_else(|| {
-                format!("--helmet-com '{s}' is not three numbers: write it as X,Y,Z in mm, e.g. 80,0,200")
+                format!("--helmet-com '{s}' is not three numbers: write it as X,Y,Z in mm (the 1991 model: head coordinates; HYOID: its frame, origin the T1–C7 joint centre, x forward, y left, z up), e.g. 80,0,200")
             })?),
         };
-        let helmet = match (self.helmet_mass, helmet_com) {
-            (None, None) => None,
-            (None, Some(_)) => return Err("--helmet-com needs --helmet-mass".into()),
-            (Some(m), c) => Some(Helmet {
-                mass_kg: m,
-                com_head_mm: c.unwrap_or(model.points[model.head_load_point].neutral_mm),
-            }),
-        };
-        Ok(Loads {
-            head_weight_n: self.head_weight.unwrap_or(model.head_weight_n),
+        Ok(RequestLoads {
+            head_weight_n: self.head_weight,
             acceleration_g: DVec3::new(self.gx, self.gy, self.gz),
-            helmet,
+            helmet_mass_kg: self.helmet_mass,
+            helmet_com_mm,
             segment_weights: self.segment_weights,
+        })
+    }
+
+    /// The global options with this command's `--passive` and
+    /// `--fibre-force`.
+    pub fn options(&self, global: &RequestOptions) -> RequestOptions {
+        RequestOptions {
+            passive: self.passive,
+            fibre_force: self.fibre_force,
+            ..*global
+        }
+    }
+
+    /// A whole request: the pose, these loads, `NAME=DEG` coordinates and
+    /// the global options.
+    pub fn request(
+        &self,
+        global: &RequestOptions,
+        pose: &PoseArgs,
+        coordinates: &[String],
+    ) -> Result<Request, String> {
+        let mut coordinates_deg = Vec::new();
+        for c in coordinates {
+            let (name, value) = c
+                .split_once('=')
+                .ok_or_else(|| format!("--coordinate {c:?}: write NAME=DEGREES, e.g. pitch1=10"))?;
+            let deg: f64 = value
+                .trim()
+                .parse()
+                .map_err(|_| format!("--coordinate {c:?}: {value:?} is not a number of degrees"))?;
+            coordinates_deg.push((name.trim().to_string(), deg));
+        }
+        Ok(Request {
+            head_deg: [pose.beta, pose.alpha, pose.gamma],
+            coordinates_deg,
+            loads: self.request_loads()?,
+            options: self.options(global),
         })
     }
 }

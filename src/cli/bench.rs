@@ -28,7 +28,7 @@ impl BenchCommand {
             )
             .map_err(io_error)?;
         }
-        if let Some(chain) = &ctx.chain {
+        if let Some(chain) = ctx.chain() {
             let r = crate::bench_chain::run(chain, self.repeats)?;
             return writeln!(out, "{}", r.summary()).map_err(io_error);
         }

@@ -34,6 +34,9 @@ pub use sweep::SweepCommand;
 pub use table1::Table1Command;
 
 use crate::core::model::ModelDraft;
+use crate::core::models::{
+    snijders_options, NeckModel, Registry, Request, RequestOptions, Snijders1991,
+};
 use crate::core::wrap::path::PathCache;
 use crate::core::wrap::PathMode;
 use crate::core::{Criterion, Model, Solution, SolveOptions};
@@ -111,17 +114,23 @@ pub enum Command {
     ImportOsim(ImportOsimCommand),
 }
 
-/// What every command gets: the model, the solve options the global flags
-/// chose, and where the model came from.
+/// What every command gets: the model the command line names (through the
+/// registry), the 1991 model for the commands only it takes, the solve
+/// options the global flags chose, and where the model came from.
 pub struct Context {
+    /// The model `--model-name` or `--model` names (the 1991 model where
+    /// neither is given).
+    pub shown: Box<dyn NeckModel>,
+    /// The 1991 model: the shown one, or the built-in one when another is
+    /// shown (for the commands that take only it).
     pub model: Model,
-    /// A chain model (HYOID) chosen with --model-name or --model; the
-    /// commands that take one use it instead of `model`.
-    pub chain: Option<crate::core::chain::model::ChainModel>,
     /// How a chain model shares its load (`--criterion`; its default Σ
     /// activation², as OpenSim).
     pub chain_criterion: crate::core::chain::criterion::ChainCriterion,
     pub options: SolveOptions,
+    /// The global flags as a request's options (what `--criterion`,
+    /// `--paths`, `--muscle-curve` and `--bounded` set).
+    pub request_options: RequestOptions,
     pub model_path: Option<PathBuf>,
 }
 
@@ -138,6 +147,25 @@ impl Context {
             &mut PathCache::default(),
         )
         .map_err(|e| e.to_string())
+    }
+
+    /// The shown model, if it is a chain (HYOID).
+    pub fn chain(&self) -> Option<&crate::core::chain::model::ChainModel> {
+        self.shown
+            .as_any()
+            .downcast_ref::<crate::core::models::Chain>()
+            .map(|c| &c.model)
+    }
+
+    /// The request of a command: its pose, loads and coordinates with the
+    /// global options.
+    pub fn request(
+        &self,
+        pose: &PoseArgs,
+        loads: &LoadArgs,
+        coordinates: &[String],
+    ) -> Result<Request, String> {
+        loads.request(&self.request_options, pose, coordinates)
     }
 
     /// The model file named on the command line, or the built-in one,
@@ -166,6 +194,17 @@ pub fn run(
     out: &mut dyn Write,
     err: &mut dyn Write,
 ) -> i32 {
+    run_with(&Registry::builtin(), args, out, err)
+}
+
+/// [`run`] with the models of `registry` (`--model-name` lists and takes
+/// what it holds; a `--model` file is read by its `kind`).
+pub fn run_with(
+    registry: &Registry,
+    args: impl IntoIterator<Item = OsString>,
+    out: &mut dyn Write,
+    err: &mut dyn Write,
+) -> i32 {
     let cli = match Cli::try_parse_from(args) {
         Ok(c) => c,
         Err(e) => {
@@ -178,7 +217,7 @@ pub fn run(
             return if code == 0 { 0 } else { EXIT_BAD_INPUT };
         }
     };
-    match execute(&cli, out) {
+    match execute(registry, &cli, out) {
         Ok(()) => 0,
         Err(msg) => {
             let _ = writeln!(err, "neckload: {msg}");
@@ -187,47 +226,54 @@ pub fn run(
     }
 }
 
-/// Loads the model named on the command line, or the built-in one.
-pub fn load_model(path: Option<&std::path::Path>) -> Result<Model, String> {
-    match path {
-        Some(p) => Model::from_path(p).map_err(|e| {
-            format!("{e}\n  (fix the model file, or leave out --model to use the built-in model)")
-        }),
-        None => Model::builtin().map_err(|e| e.to_string()),
+/// The model the command line names: `--model FILE` read by its kind,
+/// `--model-name NAME` from the registry, else the 1991 model.
+fn shown_model(registry: &Registry, cli: &Cli) -> Result<Box<dyn NeckModel>, String> {
+    match (cli.model.as_deref(), cli.model_name.as_deref()) {
+        (Some(_), Some(_)) => Err("give --model FILE or --model-name NAME, not both".into()),
+        (None, name) => registry.build(name.unwrap_or("snijders1991")),
+        (Some(p), None) => {
+            let text = std::fs::read_to_string(p)
+                .map_err(|e| format!("cannot read the model file {}: {e}", p.display()))?;
+            registry.load(&text, &p.display().to_string()).map_err(|e| {
+                format!(
+                    "{e}\n  (fix the model file, or leave out --model to use the built-in model)"
+                )
+            })
+        }
     }
 }
 
-fn execute(cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
-    let chain = chain::load_chain(cli.model.as_deref(), cli.model_name.as_deref())?;
-    let model = match chain {
-        Some(_) => Model::builtin().map_err(|e| e.to_string())?,
-        None => load_model(cli.model.as_deref())?,
+fn execute(registry: &Registry, cli: &Cli, out: &mut dyn Write) -> Result<(), String> {
+    let shown = shown_model(registry, cli)?;
+    let request_options = RequestOptions {
+        criterion: cli.criterion,
+        paths: cli.paths,
+        muscle_curve: cli.muscle_curve,
+        bounded: cli.bounded,
+        ..RequestOptions::default()
     };
-    let mut options = model.defaults;
-    if let Some(p) = cli.paths {
-        options.paths = p;
-    }
-    if let Some(c) = cli.criterion {
-        options.criterion = c;
-    }
-    if let Some(c) = cli.muscle_curve {
-        options.force_length = c;
-    }
-    options.bounded |= cli.bounded;
-    let chain_criterion = match &chain {
-        Some(_) => chain::chain_criterion(cli.criterion)?,
-        None => Default::default(),
+    let model = match shown.as_any().downcast_ref::<Snijders1991>() {
+        Some(s) => s.model.clone(),
+        None => Model::builtin().map_err(|e| e.to_string())?,
     };
+    let options = snijders_options(&model, &request_options)?;
+    let is_chain = shown.as_any().is::<crate::core::models::Chain>();
+    let chain_criterion = match is_chain {
+        true => crate::core::models::chain_criterion(cli.criterion)?,
+        false => Default::default(),
+    };
+    if !shown.as_any().is::<Snijders1991>() {
+        chain::check_flags(cli, shown.name(), is_chain)?;
+    }
     let ctx = Context {
-        chain,
+        shown,
         chain_criterion,
         model,
         options,
+        request_options,
         model_path: cli.model.clone(),
     };
-    if ctx.chain.is_some() {
-        chain::check_flags(cli)?;
-    }
     match &cli.command {
         None => {
             let _ = writeln!(

@@ -66,10 +66,12 @@ impl RenderCommand {
             return writeln!(out, "wrote {width}×{height} px to {}", self.out.display())
                 .map_err(io_error);
         }
-        match &ctx.chain {
+        match ctx.chain() {
             Some(chain) => {
-                let q = super::chain::chain_coordinates(chain, &self.pose, &[])?;
-                let loads = super::chain::chain_loads(chain, &self.loads)?;
+                let request = ctx.request(&self.pose, &self.loads, &[])?;
+                let q = crate::core::models::chain_coordinates(chain, &request)?;
+                let loads =
+                    crate::core::models::chain_loads(chain, &request.loads, &request.options)?;
                 render_chain_png(
                     model,
                     chain,

@@ -6,7 +6,6 @@ use clap::Args;
 
 use super::args::{LoadArgs, PoseArgs};
 use super::{io_error, Context};
-use crate::core::report;
 
 /// The arguments of `neckload solve`.
 #[derive(Args, Debug)]
@@ -31,28 +30,12 @@ pub struct SolveCommand {
 
 impl SolveCommand {
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
-        if let Some(chain) = &ctx.chain {
-            return super::chain::solve(
-                chain,
-                ctx.chain_criterion,
-                &self.pose,
-                &self.loads,
-                &self.coordinates,
-                self.json,
-                out,
-            );
-        }
-        if !self.coordinates.is_empty() {
-            return Err("--coordinate sets a chain model's coordinate: use it with --model-name hyoid12 (the 1991 model takes --beta, --alpha and --gamma)".into());
-        }
-        let model = &ctx.model;
-        let sol = ctx.solve(&self.pose, &self.loads)?;
+        let request = ctx.request(&self.pose, &self.loads, &self.coordinates)?;
+        let solution = ctx.shown.solve(&request)?;
         if self.json {
-            let doc = report::to_json(model, &sol);
-            let text = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
-            writeln!(out, "{text}").map_err(io_error)
+            writeln!(out, "{}", solution.json()?).map_err(io_error)
         } else {
-            write!(out, "{}", report::to_text(model, &sol)).map_err(io_error)
+            write!(out, "{}", solution.text()).map_err(io_error)
         }
     }
 }

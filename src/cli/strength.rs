@@ -49,7 +49,7 @@ impl StrengthCommand {
                 Pose::from_deg(v.x, v.y, v.z)
             }
         };
-        if let Some(chain) = &ctx.chain {
+        if let Some(chain) = ctx.chain() {
             if self.json || self.stress != 50 {
                 return Err("for HYOID, strength takes --at, --gz and --pad only, for now (the model's own muscle forces, text output)".into());
             }

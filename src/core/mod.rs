@@ -15,6 +15,7 @@ pub mod error;
 pub mod ids;
 pub mod kinematics;
 pub mod model;
+pub mod models;
 pub mod muscle;
 pub mod options;
 pub mod qp;

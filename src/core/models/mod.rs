@@ -1,0 +1,185 @@
+//! One way in for every model: the [`NeckModel`] interface that the CLI,
+//! the app's model switch, links and the JS API use, whatever the model,
+//! and the [`Registry`] of models by name and of model files by kind.
+//!
+//! A model knows its name, label and postures (the head angles β, α, γ
+//! and, for a chain, its own coordinates), solves a [`Request`] into a
+//! [`ModelSolution`] that knows its JSON, text and CSV row, and sweeps one
+//! head angle (a default built on solve). The two shipped models implement
+//! it in `snijders.rs` and `chain.rs`; a third is one more `impl` and one
+//! [`Registry::register`] call (ARCHITECTURE.md §Where a change goes).
+//!
+//! Layer: above the report (it prints through it), below scene and the
+//! shells.
+
+mod chain;
+mod registry;
+mod snijders;
+
+pub use chain::{chain_coordinates, chain_criterion, chain_loads, Chain};
+pub use registry::{file_kind, Entry, FileKind, Registry};
+pub use snijders::{snijders_loads, snijders_options, Snijders1991};
+
+use glam::DVec3;
+
+use super::chain::statics::FibreForce;
+use super::ids::Angle;
+use super::options::{Criterion, ForceLength};
+use super::sweep::SweepSpec;
+use super::wrap::PathMode;
+
+/// One head angle's range, or one of a chain's coordinates, in degrees.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoordinateInfo {
+    pub name: String,
+    pub label: String,
+    pub min_deg: f64,
+    pub max_deg: f64,
+}
+
+/// The loads of a request, as the CLI's flags give them (a model refuses
+/// what it does not take, naming the flag).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RequestLoads {
+    /// The head's weight, N (`--head-weight`); none: the model's own.
+    pub head_weight_n: Option<f64>,
+    /// The acceleration in G (x ventral, y left, z cranial; 1 G of gravity
+    /// is `(0, 0, 1)`).
+    pub acceleration_g: DVec3,
+    /// A helmet's mass, kg, and its centre of mass in the model's head
+    /// frame, mm (none: the model's default point).
+    pub helmet_mass_kg: Option<f64>,
+    pub helmet_com_mm: Option<DVec3>,
+    /// The 1991 model: add the vertebrae's weights (001 Table 4.1).
+    pub segment_weights: bool,
+}
+
+impl Default for RequestLoads {
+    fn default() -> RequestLoads {
+        RequestLoads {
+            head_weight_n: None,
+            acceleration_g: DVec3::Z,
+            helmet_mass_kg: None,
+            helmet_com_mm: None,
+            segment_weights: false,
+        }
+    }
+}
+
+/// How to solve, apart from the loads: each `None` is the model's own
+/// default.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RequestOptions {
+    pub criterion: Option<Criterion>,
+    pub paths: Option<PathMode>,
+    pub muscle_curve: Option<ForceLength>,
+    pub bounded: bool,
+    /// A chain's passive fibre force beside the active force.
+    pub passive: bool,
+    /// A chain's force at full activation (OpenSim's, or along the tendon).
+    pub fibre_force: FibreForce,
+}
+
+/// A posture, its loads and the options: what every model is asked.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Request {
+    /// β, α, γ in degrees (flexion +, lateral flexion + left, rotation +
+    /// left).
+    pub head_deg: [f64; 3],
+    /// A chain's own coordinates set after the head angles are split over
+    /// them: (name, degrees).
+    pub coordinates_deg: Vec<(String, f64)>,
+    pub loads: RequestLoads,
+    pub options: RequestOptions,
+}
+
+/// A solved posture: what the reports print.
+pub trait ModelSolution {
+    /// The JSON document (docs/json.md), pretty-printed as `solve --json`
+    /// prints it (the fields in the model's own order).
+    fn json(&self) -> Result<String, String>;
+    /// The text table `neckload solve` prints.
+    fn text(&self) -> String;
+    /// Its row of the sweep CSV (no newline).
+    fn csv_row(&self) -> String;
+    /// Whether the muscles hold the posture (false: the row says why).
+    fn is_ok(&self) -> bool;
+}
+
+/// A sweep's CSV and how many of its poses failed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepTable {
+    pub csv: String,
+    pub poses: usize,
+    pub failed: usize,
+    /// What a failed pose is, in the sentence "N poses (K …)".
+    pub failed_means: &'static str,
+}
+
+/// A model of the neck, as every shell sees it.
+pub trait NeckModel: Send + Sync {
+    /// The name in `--model-name` and `#model=`.
+    fn name(&self) -> &str;
+    /// A label for people, e.g. "HYOID 1.2 (Mortensen et al. 2018)".
+    fn label(&self) -> String;
+    /// The range of a head angle, degrees.
+    fn head_range_deg(&self, angle: Angle) -> (f64, f64);
+    /// The model's own coordinates (the head angles for a model without
+    /// others).
+    fn coordinates(&self) -> Vec<CoordinateInfo>;
+    /// Solves one request. Bad input is an error naming what to change; a
+    /// posture beyond the muscles is a solution that says so, or an error
+    /// where the model has no such document.
+    fn solve<'m>(&'m self, request: &Request) -> Result<Box<dyn ModelSolution + 'm>, String>;
+    /// The sweep CSV's header line (no newline).
+    fn csv_header(&self) -> String;
+    /// Steps `angle` over `from_deg..=to_deg` (none: its range) by
+    /// `step_deg`, the rest of `request` held. The default solves pose by
+    /// pose; a model that fails one pose without a row of its own returns
+    /// the error.
+    fn sweep(
+        &self,
+        request: &Request,
+        angle: Angle,
+        from_to_deg: (Option<f64>, Option<f64>),
+        step_deg: f64,
+    ) -> Result<SweepTable, String> {
+        let values = sweep_values(self, angle, from_to_deg, step_deg)?;
+        let mut csv = self.csv_header() + "\n";
+        let mut failed = 0;
+        for v in &values {
+            let mut r = request.clone();
+            r.head_deg[angle.index()] = *v;
+            let s = self.solve(&r)?;
+            failed += usize::from(!s.is_ok());
+            csv += &s.csv_row();
+            csv.push('\n');
+        }
+        Ok(SweepTable {
+            csv,
+            poses: values.len(),
+            failed,
+            failed_means: "beyond the model's strength",
+        })
+    }
+    /// For the commands and views of one model: the model itself.
+    fn as_any(&self) -> &dyn std::any::Any;
+}
+
+/// The values a sweep steps through, its range's ends where none is given.
+pub fn sweep_values<M: NeckModel + ?Sized>(
+    model: &M,
+    angle: Angle,
+    (from, to): (Option<f64>, Option<f64>),
+    step_deg: f64,
+) -> Result<Vec<f64>, String> {
+    let (lo, hi) = model.head_range_deg(angle);
+    SweepSpec {
+        angle,
+        from_deg: from.unwrap_or(lo),
+        to_deg: to.unwrap_or(hi),
+        step_deg,
+    }
+    .values_deg()
+    .map_err(|e| e.to_string())
+}
