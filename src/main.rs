@@ -19,8 +19,9 @@ fn main() {
 /// The model the window opens with: no arguments, or only `--model-name
 /// NAME` naming a built-in model; `None` for the command line.
 #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
-fn window_model(args: &[std::ffi::OsString]) -> Option<neckload::app::ModelChoice> {
-    use neckload::app::ModelChoice;
+fn window_model(args: &[std::ffi::OsString]) -> Option<String> {
+    let registry = neckload::core::models::Registry::builtin();
+    let known = |name: &str| registry.entry(name).map(|e| e.name.clone());
     let rest: Vec<&str> = args
         .get(1..)
         .unwrap_or(&[])
@@ -28,17 +29,15 @@ fn window_model(args: &[std::ffi::OsString]) -> Option<neckload::app::ModelChoic
         .filter_map(|a| a.to_str())
         .collect();
     match rest.as_slice() {
-        [] => Some(ModelChoice::Snijders1991),
-        ["--model-name", name] => ModelChoice::parse(name),
-        [flag] => flag
-            .strip_prefix("--model-name=")
-            .and_then(ModelChoice::parse),
+        [] => Some(neckload::app::SNIJDERS1991.into()),
+        ["--model-name", name] => known(name),
+        [flag] => flag.strip_prefix("--model-name=").and_then(known),
         _ => None,
     }
 }
 
 #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
-fn run_window(choice: neckload::app::ModelChoice) -> i32 {
+fn run_window(choice: String) -> i32 {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn")).init();
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -53,7 +52,7 @@ fn run_window(choice: neckload::app::ModelChoice) -> i32 {
         options,
         Box::new(move |cc| {
             let mut app = neckload::app::NeckloadApp::new(cc)?;
-            app.set_model(choice)?;
+            app.set_model(&choice)?;
             Ok(Box::new(app) as Box<dyn eframe::App>)
         }),
     );

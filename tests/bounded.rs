@@ -4,14 +4,10 @@
 
 mod common;
 
-use common::Rng;
+use common::{shipped, Rng};
 use neckload::core::capacity::{capacities, neutral_lengths_mm};
 use neckload::core::options::{Criterion, PathMode};
 use neckload::core::{Loads, Model, Pose, Solution, SolveOptions};
-
-fn builtin() -> Model {
-    Model::builtin().expect("the built-in model loads")
-}
 
 fn solve(m: &Model, pose: Pose, o: &SolveOptions) -> Option<Solution> {
     Solution::solve_with(m, pose, Loads::default_for(m), o, &mut Default::default()).ok()
@@ -19,7 +15,7 @@ fn solve(m: &Model, pose: Pose, o: &SolveOptions) -> Option<Solution> {
 
 #[test]
 fn bounded_solutions_keep_every_muscle_within_capacity_and_balance() {
-    let m = builtin();
+    let m = shipped();
     let mut rng = Rng::new(77);
     let (mut solved, mut refused) = (0, 0);
     for k in 0..160 {
@@ -71,7 +67,7 @@ fn bounded_solutions_keep_every_muscle_within_capacity_and_balance() {
 
 #[test]
 fn a_pose_beyond_the_muscles_has_no_bounded_solution_and_one_within_is_unchanged() {
-    let m = builtin();
+    let m = shipped();
     for c in Criterion::ALL {
         let o = SolveOptions {
             bounded: true,

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{model, wrapped};
+use common::{straight, wrapped};
 use neckload::core::capacity::{
     active_force_length, capacities, max_moments_c7t1_nm, neutral_lengths_mm, Stress,
 };
@@ -23,7 +23,7 @@ fn thelen_curve_is_one_at_the_optimum_and_falls_off_symmetrically() {
 
 #[test]
 fn every_muscle_has_a_cross_section_and_full_capacity_in_neutral() {
-    for m in [model(), wrapped()] {
+    for m in [straight(), wrapped()] {
         let l0 = neutral_lengths_mm(&m, m.defaults.paths);
         let s = Solution::solve(&m, Pose::NEUTRAL, Loads::default_for(&m)).expect("valid");
         for (mi, c) in capacities(&m, &s, l0, Stress::Table003).iter().enumerate() {
@@ -63,7 +63,7 @@ fn every_line_at_capacity_about_c7_t1_is_the_strengths_c7_t1_ceiling() {
     // O at full capacity (no load) is the C7–T1 ceiling of the strength LP
     // (docs/validation.md §Strength), in extension and in flexion.
     use neckload::core::strength::{Principal, Push, StrengthSetup};
-    for m in [model(), wrapped()] {
+    for m in [straight(), wrapped()] {
         for stress in Stress::ALL {
             let (ext, flex) = max_moments_c7t1_nm(&m, stress).expect("neutral solves");
             let mut loads = neckload::core::Loads::default_for(&m);

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{model, wrapped, Rng, FORCE_TOL_N, MOMENT_TOL_NMM};
+use common::{straight, wrapped, Rng, FORCE_TOL_N, MOMENT_TOL_NMM};
 use neckload::core::criterion::Criterion;
 use neckload::core::qp::{kkt_residual, kkt_residual_at, solve, Qp};
 use neckload::core::{Pose, Solution};
@@ -186,7 +186,7 @@ fn qp_rejects_an_infeasible_start_and_bad_shapes() {
 /// on the criterion).
 #[test]
 fn every_criterion_is_in_equilibrium_and_optimal_at_random_poses() {
-    for base in [model(), wrapped()] {
+    for base in [straight(), wrapped()] {
         for criterion in OPTIMISING {
             let m = base.clone().with_criterion(criterion);
             let paper = base.clone();
@@ -258,14 +258,14 @@ fn every_criterion_is_in_equilibrium_and_optimal_at_random_poses() {
 
 #[test]
 fn min_joint_force_is_never_above_the_papers_head_reaction() {
-    let m = model().with_criterion(Criterion::MinJointForce);
+    let m = straight().with_criterion(Criterion::MinJointForce);
     let mut rng = Rng::new(5);
     let mut lower = 0;
     for _ in 0..1000 {
         let pose = rng.pose(&m);
         let loads = rng.loads();
         let a = Solution::solve(&m, pose, loads).expect("valid");
-        let b = Solution::solve(&model(), pose, loads).expect("valid");
+        let b = Solution::solve(&straight(), pose, loads).expect("valid");
         if let (Some(x), Some(y)) = (a.steps[0], b.steps[0]) {
             let (fx, fy) = (x.reaction_n.length(), y.reaction_n.length());
             assert!(fx <= fy * (1.0 + 1e-6) + 1e-9, "{fx} > {fy} at {pose:?}");
@@ -282,10 +282,10 @@ fn min_max_activation_spreads_the_load_and_min_stress_uses_more_muscles() {
     // β 40°: the paper loads the trapezius pair only; the other criteria
     // share the head's load among more lines.
     let pose = Pose::from_deg(40.0, 10.0, 20.0);
-    let loads = neckload::core::Loads::default_for(&model());
-    let paper = Solution::solve(&model(), pose, loads).expect("valid");
+    let loads = neckload::core::Loads::default_for(&straight());
+    let paper = Solution::solve(&straight(), pose, loads).expect("valid");
     for c in [Criterion::MinStress2, Criterion::MinMaxActivation] {
-        let s = Solution::solve(&model().with_criterion(c), pose, loads).expect("valid");
+        let s = Solution::solve(&straight().with_criterion(c), pose, loads).expect("valid");
         let n_paper: usize = paper.steps.iter().flatten().map(|r| r.chosen.len()).sum();
         let n: usize = s.steps.iter().flatten().map(|r| r.chosen.len()).sum();
         assert!(
@@ -344,7 +344,7 @@ fn a_criterion_that_needs_a_missing_cross_section_says_which_muscle() {
 fn sweeps_in_planes_stay_in_equilibrium_optimal_and_continuous() {
     use neckload::core::statics::Loads;
     use neckload::core::Angle;
-    for base in [model(), wrapped()] {
+    for base in [straight(), wrapped()] {
         for criterion in OPTIMISING {
             let m = base.clone().with_criterion(criterion);
             let loads = Loads::default_for(&m);

@@ -9,21 +9,18 @@ use serde_json::Value;
 
 mod common;
 
-use common::{hyoid as model, hyoid_q as q_of};
+use common::{hyoid, hyoid_q as q_of};
 
-const REFERENCE: &str = include_str!("reference/hyoid/kinematics.json");
-
+/// The OpenSim 4.6 reference these tests read.
 fn reference() -> Value {
-    serde_json::from_str(REFERENCE).expect("the reference JSON parses")
+    common::hyoid_reference("kinematics.json")
 }
 
-fn f(v: &Value) -> f64 {
-    v.as_f64().expect("a number")
-}
+use common::num as f;
 
 #[test]
 fn the_built_in_file_reads_with_every_part() {
-    let m = model();
+    let m = hyoid();
     assert_eq!(m.bodies.len(), 15);
     assert_eq!(m.coordinates.len(), 6);
     assert_eq!(m.couplers.len(), 18);
@@ -33,7 +30,7 @@ fn the_built_in_file_reads_with_every_part() {
 
 #[test]
 fn body_placements_match_opensim_to_a_nanometre() {
-    let (m, r) = (model(), reference());
+    let (m, r) = (hyoid(), reference());
     let poses = r["poses"].as_array().expect("poses");
     let mut worst = (0.0f64, 0.0f64);
     for pose in poses {
@@ -69,7 +66,7 @@ fn body_placements_match_opensim_to_a_nanometre() {
 
 #[test]
 fn muscle_lengths_and_moment_arms_match_opensim() {
-    let (m, r) = (model(), reference());
+    let (m, r) = (hyoid(), reference());
     let mut worst = (0.0f64, 0.0f64, String::new());
     for pose in r["poses"].as_array().expect("poses") {
         let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));

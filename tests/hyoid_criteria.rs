@@ -8,7 +8,7 @@ use neckload::core::chain::statics::{solve_chain_with, ChainLoads, ChainSolution
 
 mod common;
 
-use common::{hyoid as model, neckload, worst_imbalance_nm};
+use common::{hyoid, neckload, worst_imbalance_nm};
 
 /// A small seeded generator (the tests' own, so that the poses are fixed).
 struct Rng(u64);
@@ -44,7 +44,7 @@ fn sum_squares(s: &ChainSolution) -> f64 {
 
 #[test]
 fn each_criterion_is_best_by_its_own_measure_and_balances() {
-    let m = model();
+    let m = hyoid();
     let mut rng = Rng(2018);
     let mut compared = 0;
     for case in 0..60 {
@@ -108,7 +108,7 @@ fn a_helmets_generalised_force_is_the_slope_of_its_potential_energy() {
     // τ_k = −∂V/∂q_k with V = −m g·p(q): checked by central differences of
     // the helmet's place through the kinematics, independent of the twists.
     use neckload::core::chain::statics::{gravity_generalised_nm, ChainHelmet};
-    let m = model();
+    let m = hyoid();
     let skull = m.body("skull").expect("skull");
     let helmet = ChainHelmet {
         mass_kg: 1.5,

@@ -11,17 +11,14 @@ use serde_json::Value;
 
 mod common;
 
-use common::{hyoid as model, hyoid_q as q_of};
+use common::{hyoid, hyoid_q as q_of};
 
-const REFERENCE: &str = include_str!("reference/hyoid/passive.json");
-
+/// The OpenSim 4.6 reference these tests read.
 fn reference() -> Value {
-    serde_json::from_str(REFERENCE).expect("the reference JSON parses")
+    common::hyoid_reference("passive.json")
 }
 
-fn f(v: &Value) -> f64 {
-    v.as_f64().expect("a number")
-}
+use common::num as f;
 
 #[test]
 fn the_passive_fibre_force_length_curve_is_opensims() {
@@ -41,7 +38,7 @@ fn the_passive_fibre_force_length_curve_is_opensims() {
 
 #[test]
 fn passive_forces_match_opensim_with_a_rigid_tendon() {
-    let (m, r) = (model(), reference());
+    let (m, r) = (hyoid(), reference());
     let (mut worst, mut largest) = (0.0f64, 0.0f64);
     for pose in r["poses"].as_array().expect("poses") {
         let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
@@ -61,7 +58,7 @@ fn passive_forces_match_opensim_with_a_rigid_tendon() {
 
 #[test]
 fn with_the_passive_force_the_pose_still_balances_and_the_active_part_shrinks() {
-    let (m, r) = (model(), reference());
+    let (m, r) = (hyoid(), reference());
     // The extended pose, where the hyoid group is stretched.
     let pose = &r["poses"][2];
     let q = q_of(&m, pose);

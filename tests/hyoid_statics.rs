@@ -8,17 +8,14 @@ use serde_json::Value;
 
 mod common;
 
-use common::{hyoid as model, hyoid_q as q_of, tol};
+use common::{hyoid, hyoid_q as q_of, tol};
 
-const REFERENCE: &str = include_str!("reference/hyoid/static_optimisation.json");
-
+/// The OpenSim 4.6 reference these tests read.
 fn reference() -> Value {
-    serde_json::from_str(REFERENCE).expect("the reference JSON parses")
+    common::hyoid_reference("static_optimisation.json")
 }
 
-fn f(v: &Value) -> f64 {
-    v.as_f64().expect("a number")
-}
+use common::num as f;
 
 #[test]
 fn the_active_force_length_curve_is_opensims() {
@@ -67,7 +64,7 @@ fn applied_about_independent(model: &ChainModel, mobilities: &[Value], tau: &[Va
 
 #[test]
 fn gravity_and_bushings_match_opensims_inverse_dynamics() {
-    let (m, r): (ChainModel, Value) = (model(), serde_json::from_str(KINEMATICS).expect("JSON"));
+    let (m, r): (ChainModel, Value) = (hyoid(), serde_json::from_str(KINEMATICS).expect("JSON"));
     let mobilities = r["mobilities"].as_array().expect("mobilities");
     let mut worst = (0.0f64, 0.0f64);
     for pose in r["poses"].as_array().expect("poses") {
@@ -102,7 +99,7 @@ fn gravity_and_bushings_match_opensims_inverse_dynamics() {
 /// lower, by 1 − cos φ (docs/model.md §HYOID statics).
 #[test]
 fn full_activation_forces_match_opensim() {
-    let (m, r) = (model(), reference());
+    let (m, r) = (hyoid(), reference());
     let (mut worst, mut worst_true, mut trap_cl_ratio) = (0.0f64, 0.0f64, 0.0);
     // Schema 1's expression, F_max · f_L with no cos φ, for the record.
     let mut worst_no_cos = 0.0f64;
@@ -143,7 +140,7 @@ fn full_activation_forces_match_opensim() {
 /// precision (8 decimals, its optimiser's own convergence).
 #[test]
 fn static_optimisation_matches_opensim() {
-    let (m, r) = (model(), reference());
+    let (m, r) = (hyoid(), reference());
     let mut worst = (0.0f64, String::new());
     for (p, pose) in r["poses"].as_array().expect("poses").iter().enumerate() {
         let kin = ChainKinematics::new(&m, &q_of(&m, pose)).unwrap_or_else(|e| panic!("{e}"));
@@ -174,7 +171,7 @@ fn static_optimisation_matches_opensim() {
 fn joint_reactions_match_opensim_within_one_percent() {
     use neckload::core::chain::kinematics::OSIM_FROM_MODEL_AXES;
     use neckload::core::chain::reactions::joint_reactions;
-    let (m, r) = (model(), reference());
+    let (m, r) = (hyoid(), reference());
     let joint_of = |child: &str| match child {
         "cerv7" => "auxt1jnt",
         "cerv6" => "aux7jnt",
@@ -241,7 +238,7 @@ fn joint_reactions_match_opensim_within_one_percent() {
 fn hyoid_strength_is_bounded_by_each_coordinate_and_mortensen_fits_the_lower_neck() {
     use neckload::core::chain::strength::ChainStrength;
     use neckload::core::strength::{measured, Principal};
-    let m = model();
+    let m = hyoid();
     let kin = ChainKinematics::new(&m, &[0.0; 6]).expect("neutral");
     let loads = ChainLoads::default();
     let st = ChainStrength::new(&m, &kin, &loads).expect("a skull");
@@ -322,7 +319,7 @@ fn hyoid_strength_is_bounded_by_each_coordinate_and_mortensen_fits_the_lower_nec
 fn validation_md_holds_the_hyoid_strength_table() {
     use neckload::core::chain::strength::ChainStrength;
     use neckload::core::strength::Principal;
-    let m = model();
+    let m = hyoid();
     let kin = ChainKinematics::new(&m, &[0.0; 6]).expect("neutral");
     let st = ChainStrength::new(&m, &kin, &ChainLoads::default()).expect("a skull");
     let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/validation.md"))

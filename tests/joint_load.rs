@@ -5,18 +5,14 @@
 
 mod common;
 
-use common::Rng;
+use common::{shipped, Rng};
 use neckload::core::model::BUILTIN_MODEL_TOML;
 use neckload::core::report;
 use neckload::core::{Loads, Model, Pose, Solution};
 
-fn builtin() -> Model {
-    Model::builtin().expect("the built-in model loads")
-}
-
 #[test]
 fn frames_are_orthonormal_and_the_load_decomposes_the_reaction() {
-    let model = builtin();
+    let model = shipped();
     let mut rng = Rng::new(21);
     let mut checked = 0;
     for _ in 0..300 {
@@ -47,7 +43,7 @@ fn frames_are_orthonormal_and_the_load_decomposes_the_reaction() {
 
 #[test]
 fn in_neutral_the_frames_are_the_models_and_the_joints_are_squeezed() {
-    let model = builtin();
+    let model = shipped();
     let sol = Solution::solve(&model, Pose::NEUTRAL, Loads::default_for(&model)).expect("valid");
     let loads: Vec<_> = (0..3)
         .map(|si| sol.joint_load(&model, si).expect("framed"))
@@ -71,7 +67,7 @@ fn in_neutral_the_frames_are_the_models_and_the_joints_are_squeezed() {
 
 #[test]
 fn frames_turn_with_the_bones() {
-    let model = builtin();
+    let model = shipped();
     let sol = Solution::solve(
         &model,
         Pose::from_deg(40.0, 0.0, 0.0),
@@ -87,7 +83,7 @@ fn frames_turn_with_the_bones() {
 
 #[test]
 fn json_csv_and_text_carry_compression_and_shear() {
-    let model = builtin();
+    let model = shipped();
     let sol = Solution::solve(
         &model,
         Pose::from_deg(20.0, 10.0, 5.0),

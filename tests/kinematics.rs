@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{model, Rng};
+use common::{straight, Rng};
 use neckload::core::{Angle, InputError, Kinematics, Pose};
 
 fn coord(m: &neckload::core::Model, k: &Kinematics, name: &str) -> f64 {
@@ -11,7 +11,7 @@ fn coord(m: &neckload::core::Model, k: &Kinematics, name: &str) -> f64 {
 
 #[test]
 fn sagittal_laws_sum_to_beta_over_the_whole_range() {
-    let m = model();
+    let m = straight();
     let r = m.range(Angle::Beta);
     let n = 1341;
     for i in 0..n {
@@ -30,7 +30,7 @@ fn sagittal_laws_sum_to_beta_over_the_whole_range() {
 
 #[test]
 fn lateral_and_axial_laws_sum_to_alpha_and_gamma() {
-    let m = model();
+    let m = straight();
     let mut rng = Rng::new(7);
     for _ in 0..2000 {
         let p = rng.pose(&m);
@@ -52,7 +52,7 @@ fn lateral_and_axial_laws_sum_to_alpha_and_gamma() {
 
 #[test]
 fn oe_length_follows_the_paper() {
-    let m = model();
+    let m = straight();
     for (beta, oe) in [
         (0.0, 105.0),
         (8.0, 105.0),
@@ -78,7 +78,7 @@ fn oe_length_follows_the_paper() {
 
 #[test]
 fn neutral_pose_reproduces_table_2_exactly() {
-    let m = model();
+    let m = straight();
     let k = Kinematics::new(&m, Pose::NEUTRAL).expect("neutral");
     for (p, x) in m.points.iter().zip(&k.points_mm) {
         assert_eq!(*x, p.neutral_mm, "point {}", p.name);
@@ -93,7 +93,7 @@ fn neutral_pose_reproduces_table_2_exactly() {
 
 #[test]
 fn every_body_moves_rigidly_at_random_combined_poses() {
-    let m = model();
+    let m = straight();
     let neutral = Kinematics::new(&m, Pose::NEUTRAL).expect("neutral");
     let mut rng = Rng::new(42);
     for _ in 0..3000 {
@@ -125,7 +125,7 @@ fn every_body_moves_rigidly_at_random_combined_poses() {
 
 #[test]
 fn signs_follow_the_paper() {
-    let m = model();
+    let m = straight();
     let tc = m.point_id("TC").expect("TC");
     let at = |b, a, g| {
         Kinematics::new(&m, Pose::from_deg(b, a, g))
@@ -154,7 +154,7 @@ fn signs_follow_the_paper() {
 
 #[test]
 fn angles_outside_the_ranges_are_errors() {
-    let m = model();
+    let m = straight();
     for (p, angle) in [
         (Pose::from_deg(46.0, 0.0, 0.0), Angle::Beta),
         (Pose::from_deg(-90.0, 0.0, 0.0), Angle::Beta),

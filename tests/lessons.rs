@@ -435,9 +435,7 @@ fn a_phone_shows_hyoid_in_tabs_too() {
     use egui_kittest::kittest::Queryable;
     let mut h = phone_harness();
     h.run();
-    h.state_mut()
-        .set_model(neckload::app::ModelChoice::Hyoid12)
-        .expect("HYOID");
+    h.state_mut().set_model("hyoid12").expect("HYOID");
     h.run();
     assert!(h.query_by_label_contains("Posture (HYOID 1.2)").is_some());
     h.get_by_label("forces").click();

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::model;
+use common::straight;
 use neckload::core::sweep::{self, SweepSpec};
 use neckload::core::table1::{self, Table1Row};
 use neckload::core::{Angle, Loads, Model, Pose, Solution};
@@ -43,7 +43,7 @@ fn argmin(sols: &[Solution], angle: Angle, f: impl Fn(&Solution) -> f64) -> f64 
 
 #[test]
 fn table1_fr_within_20_percent_each_and_10_on_average_fk_20_on_average() {
-    let m = model();
+    let m = straight();
     let rows = table1::compare(&m, &m.defaults).expect("Table 1 poses are valid");
     println!("{}", neckload::core::report::markdown::table1(&rows));
     for r in &rows {
@@ -66,7 +66,7 @@ fn table1_fr_within_20_percent_each_and_10_on_average_fk_20_on_average() {
 
 #[test]
 fn mean_fk_to_fr_ratio_is_about_one_to_two_point_two() {
-    let m = model();
+    let m = straight();
     let rows = table1::compare(&m, &m.defaults).expect("valid");
     let ours = table1::mean_ratio(&rows, |r| r.fk_n.zip(r.fr_n));
     // Paper: 1:2.4 (Table 1 and §4); disc areas 1:2.5.
@@ -75,7 +75,7 @@ fn mean_fk_to_fr_ratio_is_about_one_to_two_point_two() {
 
 #[test]
 fn no_muscle_force_on_the_atlas_in_neutral_or_anywhere_in_flexion_extension() {
-    let m = model();
+    let m = straight();
     let atlas = ["FSC1L", "FSC1R", "FLC1L", "FLC1R"];
     for s in sweep(&m, Angle::Beta, -89.0, 45.0, 0.5) {
         for n in atlas {
@@ -93,7 +93,7 @@ fn no_muscle_force_on_the_atlas_in_neutral_or_anywhere_in_flexion_extension() {
 
 #[test]
 fn trapezius_sum_is_26_n_in_neutral() {
-    let m = model();
+    let m = straight();
     let s = Solution::solve(&m, Pose::NEUTRAL, Loads::default_for(&m)).expect("valid");
     let sum = muscle(&m, &s, "FTRL") + muscle(&m, &s, "FTRR");
     assert!(
@@ -104,7 +104,7 @@ fn trapezius_sum_is_26_n_in_neutral() {
 
 #[test]
 fn fr_is_smallest_near_30_degrees_of_extension() {
-    let m = model();
+    let m = straight();
     let sols = sweep(&m, Angle::Beta, -89.0, 45.0, 0.5);
     let at = argmin(&sols, Angle::Beta, |s| reaction(&m, s, "FR"));
     // Paper §3, §5: β ≈ −30°; this reading: −33.5°.
@@ -113,7 +113,7 @@ fn fr_is_smallest_near_30_degrees_of_extension() {
 
 #[test]
 fn ft_is_smallest_in_moderate_flexion() {
-    let m = model();
+    let m = straight();
     let sols = sweep(&m, Angle::Beta, -89.0, 45.0, 0.5);
     let at = argmin(&sols, Angle::Beta, |s| {
         s.ligament_by_name(&m, "FT").unwrap_or(0.0).abs()
@@ -134,7 +134,7 @@ fn ft_is_smallest_in_moderate_flexion() {
 
 #[test]
 fn right_sternocleidomastoid_enters_from_about_30_degrees_of_rotation_and_forces_then_rise() {
-    let m = model();
+    let m = straight();
     let sols = sweep(&m, Angle::Gamma, 0.0, 98.0, 0.5);
     let onset = sols
         .iter()
@@ -157,7 +157,7 @@ fn right_sternocleidomastoid_enters_from_about_30_degrees_of_rotation_and_forces
 
 #[test]
 fn below_35_degrees_of_rotation_the_trapezii_trade_force_with_a_nearly_constant_sum() {
-    let m = model();
+    let m = straight();
     let sols = sweep(&m, Angle::Gamma, 0.0, 25.0, 0.5);
     let sum0 = muscle(&m, &sols[0], "FTRL") + muscle(&m, &sols[0], "FTRR");
     for w in sols.windows(2) {
@@ -175,7 +175,7 @@ fn below_35_degrees_of_rotation_the_trapezii_trade_force_with_a_nearly_constant_
 
 #[test]
 fn rectus_capitis_is_never_needed_in_axial_rotation() {
-    let m = model();
+    let m = straight();
     for s in sweep(&m, Angle::Gamma, -98.0, 98.0, 0.5) {
         assert!(
             muscle(&m, &s, "FRC").abs() < 1e-9,
@@ -187,7 +187,7 @@ fn rectus_capitis_is_never_needed_in_axial_rotation() {
 
 #[test]
 fn rectus_capitis_is_needed_beyond_about_17_degrees_of_lateral_flexion() {
-    let m = model();
+    let m = straight();
     let sols = sweep(&m, Angle::Alpha, 0.0, 55.0, 0.25);
     let onset = sols
         .iter()
@@ -207,7 +207,7 @@ fn rectus_capitis_is_needed_beyond_about_17_degrees_of_lateral_flexion() {
 
 #[test]
 fn lateral_flexion_forces_rise_rapidly() {
-    let m = model();
+    let m = straight();
     let f = |a: f64| {
         let s = Solution::solve(&m, Pose::from_deg(0.0, a, 0.0), Loads::default_for(&m))
             .expect("valid");
@@ -225,7 +225,7 @@ fn lateral_flexion_forces_rise_rapidly() {
 /// The known deviations of docs/model.md, pinned so that a change shows.
 #[test]
 fn known_deviations_stay_as_documented() {
-    let m = model();
+    let m = straight();
     let sols = sweep(&m, Angle::Beta, -89.0, 0.0, 0.5);
     // FN is smallest (TC above B) near β = −69°, not −55° as §3 says.
     let at = argmin(&sols, Angle::Beta, |s| reaction(&m, s, "FN"));

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::model;
+use common::straight;
 use glam::DVec3;
 use neckload::core::{Loads, Model, Pose, Solution};
 
@@ -36,7 +36,7 @@ fn on_head(m: &Model, s: &Solution, names: &[&str]) -> (DVec3, DVec3) {
 #[test]
 fn below_35_degrees_of_rotation_the_trapezius_pair_pulls_vertically() {
     // §3: "Their sum is almost constant and in the vertical direction."
-    let m = model();
+    let m = straight();
     for g in [0.0, 10.0, 20.0, 25.0, 30.0, 34.0] {
         let s = solve(&m, 0.0, 0.0, g);
         let (f, _) = on_head(&m, &s, &["FTRL", "FTRR"]);
@@ -58,7 +58,7 @@ fn below_35_degrees_of_rotation_the_trapezius_pair_pulls_vertically() {
 fn beyond_35_degrees_both_sternocleidomastoids_act() {
     // §3: for greater rotations (to the left) the right SCM turns the head
     // and the left one balances it in the frontal plane.
-    let m = model();
+    let m = straight();
     for g in [35.0, 40.0, 50.0, 60.0, 75.0] {
         let s = solve(&m, 0.0, 0.0, g);
         let (l, r) = (muscle(&m, &s, "FSCML"), muscle(&m, &s, "FSCMR"));
@@ -70,7 +70,7 @@ fn beyond_35_degrees_both_sternocleidomastoids_act() {
 fn in_lateral_flexion_the_sternocleidomastoid_extends_the_head_at_b_and_relieves_the_trapezius() {
     // §3: SL and SR lie dorsal of B, so the SCM gives a moment about the
     // y-axis that relieves the trapezius (an extensor at B).
-    let m = model();
+    let m = straight();
     for a in [10.0, 20.0, 30.0, 40.0, 50.0] {
         let s = solve(&m, 0.0, a, 0.0);
         let (_, scm) = on_head(&m, &s, &["FSCML", "FSCMR"]);
@@ -86,7 +86,7 @@ fn in_lateral_flexion_the_sternocleidomastoid_extends_the_head_at_b_and_relieves
 
 #[test]
 fn deviations_in_flexion_lateral_flexion_and_extension_stay_as_documented() {
-    let m = model();
+    let m = straight();
     // Abstract: "during flexion muscle forces and joint reaction forces
     // increase". FR and the C2–thorax muscles do; FN stays, FK falls.
     let (n, f) = (solve(&m, 0.0, 0.0, 0.0), solve(&m, 45.0, 0.0, 0.0));
@@ -138,7 +138,7 @@ fn the_mastoid_points_at_x_minus_8_fit_table_1_worse() {
         );
     }
     let m8 = Model::from_toml(&text, "x-8.toml").expect("loads");
-    let m = model();
+    let m = straight();
     let mean_fr = |m: &Model| {
         let rows = table1::compare(m, &m.defaults.with_paths(PathMode::Paper)).expect("valid");
         table1::mean_abs(&rows, table1::Table1Row::fr_rel_diff)

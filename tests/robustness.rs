@@ -133,7 +133,7 @@ fn mutated_model_files_never_panic_and_valid_ones_solve_finitely() {
 
 #[test]
 fn random_and_absurd_inputs_never_panic() {
-    let m = common::model();
+    let m = common::straight();
     let mut rng = Rng::new(8);
     let wild = [
         f64::NAN,

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{model, wrapped, Rng, FORCE_TOL_N, MOMENT_TOL_NMM};
+use common::{straight, wrapped, Rng, FORCE_TOL_N, MOMENT_TOL_NMM};
 use glam::DVec3;
 use neckload::core::model::Unknown;
 use neckload::core::report;
@@ -12,7 +12,7 @@ use neckload::core::{Loads, Pose, Solution, Status};
 fn every_solved_body_is_in_equilibrium_at_random_poses_and_loads() {
     // Wrapped paths leave extreme rotations without a tension-only
     // equilibrium (docs/model.md §Wrap surfaces), so fewer poses solve.
-    for (m, min_solved) in [(model(), 4000), (wrapped(), 3000)] {
+    for (m, min_solved) in [(straight(), 4000), (wrapped(), 3000)] {
         equilibrium_at_random_poses(&m, min_solved);
     }
 }
@@ -62,7 +62,7 @@ fn equilibrium_at_random_poses(m: &neckload::core::Model, min_solved: usize) {
 
 #[test]
 fn equilibrium_recomputed_from_the_json_alone() {
-    for m in [model(), wrapped()] {
+    for m in [straight(), wrapped()] {
         equilibrium_from_json(&m);
     }
 }
@@ -102,7 +102,7 @@ fn equilibrium_from_json(m: &neckload::core::Model) {
 
 #[test]
 fn each_muscle_pulls_its_two_bodies_towards_each_other() {
-    let m = model();
+    let m = straight();
     let s = Solution::solve(&m, Pose::from_deg(20.0, 30.0, 40.0), Loads::default_for(&m))
         .expect("valid");
     assert!(s.is_ok());
@@ -145,7 +145,7 @@ fn each_muscle_pulls_its_two_bodies_towards_each_other() {
 
 #[test]
 fn scaling_every_load_scales_every_force() {
-    let m = model();
+    let m = straight();
     let mut rng = Rng::new(5);
     for _ in 0..500 {
         let pose = rng.pose(&m);
@@ -182,7 +182,7 @@ fn scaling_every_load_scales_every_force() {
 
 #[test]
 fn a_pose_without_tension_only_equilibrium_is_reported_not_nan() {
-    let m = model();
+    let m = straight();
     // Pulled upwards (−1 G) in full axial rotation: the lower neck has no
     // tension-only balance.
     let loads = Loads {
@@ -228,7 +228,7 @@ fn a_pose_without_tension_only_equilibrium_is_reported_not_nan() {
 
 #[test]
 fn zero_load_gives_zero_forces() {
-    let m = model();
+    let m = straight();
     let loads = Loads {
         head_weight_n: 0.0,
         ..Loads::default_for(&m)
@@ -245,7 +245,7 @@ fn zero_load_gives_zero_forces() {
 
 #[test]
 fn bad_loads_are_errors_with_a_message() {
-    let m = model();
+    let m = straight();
     let base = Loads::default_for(&m);
     let cases = [
         (
@@ -305,7 +305,7 @@ fn bad_loads_are_errors_with_a_message() {
 
 #[test]
 fn a_helmet_forward_of_tc_raises_the_dorsal_muscle_forces() {
-    let m = model();
+    let m = straight();
     let base = Loads::default_for(&m);
     let plain = Solution::solve(&m, Pose::NEUTRAL, base).expect("valid");
     let helmet = Loads {
@@ -345,7 +345,7 @@ fn a_helmet_forward_of_tc_raises_the_dorsal_muscle_forces() {
 
 #[test]
 fn segment_weights_load_the_lower_steps_only_and_keep_equilibrium() {
-    let m = model();
+    let m = straight();
     assert_eq!(m.segments.len(), 7, "C1 … C7 (001 Table 4.1)");
     let total_kg: f64 = m.segments.iter().map(|s| s.mass_kg).sum();
     assert!((total_kg - 1.63).abs() < 1e-9, "m1 … m7 sum to 1.63 kg");

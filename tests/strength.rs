@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::Rng;
+use common::{shipped, Rng};
 use glam::DVec3;
 use microlp::{ComparisonOp, OptimizationDirection, Problem};
 use neckload::core::options::{PathMode, SolveOptions, Stress};
@@ -14,15 +14,11 @@ use neckload::core::strength::lp::Lp;
 use neckload::core::strength::{sphere, Principal, Push, StrengthSetup};
 use neckload::core::{Loads, Model, Pose};
 
-fn builtin() -> Model {
-    Model::builtin().expect("the built-in model loads")
-}
-
 fn options(paths: PathMode, stress: Stress) -> SolveOptions {
     SolveOptions {
         paths,
         stress,
-        ..builtin().defaults
+        ..shipped().defaults
     }
 }
 
@@ -93,7 +89,7 @@ fn equilibrium_residual_nmm(setup: &StrengthSetup<'_>, u: DVec3, x: &[f64], t: f
 
 #[test]
 fn optimum_is_in_equilibrium_body_by_body_and_holds_every_bound() {
-    let model = builtin();
+    let model = shipped();
     let mut rng = Rng::new(12);
     let mut checked = 0;
     for case in 0..12 {
@@ -233,7 +229,7 @@ fn seeded_setups(model: &Model, seed: u64, cases: usize) -> Vec<StrengthSetup<'_
 
 #[test]
 fn optimum_has_a_dual_certificate() {
-    let model = builtin();
+    let model = shipped();
     let mut checked = 0;
     for setup in seeded_setups(&model, 5, 8) {
         for u in sphere(26) {
@@ -350,7 +346,7 @@ fn brute_force_max(lp: &Lp) -> Option<f64> {
 
 #[test]
 fn the_heads_own_programme_matches_brute_force_over_its_vertices() {
-    let model = builtin();
+    let model = shipped();
     let mut checked = 0;
     for setup in seeded_setups(&model, 9, 6) {
         for u in sphere(12) {
@@ -376,7 +372,7 @@ fn the_heads_own_programme_matches_brute_force_over_its_vertices() {
 
 #[test]
 fn strength_without_loads_scales_with_the_muscle_stress() {
-    let model = builtin();
+    let model = shipped();
     let mut loads = Loads::default_for(&model);
     loads.acceleration_g = DVec3::ZERO;
     for paths in [PathMode::Paper, PathMode::Wrapped] {
@@ -407,7 +403,7 @@ fn strength_without_loads_scales_with_the_muscle_stress() {
 
 #[test]
 fn mirror_directions_are_equally_strong_in_neutral() {
-    let model = builtin();
+    let model = shipped();
     for paths in [PathMode::Paper, PathMode::Wrapped] {
         let s = StrengthSetup::new(
             &model,

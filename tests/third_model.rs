@@ -209,3 +209,86 @@ fn the_registry_lists_the_toy_and_its_errors_reach_the_user() {
     // The shipped registry does not hold it.
     assert!(!Registry::builtin().names().contains(&"toy"));
 }
+
+#[cfg(feature = "app")]
+#[path = "common/ui.rs"]
+mod ui_common;
+
+/// The toy in the app: the model switch lists it, choosing it shows its
+/// generic view (sliders, its table), and a link opens it at a pose.
+#[cfg(feature = "app")]
+mod app {
+    use egui_kittest::kittest::Queryable;
+    use neckload::app::NeckloadApp;
+
+    use super::ui_common;
+
+    fn harness() -> egui_kittest::Harness<'static, NeckloadApp> {
+        let mut h = ui_common::app_harness();
+        h.state_mut().registry = super::registry();
+        h.run();
+        h
+    }
+
+    #[test]
+    fn the_model_switch_lists_the_toy_and_shows_its_view() {
+        let mut h = harness();
+        h.get_by_value("Snijders 1991 · 14 lines").click();
+        h.run();
+        h.get_by_label("Toy · 2 muscles").click();
+        h.run();
+        h.run();
+        assert_eq!(h.state().shown_name(), "toy");
+        assert!(h
+            .query_by_label_contains("toy at β 0.0°: flexor 0.0 N, extensor 0.0 N, pivot 50.0 N")
+            .is_some());
+        // Its one moving angle has a slider; α and γ, fixed, have none.
+        assert!(h.query_all_by_label_contains("β beta").next().is_some());
+        assert!(h.query_all_by_label_contains("α alpha").next().is_none());
+        h.state_mut().set_head_deg(30.0, 0.0, 0.0);
+        h.run();
+        h.snapshot_options("third_model_toy", &ui_common::snapshot_options());
+        // And back.
+        h.get_by_value("Toy · 2 muscles").click();
+        h.run();
+        h.get_by_label("Snijders 1991 · 14 lines").click();
+        h.run();
+        assert_eq!(h.state().shown_name(), "snijders1991");
+    }
+
+    #[test]
+    fn a_link_opens_the_toy_at_a_pose_and_says_what_it_cannot_use() {
+        let mut h = harness();
+        h.state_mut().apply_link("#model=toy&beta=30&helmet=2");
+        h.run();
+        let app = h.state();
+        assert_eq!(app.shown_name(), "toy");
+        let doc: serde_json::Value = serde_json::from_str(&app.shown_json()).expect("JSON");
+        let ext = doc["muscles"]["extensor_n"].as_f64().expect("extensor");
+        assert!((ext - 125.0).abs() < 1e-9, "{ext}");
+        assert_eq!(app.link(), "#model=toy&beta=30");
+        let notice = app.notice.clone().unwrap_or_default();
+        assert!(
+            notice.contains("helmet is not a setting of toy"),
+            "{notice}"
+        );
+        // β beyond its range is clamped, and said.
+        h.state_mut().apply_link("#model=toy&beta=80");
+        assert_eq!(h.state().link(), "#model=toy&beta=60");
+        let notice = h.state().notice.clone().unwrap_or_default();
+        assert!(
+            notice.contains("outside -60.0° … 60.0° for toy"),
+            "{notice}"
+        );
+    }
+
+    #[test]
+    fn a_link_to_a_model_file_says_so_instead_of_showing_another() {
+        let mut h = harness();
+        h.state_mut().apply_link("#model=file:mine.toml&beta=10");
+        let app = h.state();
+        assert_eq!(app.shown_name(), "snijders1991");
+        let notice = app.notice.clone().unwrap_or_default();
+        assert!(notice.contains("a model file opened from disk"), "{notice}");
+    }
+}

@@ -6,20 +6,27 @@ mod common;
 mod ui_common;
 
 use egui_kittest::kittest::Queryable;
-use neckload::app::ModelChoice;
 use neckload::core::chain::model::ChainModel;
 use neckload::scene::{Pick, SceneStyle};
 use parry3d::query::PointQuery;
 use parry3d::shape::TriMesh;
 use ui_common::{app_harness, snapshot_options};
 
+/// The model switch's label for a model of the shipped registry.
+fn label(name: &str) -> String {
+    neckload::core::models::Registry::builtin()
+        .entry(name)
+        .map(|e| e.label.clone())
+        .expect("a shipped model")
+}
+
 /// The app showing HYOID 1.2, chosen through the model switch as a user would.
 fn hyoid_harness() -> egui_kittest::Harness<'static, neckload::app::NeckloadApp> {
     let mut h = app_harness();
     h.run();
-    h.get_by_value(ModelChoice::Snijders1991.label()).click();
+    h.get_by_value(&label("snijders1991")).click();
     h.run();
-    h.get_by_label(ModelChoice::Hyoid12.label()).click();
+    h.get_by_label(&label("hyoid12")).click();
     h.run();
     h.run();
     h
@@ -28,11 +35,11 @@ fn hyoid_harness() -> egui_kittest::Harness<'static, neckload::app::NeckloadApp>
 #[test]
 fn the_model_switch_shows_hyoid_with_its_own_panels() {
     let mut h = hyoid_harness();
-    assert_eq!(h.state().model_choice, ModelChoice::Hyoid12);
+    assert_eq!(h.state().shown_name(), "hyoid12");
     assert!(h.query_by_label_contains("Posture (HYOID 1.2)").is_some());
     assert!(h.query_by_label_contains("Forces (HYOID 1.2)").is_some());
     // Every coordinate has its slider, every muscle group its header.
-    let chain = h.state().chain.as_ref().expect("HYOID state");
+    let chain = h.state().chain_state().expect("HYOID state");
     for c in &chain.model.coordinates {
         assert!(
             h.query_by_label_contains(&c.label).is_some(),
@@ -58,21 +65,21 @@ fn the_model_switch_shows_hyoid_with_its_own_panels() {
         assert!(h.query_by_label_contains(&format!("{j} ")).is_some(), "{j}");
     }
     // Back to the paper's model.
-    h.get_by_value(ModelChoice::Hyoid12.label()).click();
+    h.get_by_value(&label("hyoid12")).click();
     h.run();
-    h.get_by_label(ModelChoice::Snijders1991.label()).click();
+    h.get_by_label(&label("snijders1991")).click();
     h.run();
-    assert_eq!(h.state().model_choice, ModelChoice::Snijders1991);
+    assert_eq!(h.state().shown_name(), "snijders1991");
     assert!(h.query_by_label_contains("Posture (HYOID 1.2)").is_none());
 }
 
 #[test]
 fn moving_beta_re_solves_and_moves_every_coordinate() {
     let mut h = hyoid_harness();
-    let before = h.state().chain.as_ref().expect("state").solve_count;
+    let before = h.state().chain_state().expect("state").solve_count;
     h.state_mut().set_head_deg(30.0, 0.0, 0.0);
     h.run();
-    let c = h.state().chain.as_ref().expect("state");
+    let c = h.state().chain_state().expect("state");
     assert!(c.solve_count > before);
     let s = c.solved.as_ref().expect("β 30° solves");
     // Flexion: both pitch coordinates negative (extension +), the rest zero.
@@ -101,7 +108,7 @@ fn hyoid_bones_sit_under_their_own_muscle_attachments() {
     // points (from its .osim, not from the meshes) must lie on them.
     let h = hyoid_harness();
     let app = h.state();
-    let c = app.chain.as_ref().expect("state");
+    let c = app.chain_state().expect("state");
     let scene = c.scene(SceneStyle::default(), None).expect("a scene");
     assert_eq!(scene.bones.len(), 15, "all 15 bones are placed");
     let bones = neckload::scene::anatomy::build_bones(&app.model);
@@ -154,12 +161,12 @@ fn the_link_round_trips_and_bad_values_are_named() {
     h.run();
     let app = h.state_mut();
     app.apply_link("#model=hyoid12&beta=20&gamma=-10&gz=3&passive=1&plots=1");
-    assert_eq!(app.model_choice, ModelChoice::Hyoid12);
+    assert_eq!(app.shown_name(), "hyoid12");
     assert_eq!(
         app.link(),
         "#model=hyoid12&beta=20&gamma=-10&gz=3&passive=1&plots=1"
     );
-    let c = app.chain.as_ref().expect("state");
+    let c = app.chain_state().expect("state");
     assert!(c.loads.passive_fibres);
     let s = c.solved.as_ref().expect("solves");
     assert!(
@@ -167,7 +174,7 @@ fn the_link_round_trips_and_bad_values_are_named() {
         "the passive force acts"
     );
     app.apply_link("#model=hyoid12&beta=20&gamma=-10&gz=3&plots=1");
-    let c = app.chain.as_ref().expect("state");
+    let c = app.chain_state().expect("state");
     assert_eq!(c.head_deg, [20.0, 0.0, -10.0]);
     assert_eq!(c.loads.acceleration_g.z, 3.0);
     // One coordinate on its own: the link carries all six.
@@ -186,7 +193,7 @@ fn the_link_round_trips_and_bad_values_are_named() {
         app.link(),
         "#model=hyoid12&beta=5&criterion=min-max-activation"
     );
-    let c = app.chain.as_ref().expect("state");
+    let c = app.chain_state().expect("state");
     assert_eq!(
         c.solved.as_ref().map(|s| s.solution.criterion),
         Ok(neckload::core::chain::criterion::ChainCriterion::MinMaxActivation)
@@ -194,7 +201,7 @@ fn the_link_round_trips_and_bad_values_are_named() {
     // The force along the tendon: lower full-activation forces than
     // OpenSim's expression, and a link that keeps the choice.
     let full = |app: &neckload::app::NeckloadApp| -> f64 {
-        let c = app.chain.as_ref().expect("state");
+        let c = app.chain_state().expect("state");
         c.solved
             .as_ref()
             .expect("solves")
@@ -226,7 +233,7 @@ fn the_link_round_trips_and_bad_values_are_named() {
         app.link(),
         "#model=hyoid12&gx=0.5&gz=4&helmet=1.5&helmet_at=70,0,210"
     );
-    let c = app.chain.as_ref().expect("state");
+    let c = app.chain_state().expect("state");
     assert_eq!(c.loads.helmet.map(|h| h.mass_kg), Some(1.5));
     let json: serde_json::Value = serde_json::from_str(&c.json()).expect("JSON");
     assert_eq!(json["loads"]["helmet"]["com_mm"][0], 70.0);
@@ -240,7 +247,7 @@ fn the_link_round_trips_and_bad_values_are_named() {
     );
     // No model key: the paper's model, with its own keys.
     app.apply_link("#beta=10");
-    assert_eq!(app.model_choice, ModelChoice::Snijders1991);
+    assert_eq!(app.shown_name(), "snijders1991");
     assert_eq!(app.inputs.angles_deg[0], 10.0);
 }
 
@@ -326,7 +333,7 @@ fn json_and_csv_of_hyoid_are_the_command_lines() {
         json["joints"].as_array().map(|j| j.len()),
         cli["joints"].as_array().map(|j| j.len())
     );
-    let c = h.state_mut().chain.as_mut().expect("state");
+    let c = h.state_mut().chain_state_mut().expect("state");
     let csv = c.sweep_csv();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 1 + neckload::app::chain::SWEEP_POSES);
@@ -343,7 +350,7 @@ fn json_and_csv_of_hyoid_are_the_command_lines() {
 #[test]
 fn hovering_a_hyoid_muscle_names_it() {
     let h = hyoid_harness();
-    let c = h.state().chain.as_ref().expect("state");
+    let c = h.state().chain_state().expect("state");
     let bones = neckload::scene::anatomy::build_bones(&h.state().model);
     let text = c.describe(Pick::Muscle(0), &bones);
     assert!(
@@ -370,7 +377,7 @@ fn snapshot_hyoid_plots_sweep_beta_with_a_gap_beyond_strength() {
         .apply_link("#model=hyoid12&beta=10&gz=4&plots=1");
     h.run();
     h.run();
-    let c = h.state().chain.as_ref().expect("state");
+    let c = h.state().chain_state().expect("state");
     let sw = &c.plot.sweep;
     assert_eq!(sw.x_deg.len(), neckload::app::chain::SWEEP_POSES);
     assert_eq!(

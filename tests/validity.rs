@@ -4,15 +4,11 @@
 
 mod common;
 
-use common::Rng;
+use common::{shipped, Rng};
 use neckload::core::capacity::{capacities, neutral_lengths_mm};
 use neckload::core::options::{Criterion, PathMode, Stress};
 use neckload::core::validity::{assess, everyday_grid, grid_summary, Validity};
 use neckload::core::{Loads, Model, Pose, Solution, SolveOptions};
-
-fn builtin() -> Model {
-    Model::builtin().expect("the built-in model loads")
-}
 
 fn solve(model: &Model, pose: Pose, options: &SolveOptions) -> Solution {
     Solution::solve_with(
@@ -27,7 +23,7 @@ fn solve(model: &Model, pose: Pose, options: &SolveOptions) -> Solution {
 
 #[test]
 fn no_criterion_holds_a_pose_with_less_than_the_capacity_factor() {
-    let model = builtin();
+    let model = shipped();
     let mut rng = Rng::new(33);
     let mut checked = 0;
     for _ in 0..60 {
@@ -72,7 +68,7 @@ fn no_criterion_holds_a_pose_with_less_than_the_capacity_factor() {
 
 #[test]
 fn the_capacity_factor_scales_inversely_with_the_muscle_stress() {
-    let model = builtin();
+    let model = shipped();
     let pose = Pose::from_deg(30.0, 15.0, -40.0);
     let k = |stress| {
         let options = SolveOptions {
@@ -90,7 +86,7 @@ fn the_capacity_factor_scales_inversely_with_the_muscle_stress() {
 
 #[test]
 fn labels_follow_their_rules() {
-    let model = builtin();
+    let model = shipped();
     let o = model.defaults;
     let label = |b, a, g| assess(&model, &solve(&model, Pose::from_deg(b, a, g), &o)).expect("ok");
     assert_eq!(label(0.0, 0.0, 0.0).validity, Validity::PaperPose);
@@ -132,7 +128,7 @@ fn labels_follow_their_rules() {
 
 #[test]
 fn model_md_holds_the_everyday_grid_as_measured() {
-    let model = builtin();
+    let model = shipped();
     let mut rows = Vec::new();
     for p in [PathMode::Paper, PathMode::Wrapped] {
         for c in Criterion::ALL {
@@ -156,7 +152,7 @@ fn model_md_holds_the_everyday_grid_as_measured() {
 
 #[test]
 fn the_quick_label_is_the_assessments_label() {
-    let model = builtin();
+    let model = shipped();
     let mut rng = Rng::new(44);
     for k in 0..300 {
         let paths = if k % 2 == 0 {

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{model, wrapped, Rng, FORCE_TOL_N, MOMENT_TOL_NMM};
+use common::{straight, wrapped, Rng, FORCE_TOL_N, MOMENT_TOL_NMM};
 use glam::DVec3;
 use neckload::core::wrap::path::{muscle_path, PathCache};
 use neckload::core::wrap::{clearance, world_from_surface, PathMode};
@@ -63,7 +63,7 @@ fn the_model_has_every_kind_of_surface_and_they_are_used() {
     for k in ["sphere", "cylinder", "ellipsoid"] {
         assert!(kinds.contains(&k), "no {k} in {kinds:?}");
     }
-    assert_eq!(model().defaults.paths, PathMode::Paper);
+    assert_eq!(straight().defaults.paths, PathMode::Paper);
     assert_eq!(
         Model::builtin().expect("model").defaults.paths,
         PathMode::Wrapped
@@ -154,7 +154,7 @@ fn sweep_lengths(m: &Model, angle: Angle, base: Pose) -> (Vec<f64>, Vec<Vec<f64>
 #[test]
 fn lengths_and_moment_arms_have_no_jumps_along_every_sweep() {
     let m = wrapped();
-    let straight = model();
+    let straight = straight();
     let h = SWEEP_STEP_DEG.to_radians();
     let bases = [
         Pose::NEUTRAL,
@@ -309,7 +309,7 @@ fn equilibrium_holds_with_wrapping_where_paths_bend() {
 
 #[test]
 fn where_nothing_wraps_the_wrapped_model_gives_the_paper_result() {
-    let (w, p) = (wrapped(), model());
+    let (w, p) = (wrapped(), straight());
     let mut rng = Rng::new(5);
     let mut same = 0;
     for _ in 0..500 {

@@ -21,12 +21,12 @@ impl NeckloadApp {
     }
 
     /// Saves HYOID's current solution as JSON (docs/json.md §Chain models).
-    pub fn export_chain_json(&mut self) {
-        let Some(c) = self.active_chain() else {
+    pub fn export_view_json(&mut self) {
+        let Some(v) = self.shown_view() else {
             return;
         };
-        let name = c.shot_name().replace(".png", ".json");
-        let text = c.json();
+        let name = v.shot_name().replace(".png", ".json");
+        let text = v.json();
         self.notice = Some(
             match self
                 .exports

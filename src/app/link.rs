@@ -8,7 +8,7 @@
 
 use super::compare::{compare_value, parse_compare, Pinned};
 use super::hash::{fmt as num, parse_hash, to_hash};
-use super::{ModelChoice, NeckloadApp};
+use super::NeckloadApp;
 
 impl NeckloadApp {
     /// Applies a link: `model=hyoid12` shows HYOID 1.2 and reads its
@@ -64,22 +64,24 @@ impl NeckloadApp {
         if self.lesson.is_some() {
             self.leave_lesson();
         }
-        let choice = match parts.iter().find(|(k, _)| *k == "model") {
-            Some((_, v)) => ModelChoice::parse(v).unwrap_or_else(|| {
-                notices.push(format!(
-                    "model={v} is not a built-in model: use snijders1991 or hyoid12"
-                ));
-                self.model_choice
-            }),
-            None => ModelChoice::Snijders1991,
-        };
-        if let Err(e) = self.set_model(choice) {
-            notices.push(e);
+        let name = parts
+            .iter()
+            .find(|(k, _)| *k == "model")
+            .map_or(super::SNIJDERS1991, |(_, v)| *v);
+        if let Err(e) = self.set_model(name) {
+            notices.push(self.unknown_model(name, e));
         }
-        if choice == ModelChoice::Hyoid12 {
-            notices.extend(self.apply_chain_link(&parts));
-        } else {
-            notices.extend(self.apply_paper_link(&parts));
+        let rest: Vec<(&str, &str)> = parts
+            .iter()
+            .copied()
+            .filter(|(k, _)| *k != "model")
+            .collect();
+        match self.shown_view_mut() {
+            Some(v) => {
+                notices.extend(v.apply_link(&rest));
+                self.view.mark_dirty();
+            }
+            None => notices.extend(self.apply_paper_link(&parts)),
         }
         if !notices.is_empty() {
             self.notice = Some(notices.join("; "));
@@ -105,71 +107,6 @@ impl NeckloadApp {
             self.compare = Some(Pinned::new(&self.model, a));
             notices.extend(n);
         }
-        self.view.mark_dirty();
-        notices
-    }
-
-    /// HYOID's part of a link; the notices.
-    fn apply_chain_link(&mut self, parts: &[(&str, &str)]) -> Vec<String> {
-        let mut notices = Vec::new();
-        let Some(c) = self.chain.as_mut() else {
-            return notices;
-        };
-        // A link leaves out what equals the defaults.
-        c.loads = Default::default();
-        c.criterion = Default::default();
-        c.helmet_kg = 0.0;
-        c.helmet_at_mm = super::chain::default_helmet_at_mm(&c.model);
-        c.plot.open = false;
-        let mut head = [0.0; 3];
-        let mut coords: Vec<(usize, f64)> = Vec::new();
-        for (key, value) in parts.iter().filter(|(k, _)| *k != "model") {
-            if text_setting(c, key, value, &mut notices) {
-                continue;
-            }
-            let Ok(v) = value.parse::<f64>().map_err(|_| ()).and_then(|v: f64| {
-                if v.is_finite() {
-                    Ok(v)
-                } else {
-                    Err(())
-                }
-            }) else {
-                notices.push(format!("{key}={value} is not a number: ignored"));
-                continue;
-            };
-            match *key {
-                "beta" => head[0] = v,
-                "alpha" => head[1] = v,
-                "gamma" => head[2] = v,
-                "gx" => c.loads.acceleration_g.x = v.clamp(-9.0, 9.0),
-                "gy" => c.loads.acceleration_g.y = v.clamp(-9.0, 9.0),
-                "gz" => c.loads.acceleration_g.z = v.clamp(0.0, 9.0),
-                "helmet" => c.helmet_kg = v.clamp(0.0, 2.0),
-                "passive" => c.loads.passive_fibres = v != 0.0,
-                "plots" => c.plot.open = v != 0.0,
-                k => match c.model.coordinate(k) {
-                    Some(i) => coords.push((i, v)),
-                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gx, gy, gz, helmet, helmet_at, passive, fibre_force, criterion, plots and its coordinates)")),
-                },
-            }
-        }
-        notices.extend(c.set_head_deg(head));
-        for (i, v) in coords {
-            let (lo, hi) = c.coordinate_range_deg(i);
-            let name = &c.model.coordinates[i].name;
-            if v < lo || v > hi {
-                notices.push(format!(
-                    "{name} = {v}° is outside {lo:.1}° … {hi:.1}°: clamped"
-                ));
-            }
-            c.q_deg[i] = v.clamp(lo, hi);
-            c.moved_alone = true;
-        }
-        c.loads.helmet = (c.helmet_kg > 0.0).then(|| crate::core::chain::statics::ChainHelmet {
-            mass_kg: c.helmet_kg,
-            com_mm: glam::DVec3::from_array(c.helmet_at_mm),
-        });
-        c.update();
         self.view.mark_dirty();
         notices
     }
@@ -201,7 +138,7 @@ impl NeckloadApp {
         if let Some(run) = &self.lesson {
             return format!("#lesson={}&step={}", run.lesson.id, run.step + 1);
         }
-        let Some(c) = self.active_chain() else {
+        let Some(v) = self.shown_view() else {
             let mut link = to_hash(&self.inputs, &self.default_inputs, self.plots.open);
             if let Some(p) = &self.compare {
                 link += &format!(
@@ -211,56 +148,29 @@ impl NeckloadApp {
             }
             return link;
         };
-        let mut parts = vec!["model=hyoid12".to_string()];
-        if c.moved_alone {
-            for (co, q) in c.model.coordinates.iter().zip(&c.q_deg) {
-                parts.push(format!("{}={}", co.name, num(*q)));
-            }
-        } else {
-            for (k, v) in ["beta", "alpha", "gamma"].iter().zip(c.head_deg) {
-                if v != 0.0 {
-                    parts.push(format!("{k}={}", num(v)));
-                }
-            }
-        }
-        let a = c.loads.acceleration_g;
-        for (k, v, default) in [("gx", a.x, 0.0), ("gy", a.y, 0.0), ("gz", a.z, 1.0)] {
-            if v != default {
-                parts.push(format!("{k}={}", num(v)));
-            }
-        }
-        if c.helmet_kg > 0.0 {
-            parts.push(format!("helmet={}", num(c.helmet_kg)));
-            if c.helmet_at_mm != super::chain::default_helmet_at_mm(&c.model) {
-                let [x, y, z] = c.helmet_at_mm.map(num);
-                parts.push(format!("helmet_at={x},{y},{z}"));
-            }
-        }
-        if c.loads.passive_fibres {
-            parts.push("passive=1".into());
-        }
-        if c.loads.fibre_force != Default::default() {
-            parts.push(format!("fibre_force={}", c.loads.fibre_force.name()));
-        }
-        if c.criterion != Default::default() {
-            parts.push(format!("criterion={}", c.criterion.name()));
-        }
-        if c.plot.open {
-            parts.push("plots=1".into());
-        }
+        let mut parts = vec![format!("model={}", v.name())];
+        parts.extend(v.link_parts());
         format!("#{}", parts.join("&"))
+    }
+
+    /// The notice for a link's `model=` the app cannot show: a file opened
+    /// from disk (open it again), or a name the registry does not hold.
+    fn unknown_model(&self, name: &str, error: String) -> String {
+        match name.strip_prefix("file:") {
+            Some(file) => format!("model={name} is a model file opened from disk: a link cannot carry it; open {file} again (the model shown stays)"),
+            None if self.registry.entry(name).is_none() => format!(
+                "model={name} is not a built-in model: use {}",
+                self.registry.names().join(", ")
+            ),
+            None => format!("cannot show model={name}: {error}"),
+        }
     }
 
     /// Sets β, α, γ (degrees) of the model shown, clamped to its ranges.
     pub fn set_head_deg(&mut self, beta: f64, alpha: f64, gamma: f64) {
-        match self
-            .chain
-            .as_mut()
-            .filter(|_| self.model_choice == ModelChoice::Hyoid12)
-        {
-            Some(c) => {
-                let notes = c.set_head_deg([beta, alpha, gamma]);
-                c.update();
+        match self.shown_view_mut() {
+            Some(v) => {
+                let notes = v.set_head_deg([beta, alpha, gamma]);
                 if !notes.is_empty() {
                     self.notice = Some(notes.join("; "));
                 }
@@ -273,60 +183,42 @@ impl NeckloadApp {
         }
     }
 
-    /// HYOID 1.2: sets coordinate `name` to `deg`, clamped to its range.
+    /// Sets coordinate `name` of the model shown (HYOID's `pitch1`, …) to
+    /// `deg`, clamped to its range.
     ///
-    /// Returns: false if HYOID is not shown, the name is not one of its
-    /// coordinates or the value is not a number.
+    /// Returns: false if the model shown has no coordinate of that name
+    /// (the 1991 model has none) or the value is not a number.
     pub fn set_coordinate_deg(&mut self, name: &str, deg: f64) -> bool {
-        let Some(c) = self
-            .chain
-            .as_mut()
-            .filter(|_| self.model_choice == ModelChoice::Hyoid12)
-        else {
-            return false;
-        };
-        let Some(k) = c.model.coordinate(name) else {
-            return false;
-        };
-        if !deg.is_finite() {
-            return false;
+        let set = self
+            .shown_view_mut()
+            .is_some_and(|v| v.set_coordinate_deg(name, deg));
+        if set {
+            self.view.mark_dirty();
         }
-        let (lo, hi) = c.coordinate_range_deg(k);
-        c.q_deg[k] = deg.clamp(lo, hi);
-        c.moved_alone = true;
-        c.update();
-        self.view.mark_dirty();
-        true
+        set
     }
 
     /// The solution of the model shown as JSON (`neckload solve --json`).
     pub fn shown_json(&self) -> String {
-        match self.active_chain() {
-            Some(c) => c.json(),
+        match self.shown_view() {
+            Some(v) => v.json(),
             None => self.solution_json(),
         }
     }
 
     /// Saves the shown model's solution as JSON, as the JSON button.
     pub fn export_shown_json(&mut self) {
-        match self.active_chain() {
-            Some(_) => self.export_chain_json(),
+        match self.shown_view() {
+            Some(_) => self.export_view_json(),
             None => self.export_json(),
         }
     }
 
-    /// Saves HYOID's current sweep as CSV, as the plot's CSV button.
-    pub fn export_chain_csv(&mut self) {
-        let Some(c) = self
-            .chain
-            .as_mut()
-            .filter(|_| self.model_choice == ModelChoice::Hyoid12)
-        else {
+    /// Saves the shown view's plot CSV, if its plot asked for it.
+    pub fn save_view_csv(&mut self) {
+        let Some((name, text)) = self.shown_view_mut().and_then(|v| v.take_csv()) else {
             return;
         };
-        c.plot.csv_wanted = false;
-        let text = c.sweep_csv();
-        let name = format!("neckload-hyoid12-sweep-{}.csv", c.swept_name());
         self.notice = Some(
             match self.exports.save(&name, text.as_bytes(), "text/csv") {
                 Ok(m) => format!("sweep {m}"),
@@ -334,46 +226,4 @@ impl NeckloadApp {
             },
         );
     }
-}
-
-/// A HYOID link setting whose value is text (`criterion`, `fibre_force`,
-/// `helmet_at`): applied, or a notice; false for any other key.
-fn text_setting(
-    c: &mut super::chain::ChainState,
-    key: &str,
-    value: &str,
-    notices: &mut Vec<String>,
-) -> bool {
-    if key == "criterion" {
-        use crate::core::chain::criterion::ChainCriterion;
-        match ChainCriterion::parse(value) {
-            Some(cr) => c.criterion = cr,
-            None => notices.push(format!(
-                "criterion={value} is not one of HYOID's: use {}",
-                ChainCriterion::ALL.map(|c| c.name()).join(", ")
-            )),
-        }
-        return true;
-    }
-    if key == "fibre_force" {
-        use crate::core::chain::statics::FibreForce;
-        match FibreForce::parse(value) {
-            Some(f) => c.loads.fibre_force = f,
-            None => notices.push(format!(
-                "fibre_force={value} is not one of {}: ignored",
-                FibreForce::ALL.map(|f| f.name()).join(", ")
-            )),
-        }
-        return true;
-    }
-    if key == "helmet_at" {
-        match crate::core::ids::parse_vec3(value).filter(|v| v.is_finite()) {
-            Some(v) => c.helmet_at_mm = v.to_array(),
-            None => notices.push(format!(
-                "helmet_at={value} is not three numbers x,y,z in mm: ignored"
-            )),
-        }
-        return true;
-    }
-    false
 }

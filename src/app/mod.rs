@@ -9,7 +9,6 @@
 
 mod actions;
 pub mod chain;
-mod choice;
 pub mod compare;
 pub mod export;
 pub mod hash;
@@ -27,9 +26,9 @@ pub mod plots;
 pub mod strength;
 pub mod study;
 pub mod view3d;
+pub mod views;
 mod widgets;
 
-pub use choice::ModelChoice;
 pub use inputs::{Inputs, Pilot, Preset, PRESETS};
 pub use narrow::{narrow, NarrowTab, NARROW_BELOW_PX};
 pub use widgets::{fonts, palette};
@@ -41,12 +40,18 @@ use crate::render::Quality;
 use crate::scene::anatomy::{build_bones, Bone};
 use crate::scene::{build_scene, Camera, Pick, Scene, SceneStyle, View};
 
+/// The 1991 model's name in the registry: the shell's own view.
+pub const SNIJDERS1991: &str = "snijders1991";
+
 /// The neckload application.
 pub struct NeckloadApp {
-    /// The model shown.
-    pub model_choice: ModelChoice,
-    /// HYOID 1.2's state, built the first time it is chosen.
-    pub chain: Option<chain::ChainState>,
+    /// The models the switch, links and the JS API offer.
+    pub registry: crate::core::models::Registry,
+    /// The views of the models other than the 1991 one, each built the
+    /// first time it is shown and kept.
+    views: Vec<Box<dyn views::ModelView>>,
+    /// Which view is shown: `None` the 1991 model (the shell's own).
+    shown: Option<usize>,
     /// The built-in lessons, read the first time they are needed.
     pub lessons: Option<Vec<lesson::Lesson>>,
     /// The lesson in progress.
@@ -166,8 +171,9 @@ impl NeckloadApp {
         let model_for_panels = model.clone();
         #[allow(unused_mut)]
         let mut app = NeckloadApp {
-            model_choice: ModelChoice::Snijders1991,
-            chain: None,
+            registry: crate::core::models::Registry::builtin(),
+            views: Vec::new(),
+            shown: None,
             lessons: None,
             lesson: None,
             all_controls: false,
@@ -221,36 +227,6 @@ impl NeckloadApp {
         self.view.renders
     }
 
-    /// Shows `choice`; HYOID's state is built the first time.
-    ///
-    /// Returns: the error if its built-in model cannot be read (a test
-    /// rules that out); the app keeps the model it showed.
-    pub fn set_model(&mut self, choice: ModelChoice) -> Result<(), String> {
-        if choice == ModelChoice::Hyoid12 && self.chain.is_none() {
-            let model =
-                crate::core::chain::model::ChainModel::hyoid12().map_err(|e| e.to_string())?;
-            self.chain = Some(chain::ChainState::new(model, &self.bones));
-        }
-        self.model_choice = choice;
-        self.view.mark_dirty();
-        Ok(())
-    }
-
-    /// Shows a chain model (HYOID 1.2 or a file of that kind) in place of
-    /// the built-in one.
-    pub fn show_chain(&mut self, model: crate::core::chain::model::ChainModel) {
-        self.chain = Some(chain::ChainState::new(model, &self.bones));
-        self.model_choice = ModelChoice::Hyoid12;
-        self.view.mark_dirty();
-    }
-
-    /// HYOID's state when it is the model shown.
-    pub fn active_chain(&self) -> Option<&chain::ChainState> {
-        self.chain
-            .as_ref()
-            .filter(|_| self.model_choice == ModelChoice::Hyoid12)
-    }
-
     /// The whole UI, drawn into `ui`.
     pub fn draw(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
         if let Some(z) = self.zoom_wanted.take() {
@@ -258,8 +234,8 @@ impl NeckloadApp {
         }
         self.zoom = ui.ctx().zoom_factor();
         self.top_bar(ui);
-        if self.active_chain().is_some() {
-            self.draw_chain(ui, render_state);
+        if self.shown.is_some() {
+            self.draw_view(ui, render_state);
             return;
         }
         self.take_dropped_lesson(ui.ctx());
@@ -402,16 +378,22 @@ impl NeckloadApp {
     /// The 3D view in the centre, and the name of what the mouse is over.
     fn central_view(&mut self, ui: &mut egui::Ui, render_state: Option<&egui_wgpu::RenderState>) {
         egui::CentralPanel::default().show(ui, |ui| {
-            let chain = self
-                .chain
-                .as_ref()
-                .filter(|_| self.model_choice == ModelChoice::Hyoid12);
-            let hover = match chain {
+            let shown = self.shown.and_then(|i| self.views.get(i));
+            let hover = match shown {
+                Some(c) if !c.draws_scene() => {
+                    ui.centered_and_justified(|ui| {
+                        ui.label(format!(
+                            "{} draws no 3D view: its posture is on the left, its forces on the right",
+                            c.name()
+                        ));
+                    });
+                    None
+                }
                 Some(c) => {
                     let style = self.style;
                     let build = |h| c.scene(style, h).unwrap_or_default();
                     let content: Option<&dyn Fn(Option<Pick>) -> Scene> =
-                        c.solved.is_ok().then_some(&build);
+                        c.has_scene().then_some(&build);
                     let hover =
                         self.view
                             .show(ui, render_state, content, &c.shot_name(), &mut self.camera);

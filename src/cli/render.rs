@@ -74,7 +74,7 @@ impl RenderCommand {
                     crate::core::models::chain_loads(chain, &request.loads, &request.options)?;
                 render_chain_png(
                     model,
-                    chain,
+                    (ctx.shown.name(), chain),
                     ctx.chain_criterion,
                     &q,
                     loads,
@@ -199,7 +199,7 @@ fn write_png(img: &crate::render::offscreen::Image, path: &std::path::Path) -> R
 #[cfg(feature = "app")]
 fn render_chain_png(
     model: &Model,
-    chain: &crate::core::chain::model::ChainModel,
+    (name, chain): (&str, &crate::core::chain::model::ChainModel),
     criterion: crate::core::chain::criterion::ChainCriterion,
     q_rad: &[f64],
     loads: crate::core::chain::statics::ChainLoads,
@@ -211,8 +211,8 @@ fn render_chain_png(
     let q_deg: Vec<f64> = q_rad.iter().map(|r| r.to_degrees() + 0.0).collect();
     let img = if job.ui {
         let setup = |app: &mut crate::app::NeckloadApp| {
-            app.show_chain(chain.clone());
-            if let Some(c) = app.chain.as_mut() {
+            app.show_chain(name, chain.clone());
+            if let Some(c) = app.chain_state_mut() {
                 c.set_head_deg(head_deg);
                 c.q_deg = q_deg.clone();
                 c.loads = loads;
@@ -243,7 +243,7 @@ fn render_chain_png(
 #[cfg(not(feature = "app"))]
 fn render_chain_png(
     _: &Model,
-    _: &crate::core::chain::model::ChainModel,
+    _: (&str, &crate::core::chain::model::ChainModel),
     _: crate::core::chain::criterion::ChainCriterion,
     _: &[f64],
     _: crate::core::chain::statics::ChainLoads,

@@ -127,20 +127,18 @@ impl WebHandle {
     #[wasm_bindgen(js_name = showPlots)]
     pub fn show_plots(&self, open: JsValue) -> Result<bool, JsValue> {
         let open = boolean(&open, "showPlots", "open")?;
-        Ok(self.with_app(|app, _| {
-            match app
-                .chain
-                .as_mut()
-                .filter(|_| app.model_choice == crate::app::ModelChoice::Hyoid12)
-            {
-                Some(c) => c.plot.open = open,
-                None => app.plots.open = open,
+        Ok(self.with_app(|app, _| match app.shown_view_mut() {
+            Some(v) => {
+                if let Some(o) = v.plot_open() {
+                    *o = open;
+                }
             }
+            None => app.plots.open = open,
         }))
     }
 
-    /// Shows a built-in model: `"snijders1991"` or `"hyoid12"`; false if
-    /// the name is neither (or the app is not running yet).
+    /// Shows a model of the registry: `"snijders1991"` or `"hyoid12"`;
+    /// false if it holds none of that name (or the app is not running yet).
     #[wasm_bindgen(js_name = setModel)]
     pub fn set_model(&self, name: JsValue) -> Result<bool, JsValue> {
         let name = text(
@@ -149,11 +147,8 @@ impl WebHandle {
             "name",
             "a model's name, \"snijders1991\" or \"hyoid12\"",
         )?;
-        let Some(choice) = crate::app::ModelChoice::parse(&name) else {
-            return Ok(false);
-        };
         let mut ok = false;
-        Ok(self.with_app(|app, _| ok = app.set_model(choice).is_ok()) && ok)
+        Ok(self.with_app(|app, _| ok = app.set_model(&name).is_ok()) && ok)
     }
 
     /// Starts built-in lesson `id` at step `step` (from 1); false if there
@@ -251,7 +246,7 @@ impl WebHandle {
     pub fn model(&self) -> String {
         self.runner
             .app_mut::<WebApp>()
-            .map(|w| w.app.model_choice.name().to_string())
+            .map(|w| w.app.shown_name().to_string())
             .unwrap_or_default()
     }
 
@@ -287,8 +282,10 @@ impl WebHandle {
         }
         let figure = figure as usize;
         Ok(self.with_app(|app, ctx| {
-            if app.active_chain().is_some() {
-                app.export_chain_csv();
+            if let Some(v) = app.shown_view_mut() {
+                if v.ask_csv() {
+                    app.save_view_csv();
+                }
                 return;
             }
             app.plots.update(&app.model, &app.inputs);

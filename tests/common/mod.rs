@@ -75,8 +75,13 @@ impl Rng {
     }
 }
 
+/// The built-in model as shipped (its file's defaults: wrapped paths).
+pub fn shipped() -> Model {
+    Model::builtin().expect("the built-in model loads")
+}
+
 /// The built-in model with straight lines of action, as in the paper.
-pub fn model() -> Model {
+pub fn straight() -> Model {
     Model::builtin()
         .expect("the built-in model loads")
         .with_paths(neckload::core::wrap::PathMode::Paper)
@@ -87,6 +92,22 @@ pub fn wrapped() -> Model {
     Model::builtin()
         .expect("the built-in model loads")
         .with_paths(neckload::core::wrap::PathMode::Wrapped)
+}
+
+/// One of the OpenSim 4.6 reference files of `tests/reference/hyoid/`
+/// (`make_reference.py` beside them writes them), parsed.
+pub fn hyoid_reference(file: &str) -> serde_json::Value {
+    let path = format!(
+        "{}/tests/reference/hyoid/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// A JSON number.
+pub fn num(v: &serde_json::Value) -> f64 {
+    v.as_f64().expect("a number")
 }
 
 /// Runs the `neckload` binary with `args`: (exit code, stdout, stderr).

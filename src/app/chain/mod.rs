@@ -10,6 +10,7 @@ mod forces;
 mod layout;
 mod plot;
 mod posture;
+mod view;
 
 use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::kinematics::ChainKinematics;
@@ -42,6 +43,9 @@ struct Solved {
 
 /// The chain model's part of the app.
 pub struct ChainState {
+    /// Its name in the registry and in links (`hyoid12`; a file's is
+    /// `file:NAME`).
+    pub name: String,
     pub model: ChainModel,
     head: Option<HeadAngles>,
     /// The six independent coordinates, degrees.
@@ -69,13 +73,14 @@ pub struct ChainState {
 
 impl ChainState {
     /// The chain model at neutral, its bones placed from `bones`.
-    pub fn new(model: ChainModel, bones: &[Bone]) -> ChainState {
+    pub fn new(name: String, model: ChainModel, bones: &[Bone]) -> ChainState {
         let head = HeadAngles::new(&model);
         let n = model.coordinates.len();
         let bones = chain_bones(&model, bones);
         let plot = ChainPlot::new(&model);
         let helmet_at_mm = default_helmet_at_mm(&model);
         let mut s = ChainState {
+            name,
             model,
             head,
             q_deg: vec![0.0; n],
@@ -225,13 +230,18 @@ impl ChainState {
         }
     }
 
+    /// Its name in file names: `hyoid12`, or `file-NAME` for a file.
+    pub fn file_stem(&self) -> String {
+        self.name.replace([':', '/', '\\', ' '], "-")
+    }
+
     /// The screenshot's file name, e.g. `neckload-hyoid12-b30-a0-g10.png`.
     pub fn shot_name(&self) -> String {
         let [b, a, g] = self.head_deg.map(|v| v.round() as i64);
         if self.moved_alone {
-            "neckload-hyoid12-coordinates.png".into()
+            format!("neckload-{}-coordinates.png", self.file_stem())
         } else {
-            format!("neckload-hyoid12-b{b}-a{a}-g{g}.png")
+            format!("neckload-{}-b{b}-a{a}-g{g}.png", self.file_stem())
         }
     }
 }

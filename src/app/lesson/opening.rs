@@ -82,7 +82,7 @@ impl NeckloadApp {
     pub fn open_lesson_text(&mut self, text: &str, name: &str) -> bool {
         match super::parse_lesson(text, name, &self.model) {
             Ok(lesson) => {
-                let _ = self.set_model(crate::app::ModelChoice::Snijders1991);
+                let _ = self.set_model(crate::app::SNIJDERS1991);
                 self.notice = Some(format!(
                     "lesson {:?} from {name}: {} steps (a link reopens only the built-in lessons)",
                     lesson.title,

@@ -31,7 +31,7 @@ impl NeckloadApp {
                 ids.join(", ")
             ));
         };
-        let _ = self.set_model(crate::app::ModelChoice::Snijders1991);
+        let _ = self.set_model(crate::app::SNIJDERS1991);
         self.lesson = Some(LessonRun::new(lesson, self.default_inputs));
         self.narrow_tab = crate::app::NarrowTab::Main;
         self.go_to_step(step.saturating_sub(1));

@@ -13,25 +13,40 @@ const HYOID_CREDIT: &str = "HYOID 1.2: Mortensen, Vasavada and Merryweather, PLO
 const TOP_BAR_UNFOLDED_PT: f32 = 1500.0;
 
 impl NeckloadApp {
-    /// The model switch: the paper's model or HYOID 1.2, with the credit.
+    /// The model switch: every model of the registry, with its credit.
     fn model_switch(&mut self, ui: &mut egui::Ui) {
-        let mut choice = self.model_choice;
+        let shown = self.shown_name().to_string();
+        let mut choice = shown.clone();
+        let entries: Vec<(String, String)> = self
+            .registry
+            .entries()
+            .iter()
+            .map(|e| (e.name.clone(), e.label.clone()))
+            .collect();
+        // A model opened from a file is in the switch while it is shown.
+        let label_of = |name: &str| {
+            entries
+                .iter()
+                .find(|(n, _)| n == name)
+                .map_or_else(|| name.to_string(), |(_, l)| l.clone())
+        };
         egui::ComboBox::from_id_salt("model switch")
-            .selected_text(choice.label())
+            .selected_text(label_of(&shown))
             .width(190.0)
             .show_ui(ui, |ui| {
-                for m in crate::app::ModelChoice::ALL {
-                    ui.selectable_value(&mut choice, m, m.label());
+                for (name, label) in &entries {
+                    ui.selectable_value(&mut choice, name.clone(), label);
                 }
             })
             .response
-            .on_hover_text(match choice {
-                crate::app::ModelChoice::Snijders1991 => format!("the static model of the head and cervical spine of Snijders, Hoek van Dijke and Roosch (1991): 14 lines of action, solved body by body. Bone shapes from {HYOID_CREDIT}"),
-                crate::app::ModelChoice::Hyoid12 => format!("72 muscles, solved as OpenSim's static optimisation. {HYOID_CREDIT}"),
+            .on_hover_text(match shown.as_str() {
+                crate::app::SNIJDERS1991 => format!("the static model of the head and cervical spine of Snijders, Hoek van Dijke and Roosch (1991): 14 lines of action, solved body by body. Bone shapes from {HYOID_CREDIT}"),
+                "hyoid12" => format!("72 muscles, solved as OpenSim's static optimisation. {HYOID_CREDIT}"),
+                other => format!("the model {other}, through neckload's model interface (ARCHITECTURE.md §Models)"),
             });
-        if choice != self.model_choice {
-            if let Err(e) = self.set_model(choice) {
-                self.notice = Some(format!("cannot show {}: {e}", choice.label()));
+        if choice != shown {
+            if let Err(e) = self.set_model(&choice) {
+                self.notice = Some(format!("cannot show {}: {e}", label_of(&choice)));
             }
         }
     }
@@ -133,14 +148,12 @@ impl NeckloadApp {
 
     /// The plot, sensitivity and strength toggles (HYOID: the plots only).
     fn window_toggles(&mut self, ui: &mut egui::Ui) {
-        if let Some(c) = self
-            .chain
-            .as_mut()
-            .filter(|_| self.model_choice == crate::app::ModelChoice::Hyoid12)
-        {
-            ui.toggle_value(&mut c.plot.open, "plots").on_hover_text(
-                "muscle group totals and joint reactions against β, α, γ or one coordinate",
-            );
+        if let Some(v) = self.shown_view_mut() {
+            if let Some(open) = v.plot_open() {
+                ui.toggle_value(open, "plots").on_hover_text(
+                    "muscle group totals and joint reactions against β, α, γ or one coordinate",
+                );
+            }
             return;
         }
         ui.toggle_value(&mut self.plots.open, "plots")
