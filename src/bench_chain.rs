@@ -10,7 +10,7 @@ use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
 use crate::core::chain::reactions::joint_reactions;
-use crate::core::chain::statics::{solve_chain_with, ChainLoads};
+use crate::core::chain::statics::{solve_chain_with, ChainLoads, ChainOptions};
 use crate::core::chain::strength::ChainStrength;
 use crate::core::strength::Principal;
 
@@ -50,13 +50,13 @@ fn median(mut v: Vec<f64>) -> f64 {
 fn solve_all(
     model: &ChainModel,
     poses: &[Vec<f64>],
-    (loads, criterion): (&ChainLoads, ChainCriterion),
+    (loads, options): (&ChainLoads, ChainOptions),
     sink: &mut f64,
 ) -> usize {
     let mut beyond = 0;
     for q in poses {
         let kin = ChainKinematics::unchecked(model, q);
-        match solve_chain_with(model, kin, loads, criterion) {
+        match solve_chain_with(model, kin, loads, &options) {
             Ok(s) => {
                 let r = joint_reactions(model, &s, loads);
                 *sink += r.first().map(|j| j.force_n.z).unwrap_or(0.0);
@@ -76,22 +76,22 @@ fn time_others(
     repeats: usize,
     sink: &mut f64,
 ) -> Vec<(String, f64)> {
-    let passive = ChainLoads {
+    let passive = ChainOptions {
         passive_fibres: true,
-        ..loads
+        ..ChainOptions::default()
     };
     let others = [
-        ("Σ stress²", loads, ChainCriterion::Stress2),
+        (
+            "Σ stress²",
+            loads,
+            ChainOptions::with_criterion(ChainCriterion::Stress2),
+        ),
         (
             "min max activation (LP, then Σ a²)",
             loads,
-            ChainCriterion::MinMaxActivation,
+            ChainOptions::with_criterion(ChainCriterion::MinMaxActivation),
         ),
-        (
-            "Σ activation² with the passive force",
-            passive,
-            ChainCriterion::Activation2,
-        ),
+        ("Σ activation² with the passive force", loads, passive),
     ];
     others
         .iter()
@@ -138,24 +138,14 @@ pub fn run(model: &ChainModel, repeats: usize) -> Result<ChainBenchReport, Strin
     let mut beyond = 0;
     for _ in 0..repeats + 1 {
         let t0 = Instant::now();
-        beyond = solve_all(
-            model,
-            &poses,
-            (&loads, ChainCriterion::Activation2),
-            &mut sink,
-        );
+        beyond = solve_all(model, &poses, (&loads, ChainOptions::default()), &mut sink);
         per_pose.push(t0.elapsed().as_secs_f64() * 1e6 / poses.len() as f64);
         let t0 = Instant::now();
-        solve_all(
-            model,
-            &sweep,
-            (&loads, ChainCriterion::Activation2),
-            &mut sink,
-        );
+        solve_all(model, &sweep, (&loads, ChainOptions::default()), &mut sink);
         per_sweep.push(t0.elapsed().as_secs_f64() * 1e3);
         let t0 = Instant::now();
         let kin = ChainKinematics::unchecked(model, &[0.0; 6]);
-        if let Some(st) = ChainStrength::new(model, &kin, &loads) {
+        if let Some(st) = ChainStrength::new(model, &kin, &loads, &ChainOptions::default()) {
             for p in Principal::ALL {
                 sink += st.along(p.moment_dir()).map(|r| r.0).unwrap_or(0.0);
             }

@@ -4,7 +4,7 @@
 
 use neckload::core::chain::criterion::ChainCriterion;
 use neckload::core::chain::kinematics::ChainKinematics;
-use neckload::core::chain::statics::{solve_chain_with, ChainLoads, ChainSolution};
+use neckload::core::chain::statics::{solve_chain_with, ChainLoads, ChainOptions, ChainSolution};
 
 mod common;
 
@@ -53,11 +53,21 @@ fn each_criterion_is_best_by_its_own_measure_and_balances() {
             .iter()
             .map(|c| 0.6 * (c.min_rad + rng.unit() * (c.max_rad - c.min_rad)))
             .collect();
-        let loads = ChainLoads {
-            passive_fibres: case % 3 == 0,
-            ..ChainLoads::gz(1.0 + 3.0 * rng.unit())
+        let loads = ChainLoads::gz(1.0 + 3.0 * rng.unit());
+        let passive_fibres = case % 3 == 0;
+        let solve = |criterion| {
+            let options = ChainOptions {
+                criterion,
+                passive_fibres,
+                ..ChainOptions::default()
+            };
+            solve_chain_with(
+                &m,
+                ChainKinematics::new(&m, &q).expect("kin"),
+                &loads,
+                &options,
+            )
         };
-        let solve = |c| solve_chain_with(&m, ChainKinematics::new(&m, &q).expect("kin"), &loads, c);
         let (Ok(a2), Ok(s2), Ok(mm)) = (
             solve(ChainCriterion::Activation2),
             solve(ChainCriterion::Stress2),
@@ -71,7 +81,7 @@ fn each_criterion_is_best_by_its_own_measure_and_balances() {
             assert!(
                 total.abs() < 1e-7,
                 "case {case} {:?}: coordinate {k} off by {total}",
-                s.criterion
+                s.options.criterion
             );
             for (i, mu) in m.muscles.iter().enumerate() {
                 assert!(
@@ -117,8 +127,6 @@ fn a_helmets_generalised_force_is_the_slope_of_its_potential_energy() {
     let with = ChainLoads {
         acceleration_g: glam::DVec3::new(0.5, -0.3, 4.0),
         helmet: Some(helmet),
-        passive_fibres: false,
-        ..ChainLoads::default()
     };
     let without = ChainLoads {
         helmet: None,

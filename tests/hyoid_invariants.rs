@@ -7,7 +7,9 @@
 use neckload::core::chain::boxqp::BoxQp;
 use neckload::core::chain::kinematics::ChainKinematics;
 use neckload::core::chain::model::ChainModel;
-use neckload::core::chain::statics::{solve_chain, ChainLoads, ChainStaticsError};
+use neckload::core::chain::statics::{
+    solve_chain_with, ChainLoads, ChainOptions, ChainStaticsError,
+};
 use neckload::core::chain::strength::ChainStrength;
 use neckload::core::rng::SplitMix64;
 
@@ -101,14 +103,16 @@ fn static_optimisation_at_random_poses_and_loads() {
                 mass_kg: 2.0 * rng.unit(),
                 com_mm: glam::DVec3::new(60.0, 0.0, 200.0),
             }),
+        };
+        let options = ChainOptions {
             passive_fibres: case % 2 == 1,
-            ..ChainLoads::default()
+            ..ChainOptions::default()
         };
         let kin = ChainKinematics::new(&m, &q).unwrap_or_else(|e| panic!("{e}"));
-        let feasible = ChainStrength::new(&m, &kin, &loads)
+        let feasible = ChainStrength::new(&m, &kin, &loads, &options)
             .expect("a skull")
             .holds();
-        match solve_chain(&m, kin, &loads) {
+        match solve_chain_with(&m, kin, &loads, &options) {
             Ok(s) => {
                 assert!(
                     feasible,

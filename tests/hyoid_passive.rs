@@ -6,7 +6,9 @@
 use neckload::core::chain::kinematics::ChainKinematics;
 use neckload::core::chain::millard::FiberForceLength;
 use neckload::core::chain::paths::chain_paths;
-use neckload::core::chain::statics::{passive_force_n, solve_chain, ChainLoads};
+use neckload::core::chain::statics::{
+    passive_force_n, solve_chain, solve_chain_with, ChainLoads, ChainOptions,
+};
 use serde_json::Value;
 
 mod common;
@@ -62,13 +64,14 @@ fn with_the_passive_force_the_pose_still_balances_and_the_active_part_shrinks() 
     // The extended pose, where the hyoid group is stretched.
     let pose = &r["poses"][2];
     let q = q_of(&m, pose);
-    let off = ChainLoads::default();
-    let on = ChainLoads {
+    let loads = ChainLoads::default();
+    let on = ChainOptions {
         passive_fibres: true,
-        ..off
+        ..ChainOptions::default()
     };
-    let a = solve_chain(&m, ChainKinematics::new(&m, &q).expect("kin"), &off).expect("solves");
-    let b = solve_chain(&m, ChainKinematics::new(&m, &q).expect("kin"), &on).expect("solves");
+    let a = solve_chain(&m, ChainKinematics::new(&m, &q).expect("kin"), &loads).expect("solves");
+    let b = solve_chain_with(&m, ChainKinematics::new(&m, &q).expect("kin"), &loads, &on)
+        .expect("solves");
     assert!(a.passive_force_n.iter().all(|p| *p == 0.0));
     let passive: f64 = b.passive_force_n.iter().sum();
     assert!(passive > 50.0, "{passive} N of passive force");

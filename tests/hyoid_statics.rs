@@ -241,7 +241,7 @@ fn hyoid_strength_is_bounded_by_each_coordinate_and_mortensen_fits_the_lower_nec
     let m = hyoid();
     let kin = ChainKinematics::new(&m, &[0.0; 6]).expect("neutral");
     let loads = ChainLoads::default();
-    let st = ChainStrength::new(&m, &kin, &loads).expect("a skull");
+    let st = ChainStrength::new(&m, &kin, &loads, &Default::default()).expect("a skull");
     let paths = neckload::core::chain::paths::chain_paths(&m, &kin);
     let full: Vec<f64> = m
         .muscles
@@ -321,7 +321,8 @@ fn validation_md_holds_the_hyoid_strength_table() {
     use neckload::core::strength::Principal;
     let m = hyoid();
     let kin = ChainKinematics::new(&m, &[0.0; 6]).expect("neutral");
-    let st = ChainStrength::new(&m, &kin, &ChainLoads::default()).expect("a skull");
+    let st =
+        ChainStrength::new(&m, &kin, &ChainLoads::default(), &Default::default()).expect("a skull");
     let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/validation.md"))
         .expect("docs");
     let section = doc

@@ -167,7 +167,7 @@ fn the_link_round_trips_and_bad_values_are_named() {
         "#model=hyoid12&beta=20&gamma=-10&gz=3&passive=1&plots=1"
     );
     let c = app.chain_state().expect("state");
-    assert!(c.loads.passive_fibres);
+    assert!(c.options.passive_fibres);
     let s = c.solved.as_ref().expect("solves");
     assert!(
         s.solution.passive_force_n.iter().sum::<f64>() > 1.0,
@@ -195,7 +195,7 @@ fn the_link_round_trips_and_bad_values_are_named() {
     );
     let c = app.chain_state().expect("state");
     assert_eq!(
-        c.solved.as_ref().map(|s| s.solution.criterion),
+        c.solved.as_ref().map(|s| s.solution.options.criterion),
         Ok(neckload::core::chain::criterion::ChainCriterion::MinMaxActivation)
     );
     // The force along the tendon: lower full-activation forces than
@@ -407,7 +407,7 @@ fn snapshot_hyoid_plots_sweep_beta_with_a_gap_beyond_strength() {
         .iter()
         .position(|g| g.is_some())
         .expect("one solves");
-    let s = neckload::app::chain::solve_at(&c.model, &sw.poses[i].1, &c.loads, c.criterion)
+    let s = neckload::app::chain::solve_at(&c.model, &sw.poses[i].1, &c.loads, &c.options)
         .expect("solves");
     for (gi, g) in sw.groups.iter().enumerate() {
         let sum: f64 = c

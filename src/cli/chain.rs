@@ -8,7 +8,7 @@ use super::{io_error, Cli, Command};
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::strength::{ChainPush, ChainStrength};
-use crate::core::models::{chain_coordinates, chain_loads, RequestOptions};
+use crate::core::models::{chain_coordinates, chain_loads, chain_options, RequestOptions};
 use crate::core::strength::Principal;
 
 /// The flags and commands a model other than the 1991 one does not take
@@ -38,10 +38,12 @@ pub fn strength(
     out: &mut dyn Write,
 ) -> Result<(), String> {
     let request = loads.request(&RequestOptions::default(), pose, &[])?;
-    let loads = chain_loads(model, &request.loads, &request.options)?;
+    let loads = chain_loads(model, &request.loads)?;
+    let options = chain_options(&request.options)?;
     let q = chain_coordinates(model, &request)?;
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
-    let st = ChainStrength::new(model, &kin, &loads).ok_or("the model has no body named skull")?;
+    let st = ChainStrength::new(model, &kin, &loads, &options)
+        .ok_or("the model has no body named skull")?;
     let unit = match push {
         ChainPush::Moment => "N·m",
         ChainPush::Pad { .. } => "N",

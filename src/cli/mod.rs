@@ -124,9 +124,6 @@ pub struct Context {
     /// The 1991 model: the shown one, or the built-in one when another is
     /// shown (for the commands that take only it).
     pub model: Model,
-    /// How a chain model shares its load (`--criterion`; its default Σ
-    /// activation², as OpenSim).
-    pub chain_criterion: crate::core::chain::criterion::ChainCriterion,
     pub options: SolveOptions,
     /// The global flags as a request's options (what `--criterion`,
     /// `--paths`, `--muscle-curve` and `--bounded` set).
@@ -259,16 +256,15 @@ fn execute(registry: &Registry, cli: &Cli, out: &mut dyn Write) -> Result<(), St
     };
     let options = snijders_options(&model, &request_options)?;
     let is_chain = shown.as_any().is::<crate::core::models::Chain>();
-    let chain_criterion = match is_chain {
-        true => crate::core::models::chain_criterion(cli.criterion)?,
-        false => Default::default(),
-    };
+    if is_chain {
+        // A criterion HYOID does not take is refused before any command.
+        crate::core::models::chain_criterion(cli.criterion)?;
+    }
     if !shown.as_any().is::<Snijders1991>() {
         chain::check_flags(cli, shown.name(), is_chain)?;
     }
     let ctx = Context {
         shown,
-        chain_criterion,
         model,
         options,
         request_options,

@@ -70,12 +70,12 @@ impl RenderCommand {
             Some(chain) => {
                 let request = ctx.request(&self.pose, &self.loads, &[])?;
                 let q = crate::core::models::chain_coordinates(chain, &request)?;
-                let loads =
-                    crate::core::models::chain_loads(chain, &request.loads, &request.options)?;
+                let loads = crate::core::models::chain_loads(chain, &request.loads)?;
+                let options = crate::core::models::chain_options(&request.options)?;
                 render_chain_png(
                     model,
                     (ctx.shown.name(), chain),
-                    ctx.chain_criterion,
+                    options,
                     &q,
                     loads,
                     [self.pose.beta, self.pose.alpha, self.pose.gamma],
@@ -200,7 +200,7 @@ fn write_png(img: &crate::render::offscreen::Image, path: &std::path::Path) -> R
 fn render_chain_png(
     model: &Model,
     (name, chain): (&str, &crate::core::chain::model::ChainModel),
-    criterion: crate::core::chain::criterion::ChainCriterion,
+    options: crate::core::chain::statics::ChainOptions,
     q_rad: &[f64],
     loads: crate::core::chain::statics::ChainLoads,
     head_deg: [f64; 3],
@@ -216,14 +216,14 @@ fn render_chain_png(
                 c.set_head_deg(head_deg);
                 c.q_deg = q_deg.clone();
                 c.loads = loads;
-                c.criterion = criterion;
+                c.options = options;
             }
             app.camera = camera;
             Ok(())
         };
         crate::app::headless::render_app(model.clone(), &setup, job.width, job.height)?
     } else {
-        let solved = crate::app::chain::solve_at(chain, &q_deg, &loads, criterion)?;
+        let solved = crate::app::chain::solve_at(chain, &q_deg, &loads, &options)?;
         render_view(model, &camera, &job, |bones| {
             let pose = crate::scene::chain::ChainPose {
                 model: chain,
@@ -244,7 +244,7 @@ fn render_chain_png(
 fn render_chain_png(
     _: &Model,
     _: (&str, &crate::core::chain::model::ChainModel),
-    _: crate::core::chain::criterion::ChainCriterion,
+    _: crate::core::chain::statics::ChainOptions,
     _: &[f64],
     _: crate::core::chain::statics::ChainLoads,
     _: [f64; 3],

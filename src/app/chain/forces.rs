@@ -105,7 +105,7 @@ impl ChainState {
             ""
         };
         let along =
-            if self.loads.fibre_force == crate::core::chain::statics::FibreForce::AlongTendon {
+            if self.options.fibre_force == crate::core::chain::statics::FibreForce::AlongTendon {
                 " (its force along the tendon, × cos pennation)"
             } else {
                 ""
@@ -113,7 +113,7 @@ impl ChainState {
         ui.label(
             RichText::new(format!(
                 "every coordinate in balance: {}, each muscle between its minimum activation and 1{passive}{along}",
-                s.solution.criterion.label()
+                s.solution.options.criterion.label()
             ))
             .color(Color32::from_rgb(120, 220, 140)),
         );

@@ -12,12 +12,11 @@ mod plot;
 mod posture;
 mod view;
 
-use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
 use crate::core::chain::reactions::{joint_reactions, JointReaction};
-use crate::core::chain::statics::{solve_chain_with, ChainLoads, ChainSolution};
+use crate::core::chain::statics::{solve_chain_with, ChainLoads, ChainOptions, ChainSolution};
 use crate::core::report::chain::chain_json;
 use crate::scene::anatomy::Bone;
 use crate::scene::chain::{build_chain_scene, chain_bones, ChainBone, ChainPose};
@@ -38,7 +37,7 @@ pub struct ChainSolved {
 struct Solved {
     q_deg: Vec<f64>,
     loads: ChainLoads,
-    criterion: ChainCriterion,
+    options: ChainOptions,
 }
 
 /// The chain model's part of the app.
@@ -54,10 +53,11 @@ pub struct ChainState {
     pub head_deg: [f64; 3],
     /// Whether a coordinate was moved on its own since.
     pub moved_alone: bool,
-    /// Gravity (+Gz) and whether the passive fibre force acts.
+    /// The acceleration (+Gz …) and the helmet.
     pub loads: ChainLoads,
-    /// How the load is shared among the muscles.
-    pub criterion: ChainCriterion,
+    /// How it is solved: the load sharing, the passive fibre force, the
+    /// fibre force along the tendon.
+    pub options: ChainOptions,
     /// The helmet's mass (0: none) and centre of mass at neutral (model
     /// frame, mm); `loads.helmet` follows them.
     pub helmet_kg: f64,
@@ -87,7 +87,7 @@ impl ChainState {
             head_deg: [0.0; 3],
             moved_alone: false,
             loads: ChainLoads::default(),
-            criterion: ChainCriterion::default(),
+            options: ChainOptions::default(),
             helmet_kg: 0.0,
             helmet_at_mm,
             solved_for: None,
@@ -157,12 +157,12 @@ impl ChainState {
         let now = Solved {
             q_deg: self.q_deg.clone(),
             loads: self.loads,
-            criterion: self.criterion,
+            options: self.options,
         };
         if self.solved_for.as_ref() == Some(&now) {
             return false;
         }
-        self.solved = solve_at(&self.model, &now.q_deg, &now.loads, now.criterion);
+        self.solved = solve_at(&self.model, &now.q_deg, &now.loads, &now.options);
         self.solved_for = Some(now);
         self.solve_count += 1;
         true
@@ -254,8 +254,7 @@ pub fn default_helmet_at_mm(model: &ChainModel) -> [f64; 3] {
     })
 }
 
-/// Solves the chain model at `q_deg` under `loads`, the load shared by
-/// `criterion`.
+/// Solves the chain model at `q_deg` under `loads` with `options`.
 ///
 /// Returns: the solution and reactions, or the reason in words (a pose
 /// beyond the model's strength, or coordinates outside their ranges).
@@ -263,11 +262,11 @@ pub fn solve_at(
     model: &ChainModel,
     q_deg: &[f64],
     loads: &ChainLoads,
-    criterion: ChainCriterion,
+    options: &ChainOptions,
 ) -> Result<ChainSolved, String> {
     let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
     let kin = ChainKinematics::new(model, &q).map_err(|e| e.to_string())?;
-    let solution = solve_chain_with(model, kin, loads, criterion).map_err(|e| e.to_string())?;
+    let solution = solve_chain_with(model, kin, loads, options).map_err(|e| e.to_string())?;
     let reactions = joint_reactions(model, &solution, loads);
     Ok(ChainSolved {
         solution,

@@ -7,10 +7,9 @@ use egui::{Color32, RichText};
 use egui_plot::{Legend, Line, Plot, Span, VLine};
 
 use super::{solve_at, ChainState};
-use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
-use crate::core::chain::statics::ChainLoads;
+use crate::core::chain::statics::{ChainLoads, ChainOptions};
 use crate::core::report::chain::{is_welded, joint_label};
 
 /// Poses per sweep.
@@ -40,8 +39,8 @@ pub struct Sweep {
 }
 
 /// What a sweep was computed for: the swept control, the coordinates and
-/// head angles it held, the loads and the criterion.
-type SweepKey = (Swept, Vec<f64>, [f64; 3], ChainLoads, ChainCriterion);
+/// head angles it held, the loads and the options.
+type SweepKey = (Swept, Vec<f64>, [f64; 3], ChainLoads, ChainOptions);
 
 /// The plot panel's state.
 pub struct ChainPlot {
@@ -114,7 +113,7 @@ pub fn sweep(
     q_deg: &[f64],
     head_deg: [f64; 3],
     loads: &ChainLoads,
-    criterion: ChainCriterion,
+    options: &ChainOptions,
 ) -> Sweep {
     let names = groups(model);
     let (lo, hi) = match (swept, head) {
@@ -138,7 +137,7 @@ pub fn sweep(
         }
         out.poses
             .push((angles, q.clone().unwrap_or_else(|| q_deg.to_vec())));
-        let solved = q.and_then(|q| solve_at(model, &q, loads, criterion).ok());
+        let solved = q.and_then(|q| solve_at(model, &q, loads, options).ok());
         out.x_deg.push(x);
         match solved {
             Some(s) => {
@@ -206,7 +205,7 @@ impl ChainState {
         let mut text = chain_csv_header(&self.model, &joints);
         for (angles, q_deg) in &self.plot.sweep.poses {
             let q: Vec<f64> = q_deg.iter().map(|d| d.to_radians()).collect();
-            let solved = solve_at(&self.model, q_deg, &self.loads, self.criterion).ok();
+            let solved = solve_at(&self.model, q_deg, &self.loads, &self.options).ok();
             let row = solved
                 .as_ref()
                 .map(|s| (&s.solution, s.reactions.as_slice()));
@@ -230,7 +229,7 @@ impl ChainState {
             self.q_deg.clone(),
             self.head_deg,
             self.loads,
-            self.criterion,
+            self.options,
         );
         if self.plot.computed_for.as_ref() == Some(&key) {
             return;
@@ -243,7 +242,7 @@ impl ChainState {
             &self.q_deg,
             self.head_deg,
             &self.loads,
-            self.criterion,
+            &self.options,
         );
         self.plot.compute_ms = (crate::app::study::now_s() - t) * 1e3;
         self.plot.computed_for = Some(key);

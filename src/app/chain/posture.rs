@@ -56,17 +56,17 @@ impl ChainState {
         ui.separator();
         ui.label(RichText::new("Load").strong());
         self.load_controls(ui);
-        ui.checkbox(&mut self.loads.passive_fibres, "passive fibre force")
+        ui.checkbox(&mut self.options.passive_fibres, "passive fibre force")
             .on_hover_text("each muscle's passive force at its fibre length (Millard's curve, OpenSim's default) acts beside the active force the optimisation chooses; OpenSim's static optimisation leaves it out (off)");
         {
             use crate::core::chain::statics::FibreForce;
-            let mut along = self.loads.fibre_force == FibreForce::AlongTendon;
+            let mut along = self.options.fibre_force == FibreForce::AlongTendon;
             if ui
                 .checkbox(&mut along, "fibre force along the tendon")
                 .on_hover_text("each muscle's force at full activation times the true cos(pennation) of its fibres; off: as OpenSim 4.6 computes it, with cos(pennation) ≈ 1 (docs/model.md §HYOID statics)")
                 .changed()
             {
-                self.loads.fibre_force = if along {
+                self.options.fibre_force = if along {
                     FibreForce::AlongTendon
                 } else {
                     FibreForce::OpenSim
@@ -75,16 +75,16 @@ impl ChainState {
         }
         ui.label(RichText::new("Load sharing (criterion)").strong());
         egui::ComboBox::from_id_salt("hyoid criterion")
-            .selected_text(self.criterion.label())
+            .selected_text(self.options.criterion.label())
             .width(200.0)
             .show_ui(ui, |ui| {
                 for c in crate::core::chain::criterion::ChainCriterion::ALL {
-                    ui.selectable_value(&mut self.criterion, c, c.label())
+                    ui.selectable_value(&mut self.options.criterion, c, c.label())
                         .on_hover_text(c.description());
                 }
             })
             .response
-            .on_hover_text(self.criterion.description());
+            .on_hover_text(self.options.criterion.description());
         notes
     }
 

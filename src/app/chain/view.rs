@@ -91,14 +91,14 @@ impl ModelView for ChainState {
                 parts.push(format!("helmet_at={x},{y},{z}"));
             }
         }
-        if c.loads.passive_fibres {
+        if c.options.passive_fibres {
             parts.push("passive=1".into());
         }
-        if c.loads.fibre_force != Default::default() {
-            parts.push(format!("fibre_force={}", c.loads.fibre_force.name()));
+        if c.options.fibre_force != Default::default() {
+            parts.push(format!("fibre_force={}", c.options.fibre_force.name()));
         }
-        if c.criterion != Default::default() {
-            parts.push(format!("criterion={}", c.criterion.name()));
+        if c.options.criterion != Default::default() {
+            parts.push(format!("criterion={}", c.options.criterion.name()));
         }
         if c.plot.open {
             parts.push("plots=1".into());
@@ -110,7 +110,7 @@ impl ModelView for ChainState {
         let c = self;
         // A link leaves out what equals the defaults.
         c.loads = Default::default();
-        c.criterion = Default::default();
+        c.options = Default::default();
         c.helmet_kg = 0.0;
         c.helmet_at_mm = super::default_helmet_at_mm(&c.model);
         c.plot.open = false;
@@ -138,7 +138,7 @@ impl ModelView for ChainState {
                 "gy" => c.loads.acceleration_g.y = v.clamp(-9.0, 9.0),
                 "gz" => c.loads.acceleration_g.z = v.clamp(0.0, 9.0),
                 "helmet" => c.helmet_kg = v.clamp(0.0, 2.0),
-                "passive" => c.loads.passive_fibres = v != 0.0,
+                "passive" => c.options.passive_fibres = v != 0.0,
                 "plots" => c.plot.open = v != 0.0,
                 k => match c.model.coordinate(k) {
                     Some(i) => coords.push((i, v)),
@@ -198,7 +198,7 @@ fn text_setting(c: &mut ChainState, key: &str, value: &str, notices: &mut Vec<St
     if key == "criterion" {
         use crate::core::chain::criterion::ChainCriterion;
         match ChainCriterion::parse(value) {
-            Some(cr) => c.criterion = cr,
+            Some(cr) => c.options.criterion = cr,
             None => notices.push(format!(
                 "criterion={value} is not one of HYOID's: use {}",
                 ChainCriterion::ALL.map(|c| c.name()).join(", ")
@@ -209,7 +209,7 @@ fn text_setting(c: &mut ChainState, key: &str, value: &str, notices: &mut Vec<St
     if key == "fibre_force" {
         use crate::core::chain::statics::FibreForce;
         match FibreForce::parse(value) {
-            Some(f) => c.loads.fibre_force = f,
+            Some(f) => c.options.fibre_force = f,
             None => notices.push(format!(
                 "fibre_force={value} is not one of {}: ignored",
                 FibreForce::ALL.map(|f| f.name()).join(", ")

@@ -6,7 +6,7 @@
 //! activation times its force at full activation (active force–length
 //! at the rigid-tendon fibre length), minimising Σ activation². The
 //! passive fibre force is left out, as OpenSim's static optimisation
-//! leaves it out, unless [`ChainLoads::passive_fibres`] has it act: then
+//! leaves it out, unless [`ChainOptions::passive_fibres`] has it act: then
 //! each muscle's passive force at its fibre length, fixed by the pose, adds
 //! to the active force the optimisation chooses.
 
@@ -42,15 +42,6 @@ pub struct ChainLoads {
     pub acceleration_g: DVec3,
     /// A helmet on the skull.
     pub helmet: Option<ChainHelmet>,
-    /// Whether the muscles' passive fibre force acts, fixed by the pose,
-    /// beside the active force the optimisation chooses. OpenSim's static
-    /// optimisation leaves it out (false, the default; docs/model.md
-    /// §HYOID statics).
-    pub passive_fibres: bool,
-    /// How the force at full activation is taken along the tendon
-    /// (OpenSim's expression by default). A solve option, kept beside
-    /// `passive_fibres` as the chain's loads carry its options today.
-    pub fibre_force: FibreForce,
 }
 
 impl Default for ChainLoads {
@@ -58,8 +49,33 @@ impl Default for ChainLoads {
         ChainLoads {
             acceleration_g: DVec3::Z,
             helmet: None,
-            passive_fibres: false,
-            fibre_force: FibreForce::OpenSim,
+        }
+    }
+}
+
+/// How a chain model is solved, apart from what loads it (options are not
+/// loads, as the 1991 model's `SolveOptions`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ChainOptions {
+    /// How the load is shared among the muscles (Σ activation², OpenSim's,
+    /// by default).
+    pub criterion: ChainCriterion,
+    /// Whether the muscles' passive fibre force acts, fixed by the pose,
+    /// beside the active force the optimisation chooses. OpenSim's static
+    /// optimisation leaves it out (false, the default; docs/model.md
+    /// §HYOID statics).
+    pub passive_fibres: bool,
+    /// How the force at full activation is taken along the tendon
+    /// (OpenSim's expression by default).
+    pub fibre_force: FibreForce,
+}
+
+impl ChainOptions {
+    /// The defaults with another criterion.
+    pub fn with_criterion(criterion: ChainCriterion) -> ChainOptions {
+        ChainOptions {
+            criterion,
+            ..ChainOptions::default()
         }
     }
 }
@@ -220,15 +236,19 @@ pub fn passive_force_n(m: &Muscle, length_mm: f64) -> f64 {
         / fibre
 }
 
-/// Every muscle's passive force along its path in `paths` when `loads`
-/// has it act, else zeros.
-pub fn passive_forces_n(model: &ChainModel, paths: &ChainPaths, loads: &ChainLoads) -> Vec<f64> {
+/// Every muscle's passive force along its path in `paths` when `options`
+/// have it act, else zeros.
+pub fn passive_forces_n(
+    model: &ChainModel,
+    paths: &ChainPaths,
+    options: &ChainOptions,
+) -> Vec<f64> {
     model
         .muscles
         .iter()
         .zip(&paths.length_mm)
         .map(|(m, &l)| {
-            if loads.passive_fibres {
+            if options.passive_fibres {
                 passive_force_n(m, l)
             } else {
                 0.0
@@ -345,8 +365,9 @@ pub struct ChainSolution {
     /// Gravity's and the bushings' generalised forces (N·m).
     pub gravity_nm: Vec<f64>,
     pub bushing_nm: Vec<f64>,
-    /// How the load was shared.
-    pub criterion: ChainCriterion,
+    /// How it was solved (the criterion, the passive force, the fibre
+    /// force).
+    pub options: ChainOptions,
 }
 
 /// Why a pose has no static optimum.
@@ -375,21 +396,23 @@ pub fn solve_chain(
     kin: ChainKinematics,
     loads: &ChainLoads,
 ) -> Result<ChainSolution, ChainStaticsError> {
-    solve_chain_with(model, kin, loads, ChainCriterion::Activation2)
+    solve_chain_with(model, kin, loads, &ChainOptions::default())
 }
 
-/// [`solve_chain`] with another load-sharing criterion.
+/// [`solve_chain`] with other options (another load-sharing criterion, the
+/// passive force, the fibre force along the tendon).
 pub fn solve_chain_with(
     model: &ChainModel,
     kin: ChainKinematics,
     loads: &ChainLoads,
-    criterion: ChainCriterion,
+    options: &ChainOptions,
 ) -> Result<ChainSolution, ChainStaticsError> {
+    let criterion = options.criterion;
     let paths = chain_paths(model, &kin);
-    let full = full_activation_forces_n(model, &paths, loads.fibre_force);
+    let full = full_activation_forces_n(model, &paths, options.fibre_force);
     let gravity = gravity_generalised_nm(model, &kin, loads);
     let bushing = bushing_generalised_nm(model, &kin);
-    let passive = passive_forces_n(model, &paths, loads);
+    let passive = passive_forces_n(model, &paths, options);
     let (k, n) = (model.coordinates.len(), model.muscles.len());
     let passive_nm = muscle_generalised_nm(&paths, &passive, k);
     let mut a = vec![0.0; k * n];
@@ -445,6 +468,6 @@ pub fn solve_chain_with(
         force_n,
         gravity_nm: gravity,
         bushing_nm: bushing,
-        criterion,
+        options: *options,
     })
 }

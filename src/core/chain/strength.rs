@@ -21,7 +21,7 @@ use super::model::ChainModel;
 use super::paths::chain_paths;
 use super::statics::{
     bushing_generalised_nm, full_activation_forces_n, gravity_generalised_nm,
-    muscle_generalised_nm, passive_forces_n, ChainLoads,
+    muscle_generalised_nm, passive_forces_n, ChainLoads, ChainOptions,
 };
 use crate::core::strength::lp::{Lp, LpError};
 
@@ -80,13 +80,14 @@ impl ChainStrength {
         model: &ChainModel,
         kin: &ChainKinematics,
         loads: &ChainLoads,
+        options: &ChainOptions,
     ) -> Option<ChainStrength> {
         let skull = model.body("skull")?;
         let paths = chain_paths(model, kin);
-        let full = full_activation_forces_n(model, &paths, loads.fibre_force);
+        let full = full_activation_forces_n(model, &paths, options.fibre_force);
         let g = gravity_generalised_nm(model, kin, loads);
         let b = bushing_generalised_nm(model, kin);
-        let passive = passive_forces_n(model, &paths, loads);
+        let passive = passive_forces_n(model, &paths, options);
         let p = muscle_generalised_nm(&paths, &passive, model.coordinates.len());
         // Rounding noise (a sagittal muscle's 1e-18 arm about a roll axis)
         // is dropped: the simplex wants coefficients within a few orders of

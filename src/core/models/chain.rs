@@ -11,7 +11,9 @@ use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
 use crate::core::chain::reactions::{joint_reactions, JointReaction};
-use crate::core::chain::statics::{solve_chain_with, ChainHelmet, ChainLoads, ChainSolution};
+use crate::core::chain::statics::{
+    solve_chain_with, ChainHelmet, ChainLoads, ChainOptions, ChainSolution,
+};
 use crate::core::ids::Angle;
 use crate::core::options::Criterion;
 use crate::core::report::chain::{
@@ -52,21 +54,23 @@ pub fn chain_criterion(c: Option<Criterion>) -> Result<ChainCriterion, String> {
     }
 }
 
-fn check_options(o: &RequestOptions) -> Result<ChainCriterion, String> {
+/// The chain's options of a request: its criterion, the passive force and
+/// the fibre force; `--paths` and the like refused.
+pub fn chain_options(o: &RequestOptions) -> Result<ChainOptions, String> {
     if o.paths.is_some() || o.muscle_curve.is_some() || o.bounded {
         return Err("--paths, --muscle-curve and --bounded apply to the 1991 model; HYOID is solved as OpenSim's static optimisation does (straight paths through its via points, every activation within its bounds): leave them out".into());
     }
-    chain_criterion(o.criterion)
+    Ok(ChainOptions {
+        criterion: chain_criterion(o.criterion)?,
+        passive_fibres: o.passive,
+        fibre_force: o.fibre_force,
+    })
 }
 
-/// The loads of a request that a chain model takes: the acceleration, a
+/// The loads of a request that a chain model takes: the acceleration and a
 /// helmet (its centre in the model frame at neutral, mm; the skull's centre
-/// of mass if none is given), and the options' passive and fibre force.
-pub fn chain_loads(
-    model: &ChainModel,
-    loads: &RequestLoads,
-    options: &RequestOptions,
-) -> Result<ChainLoads, String> {
+/// of mass if none is given).
+pub fn chain_loads(model: &ChainModel, loads: &RequestLoads) -> Result<ChainLoads, String> {
     if loads.head_weight_n.is_some() || loads.segment_weights {
         return Err("HYOID's bodies carry their own masses: leave out --head-weight and --segment-weights (a helmet is --helmet-mass and --helmet-com)".into());
     }
@@ -87,8 +91,6 @@ pub fn chain_loads(
     let l = ChainLoads {
         acceleration_g: loads.acceleration_g,
         helmet,
-        passive_fibres: options.passive,
-        fibre_force: options.fibre_force,
     };
     l.check()
         .map_err(|e| format!("{e}: give --gx, --gy, --gz, --helmet-mass within range"))?;
@@ -160,15 +162,15 @@ impl Chain {
     /// Solves one request, the failure of a posture beyond the muscles
     /// kept in the solution (bad input is the error).
     fn solved(&self, request: &Request) -> Result<Solved<'_>, String> {
-        let criterion = check_options(&request.options)?;
-        let loads = chain_loads(&self.model, &request.loads, &request.options)?;
+        let options = chain_options(&request.options)?;
+        let loads = chain_loads(&self.model, &request.loads)?;
         let split = self
             .split
             .as_ref()
             .ok_or("the model has no body named skull")?;
         let q_rad = chain_coordinates_with(&self.model, split, request)?;
         let kin = ChainKinematics::new(&self.model, &q_rad).map_err(|e| e.to_string())?;
-        let solved = solve_chain_with(&self.model, kin, &loads, criterion)
+        let solved = solve_chain_with(&self.model, kin, &loads, &options)
             .map(|s| {
                 let r = joint_reactions(&self.model, &s, &loads);
                 (s, r)

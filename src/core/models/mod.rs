@@ -16,7 +16,7 @@ mod chain;
 mod registry;
 mod snijders;
 
-pub use chain::{chain_coordinates, chain_criterion, chain_loads, Chain};
+pub use chain::{chain_coordinates, chain_criterion, chain_loads, chain_options, Chain};
 pub use registry::{file_kind, Entry, FileKind, Registry};
 pub use snijders::{snijders_loads, snijders_options, Snijders1991};
 

@@ -132,14 +132,15 @@ pub fn chain_json(
         "model": model.name,
         "kind": "chain",
         "status": "ok",
-        "criterion": s.criterion.name(),
+        "criterion": s.options.criterion.name(),
         "coordinates_deg": coordinates,
         "loads": {
             "gravity_g": loads.acceleration_g.z,
             "acceleration_g": loads.acceleration_g.to_array(),
             "helmet": loads.helmet.map(|h| json!({ "mass_kg": h.mass_kg, "com_mm": h.com_mm.to_array() })),
-            "passive_fibres": loads.passive_fibres,
-            "fibre_force": loads.fibre_force.name(),
+            // Options, kept where schema 1 put them (docs/json.md).
+            "passive_fibres": s.options.passive_fibres,
+            "fibre_force": s.options.fibre_force.name(),
         },
         "muscles": muscles,
         "joints": joints,
