@@ -309,3 +309,43 @@ fn sensitivity_at_a_bad_pose_exits_2_with_the_range() {
     assert_eq!(code, 2);
     assert!(err.contains("BETA,ALPHA,GAMMA"), "{err}");
 }
+
+/// Both models' sweep CSVs write one number format, every digit of the
+/// value: a muscle's force in the CSV is the JSON's to the last bit.
+#[test]
+fn both_models_sweeps_write_the_numbers_of_their_json() {
+    for (model, muscle) in [("snijders1991", "FTRL"), ("hyoid12", "trap_cl")] {
+        let (code, csv, err) = neckload(&[
+            "--model-name", model, "sweep", "--from", "20", "--to", "20", "--step", "1",
+        ]);
+        assert_eq!(code, 0, "{model}: {err}");
+        let (code, json, err) = neckload(&["--model-name", model, "solve", "--json", "--beta", "20"]);
+        assert_eq!(code, 0, "{model}: {err}");
+        let doc: serde_json::Value = serde_json::from_str(&json).expect("JSON");
+        // (The two JSONs list muscle forces under their own names: the
+        // 1991 model's `forces[].value_n`, a chain's `muscles[].force_n`.)
+        let (list, field) = match model {
+            "snijders1991" => ("forces", "value_n"),
+            _ => ("muscles", "force_n"),
+        };
+        let want = doc[list]
+            .as_array()
+            .and_then(|ms| ms.iter().find(|m| m["name"] == muscle))
+            .and_then(|m| m[field].as_f64())
+            .unwrap_or_else(|| panic!("{model}: {muscle} in the JSON"));
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+        let row: Vec<&str> = lines.next().expect("a row").split(',').collect();
+        let col = header
+            .iter()
+            .position(|h| *h == format!("{muscle}_n"))
+            .expect("its column");
+        let got: f64 = row[col].parse().expect("a number");
+        assert!(want > 0.5, "{model}: {muscle} pulls ({want} N)");
+        // Six decimals (a chain's CSV before) would miss by 1e-7 relative.
+        assert!(
+            ((got - want) / want).abs() < common::tol::SAME_SOLVE_REL,
+            "{model}: {muscle}: the CSV's {got} against the JSON's {want}"
+        );
+    }
+}

@@ -10,6 +10,9 @@ pub const MOMENT_TOL_NMM: f64 = 1e-6;
 
 /// Tolerances against OpenSim 4.6's reference data (tests/reference/hyoid).
 pub mod tol {
+    /// One pose solved twice by different routes (a sweep's warm-started
+    /// path cache, one solve alone), relative: the last bits may differ.
+    pub const SAME_SOLVE_REL: f64 = 1e-12;
     /// A muscle's force at full activation, relative to its maximum
     /// isometric force (OpenSim prints 17 digits; our expression is its own).
     pub const OPENSIM_FORCE_REL: f64 = 1e-9;

@@ -184,20 +184,12 @@ pub fn chain_csv_row(
     solved: Option<(&ChainSolution, &[JointReaction])>,
     joints: usize,
 ) -> String {
-    // Six decimals, and no "-0".
-    let num = |v: f64| {
-        let t = format!("{v:.6}");
-        if t.trim_start_matches('-')
-            .chars()
-            .all(|c| c == '0' || c == '.')
-        {
-            "0".to_string()
-        } else {
-            t
-        }
-    };
-    let mut cells: Vec<String> = angles_deg.iter().map(|v| num(*v)).collect();
-    cells.extend(q_rad.iter().map(|q| num(q.to_degrees())));
+    // The one CSV number format (`csv::fmt_num`); angles to 1e-9°, as
+    // the 1991 model's.
+    let num = super::csv::fmt_num;
+    let deg = |v: f64| num(super::round_deg(v));
+    let mut cells: Vec<String> = angles_deg.iter().map(|v| deg(*v)).collect();
+    cells.extend(q_rad.iter().map(|q| deg(q.to_degrees())));
     match solved {
         Some((s, reactions)) => {
             cells.push("ok".into());

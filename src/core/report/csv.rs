@@ -109,7 +109,10 @@ pub fn csv_row(model: &Model, sol: &Solution) -> String {
     cells.join(",")
 }
 
-fn fmt_num(v: f64) -> String {
+/// A number in every CSV neckload writes (both models' sweeps): as many
+/// digits as it takes to read back the same `f64`, and 0 (never -0) below
+/// 5e-10.
+pub fn fmt_num(v: f64) -> String {
     format!("{}", clean(v, 9))
 }
 
