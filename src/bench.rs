@@ -84,7 +84,8 @@ pub fn bench_gamma_sweep(model: &Model, poses: usize) -> SweepSpec {
     }
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
+/// The median of timings (the upper one of an even count; 0 for none).
+pub(crate) fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v.get(v.len() / 2).copied().unwrap_or(0.0)
 }

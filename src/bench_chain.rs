@@ -41,10 +41,7 @@ impl ChainBenchReport {
     }
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v.get(v.len() / 2).copied().unwrap_or(0.0)
-}
+use crate::bench::median;
 
 /// Solves every pose once; returns how many were beyond the model's strength.
 fn solve_all(

@@ -18,6 +18,7 @@ const LAYERS: &[(&str, usize, &str)] = &[
     ("core::ids", 0, "ids and units"),
     ("core::options", 0, "ids and units"),
     ("core::rng", 0, "ids and units"),
+    ("core::linalg", 0, "ids and units"),
     ("core::wrap::geometry", 1, "pure geometry"),
     ("core::error", 2, "errors"),
     ("core::model", 3, "model"),

@@ -3,9 +3,10 @@
 //! Imports nothing of wgpu, egui or winit; builds and tests with
 //! `--no-default-features`. Its modules form layers that import one way,
 //! bottom to top (ARCHITECTURE.md §Layers, checked by `tests/layers.rs`):
-//! ids, options and rng → wrap geometry → errors → model and couplings →
+//! ids, options, rng and linalg → wrap geometry → errors → model and couplings →
 //! kinematics → muscle paths → statics (criteria, QP) → analyses
-//! (capacity, strength, validity, sweep, sensitivity, Table 1) → report.
+//! (capacity, strength, validity, sweep, sensitivity, Table 1) → report →
+//! the model interface (`models`).
 
 pub mod capacity;
 pub mod chain;
@@ -14,6 +15,7 @@ pub mod criterion;
 pub mod error;
 pub mod ids;
 pub mod kinematics;
+pub mod linalg;
 pub mod model;
 pub mod models;
 pub mod muscle;

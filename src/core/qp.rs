@@ -38,6 +38,12 @@
 
 use std::fmt;
 
+use super::linalg::solve_dense;
+
+/// A KKT system's pivot is singular below this share of its largest
+/// entry.
+const LU_TINY_REL: f64 = 1e-15;
+
 /// Step and multiplier tolerance, relative to the problem's scale.
 const TOL: f64 = 1e-11;
 /// A step shorter than this fraction of the start's size is zero.
@@ -219,7 +225,7 @@ pub fn kkt_residual_at(qp: &Qp, x: &[f64], active_tol: f64) -> f64 {
         normal[a * k + a] += 1e-14;
         rhs[a] = (0..n).map(|i| col(a, i) * g[i]).sum();
     }
-    let Some(y) = lu_solve(&mut normal, &mut rhs, k) else {
+    let Some(y) = solve_dense(&mut normal, &mut rhs, k, LU_TINY_REL) else {
         return f64::INFINITY;
     };
     let mut mu = vec![0.0; n];
@@ -377,57 +383,17 @@ fn equality_step(qp: &Qp, free: &[usize], g: &[f64]) -> Result<(Vec<f64>, Vec<f6
         rhs[r] = -g[i];
     }
     // Exact first; with the ridge only if the free columns lose rank.
-    let sol = match lu_solve(&mut mat.clone(), &mut rhs.clone(), size) {
+    let sol = match solve_dense(&mut mat.clone(), &mut rhs.clone(), size, LU_TINY_REL) {
         Some(s) => s,
         None => {
             let ridge = DUAL_RIDGE * qp.scale();
             for e in 0..m {
                 mat[(k + e) * size + k + e] = -ridge;
             }
-            lu_solve(&mut mat, &mut rhs, size).ok_or(QpError::Singular)?
+            solve_dense(&mut mat, &mut rhs, size, LU_TINY_REL).ok_or(QpError::Singular)?
         }
     };
     let p = sol[..k].to_vec();
     let nu = sol[k..].iter().map(|v| -v).collect();
     Ok((p, nu))
-}
-
-/// Solves the dense `size`×`size` system in place by Gaussian elimination
-/// with partial pivoting; `None` if it is singular.
-fn lu_solve(mat: &mut [f64], rhs: &mut [f64], size: usize) -> Option<Vec<f64>> {
-    let big = mat.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-    let tiny = 1e-300f64.max(big * 1e-15);
-    for col in 0..size {
-        let pivot = (col..size).max_by(|&a, &b| {
-            mat[a * size + col]
-                .abs()
-                .total_cmp(&mat[b * size + col].abs())
-        })?;
-        if mat[pivot * size + col].abs() <= tiny || !mat[pivot * size + col].is_finite() {
-            return None;
-        }
-        if pivot != col {
-            for j in 0..size {
-                mat.swap(col * size + j, pivot * size + j);
-            }
-            rhs.swap(col, pivot);
-        }
-        let d = mat[col * size + col];
-        for r in col + 1..size {
-            let f = mat[r * size + col] / d;
-            if f == 0.0 {
-                continue;
-            }
-            for j in col..size {
-                mat[r * size + j] -= f * mat[col * size + j];
-            }
-            rhs[r] -= f * rhs[col];
-        }
-    }
-    let mut x = vec![0.0; size];
-    for r in (0..size).rev() {
-        let s: f64 = (r + 1..size).map(|j| mat[r * size + j] * x[j]).sum();
-        x[r] = (rhs[r] - s) / mat[r * size + r];
-    }
-    x.iter().all(|v| v.is_finite()).then_some(x)
 }

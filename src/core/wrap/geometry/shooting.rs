@@ -20,6 +20,7 @@
 use glam::{DAffine3, DVec3};
 
 use super::{geodesic, Arc, Shape, WrapError};
+use crate::core::linalg::solve_dense;
 
 /// A surface in a chain, placed in the world.
 #[derive(Debug, Clone, Copy)]
@@ -118,42 +119,6 @@ fn max_abs(v: &[f64]) -> f64 {
     })
 }
 
-/// Solves `a·x = b` (dense, row-major n×n) by Gaussian elimination with
-/// partial pivoting; `None` if singular.
-pub(crate) fn solve_dense(a: &mut [f64], b: &mut [f64], n: usize) -> Option<Vec<f64>> {
-    for col in 0..n {
-        let piv =
-            (col..n).max_by(|&i, &j| a[i * n + col].abs().total_cmp(&a[j * n + col].abs()))?;
-        if a[piv * n + col].abs() < 1e-300 || !a[piv * n + col].is_finite() {
-            return None;
-        }
-        if piv != col {
-            for k in 0..n {
-                a.swap(piv * n + k, col * n + k);
-            }
-            b.swap(piv, col);
-        }
-        for row in col + 1..n {
-            let f = a[row * n + col] / a[col * n + col];
-            if f != 0.0 {
-                for k in col..n {
-                    a[row * n + k] -= f * a[col * n + k];
-                }
-                b[row] -= f * b[col];
-            }
-        }
-    }
-    let mut x = vec![0.0; n];
-    for row in (0..n).rev() {
-        let mut s = b[row];
-        for k in row + 1..n {
-            s -= a[row * n + k] * x[k];
-        }
-        x[row] = s / a[row * n + row];
-    }
-    x.iter().all(|v| v.is_finite()).then_some(x)
-}
-
 /// Newton's method from `start` for the chain `chain` between `p` and `q`.
 pub fn solve(
     chain: &[Placed],
@@ -192,7 +157,7 @@ pub fn solve(
         }
         let mut b: Vec<f64> = r.iter().map(|v| -v).collect();
         let mut a = jac.clone();
-        let Some(delta) = solve_dense(&mut a, &mut b, m) else {
+        let Some(delta) = solve_dense(&mut a, &mut b, m, 0.0) else {
             break;
         };
         let mut lambda = 1.0;
