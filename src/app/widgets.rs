@@ -166,9 +166,10 @@ pub const BAR_PT: f32 = 20.0;
 /// The text on a force bar, points: a label that carries a number.
 pub const BAR_TEXT_PT: f32 = SMALL_PT;
 
-/// The first of `texts` that fits in `rect` (the last one if none does),
-/// painted at its left.
-fn fitted_text(
+/// The first of `texts` that fits in `rect` (the last one if none does,
+/// clipped to it), painted at its left: every force bar's text, both
+/// models'.
+pub(in crate::app) fn fitted_text(
     p: &egui::Painter,
     rect: egui::Rect,
     texts: impl Iterator<Item = String>,

@@ -23,14 +23,15 @@ struct ActivationBar<'a> {
     width: f32,
 }
 
-/// A bar `width` wide filled to `fraction` (0…1) in `fill`, with `text`
-/// on it (also its accessible name).
+/// A bar `width` wide filled to `fraction` (0…1) in `fill`, with the
+/// first of `texts` that fits on it (as the 1991 model's bars: the
+/// widgets' `fitted_text`); the first is its accessible name.
 fn labelled_bar(
     ui: &mut egui::Ui,
     width: f32,
     fraction: f64,
     fill: Color32,
-    text: &str,
+    texts: &[String],
 ) -> egui::Response {
     let (rect, resp) = ui.allocate_exact_size(
         egui::vec2(width, crate::app::widgets::BAR_PT),
@@ -44,14 +45,9 @@ fn labelled_bar(
         2.0,
         fill,
     );
-    p.text(
-        rect.left_center() + egui::vec2(4.0, 0.0),
-        egui::Align2::LEFT_CENTER,
-        text,
-        egui::FontId::proportional(crate::app::widgets::SMALL_PT),
-        Color32::WHITE,
-    );
-    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, text));
+    crate::app::widgets::fitted_text(p, rect, texts.iter().cloned(), Color32::WHITE);
+    let name = texts.first().cloned().unwrap_or_default();
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &name));
     resp
 }
 
@@ -64,8 +60,12 @@ impl ActivationBar<'_> {
             (c[1] * 255.0) as u8,
             (c[2] * 255.0) as u8,
         );
-        let text = format!("{} {:.1} N · {:.0} %", self.name, self.force_n, a * 100.0);
-        let resp = labelled_bar(ui, self.width, a, fill, &text);
+        let texts = [
+            format!("{} {:.1} N · {:.0} %", self.name, self.force_n, a * 100.0),
+            format!("{} {:.1} N", self.name, self.force_n),
+            format!("{:.1} N", self.force_n),
+        ];
+        let resp = labelled_bar(ui, self.width, a, fill, &texts);
         let passive = if self.passive_n > 0.0 {
             format!(" + {:.2} N passive", self.passive_n)
         } else {
@@ -141,12 +141,15 @@ impl ChainState {
             let l = joint_load(&self.model, &s.solution, r);
             // No "-0" for what rounds to zero.
             let z = |v: f64| crate::core::report::clean(v, 0);
-            let text = format!(
-                "{name} {f:.0} N · compression {:.0} · shear {:.0}",
-                z(l.compression_n),
-                z(l.shear_ap_n)
-            );
-            let resp = labelled_bar(ui, full, f / scale, palette::reaction(2), &text);
+            let texts = [
+                format!(
+                    "{name} {f:.0} N · compression {:.0} · shear {:.0}",
+                    z(l.compression_n),
+                    z(l.shear_ap_n)
+                ),
+                format!("{name} {f:.0} N"),
+            ];
+            let resp = labelled_bar(ui, full, f / scale, palette::reaction(2), &texts);
             resp.on_hover_text(format!(
                 "{name}: {f:.1} N between the bodies; {} (the load of the body above on the one below, along the disc's axis: + compression squeezes, anterior shear: the body above pushes the one below forward); moment {:.2} N·m",
                 joint_load_text(&l),
