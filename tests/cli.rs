@@ -316,10 +316,19 @@ fn sensitivity_at_a_bad_pose_exits_2_with_the_range() {
 fn both_models_sweeps_write_the_numbers_of_their_json() {
     for (model, muscle) in [("snijders1991", "FTRL"), ("hyoid12", "trap_cl")] {
         let (code, csv, err) = neckload(&[
-            "--model-name", model, "sweep", "--from", "20", "--to", "20", "--step", "1",
+            "--model-name",
+            model,
+            "sweep",
+            "--from",
+            "20",
+            "--to",
+            "20",
+            "--step",
+            "1",
         ]);
         assert_eq!(code, 0, "{model}: {err}");
-        let (code, json, err) = neckload(&["--model-name", model, "solve", "--json", "--beta", "20"]);
+        let (code, json, err) =
+            neckload(&["--model-name", model, "solve", "--json", "--beta", "20"]);
         assert_eq!(code, 0, "{model}: {err}");
         let doc: serde_json::Value = serde_json::from_str(&json).expect("JSON");
         // (The two JSONs list muscle forces under their own names: the

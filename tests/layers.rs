@@ -13,51 +13,93 @@ use std::path::Path;
 
 use source::rust_files;
 
-/// Module path prefix → layer, bottom (0) to top. The longest prefix wins.
-const LAYERS: &[(&str, usize, &str)] = &[
-    ("core::ids", 0, "ids and units"),
-    ("core::options", 0, "ids and units"),
-    ("core::rng", 0, "ids and units"),
-    ("core::linalg", 0, "ids and units"),
-    ("core::wrap::geometry", 1, "pure geometry"),
-    ("core::error", 2, "errors"),
-    ("core::model", 3, "model"),
-    ("core::coupling", 3, "model"),
-    ("core::muscle", 3, "model"),
-    ("core::chain::file", 3, "model"),
-    ("core::chain::model", 3, "model"),
-    ("core::chain::check", 3, "model"),
-    ("core::chain::load", 3, "model"),
-    ("core::chain::millard", 3, "model"),
-    ("core::chain::kinematics", 4, "kinematics"),
-    ("core::chain::pose", 4, "kinematics"),
-    ("core::chain::paths", 5, "muscle paths"),
-    ("core::chain::statics", 6, "statics"),
-    ("core::chain::boxqp", 6, "statics"),
-    ("core::chain::criterion", 6, "statics"),
-    ("core::chain::reactions", 6, "statics"),
-    ("core::chain::strength", 7, "analyses"),
-    ("core::kinematics", 4, "kinematics"),
-    ("core::wrap", 5, "muscle paths"),
-    ("core::statics", 6, "statics"),
-    ("core::criterion", 6, "statics"),
-    ("core::qp", 6, "statics"),
-    ("core::capacity", 7, "analyses"),
-    ("core::sweep", 7, "analyses"),
-    ("core::strength", 7, "analyses"),
-    ("core::validity", 7, "analyses"),
-    ("core::sensitivity", 7, "analyses"),
-    ("core::table1", 7, "analyses"),
-    ("core::report", 8, "report"),
-    ("core::models", 9, "the model interface"),
+/// The layers, bottom (0) to top, by name.
+const LAYER_NAMES: &[&str] = &[
+    "ids and units",
+    "pure geometry",
+    "errors",
+    "model",
+    "kinematics",
+    "muscle paths",
+    "statics",
+    "analyses",
+    "report",
+    "the model interface",
 ];
 
-fn layer_of(module: &str) -> Option<(usize, &'static str, &'static str)> {
-    LAYERS
-        .iter()
-        .filter(|(p, _, _)| module == *p || module.starts_with(&format!("{p}::")))
-        .max_by_key(|(p, _, _)| p.len())
-        .map(|(p, l, n)| (*l, *n, *p))
+/// The core's own modules → layer; the longest prefix wins. A file may say
+/// its layer instead in a `//! Layer: NAME` line (every file of a model's
+/// own folder, as `core/chain/`, does), which wins over this list.
+const LAYERS: &[(&str, &str)] = &[
+    ("core::ids", "ids and units"),
+    ("core::options", "ids and units"),
+    ("core::rng", "ids and units"),
+    ("core::linalg", "ids and units"),
+    ("core::wrap::geometry", "pure geometry"),
+    ("core::error", "errors"),
+    ("core::model", "model"),
+    ("core::coupling", "model"),
+    ("core::muscle", "model"),
+    ("core::kinematics", "kinematics"),
+    ("core::wrap", "muscle paths"),
+    ("core::statics", "statics"),
+    ("core::criterion", "statics"),
+    ("core::qp", "statics"),
+    ("core::capacity", "analyses"),
+    ("core::sweep", "analyses"),
+    ("core::strength", "analyses"),
+    ("core::validity", "analyses"),
+    ("core::sensitivity", "analyses"),
+    ("core::table1", "analyses"),
+    ("core::report", "report"),
+    ("core::models", "the model interface"),
+];
+
+/// The layers the core's files say of themselves (`//! Layer: NAME`):
+/// module → name.
+fn declared_layers() -> BTreeMap<String, String> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut out = BTreeMap::new();
+    for f in rust_files(&src.join("core")) {
+        let text = std::fs::read_to_string(&f).expect("readable source");
+        let said = text
+            .lines()
+            .take_while(|l| l.starts_with("//!"))
+            .find_map(|l| l.strip_prefix("//! Layer: "));
+        if let Some(said) = said {
+            let name = said
+                .split(" (")
+                .next()
+                .unwrap_or(said)
+                .trim_end_matches('.');
+            out.insert(module_of(&src, &f), name.to_string());
+        }
+    }
+    out
+}
+
+/// `module`'s layer: (number, name, the module or prefix that gave it).
+fn layer_of(module: &str) -> Option<(usize, &'static str, String)> {
+    thread_local! {
+        static DECLARED: BTreeMap<String, String> = declared_layers();
+    }
+    let within = |p: &str| module == p || module.starts_with(&format!("{p}::"));
+    let declared = DECLARED.with(|d| {
+        d.iter()
+            .filter(|(m, _)| within(m))
+            .max_by_key(|(m, _)| m.len())
+            .map(|(m, n)| (m.clone(), n.clone()))
+    });
+    let (prefix, name) = match declared {
+        Some(d) => d,
+        None => LAYERS
+            .iter()
+            .filter(|(p, _)| within(p))
+            .max_by_key(|(p, _)| p.len())
+            .map(|(p, n)| (p.to_string(), n.to_string()))?,
+    };
+    let number = LAYER_NAMES.iter().position(|n| *n == name)?;
+    Some((number, LAYER_NAMES[number], prefix))
 }
 
 /// `src/core/wrap/path.rs` → `core::wrap::path`; `…/mod.rs` → its folder.

@@ -16,6 +16,8 @@
 //! Returns: the minimiser, or [`BoxQpError::Infeasible`] with the least
 //! residual reached when no x within the bounds meets `A x = b` (the
 //! dual then grows without bound).
+//!
+//! Layer: statics (tests/layers.rs reads this line).
 
 /// The problem; `a` is row-major, `rows × n`.
 #[derive(Debug, Clone)]

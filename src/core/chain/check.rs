@@ -1,6 +1,8 @@
 //! The checks of a chain model file's muscles (docs/model.md §HYOID):
 //! every number finite and in its physical range, every path point on a
 //! body of the file, each at its `FILE:LINE:COL`.
+//!
+//! Layer: model (tests/layers.rs reads this line).
 
 use glam::DVec3;
 use toml::Spanned;

@@ -10,6 +10,8 @@
 //! - **min max activation** — the least largest activation (AnyBody's
 //!   min/max, Rasmussen et al. 2001), then, among the activations that
 //!   reach it, Σ activation² (its solution is otherwise not unique).
+//!
+//! Layer: statics (tests/layers.rs reads this line).
 
 use microlp::{ComparisonOp, OptimizationDirection, Problem};
 

@@ -4,6 +4,8 @@
 //! frame, neutral positions, a body's joint as a list of elementary
 //! rotations composed `m1 · m2 · …`), with the tables a chain of
 //! OpenSim bodies needs.
+//!
+//! Layer: model (tests/layers.rs reads this line).
 
 use serde::Deserialize;
 use toml::Spanned;

@@ -7,6 +7,8 @@
 //! model's composition, docs/model.md §Composition). This is OpenSim's
 //! CustomJoint: its rotations about the joint frame's axes in order, the
 //! frame fixed in the parent (tests/hyoid.rs checks it against OpenSim).
+//!
+//! Layer: kinematics (tests/layers.rs reads this line).
 
 use glam::{DAffine3, DMat3, DVec3};
 

@@ -1,6 +1,8 @@
 //! Reading and checking a chain model file (`ChainModel::from_toml`):
 //! serde, then each table checked and built, every problem at its
 //! `FILE:LINE:COL`; the constants the kinematics needs are computed here.
+//!
+//! Layer: model (tests/layers.rs reads this line).
 
 use glam::{DMat3, DVec3};
 use toml::Spanned;

@@ -9,6 +9,8 @@
 //! normalised force. Built once per muscle; evaluated by solving x(u) = l̃
 //! for the Bézier parameter u (Newton, bisection-guarded).
 //! tests/hyoid_statics.rs checks both against OpenSim's own curves.
+//!
+//! Layer: model (tests/layers.rs reads this line).
 
 /// The curviness OpenSim's ActiveForceLengthCurve uses (not a property
 /// of the file), scaled as OpenSim scales every curviness: 0.1 + 0.8 c.

@@ -5,7 +5,9 @@
 //! points that may cross several joints.
 //!
 //! Layers, as the lumped model's: `file` and `model` (3) → `kinematics`
-//! (4) → `paths` (5) (tests/layers.rs).
+//! (4) → `paths` (5) → `statics` (6) → `strength` (7). Each file says its
+//! own in a `//! Layer: …` line, which tests/layers.rs reads: a new model's
+//! folder needs no edit of the test.
 
 pub mod boxqp;
 mod check;

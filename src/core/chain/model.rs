@@ -4,6 +4,8 @@
 //! masses. Read and checked once; every constant the kinematics needs
 //! (each rotation's independent coordinate, slope and offset, unit axes)
 //! is computed here, when the model is built.
+//!
+//! Layer: model (tests/layers.rs reads this line).
 
 use glam::{DMat3, DVec3};
 

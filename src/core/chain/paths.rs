@@ -3,6 +3,8 @@
 //! about each independent coordinate, `r = −dL/dq` through the couplers
 //! (OpenSim's convention: a positive arm means that shortening the muscle
 //! increases the coordinate).
+//!
+//! Layer: muscle paths (tests/layers.rs reads this line).
 
 use glam::DVec3;
 

@@ -10,6 +10,8 @@
 //! (White and Panjabi). The skull's angle is the sum of each
 //! coordinate's neutral rate times its value: exact for a pose in one
 //! plane (the axes stay parallel), a first-order split for a combined one.
+//!
+//! Layer: kinematics (tests/layers.rs reads this line).
 
 use glam::DVec3;
 

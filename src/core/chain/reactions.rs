@@ -4,6 +4,8 @@
 //! frame — from the balance of everything that acts on the child and the
 //! bodies beyond it (muscle segments that leave that part of the chain,
 //! gravity on it, bushings that cross into it).
+//!
+//! Layer: statics (tests/layers.rs reads this line).
 
 use glam::{DMat3, DVec3};
 

@@ -9,6 +9,8 @@
 //! leaves it out, unless [`ChainOptions::passive_fibres`] has it act: then
 //! each muscle's passive force at its fibre length, fixed by the pose, adds
 //! to the active force the optimisation chooses.
+//!
+//! Layer: statics (tests/layers.rs reads this line).
 
 use glam::{DMat3, DVec3};
 

@@ -13,6 +13,8 @@
 //! minimum, and the muscles' capacity about that coordinate alone
 //! (Σ moment arm × force, no other muscle, no gravity) — the one-level
 //! sum a paper may report (docs/validation.md §HYOID 1.2).
+//!
+//! Layer: analyses (tests/layers.rs reads this line).
 
 use glam::DVec3;
 

@@ -9,8 +9,8 @@
 //! it in `snijders.rs` and `chain.rs`; a third is one more `impl` and one
 //! [`Registry::register`] call (ARCHITECTURE.md §Where a change goes).
 //!
-//! Layer: above the report (it prints through it), below scene and the
-//! shells.
+//! Layer: the model interface (above the report, which it prints
+//! through; below scene and the shells).
 
 mod chain;
 mod registry;
