@@ -283,6 +283,22 @@ mod app {
     }
 
     #[test]
+    fn the_lessons_menu_says_lessons_take_the_1991_model_and_starting_one_shows_it() {
+        let mut h = harness();
+        h.state_mut().apply_link("#model=toy");
+        h.run();
+        h.get_by_label("Lessons").click();
+        h.run();
+        assert!(h
+            .query_by_label_contains("lessons and compare mode take the 1991 model")
+            .is_some());
+        let first = h.state_mut().lessons()[0].id.clone();
+        h.state_mut().start_lesson(&first, 1).expect("a built-in lesson");
+        h.run();
+        assert_eq!(h.state().shown_name(), "snijders1991");
+    }
+
+    #[test]
     fn a_link_to_a_model_file_says_so_instead_of_showing_another() {
         let mut h = harness();
         h.state_mut().apply_link("#model=file:mine.toml&beta=10");

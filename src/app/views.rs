@@ -16,7 +16,7 @@ use crate::core::models::{Chain, NeckModel};
 use crate::scene::anatomy::Bone;
 use crate::scene::{Pick, Scene, SceneStyle};
 
-/// What a view says a lesson or compare mode can do with it.
+/// What the Lessons menu says while another model is shown.
 pub const NO_LESSONS: &str = "lessons and compare mode take the 1991 model, for now";
 
 /// A model's part of the app.

@@ -100,6 +100,15 @@ impl NeckloadApp {
                 .iter()
                 .map(|l| (l.id.clone(), l.title.clone(), l.goal.clone()))
                 .collect();
+            if self.shown_view().is_some() {
+                ui.label(
+                    egui::RichText::new(format!(
+                        "{}: starting one shows it",
+                        crate::app::views::NO_LESSONS
+                    ))
+                    .small(),
+                );
+            }
             for (id, title, goal) in lessons {
                 if ui.button(title).on_hover_text(goal).clicked() {
                     start = Some(id);
