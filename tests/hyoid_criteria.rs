@@ -8,7 +8,7 @@ use neckload::core::chain::statics::{solve_chain_with, ChainLoads, ChainOptions,
 
 mod common;
 
-use common::{hyoid, neckload, worst_imbalance_nm};
+use common::{hyoid, neckload, tol, worst_imbalance_nm};
 
 /// A small seeded generator (the tests' own, so that the poses are fixed).
 struct Rng(u64);
@@ -79,14 +79,14 @@ fn each_criterion_is_best_by_its_own_measure_and_balances() {
         for s in [&a2, &s2, &mm] {
             let (k, total) = worst_imbalance_nm(s);
             assert!(
-                total.abs() < 1e-7,
+                total.abs() < tol::CHAIN_CRITERION_BALANCE_NM,
                 "case {case} {:?}: coordinate {k} off by {total}",
                 s.options.criterion
             );
             for (i, mu) in m.muscles.iter().enumerate() {
                 assert!(
-                    s.activation[i] >= mu.minimum_activation - 1e-9
-                        && s.activation[i] <= 1.0 + 1e-9
+                    s.activation[i] >= mu.minimum_activation - tol::ACTIVATION_BOUND_LP
+                        && s.activation[i] <= 1.0 + tol::ACTIVATION_BOUND_LP
                 );
             }
         }
@@ -155,7 +155,7 @@ fn a_helmets_generalised_force_is_the_slope_of_its_potential_energy() {
         worst = worst.max((tau[k] - want).abs());
     }
     println!("helmet generalised force against −dV/dq: worst {worst:.2e} N·m");
-    assert!(worst < 1e-6, "{worst:e}");
+    assert!(worst < tol::CENTRAL_DIFFERENCE_NM, "{worst:e}");
 }
 
 #[test]

@@ -13,6 +13,10 @@ use neckload::core::chain::statics::{
 use neckload::core::chain::strength::ChainStrength;
 use neckload::core::rng::SplitMix64;
 
+mod common;
+
+use common::tol;
+
 fn random_qp(rng: &mut SplitMix64, rows: usize, n: usize) -> BoxQp {
     let a: Vec<f64> = (0..rows * n).map(|_| rng.unit() * 2.0 - 1.0).collect();
     let lo: Vec<f64> = (0..n).map(|_| rng.unit() * 0.1).collect();
@@ -121,8 +125,8 @@ fn static_optimisation_at_random_poses_and_loads() {
                 solved += 1;
                 for (i, mu) in m.muscles.iter().enumerate() {
                     assert!(
-                        s.activation[i] >= mu.minimum_activation - 1e-12
-                            && s.activation[i] <= 1.0 + 1e-12
+                        s.activation[i] >= mu.minimum_activation - tol::ACTIVATION_BOUND
+                            && s.activation[i] <= 1.0 + tol::ACTIVATION_BOUND
                     );
                 }
                 for k in 0..m.coordinates.len() {
@@ -131,7 +135,7 @@ fn static_optimisation_at_random_poses_and_loads() {
                         .sum();
                     let total = muscles + s.gravity_nm[k] + s.bushing_nm[k];
                     assert!(
-                        total.abs() < 1e-8,
+                        total.abs() < tol::CHAIN_BALANCE_NM,
                         "case {case}: coordinate {k} off balance by {total} N·m"
                     );
                 }

@@ -13,7 +13,7 @@ use serde_json::Value;
 
 mod common;
 
-use common::{hyoid, hyoid_q as q_of};
+use common::{hyoid, hyoid_q as q_of, tol};
 
 /// The OpenSim 4.6 reference these tests read.
 fn reference() -> Value {
@@ -35,7 +35,7 @@ fn the_passive_fibre_force_length_curve_is_opensims() {
         .fold(0.0, f64::max);
     println!("passive curve: worst {worst:.2e} at {} lengths", xs.len());
     // Measured: 2.2e-14.
-    assert!(worst < 1e-12, "{worst:e}");
+    assert!(worst < tol::OPENSIM_PASSIVE, "{worst:e}");
 }
 
 #[test]
@@ -55,7 +55,7 @@ fn passive_forces_match_opensim_with_a_rigid_tendon() {
     println!("passive force along the tendon: worst {worst:.3e} of the maximum isometric force (largest {largest:.1} N)");
     assert!(largest > 10.0, "the poses stretch some muscle");
     // Measured: 2.9e-15.
-    assert!(worst < 1e-12, "{worst:e}");
+    assert!(worst < tol::OPENSIM_PASSIVE, "{worst:e}");
 }
 
 #[test]
@@ -76,7 +76,10 @@ fn with_the_passive_force_the_pose_still_balances_and_the_active_part_shrinks() 
     let passive: f64 = b.passive_force_n.iter().sum();
     assert!(passive > 50.0, "{passive} N of passive force");
     let (k, total) = common::worst_imbalance_nm(&b);
-    assert!(total.abs() < 1e-8, "coordinate {k} off by {total} N·m");
+    assert!(
+        total.abs() < tol::CHAIN_BALANCE_NM,
+        "coordinate {k} off by {total} N·m"
+    );
     for i in 0..m.muscles.len() {
         let t = b.activation[i] * b.full_force_n[i] + b.passive_force_n[i];
         assert!((b.force_n[i] - t).abs() < 1e-9);

@@ -34,7 +34,12 @@ fn the_active_force_length_curve_is_opensims() {
         "active force–length: worst {:.3e} at l = {}",
         worst.0, worst.1
     );
-    assert!(worst.0 < 1e-9, "off by {:e} at l = {}", worst.0, worst.1);
+    assert!(
+        worst.0 < tol::OPENSIM_SAME_EXPRESSION,
+        "off by {:e} at l = {}",
+        worst.0,
+        worst.1
+    );
 }
 
 use neckload::core::chain::kinematics::ChainKinematics;
@@ -90,7 +95,10 @@ fn gravity_and_bushings_match_opensims_inverse_dynamics() {
         "generalised forces: gravity worst {:.3e} N·m, gravity + bushings worst {:.3e} N·m",
         worst.0, worst.1
     );
-    assert!(worst.0 < 1e-9 && worst.1 < 1e-9, "{worst:?}");
+    assert!(
+        worst.0 < tol::OPENSIM_SAME_EXPRESSION && worst.1 < tol::OPENSIM_SAME_EXPRESSION,
+        "{worst:?}"
+    );
 }
 
 /// OpenSim 4.6's full-activation force, reproduced with its own

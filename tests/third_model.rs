@@ -293,7 +293,9 @@ mod app {
             .query_by_label_contains("lessons and compare mode take the 1991 model")
             .is_some());
         let first = h.state_mut().lessons()[0].id.clone();
-        h.state_mut().start_lesson(&first, 1).expect("a built-in lesson");
+        h.state_mut()
+            .start_lesson(&first, 1)
+            .expect("a built-in lesson");
         h.run();
         assert_eq!(h.state().shown_name(), "snijders1991");
     }

@@ -19,6 +19,23 @@ pub mod tol {
     /// An activation from static optimisation: OpenSim's optimiser
     /// converges to its own tolerance and prints 8 decimals.
     pub const OPENSIM_ACTIVATION: f64 = 2e-7;
+    /// A curve (force–length, passive) or a generalised force against
+    /// OpenSim's, where both compute the same expression (measured: 1e-14).
+    pub const OPENSIM_SAME_EXPRESSION: f64 = 1e-9;
+    /// The passive fibre force–length curve and force against OpenSim's
+    /// (one closed form; measured: 2e-14 of F_max).
+    pub const OPENSIM_PASSIVE: f64 = 1e-12;
+    /// A chain's coordinates in balance after static optimisation with
+    /// Σ activation² (the solver stops at 1e-9 N·m), N·m.
+    pub const CHAIN_BALANCE_NM: f64 = 1e-8;
+    /// The same for the other criteria (an LP first, then a QP), N·m.
+    pub const CHAIN_CRITERION_BALANCE_NM: f64 = 1e-7;
+    /// An activation within its bounds (the box QP keeps them exactly).
+    pub const ACTIVATION_BOUND: f64 = 1e-12;
+    /// The same after min–max activation's LP.
+    pub const ACTIVATION_BOUND_LP: f64 = 1e-9;
+    /// A derivative by central differences against the closed form, N·m.
+    pub const CENTRAL_DIFFERENCE_NM: f64 = 1e-6;
 }
 
 /// The project's seeded generator (`neckload::core::rng`, SplitMix64),
