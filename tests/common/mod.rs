@@ -34,6 +34,15 @@ pub mod tol {
     pub const ACTIVATION_BOUND: f64 = 1e-12;
     /// The same after min–max activation's LP.
     pub const ACTIVATION_BOUND_LP: f64 = 1e-9;
+    /// A kinetic energy by central differences of the placements against
+    /// the mass matrix's, relative.
+    pub const CENTRAL_DIFFERENCE_REL: f64 = 1e-8;
+    /// The acceleration of a pose the static optimisation balances (to
+    /// 1e-9 N·m), rad/s².
+    pub const BALANCED_ACCELERATION_RAD_S2: f64 = 1e-4;
+    /// Energy drift of the undamped passive chain over the test's RK4 run,
+    /// relative to the largest kinetic energy reached.
+    pub const ENERGY_DRIFT_REL: f64 = 1e-6;
     /// A derivative by central differences against the closed form, N·m.
     pub const CENTRAL_DIFFERENCE_NM: f64 = 1e-6;
 }

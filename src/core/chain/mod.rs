@@ -12,6 +12,7 @@
 pub mod boxqp;
 mod check;
 pub mod criterion;
+pub mod dynamics;
 pub mod file;
 pub mod kinematics;
 mod load;

@@ -309,7 +309,7 @@ pub fn gravity_generalised_nm(
 
 /// Body-fixed x-y-z angles of a rotation matrix, and the matrix E whose
 /// columns are the angles' axes, so that ω = E θ̇ (in the first frame).
-fn xyz_angles(r: DMat3) -> (DVec3, DMat3) {
+pub(crate) fn xyz_angles(r: DMat3) -> (DVec3, DMat3) {
     let t2 = r.z_axis.x.clamp(-1.0, 1.0).asin();
     let t1 = (-r.z_axis.y).atan2(r.z_axis.z);
     let t3 = (-r.y_axis.x).atan2(r.x_axis.x);
