@@ -26,6 +26,9 @@ pub struct ChainBenchReport {
     /// Poses of the timed set the muscles could not hold.
     pub beyond_strength: usize,
     pub repeats: usize,
+    /// 300 ms of a rear impact, muscles off, by each integrator: (what,
+    /// median ms, right-hand sides evaluated).
+    pub motion: Vec<(String, f64, u32)>,
 }
 
 impl ChainBenchReport {
@@ -38,7 +41,55 @@ impl ChainBenchReport {
             .iter()
             .map(|(what, us)| format!("\none pose, {what}: median {us:.1} µs"))
             .collect::<String>()
+            + &self
+                .motion
+                .iter()
+                .map(|(what, ms, n)| format!("\n{what}: median {ms:.1} ms ({n} evaluations)"))
+                .collect::<String>()
     }
+}
+
+/// 300 ms of a rear impact (a 3.6 G, 100 ms half-sine on T1), muscles
+/// off, bushings damped: by Dormand–Prince (3 rounds) and by RK4 at a
+/// 0.1 ms step (1 round: it is the slow one).
+fn time_motion(model: &ChainModel) -> Result<Vec<(String, f64, u32)>, String> {
+    use crate::core::chain::simulate::{simulate_with, Method, Pulse, Simulation};
+    let sim = Simulation {
+        model,
+        loads: ChainLoads::default(),
+        pulse: Pulse::HalfSine {
+            peak_g: 3.6,
+            duration_s: 0.1,
+        },
+        muscle_force_n: None,
+        bushing_damping: true,
+    };
+    let rest = vec![0.0; model.coordinates.len()];
+    let mut out = Vec::new();
+    for (what, method, rounds) in [
+        (
+            "300 ms of a rear impact (3.6 G, 100 ms), muscles off, Dormand–Prince 5(4)",
+            Method::Dopri5,
+            3,
+        ),
+        (
+            "the same by RK4 at a 0.1 ms step",
+            Method::Rk4 { step_s: 1e-4 },
+            1,
+        ),
+    ] {
+        let mut times = Vec::new();
+        let mut evaluations = 0;
+        for _ in 0..rounds {
+            let t0 = Instant::now();
+            let t = simulate_with(sim, (&rest, &rest), 0.3, 0.001, method)
+                .map_err(|e| e.to_string())?;
+            times.push(t0.elapsed().as_secs_f64() * 1e3);
+            evaluations = t.evaluations;
+        }
+        out.push((what.to_string(), median(times), evaluations));
+    }
+    Ok(out)
 }
 
 use crate::bench::median;
@@ -162,5 +213,6 @@ pub fn run(model: &ChainModel, repeats: usize) -> Result<ChainBenchReport, Strin
         other_us,
         beyond_strength: beyond,
         repeats,
+        motion: time_motion(model)?,
     })
 }

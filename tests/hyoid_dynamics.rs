@@ -259,3 +259,198 @@ fn a_state_of_the_wrong_size_or_not_finite_is_refused() {
         Err(DynamicsError::NotFinite)
     );
 }
+
+#[test]
+fn the_integrator_keeps_the_undamped_chains_energy_over_one_second() {
+    use neckload::core::chain::simulate::{simulate, Pulse, Simulation};
+    let m = hyoid();
+    let loads = ChainLoads::default();
+    let mut q = vec![0.0; m.coordinates.len()];
+    q[m.coordinate("pitch2").expect("pitch2")] = -0.2;
+    let sim = Simulation {
+        model: &m,
+        loads,
+        pulse: Pulse::None,
+        muscle_force_n: None,
+        bushing_damping: false,
+    };
+    let t = simulate(sim, (&q, &vec![0.0; q.len()]), 1.0, 0.01).expect("runs");
+    let energy = |q: &[f64], v: &[f64]| {
+        let kin = ChainKinematics::unchecked(&m, q);
+        (
+            kinetic_energy_j(&m, &kin, v),
+            potential_energy_j(&m, &kin, &loads),
+        )
+    };
+    let (k0, p0) = energy(&t.q_rad[0], &t.qdot_rad_s[0]);
+    let (mut worst, mut swing) = (0.0f64, 0.0f64);
+    for (q, v) in t.q_rad.iter().zip(&t.qdot_rad_s) {
+        let (k, p) = energy(q, v);
+        swing = swing.max(k);
+        worst = worst.max((k + p - k0 - p0).abs());
+    }
+    println!(
+        "Dormand–Prince over 1 s: energy drift {worst:.2e} J of {swing:.3} J kinetic; {} evaluations, {} steps ({} rejected)",
+        t.evaluations, t.accepted_steps, t.rejected_steps
+    );
+    assert_eq!(t.time_s.len(), 101);
+    assert!(swing > 1e-3);
+    assert!(
+        worst / swing < tol::ENERGY_DRIFT_REL,
+        "{worst:e} J against {swing:e} J"
+    );
+}
+
+#[test]
+fn a_rear_impact_pulse_throws_the_head_back_relative_to_t1() {
+    use neckload::core::chain::simulate::{simulate, Pulse, Simulation};
+    let m = hyoid();
+    let pulse = Pulse::HalfSine {
+        peak_g: 3.6,
+        duration_s: 0.1,
+    };
+    // 3.6 G for 100 ms: Δv 8.1 km/h, the JARI volunteers' sled.
+    let dv_km_h = pulse.delta_v_m_s(9.80665) * 3.6;
+    assert!((dv_km_h - 8.09).abs() < 0.01, "{dv_km_h}");
+    let sim = Simulation {
+        model: &m,
+        loads: ChainLoads::default(),
+        pulse,
+        muscle_force_n: None,
+        bushing_damping: true,
+    };
+    let rest = vec![0.0; m.coordinates.len()];
+    // Gravity alone moves the passive neck from neutral too: the pulse's
+    // effect is the difference from the same start without it.
+    let run =
+        |pulse| simulate(Simulation { pulse, ..sim }, (&rest, &rest), 0.15, 0.005).expect("runs");
+    let (hit, still) = (run(pulse), run(Pulse::None));
+    let pitch = m.coordinate("pitch2").expect("pitch2");
+    let at =
+        |t: &neckload::core::chain::simulate::Trajectory, i: usize| t.q_rad[i][pitch].to_degrees();
+    let last = hit.time_s.len() - 1;
+    println!(
+        "rear impact, muscles off: lower neck pitch at 150 ms {:.1}° (without the pulse {:.1}°)",
+        at(&hit, last),
+        at(&still, last)
+    );
+    // OpenSim's pitch + extends: T1 pushed forward leaves the head behind.
+    assert!(at(&hit, last) - at(&still, last) > 5.0);
+    // Before the pulse acts (t = 0) both are the same state.
+    assert_eq!(hit.q_rad[0], still.q_rad[0]);
+}
+
+#[test]
+fn a_simulation_refuses_a_duration_or_step_out_of_range() {
+    use neckload::core::chain::simulate::{simulate, Pulse, Simulation, SimulationError};
+    let m = hyoid();
+    let sim = Simulation {
+        model: &m,
+        loads: ChainLoads::default(),
+        pulse: Pulse::None,
+        muscle_force_n: None,
+        bushing_damping: true,
+    };
+    let rest = vec![0.0; 6];
+    for (d, dt) in [
+        (0.0, 0.01),
+        (f64::NAN, 0.01),
+        (11.0, 0.01),
+        (0.1, 0.0),
+        (0.1, 0.2),
+    ] {
+        assert!(
+            matches!(
+                simulate(sim, (&rest, &rest), d, dt),
+                Err(SimulationError::Input(_))
+            ),
+            "duration {d}, step {dt}"
+        );
+    }
+    assert!(matches!(
+        simulate(sim, (&rest[..3], &rest), 0.1, 0.01),
+        Err(SimulationError::Input(_))
+    ));
+}
+
+#[test]
+fn dormand_prince_and_a_fine_rk4_agree_through_a_rear_impact() {
+    use neckload::core::chain::simulate::{simulate, simulate_with, Method, Pulse, Simulation};
+    let m = hyoid();
+    let sim = Simulation {
+        model: &m,
+        loads: ChainLoads::default(),
+        pulse: Pulse::HalfSine {
+            peak_g: 3.6,
+            duration_s: 0.1,
+        },
+        muscle_force_n: None,
+        bushing_damping: true,
+    };
+    let rest = vec![0.0; m.coordinates.len()];
+    let dp = simulate(sim, (&rest, &rest), 0.15, 0.005).expect("Dormand–Prince runs");
+    let rk = simulate_with(
+        sim,
+        (&rest, &rest),
+        0.15,
+        0.005,
+        Method::Rk4 { step_s: 1e-4 },
+    )
+    .expect("RK4 runs");
+    let mut worst = 0.0f64;
+    for (t, q) in dp.time_s.iter().zip(&dp.q_rad) {
+        let i = (t / 1e-4).round() as usize;
+        for (a, b) in q.iter().zip(&rk.q_rad[i]) {
+            worst = worst.max((a - b).abs());
+        }
+    }
+    println!(
+        "rear impact, 150 ms: Dormand–Prince ({} evaluations) against RK4 at 0.1 ms ({}): worst {:.2e}°",
+        dp.evaluations,
+        rk.evaluations,
+        worst.to_degrees()
+    );
+    assert!(
+        worst.to_degrees() < tol::INTEGRATORS_AGREE_DEG,
+        "{worst:e} rad"
+    );
+}
+
+#[test]
+fn simulate_writes_a_rear_impact_from_the_command_line() {
+    let (code, csv, err) = common::neckload(&[
+        "--model-name",
+        "hyoid12",
+        "simulate",
+        "--half-sine",
+        "3.6,0.1",
+        "--duration",
+        "0.3",
+        "--dt-out",
+        "0.05",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let lines: Vec<&str> = csv.lines().collect();
+    let header: Vec<&str> = lines[0].split(',').collect();
+    assert_eq!(header[0], "t_s");
+    assert_eq!(header.last(), Some(&"in_range"));
+    assert_eq!(lines.len(), 1 + 7, "{csv}");
+    let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let last: Vec<&str> = lines[7].split(',').collect();
+    let pitch2: f64 = last[col("pitch2_deg")].parse().expect("a number");
+    println!("pitch2 at 300 ms: {pitch2:.1}°");
+    // OpenSim itself: past 80° by 300 ms (issue 28); reported, the test
+    // only asks that the neck extended far and that the CSV says it left
+    // its range.
+    assert!(pitch2 > 45.0, "{pitch2}");
+    assert_eq!(last[col("in_range")], "0");
+    assert_eq!(lines[1].split(',').nth(col("in_range")), Some("1"));
+    // The 1991 model has no dynamics, a bad pulse is named.
+    let (code, _, err) = common::neckload(&["simulate"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("simulate takes a chain model"), "{err}");
+    let (code, _, err) =
+        common::neckload(&["--model-name", "hyoid12", "simulate", "--half-sine", "3.6"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("PEAK_G,DURATION_S"), "{err}");
+}

@@ -1,4 +1,4 @@
-//! The command line: `neckload solve | sweep | table1 | render | sensitivity | strength | bench | import-bones | import-osim`,
+//! The command line: `neckload solve | sweep | table1 | render | sensitivity | strength | bench | simulate | import-bones | import-osim`,
 //! one file per command (each a `struct …Command` with `run`), the shared
 //! arguments in `args.rs`.
 //!
@@ -11,6 +11,7 @@ mod import_bones;
 mod import_osim;
 mod render;
 mod sensitivity;
+mod simulate;
 mod solve;
 mod strength;
 mod sweep;
@@ -28,6 +29,7 @@ pub use import_bones::ImportBonesCommand;
 pub use import_osim::ImportOsimCommand;
 pub use render::RenderCommand;
 pub use sensitivity::SensitivityCommand;
+pub use simulate::SimulateCommand;
 pub use solve::SolveCommand;
 pub use strength::StrengthCommand;
 pub use sweep::SweepCommand;
@@ -107,6 +109,10 @@ pub enum Command {
     Strength(StrengthCommand),
     /// Time one pose and a 1341-pose β sweep (build with --release).
     Bench(BenchCommand),
+    /// A chain model's motion under a pulse on T1 (a rear or frontal
+    /// impact), the muscles off, from neutral at rest: one CSV row per
+    /// output time (docs/model.md §HYOID dynamics).
+    Simulate(SimulateCommand),
     /// Regenerate assets/bones/ from the HYOID 1.2 meshes (docs/model.md §Bones).
     ImportBones(ImportBonesCommand),
     /// Regenerate a chain model file (assets/models/hyoid12.toml) from an
@@ -285,6 +291,7 @@ fn execute(registry: &Registry, cli: &Cli, out: &mut dyn Write) -> Result<(), St
         Some(Command::Sensitivity(cmd)) => cmd.run(&ctx, out),
         Some(Command::Strength(cmd)) => cmd.run(&ctx, out),
         Some(Command::Bench(cmd)) => cmd.run(&ctx, out),
+        Some(Command::Simulate(cmd)) => cmd.run(&ctx, out),
         Some(Command::ImportBones(cmd)) => cmd.run(&ctx, out),
         Some(Command::ImportOsim(cmd)) => cmd.run(&ctx, out),
     }

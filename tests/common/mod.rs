@@ -43,6 +43,9 @@ pub mod tol {
     /// Energy drift of the undamped passive chain over the test's RK4 run,
     /// relative to the largest kinetic energy reached.
     pub const ENERGY_DRIFT_REL: f64 = 1e-6;
+    /// Two integrators of one simulation (Dormand–Prince to 1e-7, RK4 at
+    /// 0.1 ms), degrees of any coordinate (OpenSim's check is 0.1°).
+    pub const INTEGRATORS_AGREE_DEG: f64 = 1e-3;
     /// A derivative by central differences against the closed form, N·m.
     pub const CENTRAL_DIFFERENCE_NM: f64 = 1e-6;
 }

@@ -21,5 +21,6 @@ pub mod model;
 pub mod paths;
 pub mod pose;
 pub mod reactions;
+pub mod simulate;
 pub mod statics;
 pub mod strength;

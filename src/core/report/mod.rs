@@ -7,6 +7,7 @@ pub mod chain;
 pub mod csv;
 pub mod json;
 pub mod markdown;
+pub mod motion;
 pub mod strength;
 pub mod text;
 

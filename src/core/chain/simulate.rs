@@ -1,0 +1,233 @@
+//! Forward simulation of a chain model: its equations of motion
+//! (`dynamics`) integrated by Dormand–Prince 5(4) with an adaptive step
+//! (the `ode_solvers` crate), under gravity and a pulse on T1 (the thorax
+//! accelerated forward, as a rear impact does; a negative peak is a
+//! frontal one), with the muscles off or at given tensions.
+//!
+//! Layer: analyses (tests/layers.rs reads this line).
+
+use std::cell::RefCell;
+
+use ode_solvers::{DVector, Dopri5, Rk4, System};
+
+use super::dynamics::{acceleration_rad_s2, DynamicsError, MotionForces};
+use super::model::ChainModel;
+use super::statics::ChainLoads;
+
+/// The integrator's tolerances: relative, and absolute in radians (and
+/// rad/s). Chosen in docs/model.md §HYOID dynamics.
+pub const RTOL: f64 = 1e-7;
+pub const ATOL: f64 = 1e-9;
+
+/// The longest simulation one call runs (s) and the finest output step.
+pub const MAX_DURATION_S: f64 = 10.0;
+pub const MIN_DT_OUT_S: f64 = 1e-5;
+
+/// T1's acceleration against time, forward (+x) in G.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Pulse {
+    /// No pulse: gravity only.
+    None,
+    /// `peak_g · sin(π t / duration)` for `0 ≤ t ≤ duration`, then 0 (a
+    /// sled's half-sine: 3.6 G for 100 ms is Δv = 8.1 km/h).
+    HalfSine { peak_g: f64, duration_s: f64 },
+}
+
+impl Pulse {
+    /// T1's forward acceleration at `t_s` (G).
+    pub fn forward_g(&self, t_s: f64) -> f64 {
+        match *self {
+            Pulse::None => 0.0,
+            Pulse::HalfSine { peak_g, duration_s } => {
+                if (0.0..=duration_s).contains(&t_s) {
+                    peak_g * (std::f64::consts::PI * t_s / duration_s).sin()
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+
+    /// The change of T1's speed over the pulse (m/s): `2 peak g T / π`.
+    pub fn delta_v_m_s(&self, g_m_s2: f64) -> f64 {
+        match *self {
+            Pulse::None => 0.0,
+            Pulse::HalfSine { peak_g, duration_s } => {
+                2.0 * peak_g * g_m_s2 * duration_s / std::f64::consts::PI
+            }
+        }
+    }
+}
+
+/// What a simulation runs.
+#[derive(Debug, Clone, Copy)]
+pub struct Simulation<'a> {
+    pub model: &'a ChainModel,
+    /// Gravity (its `acceleration_g`, the thorax's frame) and a helmet; the
+    /// pulse adds T1's acceleration to it as a field.
+    pub loads: ChainLoads,
+    pub pulse: Pulse,
+    /// Each muscle's tension, held (N), or none: the muscles off.
+    pub muscle_force_n: Option<&'a [f64]>,
+    pub bushing_damping: bool,
+}
+
+/// The coordinates and their rates at each output time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    pub time_s: Vec<f64>,
+    pub q_rad: Vec<Vec<f64>>,
+    pub qdot_rad_s: Vec<Vec<f64>>,
+    /// The integrator's work: right-hand sides evaluated, steps accepted
+    /// and rejected.
+    pub evaluations: u32,
+    pub accepted_steps: u32,
+    pub rejected_steps: u32,
+}
+
+/// Why a simulation did not run to its end.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimulationError {
+    /// A duration or output step out of its range, or a state that does
+    /// not fit the model.
+    Input(String),
+    /// The equations failed at a state (e.g. a singular mass matrix).
+    Dynamics { time_s: f64, error: DynamicsError },
+    /// The integrator stopped (too many steps, the step underflowed).
+    Integrator(String),
+}
+
+impl std::fmt::Display for SimulationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SimulationError::Input(m) => write!(f, "{m}"),
+            SimulationError::Dynamics { time_s, error } => {
+                write!(f, "at t = {:.4} s: {error}", time_s)
+            }
+            SimulationError::Integrator(m) => write!(f, "the integrator stopped: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for SimulationError {}
+
+/// The first-order system y = (q, q̇) → (q̇, q̈).
+struct Equations<'a> {
+    sim: Simulation<'a>,
+    /// The first evaluation that failed (the integrator's trait has no
+    /// error to return).
+    failed: &'a RefCell<Option<(f64, DynamicsError)>>,
+}
+
+impl System<f64, DVector<f64>> for Equations<'_> {
+    fn system(&self, t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
+        let k = y.len() / 2;
+        let (q, v) = (&y.as_slice()[..k], &y.as_slice()[k..]);
+        let mut loads = self.sim.loads;
+        loads.acceleration_g.x += self.sim.pulse.forward_g(t);
+        let forces = MotionForces {
+            loads: &loads,
+            muscle_force_n: self.sim.muscle_force_n,
+            bushing_damping: self.sim.bushing_damping,
+        };
+        match acceleration_rad_s2(self.sim.model, q, v, &forces) {
+            Ok(a) => {
+                for i in 0..k {
+                    dy[i] = v[i];
+                    dy[k + i] = a[i];
+                }
+            }
+            Err(e) => {
+                self.failed.borrow_mut().get_or_insert((t, e));
+                dy.fill(f64::NAN);
+            }
+        }
+    }
+
+    /// Stops at the first failed evaluation.
+    fn solout(&mut self, _: f64, _: &DVector<f64>, _: &DVector<f64>) -> bool {
+        self.failed.borrow().is_some()
+    }
+}
+
+/// How the equations are integrated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Method {
+    /// Dormand–Prince 5(4), adaptive, to [`RTOL`] and [`ATOL`]; dense
+    /// output at the output step (the default).
+    Dopri5,
+    /// The classical Runge–Kutta at a fixed step (output at every step):
+    /// what `neckload bench` times Dormand–Prince against.
+    Rk4 { step_s: f64 },
+}
+
+/// Runs `sim` from `q0`, `qdot0` for `duration_s`, output every
+/// `dt_out_s`, by Dormand–Prince.
+///
+/// Returns: the trajectory, or why it stopped.
+pub fn simulate(
+    sim: Simulation<'_>,
+    start: (&[f64], &[f64]),
+    duration_s: f64,
+    dt_out_s: f64,
+) -> Result<Trajectory, SimulationError> {
+    simulate_with(sim, start, duration_s, dt_out_s, Method::Dopri5)
+}
+
+/// [`simulate`] by `method`.
+pub fn simulate_with(
+    sim: Simulation<'_>,
+    (q0, qdot0): (&[f64], &[f64]),
+    duration_s: f64,
+    dt_out_s: f64,
+    method: Method,
+) -> Result<Trajectory, SimulationError> {
+    let k = sim.model.coordinates.len();
+    if !(duration_s.is_finite() && duration_s > 0.0 && duration_s <= MAX_DURATION_S) {
+        return Err(SimulationError::Input(format!(
+            "a duration of {duration_s} s: give one above 0 and at most {MAX_DURATION_S} s"
+        )));
+    }
+    if !(dt_out_s.is_finite() && (MIN_DT_OUT_S..=duration_s).contains(&dt_out_s)) {
+        return Err(SimulationError::Input(format!(
+            "an output step of {dt_out_s} s: give one from {MIN_DT_OUT_S} s to the duration"
+        )));
+    }
+    if q0.len() != k || qdot0.len() != k {
+        return Err(SimulationError::Input(format!(
+            "a start of {} coordinates and {} rates for a model of {k}",
+            q0.len(),
+            qdot0.len()
+        )));
+    }
+    let y0 = DVector::from_iterator(2 * k, q0.iter().chain(qdot0).copied());
+    let failed = RefCell::new(None);
+    let eq = Equations {
+        sim,
+        failed: &failed,
+    };
+    let (result, x, y) = match method {
+        Method::Dopri5 => {
+            let mut stepper = Dopri5::new(eq, 0.0, duration_s, dt_out_s, y0, RTOL, ATOL);
+            let r = stepper.integrate();
+            (r, stepper.x_out().clone(), stepper.y_out().clone())
+        }
+        Method::Rk4 { step_s } => {
+            let mut stepper = Rk4::new(eq, 0.0, y0, duration_s, step_s);
+            let r = stepper.integrate();
+            (r, stepper.x_out().clone(), stepper.y_out().clone())
+        }
+    };
+    if let Some((time_s, error)) = failed.borrow_mut().take() {
+        return Err(SimulationError::Dynamics { time_s, error });
+    }
+    let stats = result.map_err(|e| SimulationError::Integrator(e.to_string()))?;
+    Ok(Trajectory {
+        time_s: x,
+        q_rad: y.iter().map(|s| s.as_slice()[..k].to_vec()).collect(),
+        qdot_rad_s: y.iter().map(|s| s.as_slice()[k..].to_vec()).collect(),
+        evaluations: stats.num_eval,
+        accepted_steps: stats.accepted_steps,
+        rejected_steps: stats.rejected_steps,
+    })
+}
