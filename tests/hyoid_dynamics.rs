@@ -454,3 +454,48 @@ fn simulate_writes_a_rear_impact_from_the_command_line() {
     assert_eq!(code, 2);
     assert!(err.contains("PEAK_G,DURATION_S"), "{err}");
 }
+
+/// OpenSim 4.6's own forward simulation of HYOID (its Manager; muscles
+/// off, bushings on: tests/reference/hyoid/make_dynamics_reference.py)
+/// against ours, every independent coordinate at every 5 ms.
+#[test]
+fn hyoid_moves_as_opensims_own_forward_simulation() {
+    use neckload::core::chain::simulate::{simulate, Pulse, Simulation};
+    let m = hyoid();
+    let r = common::hyoid_reference("dynamics.json");
+    let rest = vec![0.0; m.coordinates.len()];
+    let mut report = Vec::new();
+    for (name, case) in r["cases"].as_object().expect("cases") {
+        let forward_g = common::num(&case["forward_g"]);
+        let times: Vec<f64> = case["time_s"].as_array().expect("times").iter().map(common::num).collect();
+        let duration = *times.last().expect("a time");
+        let sim = Simulation {
+            model: &m,
+            loads: ChainLoads {
+                acceleration_g: glam::DVec3::new(forward_g, 0.0, 1.0),
+                ..ChainLoads::default()
+            },
+            pulse: Pulse::None,
+            muscle_force_n: None,
+            bushing_damping: true,
+        };
+        let ours = simulate(sim, (&rest, &rest), duration, 0.005).expect("runs");
+        assert_eq!(ours.time_s.len(), times.len(), "{name}");
+        let mut worst = (0.0f64, String::new(), 0.0);
+        for (c, coord) in m.coordinates.iter().enumerate() {
+            let theirs = case["coordinates_rad"][&coord.name].as_array().expect("a coordinate");
+            for (i, v) in theirs.iter().enumerate() {
+                let d = (ours.q_rad[i][c] - common::num(v)).abs().to_degrees();
+                if d > worst.0 {
+                    worst = (d, coord.name.clone(), times[i]);
+                }
+            }
+        }
+        report.push(format!(
+            "{name}: worst {:.2e}° ({} at {:.3} s)",
+            worst.0, worst.1, worst.2
+        ));
+        assert!(worst.0 < tol::OPENSIM_MOTION_DEG, "{name}: {worst:?}");
+    }
+    println!("against OpenSim's forward simulation: {}", report.join("; "));
+}

@@ -46,6 +46,9 @@ pub mod tol {
     /// Two integrators of one simulation (Dormand–Prince to 1e-7, RK4 at
     /// 0.1 ms), degrees of any coordinate (OpenSim's check is 0.1°).
     pub const INTEGRATORS_AGREE_DEG: f64 = 1e-3;
+    /// A coordinate of a forward simulation against OpenSim's own, degrees
+    /// (issue 28 asks 0.1°; measured 8.7e-7° with the muscles off).
+    pub const OPENSIM_MOTION_DEG: f64 = 1e-4;
     /// A derivative by central differences against the closed form, N·m.
     pub const CENTRAL_DIFFERENCE_NM: f64 = 1e-6;
 }
