@@ -467,7 +467,12 @@ fn hyoid_moves_as_opensims_own_forward_simulation() {
     let mut report = Vec::new();
     for (name, case) in r["cases"].as_object().expect("cases") {
         let forward_g = common::num(&case["forward_g"]);
-        let times: Vec<f64> = case["time_s"].as_array().expect("times").iter().map(common::num).collect();
+        let times: Vec<f64> = case["time_s"]
+            .as_array()
+            .expect("times")
+            .iter()
+            .map(common::num)
+            .collect();
         let duration = *times.last().expect("a time");
         let sim = Simulation {
             model: &m,
@@ -483,7 +488,9 @@ fn hyoid_moves_as_opensims_own_forward_simulation() {
         assert_eq!(ours.time_s.len(), times.len(), "{name}");
         let mut worst = (0.0f64, String::new(), 0.0);
         for (c, coord) in m.coordinates.iter().enumerate() {
-            let theirs = case["coordinates_rad"][&coord.name].as_array().expect("a coordinate");
+            let theirs = case["coordinates_rad"][&coord.name]
+                .as_array()
+                .expect("a coordinate");
             for (i, v) in theirs.iter().enumerate() {
                 let d = (ours.q_rad[i][c] - common::num(v)).abs().to_degrees();
                 if d > worst.0 {
@@ -497,5 +504,48 @@ fn hyoid_moves_as_opensims_own_forward_simulation() {
         ));
         assert!(worst.0 < tol::OPENSIM_MOTION_DEG, "{name}: {worst:?}");
     }
-    println!("against OpenSim's forward simulation: {}", report.join("; "));
+    println!(
+        "against OpenSim's forward simulation: {}",
+        report.join("; ")
+    );
+}
+
+/// NIC (Boström 1996) from the simulation's own velocities, against NIC
+/// from the CSV's positions alone (second differences of the top of the
+/// neck's x), through a rear impact.
+#[test]
+fn nic_follows_from_the_top_of_the_necks_motion() {
+    let (code, csv, err) = common::neckload(&[
+        "--model-name",
+        "hyoid12",
+        "simulate",
+        "--half-sine",
+        "3.6,0.1",
+        "--duration",
+        "0.15",
+        "--dt-out",
+        "0.0005",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse().expect("a number")).collect())
+        .collect();
+    let (t, x, nic) = (col("t_s"), col("neck_top_x_mm"), col("nic_m2_s2"));
+    let (mut worst, mut largest) = (0.0f64, 0.0f64);
+    for i in 1..rows.len() - 1 {
+        let dt = rows[i + 1][t] - rows[i][t];
+        let v = (rows[i + 1][x] - rows[i - 1][x]) / (2.0 * dt) / 1000.0;
+        let a = (rows[i + 1][x] - 2.0 * rows[i][x] + rows[i - 1][x]) / (dt * dt) / 1000.0;
+        let theirs = 0.2 * -a + v * v;
+        worst = worst.max((theirs - rows[i][nic]).abs());
+        largest = largest.max(rows[i][nic].abs());
+    }
+    println!(
+        "NIC: the positions' against the model's, worst {worst:.2e} m²/s² of {largest:.2} m²/s²"
+    );
+    assert!(largest > 1.0, "the pulse moves the neck ({largest} m²/s²)");
+    assert!(worst < tol::NIC_BY_POSITIONS_REL * largest, "{worst:e}");
 }

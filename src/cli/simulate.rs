@@ -80,6 +80,14 @@ impl SimulateCommand {
                     t.evaluations
                 )
                 .map_err(io_error)?;
+                if let Some((nic, at)) = crate::core::chain::injury::nic_max(model, &t) {
+                    writeln!(
+                        out,
+                        "NIC max {nic:.1} m²/s² at t = {at:.3} s (first 150 ms; {} m²/s² is Boström 1996's threshold)",
+                        crate::core::chain::injury::NIC_THRESHOLD_M2_S2
+                    )
+                    .map_err(io_error)?;
+                }
                 if let Some((time, name)) = leaves_range(model, &t) {
                     writeln!(
                         out,

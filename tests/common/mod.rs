@@ -49,6 +49,10 @@ pub mod tol {
     /// A coordinate of a forward simulation against OpenSim's own, degrees
     /// (issue 28 asks 0.1°; measured 8.7e-7° with the muscles off).
     pub const OPENSIM_MOTION_DEG: f64 = 1e-4;
+    /// NIC from a trajectory's positions alone (second differences at a
+    /// 0.5 ms output step) against NIC from its velocities, relative to
+    /// its largest value.
+    pub const NIC_BY_POSITIONS_REL: f64 = 1e-3;
     /// A derivative by central differences against the closed form, N·m.
     pub const CENTRAL_DIFFERENCE_NM: f64 = 1e-6;
 }

@@ -14,6 +14,7 @@ mod check;
 pub mod criterion;
 pub mod dynamics;
 pub mod file;
+pub mod injury;
 pub mod kinematics;
 mod load;
 pub mod millard;

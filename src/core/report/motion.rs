@@ -2,11 +2,13 @@
 //! time, T1's pulse, every independent coordinate, and the head relative
 //! to T1 — its extension (the skull's rotation about the model's y axis,
 //! positive backwards) and its retraction (its centre of mass's x from
-//! where it started, positive forward, mm) — and whether every coordinate
+//! where it started, positive forward, mm), the top of the neck's x
+//! relative to T1 and NIC (`core::chain::injury`) — and whether every coordinate
 //! is within its range (HYOID has no range limits: a passive neck passes
 //! them, and what follows is no longer a neck's motion).
 
 use super::csv::fmt_num;
+use crate::core::chain::injury::{neck_top_x, nic_m2_s2};
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::simulate::{Pulse, Trajectory};
@@ -27,14 +29,29 @@ pub fn head_motion(model: &ChainModel, q_rad: &[f64]) -> Option<(f64, f64)> {
 pub fn trajectory_csv(model: &ChainModel, t: &Trajectory, pulse: Pulse) -> String {
     let mut cols = vec!["t_s".to_string(), "t1_forward_g".to_string()];
     cols.extend(model.coordinates.iter().map(|c| format!("{}_deg", c.name)));
-    cols.extend(["head_extension_deg", "head_retraction_mm", "in_range"].map(String::from));
+    cols.extend(
+        [
+            "head_extension_deg",
+            "head_retraction_mm",
+            "neck_top_x_mm",
+            "nic_m2_s2",
+            "in_range",
+        ]
+        .map(String::from),
+    );
+    let top = neck_top_x(model, t).map(|(x, _)| x);
+    let nic = nic_m2_s2(model, t);
     let mut out = cols.join(",") + "\n";
     let start_x = t
         .q_rad
         .first()
         .and_then(|q| head_motion(model, q))
         .map_or(0.0, |h| h.1);
-    for (time, q) in t.time_s.iter().zip(&t.q_rad) {
+    let cell = |v: Option<&Vec<f64>>, i: usize| {
+        v.and_then(|v| v.get(i))
+            .map_or(String::new(), |x| fmt_num(*x))
+    };
+    for (i, (time, q)) in t.time_s.iter().zip(&t.q_rad).enumerate() {
         // Output times to 1e-9 s: no 0.09999999999999999.
         let mut cells = vec![
             fmt_num(super::round_deg(*time)),
@@ -45,6 +62,8 @@ pub fn trajectory_csv(model: &ChainModel, t: &Trajectory, pulse: Pulse) -> Strin
             Some((ext, x)) => cells.extend([fmt_num(ext), fmt_num(x - start_x)]),
             None => cells.extend([String::new(), String::new()]),
         }
+        cells.push(cell(top.as_ref(), i));
+        cells.push(cell(nic.as_ref(), i));
         cells.push(if out_of_range(model, q) { "0" } else { "1" }.into());
         out += &cells.join(",");
         out.push('\n');
