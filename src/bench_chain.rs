@@ -54,16 +54,13 @@ impl ChainBenchReport {
 /// 0.1 ms step (1 round: it is the slow one).
 fn time_motion(model: &ChainModel) -> Result<Vec<(String, f64, u32)>, String> {
     use crate::core::chain::simulate::{simulate_with, Method, Pulse, Simulation};
-    let sim = Simulation {
+    let sim = Simulation::passive(
         model,
-        loads: ChainLoads::default(),
-        pulse: Pulse::HalfSine {
+        Pulse::HalfSine {
             peak_g: 3.6,
             duration_s: 0.1,
         },
-        muscle_force_n: None,
-        bushing_damping: true,
-    };
+    );
     let rest = vec![0.0; model.coordinates.len()];
     let mut out = Vec::new();
     for (what, method, rounds) in [

@@ -344,13 +344,7 @@ fn a_rear_impact_pulse_throws_the_head_back_relative_to_t1() {
 fn a_simulation_refuses_a_duration_or_step_out_of_range() {
     use neckload::core::chain::simulate::{simulate, Pulse, Simulation, SimulationError};
     let m = hyoid();
-    let sim = Simulation {
-        model: &m,
-        loads: ChainLoads::default(),
-        pulse: Pulse::None,
-        muscle_force_n: None,
-        bushing_damping: true,
-    };
+    let sim = Simulation::passive(&m, Pulse::None);
     let rest = vec![0.0; 6];
     for (d, dt) in [
         (0.0, 0.01),
@@ -377,16 +371,13 @@ fn a_simulation_refuses_a_duration_or_step_out_of_range() {
 fn dormand_prince_and_a_fine_rk4_agree_through_a_rear_impact() {
     use neckload::core::chain::simulate::{simulate, simulate_with, Method, Pulse, Simulation};
     let m = hyoid();
-    let sim = Simulation {
-        model: &m,
-        loads: ChainLoads::default(),
-        pulse: Pulse::HalfSine {
+    let sim = Simulation::passive(
+        &m,
+        Pulse::HalfSine {
             peak_g: 3.6,
             duration_s: 0.1,
         },
-        muscle_force_n: None,
-        bushing_damping: true,
-    };
+    );
     let rest = vec![0.0; m.coordinates.len()];
     let dp = simulate(sim, (&rest, &rest), 0.15, 0.005).expect("Dormand–Prince runs");
     let rk = simulate_with(

@@ -57,11 +57,8 @@ impl SimulateCommand {
         };
         let pulse = self.pulse()?;
         let sim = Simulation {
-            model,
-            loads: Default::default(),
-            pulse,
-            muscle_force_n: None,
             bushing_damping: !self.no_damping,
+            ..Simulation::passive(model, pulse)
         };
         let rest = vec![0.0; model.coordinates.len()];
         let t =

@@ -17,7 +17,7 @@ use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
 use super::paths::chain_paths;
 use super::statics::{
-    bushing_generalised_nm, gravity_generalised_nm, muscle_generalised_nm, weights, xyz_angles,
+    bushing_angles, bushing_generalised_nm, gravity_generalised_nm, muscle_generalised_nm, weights,
     ChainLoads,
 };
 use crate::core::linalg::solve_dense;
@@ -153,9 +153,7 @@ pub fn bushing_damping_nm(
 ) -> Vec<f64> {
     let mut tau = vec![0.0; model.coordinates.len()];
     for b in &model.bushings {
-        let frame1 = kin.world_from_body[b.parent].matrix3 * b.axes;
-        let rel = frame1.transpose() * kin.world_from_body[b.child].matrix3 * b.axes;
-        let (_, e) = xyz_angles(rel);
+        let (frame1, _, e) = bushing_angles(b, kin);
         let rates: Vec<DVec3> = (0..tau.len())
             .map(|k| kin.twists[b.child][k].angular - kin.twists[b.parent][k].angular)
             .collect();
@@ -182,9 +180,7 @@ pub fn potential_energy_j(model: &ChainModel, kin: &ChainKinematics, loads: &Cha
         .bushings
         .iter()
         .map(|b| {
-            let frame1 = kin.world_from_body[b.parent].matrix3 * b.axes;
-            let rel = frame1.transpose() * kin.world_from_body[b.child].matrix3 * b.axes;
-            let (theta, _) = xyz_angles(rel);
+            let (_, theta, _) = bushing_angles(b, kin);
             0.5 * theta.dot(b.stiffness_nm_per_rad * theta)
         })
         .sum();

@@ -72,6 +72,19 @@ pub struct Simulation<'a> {
     pub bushing_damping: bool,
 }
 
+impl<'a> Simulation<'a> {
+    /// `model` under 1 G and `pulse`, the muscles off, the bushings damped.
+    pub fn passive(model: &'a ChainModel, pulse: Pulse) -> Simulation<'a> {
+        Simulation {
+            model,
+            loads: ChainLoads::default(),
+            pulse,
+            muscle_force_n: None,
+            bushing_damping: true,
+        }
+    }
+}
+
 /// The coordinates and their rates at each output time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {

@@ -17,7 +17,7 @@ use glam::{DMat3, DVec3};
 use super::boxqp::{BoxQp, BoxQpError};
 use super::criterion::{least_max_activation, ChainCriterion};
 use super::kinematics::ChainKinematics;
-use super::model::{ChainModel, Muscle};
+use super::model::{Bushing, ChainModel, Muscle};
 use super::paths::{chain_paths, ChainPaths};
 
 /// A helmet (or any mass) fixed to the skull.
@@ -309,7 +309,7 @@ pub fn gravity_generalised_nm(
 
 /// Body-fixed x-y-z angles of a rotation matrix, and the matrix E whose
 /// columns are the angles' axes, so that ω = E θ̇ (in the first frame).
-pub(crate) fn xyz_angles(r: DMat3) -> (DVec3, DMat3) {
+fn xyz_angles(r: DMat3) -> (DVec3, DMat3) {
     let t2 = r.z_axis.x.clamp(-1.0, 1.0).asin();
     let t1 = (-r.z_axis.y).atan2(r.z_axis.z);
     let t3 = (-r.y_axis.x).atan2(r.x_axis.x);
@@ -328,12 +328,20 @@ pub fn bushing_moments_nm(model: &ChainModel, kin: &ChainKinematics) -> Vec<DVec
         .bushings
         .iter()
         .map(|b| {
-            let frame1 = kin.world_from_body[b.parent].matrix3 * b.axes;
-            let rel = frame1.transpose() * kin.world_from_body[b.child].matrix3 * b.axes;
-            let (theta, e) = xyz_angles(rel);
+            let (frame1, theta, e) = bushing_angles(b, kin);
             frame1 * (e.inverse().transpose() * -(b.stiffness_nm_per_rad * theta))
         })
         .collect()
+}
+
+/// A bushing's frame on its parent now (model frame), its body-fixed
+/// x-y-z angles and the map E from their rates to angular velocity (in
+/// that frame).
+pub(crate) fn bushing_angles(b: &Bushing, kin: &ChainKinematics) -> (DMat3, DVec3, DMat3) {
+    let frame1 = kin.world_from_body[b.parent].matrix3 * b.axes;
+    let rel = frame1.transpose() * kin.world_from_body[b.child].matrix3 * b.axes;
+    let (theta, e) = xyz_angles(rel);
+    (frame1, theta, e)
 }
 
 /// The generalised force of the bushings about each independent

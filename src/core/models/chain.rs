@@ -2,10 +2,7 @@
 //! and coordinates, the solve (kinematics → statics → reactions) written
 //! once, its reports and its sweep.
 
-use super::{
-    sweep_values, CoordinateInfo, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions,
-    SweepTable,
-};
+use super::{CoordinateInfo, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions};
 use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
@@ -224,30 +221,10 @@ impl NeckModel for Chain {
         let header = chain_csv_header(&self.model, &csv_joint_names(&self.model));
         header.trim_end_matches('\n').to_string()
     }
-    fn sweep(
-        &self,
-        request: &Request,
-        angle: Angle,
-        from_to_deg: (Option<f64>, Option<f64>),
-        step_deg: f64,
-    ) -> Result<SweepTable, String> {
-        let values = sweep_values(self, angle, from_to_deg, step_deg)?;
-        let mut csv = self.csv_header() + "\n";
-        let mut failed = 0;
-        for v in &values {
-            let mut r = request.clone();
-            r.head_deg[angle.index()] = *v;
-            let s = self.solved(&r)?;
-            failed += usize::from(!s.is_ok());
-            csv += &s.csv_row();
-            csv.push('\n');
-        }
-        Ok(SweepTable {
-            csv,
-            poses: values.len(),
-            failed,
-            failed_means: "beyond the model's strength",
-        })
+    /// A pose beyond the muscles keeps its row (`beyond-strength`).
+    fn sweep_row(&self, request: &Request) -> Result<(String, bool), String> {
+        let s = self.solved(request)?;
+        Ok((s.csv_row(), s.is_ok()))
     }
     fn as_any(&self) -> &dyn std::any::Any {
         self

@@ -133,10 +133,16 @@ pub trait NeckModel: Send + Sync {
     fn solve<'m>(&'m self, request: &Request) -> Result<Box<dyn ModelSolution + 'm>, String>;
     /// The sweep CSV's header line (no newline).
     fn csv_header(&self) -> String;
+    /// One pose's sweep row and whether the muscles hold it. The default
+    /// is `solve`'s row; a model whose `solve` refuses a pose beyond the
+    /// muscles gives that pose a row of its own here.
+    fn sweep_row(&self, request: &Request) -> Result<(String, bool), String> {
+        let s = self.solve(request)?;
+        Ok((s.csv_row(), s.is_ok()))
+    }
     /// Steps `angle` over `from_deg..=to_deg` (none: its range) by
-    /// `step_deg`, the rest of `request` held. The default solves pose by
-    /// pose; a model that fails one pose without a row of its own returns
-    /// the error.
+    /// `step_deg`, the rest of `request` held: a row per pose
+    /// ([`Self::sweep_row`]).
     fn sweep(
         &self,
         request: &Request,
@@ -150,9 +156,9 @@ pub trait NeckModel: Send + Sync {
         for v in &values {
             let mut r = request.clone();
             r.head_deg[angle.index()] = *v;
-            let s = self.solve(&r)?;
-            failed += usize::from(!s.is_ok());
-            csv += &s.csv_row();
+            let (row, ok) = self.sweep_row(&r)?;
+            failed += usize::from(!ok);
+            csv += &row;
             csv.push('\n');
         }
         Ok(SweepTable {
