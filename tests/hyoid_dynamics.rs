@@ -540,3 +540,120 @@ fn nic_follows_from_the_top_of_the_necks_motion() {
     assert!(largest > 1.0, "the pulse moves the neck ({largest} m²/s²)");
     assert!(worst < tol::NIC_BY_POSITIONS_REL * largest, "{worst:e}");
 }
+
+#[test]
+fn a_pulse_from_a_csv_file_moves_the_neck_as_the_half_sine_it_samples() {
+    use neckload::core::chain::simulate::{parse_pulse_csv, Pulse};
+    let dir = std::env::temp_dir().join(format!("neckload-pulse-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temp dir");
+    let file = dir.join("rear.csv");
+    let mut text = "t_s,forward_g\n".to_string();
+    for i in 0..=100 {
+        let t = i as f64 * 1e-3;
+        text += &format!("{t},{}\n", 3.6 * (std::f64::consts::PI * t / 0.1).sin());
+    }
+    std::fs::write(&file, &text).expect("written");
+    // The samples: linear between them, 0 outside, their Δv the trapezoid's.
+    let samples = parse_pulse_csv(&text, "rear.csv").expect("a pulse");
+    let table = Pulse::Table(&samples);
+    assert_eq!(table.forward_g(-0.01), 0.0);
+    assert_eq!(table.forward_g(0.2), 0.0);
+    assert!((table.forward_g(0.0005) - 0.5 * (samples[0].1 + samples[1].1)).abs() < 1e-12);
+    let half = Pulse::HalfSine {
+        peak_g: 3.6,
+        duration_s: 0.1,
+    };
+    assert!((table.delta_v_m_s(9.80665) - half.delta_v_m_s(9.80665)).abs() < 1e-3);
+    let pitch2_at_150_ms = |pulse: &[&str]| -> f64 {
+        let mut args = vec![
+            "--model-name",
+            "hyoid12",
+            "simulate",
+            "--duration",
+            "0.15",
+            "--dt-out",
+            "0.05",
+        ];
+        args.extend_from_slice(pulse);
+        let (code, csv, err) = common::neckload(&args);
+        assert_eq!(code, 0, "{err}");
+        let header: Vec<&str> = csv.lines().next().expect("header").split(',').collect();
+        let col = header
+            .iter()
+            .position(|h| *h == "pitch2_deg")
+            .expect("pitch2");
+        csv.lines()
+            .last()
+            .expect("a row")
+            .split(',')
+            .nth(col)
+            .expect("a cell")
+            .parse()
+            .expect("a number")
+    };
+    let from_file = pitch2_at_150_ms(&["--pulse", file.to_str().expect("a path")]);
+    let from_formula = pitch2_at_150_ms(&["--half-sine", "3.6,0.1"]);
+    println!(
+        "pitch2 at 150 ms: {from_file:.4}° from the file, {from_formula:.4}° from the formula"
+    );
+    assert!(
+        (from_file - from_formula).abs() < 0.01,
+        "{from_file} against {from_formula}"
+    );
+    // Bad files are named at their line.
+    for (body, says) in [
+        ("time,g\n0,1\n", "rear.csv:1: the header"),
+        (
+            "t_s,forward_g\n0,1\n0,2\n",
+            "rear.csv:3: the time 0 s does not come after",
+        ),
+        ("t_s,forward_g\n0,1,2\n", "rear.csv:2: 3 values"),
+        ("t_s,forward_g\n0,1\n0.1,99\n", "rear.csv:3: 99 G"),
+        ("t_s,forward_g\n0,x\n", "rear.csv:2:"),
+    ] {
+        let e = parse_pulse_csv(body, "rear.csv").expect_err(says);
+        assert!(e.contains(says), "{e}");
+    }
+    let (code, _, err) = common::neckload(&[
+        "--model-name",
+        "hyoid12",
+        "simulate",
+        "--pulse",
+        "/nonexistent/p.csv",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("cannot read the pulse file"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The output step only chooses where the motion is read: the state at
+/// 150 ms read by 50 ms steps is the one read by 1 ms steps (ode_solvers
+/// 0.6.2's own last output, where the summed steps land on the end, came
+/// from a stale step: 91.9° for 36.8°).
+#[test]
+fn the_output_step_does_not_change_the_motion() {
+    use neckload::core::chain::simulate::{simulate, Pulse, Simulation};
+    let m = hyoid();
+    let sim = Simulation::passive(
+        &m,
+        Pulse::HalfSine {
+            peak_g: 3.6,
+            duration_s: 0.1,
+        },
+    );
+    let rest = vec![0.0; m.coordinates.len()];
+    let coarse = simulate(sim, (&rest, &rest), 0.15, 0.05).expect("runs");
+    let fine = simulate(sim, (&rest, &rest), 0.15, 0.001).expect("runs");
+    assert_eq!(coarse.time_s.len(), 4);
+    assert_eq!(fine.time_s.len(), 151);
+    for (i, j) in [(1, 50), (2, 100), (3, 150)] {
+        assert!((coarse.time_s[i] - fine.time_s[j]).abs() < 1e-12);
+        for (a, b) in coarse.q_rad[i].iter().zip(&fine.q_rad[j]) {
+            assert!(
+                (a - b).abs().to_degrees() < tol::INTEGRATORS_AGREE_DEG,
+                "t {}: {a} against {b}",
+                fine.time_s[j]
+            );
+        }
+    }
+}

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use clap::Args;
 
 use super::{io_error, Context};
-use crate::core::chain::simulate::{simulate, Pulse, Simulation};
+use crate::core::chain::simulate::{parse_pulse_csv, simulate, Pulse, Simulation};
 use crate::core::report::motion::{leaves_range, trajectory_csv};
 
 /// The arguments of `neckload simulate`.
@@ -16,8 +16,17 @@ pub struct SimulateCommand {
     /// T1's forward acceleration as a half-sine, PEAK_G,DURATION_S (a rear
     /// impact; a negative peak is a frontal one), e.g. 3.6,0.1 (Δv 8.1
     /// km/h). Without it: gravity alone.
-    #[arg(long, value_name = "PEAK_G,DURATION_S", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "PEAK_G,DURATION_S",
+        allow_hyphen_values = true,
+        conflicts_with = "pulse"
+    )]
     pub half_sine: Option<String>,
+    /// T1's forward acceleration from a CSV file: a header `t_s,forward_g`,
+    /// then TIME_S,FORWARD_G per line (linear between samples, 0 outside).
+    #[arg(long, value_name = "FILE")]
+    pub pulse: Option<PathBuf>,
     /// How long to simulate, s.
     #[arg(long, default_value_t = 0.3)]
     pub duration: f64,
@@ -33,7 +42,20 @@ pub struct SimulateCommand {
 }
 
 impl SimulateCommand {
-    fn pulse(&self) -> Result<Pulse, String> {
+    /// The samples of `--pulse FILE`, if given.
+    fn pulse_samples(&self) -> Result<Option<Vec<(f64, f64)>>, String> {
+        let Some(p) = &self.pulse else {
+            return Ok(None);
+        };
+        let text = std::fs::read_to_string(p)
+            .map_err(|e| format!("cannot read the pulse file {}: {e}", p.display()))?;
+        parse_pulse_csv(&text, &p.display().to_string()).map(Some)
+    }
+
+    fn pulse<'a>(&self, samples: Option<&'a [(f64, f64)]>) -> Result<Pulse<'a>, String> {
+        if let Some(samples) = samples {
+            return Ok(Pulse::Table(samples));
+        }
         let Some(s) = &self.half_sine else {
             return Ok(Pulse::None);
         };
@@ -45,7 +67,10 @@ impl SimulateCommand {
             p.trim().parse().map_err(|_| bad())?,
             d.trim().parse().map_err(|_| bad())?,
         );
-        if !(peak_g.is_finite() && peak_g.abs() <= 30.0 && (0.001..=1.0).contains(&duration_s)) {
+        if !(peak_g.is_finite()
+            && peak_g.abs() <= crate::core::chain::simulate::MAX_PULSE_G
+            && (0.001..=1.0).contains(&duration_s))
+        {
             return Err(bad());
         }
         Ok(Pulse::HalfSine { peak_g, duration_s })
@@ -55,7 +80,8 @@ impl SimulateCommand {
         let Some(model) = ctx.chain() else {
             return Err("simulate takes a chain model, for now: --model-name hyoid12".into());
         };
-        let pulse = self.pulse()?;
+        let samples = self.pulse_samples()?;
+        let pulse = self.pulse(samples.as_deref())?;
         let sim = Simulation {
             bushing_damping: !self.no_damping,
             ..Simulation::passive(model, pulse)

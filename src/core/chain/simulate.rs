@@ -23,17 +23,89 @@ pub const ATOL: f64 = 1e-9;
 pub const MAX_DURATION_S: f64 = 10.0;
 pub const MIN_DT_OUT_S: f64 = 1e-5;
 
+/// The largest pulse a simulation takes (G), either way.
+pub const MAX_PULSE_G: f64 = 30.0;
+
 /// T1's acceleration against time, forward (+x) in G.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Pulse {
+pub enum Pulse<'a> {
     /// No pulse: gravity only.
     None,
     /// `peak_g · sin(π t / duration)` for `0 ≤ t ≤ duration`, then 0 (a
     /// sled's half-sine: 3.6 G for 100 ms is Δv = 8.1 km/h).
     HalfSine { peak_g: f64, duration_s: f64 },
+    /// Samples (time s, forward G), times increasing: linear between
+    /// them, 0 before the first and after the last (a pulse from a CSV
+    /// file, [`parse_pulse_csv`]).
+    Table(&'a [(f64, f64)]),
 }
 
-impl Pulse {
+/// A pulse file's samples: a header `t_s,forward_g`, then a line per
+/// sample, times strictly increasing from 0 or later, at most
+/// [`MAX_DURATION_S`], accelerations within ±[`MAX_PULSE_G`] G.
+///
+/// Returns: the samples, or the first problem as `ORIGIN:LINE: what to
+/// change`.
+pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<(f64, f64)>, String> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let at = |i: usize| format!("{origin}:{}", i + 1);
+    match lines.next() {
+        Some((_, h)) if h.trim().replace(' ', "") == "t_s,forward_g" => {}
+        Some((i, h)) => {
+            return Err(format!(
+                "{}: the header is {:?}: write `t_s,forward_g` (T1's forward acceleration in G against time in s; its rotation is not in yet)",
+                at(i),
+                h.trim()
+            ))
+        }
+        None => return Err(format!("{origin}: the pulse file is empty: write `t_s,forward_g` and a line per sample")),
+    }
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for (i, l) in lines {
+        let cells: Vec<&str> = l.split(',').map(str::trim).collect();
+        let [t, g] = cells[..] else {
+            return Err(format!(
+                "{}: {} values: write TIME_S,FORWARD_G",
+                at(i),
+                cells.len()
+            ));
+        };
+        let (Ok(t), Ok(g)) = (t.parse::<f64>(), g.parse::<f64>()) else {
+            return Err(format!("{}: {l:?} is not two numbers", at(i)));
+        };
+        if !(t.is_finite() && (0.0..=MAX_DURATION_S).contains(&t)) {
+            return Err(format!(
+                "{}: a time of {t} s: give one from 0 to {MAX_DURATION_S} s",
+                at(i)
+            ));
+        }
+        if !(g.is_finite() && g.abs() <= MAX_PULSE_G) {
+            return Err(format!(
+                "{}: {g} G: give one within ±{MAX_PULSE_G} G",
+                at(i)
+            ));
+        }
+        if out.last().is_some_and(|(last, _)| t <= *last) {
+            return Err(format!(
+                "{}: the time {t} s does not come after the line before's",
+                at(i)
+            ));
+        }
+        out.push((t, g));
+    }
+    if out.len() < 2 {
+        return Err(format!(
+            "{origin}: {} samples: give at least two",
+            out.len()
+        ));
+    }
+    Ok(out)
+}
+
+impl Pulse<'_> {
     /// T1's forward acceleration at `t_s` (G).
     pub fn forward_g(&self, t_s: f64) -> f64 {
         match *self {
@@ -43,6 +115,17 @@ impl Pulse {
                     peak_g * (std::f64::consts::PI * t_s / duration_s).sin()
                 } else {
                     0.0
+                }
+            }
+            Pulse::Table(samples) => {
+                let i = samples.partition_point(|(t, _)| *t <= t_s);
+                match (
+                    i.checked_sub(1).and_then(|j| samples.get(j)),
+                    samples.get(i),
+                ) {
+                    (Some(&(t0, g0)), Some(&(t1, g1))) => g0 + (g1 - g0) * (t_s - t0) / (t1 - t0),
+                    (Some(&(t0, g0)), None) if t_s == t0 => g0,
+                    _ => 0.0,
                 }
             }
         }
@@ -55,6 +138,13 @@ impl Pulse {
             Pulse::HalfSine { peak_g, duration_s } => {
                 2.0 * peak_g * g_m_s2 * duration_s / std::f64::consts::PI
             }
+            Pulse::Table(samples) => {
+                let area: f64 = samples
+                    .windows(2)
+                    .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+                    .sum();
+                area * g_m_s2
+            }
         }
     }
 }
@@ -66,7 +156,7 @@ pub struct Simulation<'a> {
     /// Gravity (its `acceleration_g`, the thorax's frame) and a helmet; the
     /// pulse adds T1's acceleration to it as a field.
     pub loads: ChainLoads,
-    pub pulse: Pulse,
+    pub pulse: Pulse<'a>,
     /// Each muscle's tension, held (N), or none: the muscles off.
     pub muscle_force_n: Option<&'a [f64]>,
     pub bushing_damping: bool,
@@ -74,7 +164,7 @@ pub struct Simulation<'a> {
 
 impl<'a> Simulation<'a> {
     /// `model` under 1 G and `pulse`, the muscles off, the bushings damped.
-    pub fn passive(model: &'a ChainModel, pulse: Pulse) -> Simulation<'a> {
+    pub fn passive(model: &'a ChainModel, pulse: Pulse<'a>) -> Simulation<'a> {
         Simulation {
             model,
             loads: ChainLoads::default(),
@@ -221,9 +311,25 @@ pub fn simulate_with(
     };
     let (result, x, y) = match method {
         Method::Dopri5 => {
-            let mut stepper = Dopri5::new(eq, 0.0, duration_s, dt_out_s, y0, RTOL, ATOL);
+            // Integrated half an output step past the end, the outputs
+            // after it dropped: ode_solvers 0.6.2 writes its last dense
+            // output, when the summed output steps land within rounding of
+            // the end, from a stale step (at 150 ms by 50 ms steps a
+            // `pitch2` of 91.9° where the step's own end is 36.8°); every
+            // output is then an interpolation inside a step.
+            let end = duration_s + 0.5 * dt_out_s;
+            let mut stepper = Dopri5::new(eq, 0.0, end, dt_out_s, y0, RTOL, ATOL);
             let r = stepper.integrate();
-            (r, stepper.x_out().clone(), stepper.y_out().clone())
+            let keep = stepper
+                .x_out()
+                .iter()
+                .take_while(|t| **t <= duration_s + 1e-9 * dt_out_s)
+                .count();
+            (
+                r,
+                stepper.x_out()[..keep].to_vec(),
+                stepper.y_out()[..keep].to_vec(),
+            )
         }
         Method::Rk4 { step_s } => {
             let mut stepper = Rk4::new(eq, 0.0, y0, duration_s, step_s);

@@ -26,7 +26,7 @@ pub fn head_motion(model: &ChainModel, q_rad: &[f64]) -> Option<(f64, f64)> {
 }
 
 /// The trajectory's CSV (header, then a row per output time).
-pub fn trajectory_csv(model: &ChainModel, t: &Trajectory, pulse: Pulse) -> String {
+pub fn trajectory_csv(model: &ChainModel, t: &Trajectory, pulse: Pulse<'_>) -> String {
     let mut cols = vec!["t_s".to_string(), "t1_forward_g".to_string()];
     cols.extend(model.coordinates.iter().map(|c| format!("{}_deg", c.name)));
     cols.extend(
