@@ -53,14 +53,8 @@ impl ChainBenchReport {
 /// off, bushings damped: by Dormand–Prince (3 rounds) and by RK4 at a
 /// 0.1 ms step (1 round: it is the slow one).
 fn time_motion(model: &ChainModel) -> Result<Vec<(String, f64, u32)>, String> {
-    use crate::core::chain::simulate::{simulate_with, Method, Pulse, Simulation};
-    let sim = Simulation::passive(
-        model,
-        Pulse::HalfSine {
-            peak_g: 3.6,
-            duration_s: 0.1,
-        },
-    );
+    use crate::core::chain::simulate::{simulate_with, Method, Simulation, REAR_8_KM_H};
+    let sim = Simulation::passive(model, REAR_8_KM_H);
     let rest = vec![0.0; model.coordinates.len()];
     let mut out = Vec::new();
     for (what, method, rounds) in [

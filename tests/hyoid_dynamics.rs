@@ -11,6 +11,10 @@ use neckload::core::chain::dynamics::{
 };
 use neckload::core::chain::kinematics::ChainKinematics;
 use neckload::core::chain::model::ChainModel;
+use neckload::core::chain::simulate::{
+    parse_pulse_csv, simulate, simulate_with, Method, Pulse, Simulation, SimulationError,
+    REAR_8_KM_H,
+};
 use neckload::core::chain::statics::{solve_chain, ChainLoads};
 
 mod common;
@@ -177,6 +181,23 @@ fn rk4(
     )
 }
 
+/// Neutral but `pitch2` at −0.2 rad: released at rest, the head falls
+/// forward and the bushings catch it.
+fn released_flexed(m: &ChainModel) -> Vec<f64> {
+    let mut q = vec![0.0; m.coordinates.len()];
+    q[m.coordinate("pitch2").expect("pitch2")] = -0.2;
+    q
+}
+
+/// The kinetic and the potential energy (J) under 1 G.
+fn energies_j(m: &ChainModel, q: &[f64], v: &[f64]) -> (f64, f64) {
+    let kin = ChainKinematics::unchecked(m, q);
+    (
+        kinetic_energy_j(m, &kin, v),
+        potential_energy_j(m, &kin, &ChainLoads::default()),
+    )
+}
+
 #[test]
 fn without_damping_the_passive_chain_keeps_its_energy() {
     let m = hyoid();
@@ -186,14 +207,11 @@ fn without_damping_the_passive_chain_keeps_its_energy() {
         muscle_force_n: None,
         bushing_damping: false,
     };
-    // Released from a flexed pose at rest: the head falls forward and the
-    // bushings catch it.
-    let mut q: Vec<f64> = m.coordinates.iter().map(|_| 0.0).collect();
-    q[m.coordinate("pitch2").expect("pitch2")] = -0.2;
+    let mut q = released_flexed(&m);
     let mut v = vec![0.0; q.len()];
     let energy = |q: &[f64], v: &[f64]| {
-        let kin = ChainKinematics::unchecked(&m, q);
-        kinetic_energy_j(&m, &kin, v) + potential_energy_j(&m, &kin, &loads)
+        let (k, p) = energies_j(&m, q, v);
+        k + p
     };
     let e0 = energy(&q, &v);
     let (dt, steps) = (2e-4, 5000);
@@ -262,26 +280,14 @@ fn a_state_of_the_wrong_size_or_not_finite_is_refused() {
 
 #[test]
 fn the_integrator_keeps_the_undamped_chains_energy_over_one_second() {
-    use neckload::core::chain::simulate::{simulate, Pulse, Simulation};
     let m = hyoid();
-    let loads = ChainLoads::default();
-    let mut q = vec![0.0; m.coordinates.len()];
-    q[m.coordinate("pitch2").expect("pitch2")] = -0.2;
+    let q = released_flexed(&m);
     let sim = Simulation {
-        model: &m,
-        loads,
-        pulse: Pulse::None,
-        muscle_force_n: None,
         bushing_damping: false,
+        ..Simulation::passive(&m, Pulse::None)
     };
     let t = simulate(sim, (&q, &vec![0.0; q.len()]), 1.0, 0.01).expect("runs");
-    let energy = |q: &[f64], v: &[f64]| {
-        let kin = ChainKinematics::unchecked(&m, q);
-        (
-            kinetic_energy_j(&m, &kin, v),
-            potential_energy_j(&m, &kin, &loads),
-        )
-    };
+    let energy = |q: &[f64], v: &[f64]| energies_j(&m, q, v);
     let (k0, p0) = energy(&t.q_rad[0], &t.qdot_rad_s[0]);
     let (mut worst, mut swing) = (0.0f64, 0.0f64);
     for (q, v) in t.q_rad.iter().zip(&t.qdot_rad_s) {
@@ -303,22 +309,12 @@ fn the_integrator_keeps_the_undamped_chains_energy_over_one_second() {
 
 #[test]
 fn a_rear_impact_pulse_throws_the_head_back_relative_to_t1() {
-    use neckload::core::chain::simulate::{simulate, Pulse, Simulation};
     let m = hyoid();
-    let pulse = Pulse::HalfSine {
-        peak_g: 3.6,
-        duration_s: 0.1,
-    };
+    let pulse = REAR_8_KM_H;
     // 3.6 G for 100 ms: Δv 8.1 km/h, the JARI volunteers' sled.
     let dv_km_h = pulse.delta_v_m_s(9.80665) * 3.6;
     assert!((dv_km_h - 8.09).abs() < 0.01, "{dv_km_h}");
-    let sim = Simulation {
-        model: &m,
-        loads: ChainLoads::default(),
-        pulse,
-        muscle_force_n: None,
-        bushing_damping: true,
-    };
+    let sim = Simulation::passive(&m, pulse);
     let rest = vec![0.0; m.coordinates.len()];
     // Gravity alone moves the passive neck from neutral too: the pulse's
     // effect is the difference from the same start without it.
@@ -342,7 +338,6 @@ fn a_rear_impact_pulse_throws_the_head_back_relative_to_t1() {
 
 #[test]
 fn a_simulation_refuses_a_duration_or_step_out_of_range() {
-    use neckload::core::chain::simulate::{simulate, Pulse, Simulation, SimulationError};
     let m = hyoid();
     let sim = Simulation::passive(&m, Pulse::None);
     let rest = vec![0.0; 6];
@@ -369,15 +364,8 @@ fn a_simulation_refuses_a_duration_or_step_out_of_range() {
 
 #[test]
 fn dormand_prince_and_a_fine_rk4_agree_through_a_rear_impact() {
-    use neckload::core::chain::simulate::{simulate, simulate_with, Method, Pulse, Simulation};
     let m = hyoid();
-    let sim = Simulation::passive(
-        &m,
-        Pulse::HalfSine {
-            peak_g: 3.6,
-            duration_s: 0.1,
-        },
-    );
+    let sim = Simulation::passive(&m, REAR_8_KM_H);
     let rest = vec![0.0; m.coordinates.len()];
     let dp = simulate(sim, (&rest, &rest), 0.15, 0.005).expect("Dormand–Prince runs");
     let rk = simulate_with(
@@ -451,7 +439,6 @@ fn simulate_writes_a_rear_impact_from_the_command_line() {
 /// against ours, every independent coordinate at every 5 ms.
 #[test]
 fn hyoid_moves_as_opensims_own_forward_simulation() {
-    use neckload::core::chain::simulate::{simulate, Pulse, Simulation};
     let m = hyoid();
     let r = common::hyoid_reference("dynamics.json");
     let rest = vec![0.0; m.coordinates.len()];
@@ -466,14 +453,11 @@ fn hyoid_moves_as_opensims_own_forward_simulation() {
             .collect();
         let duration = *times.last().expect("a time");
         let sim = Simulation {
-            model: &m,
             loads: ChainLoads {
                 acceleration_g: glam::DVec3::new(forward_g, 0.0, 1.0),
                 ..ChainLoads::default()
             },
-            pulse: Pulse::None,
-            muscle_force_n: None,
-            bushing_damping: true,
+            ..Simulation::passive(&m, Pulse::None)
         };
         let ours = simulate(sim, (&rest, &rest), duration, 0.005).expect("runs");
         assert_eq!(ours.time_s.len(), times.len(), "{name}");
@@ -543,7 +527,6 @@ fn nic_follows_from_the_top_of_the_necks_motion() {
 
 #[test]
 fn a_pulse_from_a_csv_file_moves_the_neck_as_the_half_sine_it_samples() {
-    use neckload::core::chain::simulate::{parse_pulse_csv, Pulse};
     let dir = std::env::temp_dir().join(format!("neckload-pulse-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a temp dir");
     let file = dir.join("rear.csv");
@@ -559,10 +542,7 @@ fn a_pulse_from_a_csv_file_moves_the_neck_as_the_half_sine_it_samples() {
     assert_eq!(table.forward_g(-0.01), 0.0);
     assert_eq!(table.forward_g(0.2), 0.0);
     assert!((table.forward_g(0.0005) - 0.5 * (samples[0].1 + samples[1].1)).abs() < 1e-12);
-    let half = Pulse::HalfSine {
-        peak_g: 3.6,
-        duration_s: 0.1,
-    };
+    let half = REAR_8_KM_H;
     assert!((table.delta_v_m_s(9.80665) - half.delta_v_m_s(9.80665)).abs() < 1e-3);
     let pitch2_at_150_ms = |pulse: &[&str]| -> f64 {
         let mut args = vec![
@@ -632,15 +612,8 @@ fn a_pulse_from_a_csv_file_moves_the_neck_as_the_half_sine_it_samples() {
 /// from a stale step: 91.9° for 36.8°).
 #[test]
 fn the_output_step_does_not_change_the_motion() {
-    use neckload::core::chain::simulate::{simulate, Pulse, Simulation};
     let m = hyoid();
-    let sim = Simulation::passive(
-        &m,
-        Pulse::HalfSine {
-            peak_g: 3.6,
-            duration_s: 0.1,
-        },
-    );
+    let sim = Simulation::passive(&m, REAR_8_KM_H);
     let rest = vec![0.0; m.coordinates.len()];
     let coarse = simulate(sim, (&rest, &rest), 0.15, 0.05).expect("runs");
     let fine = simulate(sim, (&rest, &rest), 0.15, 0.001).expect("runs");

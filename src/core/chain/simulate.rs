@@ -40,6 +40,13 @@ pub enum Pulse<'a> {
     Table(&'a [(f64, f64)]),
 }
 
+/// The JARI volunteers' rear impact: a 3.6 G, 100 ms half-sine on T1
+/// (Δv 8.1 km/h).
+pub const REAR_8_KM_H: Pulse<'static> = Pulse::HalfSine {
+    peak_g: 3.6,
+    duration_s: 0.1,
+};
+
 /// A pulse file's samples: a header `t_s,forward_g`, then a line per
 /// sample, times strictly increasing from 0 or later, at most
 /// [`MAX_DURATION_S`], accelerations within ±[`MAX_PULSE_G`] G.
