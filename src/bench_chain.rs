@@ -80,6 +80,24 @@ fn time_motion(model: &ChainModel) -> Result<Vec<(String, f64, u32)>, String> {
         }
         out.push((what.to_string(), median(times), evaluations));
     }
+    // What the CLI, the app and the JS API run: the scenarios, with the
+    // loads read at every millisecond (3 rounds each).
+    for name in ["rear8", "gz9"] {
+        use crate::core::chain::run::{run_motion, MotionRequest};
+        let mut times = Vec::new();
+        let mut evaluations = 0;
+        for _ in 0..3 {
+            let t0 = Instant::now();
+            let run = run_motion(model, MotionRequest::named(name)?)?;
+            times.push(t0.elapsed().as_secs_f64() * 1e3);
+            evaluations = run.trajectory.evaluations;
+        }
+        out.push((
+            format!("scenario {name} as `simulate --scenario {name}` runs it (balanced start, range limits, loads every 1 ms)"),
+            median(times),
+            evaluations,
+        ));
+    }
     Ok(out)
 }
 

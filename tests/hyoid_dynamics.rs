@@ -134,6 +134,7 @@ fn a_pose_the_statics_balance_does_not_accelerate() {
             loads: &loads,
             muscle_force_n: Some(&s.force_n),
             bushing_damping: true,
+            limits: None,
         };
         let rest = vec![0.0; q.len()];
         let a = acceleration_rad_s2(&m, &q, &rest, &forces).expect("an acceleration");
@@ -206,6 +207,7 @@ fn without_damping_the_passive_chain_keeps_its_energy() {
         loads: &loads,
         muscle_force_n: None,
         bushing_damping: false,
+        limits: None,
     };
     let mut q = released_flexed(&m);
     let mut v = vec![0.0; q.len()];
@@ -262,6 +264,7 @@ fn a_state_of_the_wrong_size_or_not_finite_is_refused() {
         loads: &loads,
         muscle_force_n: None,
         bushing_damping: true,
+        limits: None,
     };
     assert_eq!(
         acceleration_rad_s2(&m, &[0.0; 3], &[0.0; 6], &f),
@@ -312,7 +315,7 @@ fn a_rear_impact_pulse_throws_the_head_back_relative_to_t1() {
     let m = hyoid();
     let pulse = REAR_8_KM_H;
     // 3.6 G for 100 ms: Δv 8.1 km/h, the JARI volunteers' sled.
-    let dv_km_h = pulse.delta_v_m_s(9.80665) * 3.6;
+    let dv_km_h = pulse.delta_v_m_s(9.80665, 1.0).x * 3.6;
     assert!((dv_km_h - 8.09).abs() < 0.01, "{dv_km_h}");
     let sim = Simulation::passive(&m, pulse);
     let rest = vec![0.0; m.coordinates.len()];
@@ -397,6 +400,7 @@ fn dormand_prince_and_a_fine_rk4_agree_through_a_rear_impact() {
 
 #[test]
 fn simulate_writes_a_rear_impact_from_the_command_line() {
+    // Without the range limits, as HYOID's file and OpenSim have it.
     let (code, csv, err) = common::neckload(&[
         "--model-name",
         "hyoid12",
@@ -407,6 +411,7 @@ fn simulate_writes_a_rear_impact_from_the_command_line() {
         "0.3",
         "--dt-out",
         "0.05",
+        "--no-limits",
     ]);
     assert_eq!(code, 0, "{err}");
     let lines: Vec<&str> = csv.lines().collect();
@@ -506,11 +511,21 @@ fn nic_follows_from_the_top_of_the_necks_motion() {
     let header: Vec<&str> = lines.next().expect("header").split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
     let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|c| c.parse().expect("a number")).collect())
+        .map(|l| {
+            // Every cell a number but Nkm's kind.
+            l.split(',')
+                .map(|c| c.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
         .collect();
     let (t, x, nic) = (col("t_s"), col("neck_top_x_mm"), col("nic_m2_s2"));
     let (mut worst, mut largest) = (0.0f64, 0.0f64);
     for i in 1..rows.len() - 1 {
+        // At the pulse's end (0.1 s) the acceleration has a kink, which
+        // the two central differences straddle differently: left out.
+        if (rows[i][t] - 0.1).abs() < 1e-9 {
+            continue;
+        }
         let dt = rows[i + 1][t] - rows[i][t];
         let v = (rows[i + 1][x] - rows[i - 1][x]) / (2.0 * dt) / 1000.0;
         let a = (rows[i + 1][x] - 2.0 * rows[i][x] + rows[i - 1][x]) / (dt * dt) / 1000.0;
@@ -541,9 +556,12 @@ fn a_pulse_from_a_csv_file_moves_the_neck_as_the_half_sine_it_samples() {
     let table = Pulse::Table(&samples);
     assert_eq!(table.forward_g(-0.01), 0.0);
     assert_eq!(table.forward_g(0.2), 0.0);
-    assert!((table.forward_g(0.0005) - 0.5 * (samples[0].1 + samples[1].1)).abs() < 1e-12);
+    assert!(
+        (table.forward_g(0.0005) - 0.5 * (samples[0].forward_g + samples[1].forward_g)).abs()
+            < 1e-12
+    );
     let half = REAR_8_KM_H;
-    assert!((table.delta_v_m_s(9.80665) - half.delta_v_m_s(9.80665)).abs() < 1e-3);
+    assert!((table.delta_v_m_s(9.80665, 1.0) - half.delta_v_m_s(9.80665, 1.0)).length() < 1e-3);
     let pitch2_at_150_ms = |pulse: &[&str]| -> f64 {
         let mut args = vec![
             "--model-name",

@@ -28,6 +28,12 @@ pub trait ModelView {
     fn update(&mut self) -> bool;
     /// How many times it solved (a test checks idle frames do not).
     fn solve_count(&self) -> u64;
+    /// Moves an animation of its own on by `dt_s` seconds of real time.
+    /// Returns: whether it animates (the shell asks for the next frame).
+    fn advance(&mut self, dt_s: f64) -> bool {
+        let _ = dt_s;
+        false
+    }
     /// The posture and load controls. Returns: a notice per value it
     /// clamped or refused.
     fn posture_panel(&mut self, ui: &mut egui::Ui) -> Vec<String>;

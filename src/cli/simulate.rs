@@ -1,5 +1,6 @@
-//! `neckload simulate`: a chain model's forward dynamics under a pulse on
-//! T1 (docs/model.md §HYOID dynamics), one CSV row per output time.
+//! `neckload simulate`: a chain model's forward dynamics under a scenario
+//! or a pulse on T1 (docs/model.md §HYOID dynamics): CSV, a row per output
+//! time, or JSON, a series per quantity (docs/json.md §Simulation).
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -7,15 +8,22 @@ use std::path::PathBuf;
 use clap::Args;
 
 use super::{io_error, Context};
-use crate::core::chain::simulate::{parse_pulse_csv, simulate, Pulse, Simulation};
-use crate::core::report::motion::{leaves_range, trajectory_csv};
+use crate::core::chain::run::{run_motion, MotionRequest, PulseSource};
+use crate::core::chain::scenario::{scenario, Start, SCENARIOS};
+use crate::core::chain::simulate::{parse_pulse_csv, Pulse, PulseAxis, PulseSample};
+use crate::core::report::motion::{motion_csv, motion_json, motion_summary};
 
 /// The arguments of `neckload simulate`.
 #[derive(Args, Debug)]
 pub struct SimulateCommand {
+    /// A named motion: rear8, rear6, rear4, frontal8, gz9, gz9-helmet,
+    /// ejection (its pulse, duration and helmet; `--duration` still
+    /// overrides).
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["half_sine", "pulse"])]
+    pub scenario: Option<String>,
     /// T1's forward acceleration as a half-sine, PEAK_G,DURATION_S (a rear
     /// impact; a negative peak is a frontal one), e.g. 3.6,0.1 (Δv 8.1
-    /// km/h). Without it: gravity alone.
+    /// km/h). Without it, a scenario or a pulse file: gravity alone.
     #[arg(
         long,
         value_name = "PEAK_G,DURATION_S",
@@ -23,27 +31,50 @@ pub struct SimulateCommand {
         conflicts_with = "pulse"
     )]
     pub half_sine: Option<String>,
-    /// T1's forward acceleration from a CSV file: a header `t_s,forward_g`,
-    /// then TIME_S,FORWARD_G per line (linear between samples, 0 outside).
+    /// T1's acceleration from a CSV file: a header `t_s,forward_g` (or
+    /// `t_s,forward_g,up_g`), then a line per sample (linear between
+    /// samples, 0 outside; G on top of gravity's 1 G).
     #[arg(long, value_name = "FILE")]
     pub pulse: Option<PathBuf>,
-    /// How long to simulate, s.
-    #[arg(long, default_value_t = 0.3)]
-    pub duration: f64,
+    /// How the motion starts: `balanced` (neutral, the muscles holding the
+    /// tensions that balance it under 1 G) or `rest` (neutral, muscles
+    /// off).
+    #[arg(long, default_value = "balanced", value_name = "balanced|rest")]
+    pub start: String,
+    /// A helmet at the skull's centre of mass, kg (a scenario's own if
+    /// left out).
+    #[arg(long, value_name = "KG")]
+    pub helmet_mass: Option<f64>,
+    /// How long to simulate, s (a scenario's own, else 0.3).
+    #[arg(long)]
+    pub duration: Option<f64>,
     /// The output step, s.
     #[arg(long, default_value_t = 0.001)]
     pub dt_out: f64,
     /// Leave out the bushings' damping (the file's: 10 % of the stiffness).
     #[arg(long)]
     pub no_damping: bool,
-    /// Write the CSV to this file instead of stdout.
-    #[arg(long, value_name = "FILE")]
+    /// Leave out the range limits (on by default: a CoordinateLimitForce on
+    /// every coordinate, docs/model.md §HYOID dynamics; HYOID's file has
+    /// none, and OpenSim's comparison runs without).
+    #[arg(long)]
+    pub no_limits: bool,
+    /// The range limits' stiffness beyond each end, N·m per degree (10 by
+    /// default; docs/model.md §HYOID dynamics, "Range limits").
+    #[arg(long, value_name = "NM_PER_DEG", conflicts_with = "no_limits")]
+    pub limit_stiffness: Option<f64>,
+    /// Write JSON (a series per quantity) instead of CSV.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the CSV (or JSON) to this file instead of stdout, and a
+    /// summary to stdout (`--out` is the same).
+    #[arg(long, value_name = "FILE", visible_alias = "out")]
     pub csv: Option<PathBuf>,
 }
 
 impl SimulateCommand {
     /// The samples of `--pulse FILE`, if given.
-    fn pulse_samples(&self) -> Result<Option<Vec<(f64, f64)>>, String> {
+    fn pulse_samples(&self) -> Result<Option<Vec<PulseSample>>, String> {
         let Some(p) = &self.pulse else {
             return Ok(None);
         };
@@ -52,13 +83,7 @@ impl SimulateCommand {
         parse_pulse_csv(&text, &p.display().to_string()).map(Some)
     }
 
-    fn pulse<'a>(&self, samples: Option<&'a [(f64, f64)]>) -> Result<Pulse<'a>, String> {
-        if let Some(samples) = samples {
-            return Ok(Pulse::Table(samples));
-        }
-        let Some(s) = &self.half_sine else {
-            return Ok(Pulse::None);
-        };
+    fn half_sine(&self, s: &str) -> Result<Pulse<'static>, String> {
         let bad = || {
             format!("--half-sine '{s}': write PEAK_G,DURATION_S, e.g. 3.6,0.1 (a peak within ±30 G, a duration from 1 ms to 1 s)")
         };
@@ -73,52 +98,81 @@ impl SimulateCommand {
         {
             return Err(bad());
         }
-        Ok(Pulse::HalfSine { peak_g, duration_s })
+        Ok(Pulse::HalfSine {
+            peak_g,
+            duration_s,
+            axis: PulseAxis::Forward,
+        })
+    }
+
+    /// The request the arguments make.
+    fn request(&self) -> Result<MotionRequest, String> {
+        let mut r = match (&self.scenario, self.pulse_samples()?, &self.half_sine) {
+            (Some(name), _, _) => MotionRequest::of(scenario(name)?),
+            (None, Some(samples), _) => MotionRequest {
+                scenario: None,
+                pulse: PulseSource::Table(samples),
+                ..MotionRequest::of(&SCENARIOS[0])
+            },
+            (None, None, Some(s)) => MotionRequest {
+                scenario: None,
+                pulse: PulseSource::Fixed(self.half_sine(s)?),
+                ..MotionRequest::of(&SCENARIOS[0])
+            },
+            (None, None, None) => MotionRequest {
+                scenario: None,
+                pulse: PulseSource::Fixed(Pulse::None),
+                ..MotionRequest::of(&SCENARIOS[0])
+            },
+        };
+        if self.scenario.is_none() {
+            r.duration_s = 0.3;
+            r.helmet_kg = 0.0;
+        }
+        if let Some(d) = self.duration {
+            r.duration_s = d;
+        }
+        if let Some(h) = self.helmet_mass {
+            let most = crate::core::chain::statics::MAX_CHAIN_HELMET_KG;
+            if !(h.is_finite() && (0.0..=most).contains(&h)) {
+                return Err(format!("--helmet-mass {h}: give one from 0 to {most} kg"));
+            }
+            r.helmet_kg = h;
+        }
+        r.start = Start::parse(&self.start)
+            .ok_or_else(|| format!("--start {:?}: write balanced or rest", self.start))?;
+        r.dt_out_s = self.dt_out;
+        r.bushing_damping = !self.no_damping;
+        if self.no_limits {
+            r.limits = None;
+        }
+        if let (Some(k), Some(l)) = (self.limit_stiffness, r.limits.as_mut()) {
+            if !(k.is_finite() && (0.0..=1000.0).contains(&k)) {
+                return Err(format!(
+                    "--limit-stiffness {k}: give one from 0 to 1000 N·m per degree"
+                ));
+            }
+            l.stiffness_nm_per_deg = k;
+        }
+        Ok(r)
     }
 
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {
         let Some(model) = ctx.chain() else {
             return Err("simulate takes a chain model, for now: --model-name hyoid12".into());
         };
-        let samples = self.pulse_samples()?;
-        let pulse = self.pulse(samples.as_deref())?;
-        let sim = Simulation {
-            bushing_damping: !self.no_damping,
-            ..Simulation::passive(model, pulse)
+        let run = run_motion(model, self.request()?)?;
+        let text = if self.json {
+            motion_json(model, &run) + "\n"
+        } else {
+            motion_csv(model, &run)
         };
-        let rest = vec![0.0; model.coordinates.len()];
-        let t =
-            simulate(sim, (&rest, &rest), self.duration, self.dt_out).map_err(|e| e.to_string())?;
-        let text = trajectory_csv(model, &t, pulse);
         match &self.csv {
             Some(path) => {
                 std::fs::write(path, text)
                     .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-                writeln!(
-                    out,
-                    "wrote {} times ({} s, muscles off, from neutral at rest) to {} ({} evaluations)",
-                    t.time_s.len(),
-                    self.duration,
-                    path.display(),
-                    t.evaluations
-                )
-                .map_err(io_error)?;
-                if let Some((nic, at)) = crate::core::chain::injury::nic_max(model, &t) {
-                    writeln!(
-                        out,
-                        "NIC max {nic:.1} m²/s² at t = {at:.3} s (first 150 ms; {} m²/s² is Boström 1996's threshold)",
-                        crate::core::chain::injury::NIC_THRESHOLD_M2_S2
-                    )
-                    .map_err(io_error)?;
-                }
-                if let Some((time, name)) = leaves_range(model, &t) {
-                    writeln!(
-                        out,
-                        "{name} leaves its range at t = {time:.3} s: the model has no range limits yet, so the motion after (in_range = 0) is no longer a neck's"
-                    )
-                    .map_err(io_error)?;
-                }
-                Ok(())
+                writeln!(out, "wrote {}", path.display()).map_err(io_error)?;
+                write!(out, "{}", motion_summary(&run)).map_err(io_error)
             }
             None => write!(out, "{text}").map_err(io_error),
         }

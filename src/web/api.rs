@@ -33,13 +33,18 @@ fn type_error(function: &str, param: &str, takes: &str, got: &JsValue) -> JsValu
 }
 
 /// A string argument.
-fn text(v: &JsValue, function: &str, param: &str, takes: &str) -> Result<String, JsValue> {
+pub(super) fn text(
+    v: &JsValue,
+    function: &str,
+    param: &str,
+    takes: &str,
+) -> Result<String, JsValue> {
     v.as_string()
         .ok_or_else(|| type_error(function, param, takes, v))
 }
 
 /// A finite number argument.
-fn number(v: &JsValue, function: &str, param: &str) -> Result<f64, JsValue> {
+pub(super) fn number(v: &JsValue, function: &str, param: &str) -> Result<f64, JsValue> {
     v.as_f64()
         .filter(|x| x.is_finite())
         .ok_or_else(|| type_error(function, param, "a finite number", v))
@@ -63,7 +68,7 @@ pub struct WebHandle {
 impl WebHandle {
     /// The JSON text `f` gives of the app, as a JS value (`null` before
     /// the app runs or if it is not JSON).
-    fn json_of(&self, f: impl FnOnce(&NeckloadApp) -> String) -> JsValue {
+    pub(super) fn json_of(&self, f: impl FnOnce(&NeckloadApp) -> String) -> JsValue {
         let text = self
             .runner
             .app_mut::<WebApp>()
@@ -74,7 +79,7 @@ impl WebHandle {
 
     /// Runs `f` on the app and the egui context, then asks for a frame;
     /// false if the app is not running yet.
-    fn with_app(&self, f: impl FnOnce(&mut NeckloadApp, &egui::Context)) -> bool {
+    pub(super) fn with_app(&self, f: impl FnOnce(&mut NeckloadApp, &egui::Context)) -> bool {
         let Some(mut w) = self.runner.app_mut::<WebApp>() else {
             return false;
         };

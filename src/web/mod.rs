@@ -12,6 +12,7 @@ use wasm_bindgen::JsCast;
 use crate::app::NeckloadApp;
 
 mod api;
+mod motion_api;
 pub use api::WebHandle;
 
 /// The app as the browser runs it: the app, and beside it what only the

@@ -5,6 +5,8 @@
 //  - window.neckload.solution() equals the native `neckload solve --json`;
 //  - window.neckload.setPose() works, a bad hash is ignored with a notice;
 //  - #model=hyoid12 shows HYOID 1.2, whose solution equals the native one;
+//  - #model=hyoid12&scenario=rear8&t=0.12 opens motion mode, and
+//    window.neckload.simulate("rear8") equals `neckload simulate --json`;
 //  - #lesson=…&step=… opens a lesson, and answering through the JS API reveals;
 //  - compare mode from a link, a dropped lesson file's error, #zoom=1.5,
 //    the phone layout, and two-finger pan and pinch;
@@ -77,10 +79,11 @@ function differ(a, b) {
   return n / a.data.length;
 }
 
-// Compares two JSON values: equal structure, numbers to a relative 1e-9.
-function sameJson(a, b, path = "$") {
+// Compares two JSON values: equal structure, numbers to a relative `rel`
+// (1e-9 unless given).
+function sameJson(a, b, path = "$", rel = 1e-9) {
   if (typeof a === "number" && typeof b === "number") {
-    const tol = 1e-9 * Math.max(1, Math.abs(a), Math.abs(b));
+    const tol = rel * Math.max(1, Math.abs(a), Math.abs(b));
     return Math.abs(a - b) <= tol ? null : `${path}: ${a} vs ${b}`;
   }
   if (Array.isArray(a) !== Array.isArray(b) || typeof a !== typeof b) return `${path}: type`;
@@ -89,7 +92,7 @@ function sameJson(a, b, path = "$") {
   const kb = Object.keys(b).sort();
   if (ka.join() !== kb.join()) return `${path}: keys ${ka} vs ${kb}`;
   for (const k of ka) {
-    const r = sameJson(a[k], b[k], `${path}.${k}`);
+    const r = sameJson(a[k], b[k], `${path}.${k}`, rel);
     if (r) return r;
   }
   return null;
@@ -303,6 +306,41 @@ try {
     const v = JSON.parse(b.toString());
     return v.kind === "chain" && v.muscles.length === 72 ? `${v.joints.length} joints` : null;
   });
+  // Motion: a link opens a rear impact paused at 120 ms; the JS API's
+  // series are the command line's; without t= it plays.
+  await page.evaluate(() => { location.hash = "#model=hyoid12&scenario=rear8&t=0.12"; });
+  const paused = await page.waitForFunction(() => {
+    const m = window.neckload.motionState();
+    return m && m.open && m.scenario === "rear8" && m.t_s === 0.12 && !m.playing && m.duration_s > 0 ? m : null;
+  }, null, { timeout: 20000 }).then((h) => h.jsonValue(), () => null);
+  await page.waitForTimeout(800);
+  const crash = await analyse(page, await page.screenshot());
+  check(paused !== null && differ(hy, crash) > 0.05, "#model=hyoid12&scenario=rear8&t=0.12 opens motion mode paused at 120 ms, the neck moved",
+    paused ? `${(differ(hy, crash) * 100).toFixed(1)} % of sampled pixels changed from the static view` : "no motion state");
+  if (process.env.NECKLOAD_SHOTS) {
+    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "hyoid-rear8-1280x720.png") });
+  }
+  const sim = await page.evaluate(() => {
+    const t0 = performance.now();
+    const s = window.neckload.simulate("rear8");
+    return { s, ms: performance.now() - t0 };
+  });
+  const simNative = JSON.parse(execFileSync(bin, ["--model-name", "hyoid12", "simulate", "--scenario", "rear8", "--json"]).toString());
+  if (sim.s) delete sim.s.integrator;
+  delete simNative.integrator;
+  const sdiff = sim.s ? sameJson(sim.s, simNative, "$", 1e-6) : "no series";
+  check(sdiff === null, "window.neckload.simulate(\"rear8\") returns `neckload --model-name hyoid12 simulate --scenario rear8 --json` (to 1e-6)",
+    sdiff || `NIC max ${sim.s.nic.max.toFixed(2)} m²/s², Nkm max ${sim.s.nkm.max.toFixed(2)}, ${sim.s.time_s.length} times`);
+  report("a 300 ms rear impact simulated in the browser (HYOID, Dormand–Prince, with the loads at every millisecond)", `${sim.ms.toFixed(0)} ms`);
+  const badSim = await page.evaluate(() => [window.neckload.simulate("rear99"), window.neckload.notice()]);
+  check(badSim[0] === null && badSim[1].includes("rear8"), "simulate with an unknown scenario returns null and the notice names them", badSim[1]);
+  await page.evaluate(() => { location.hash = "#model=hyoid12&scenario=rear4&speed=1"; });
+  const played = await page.waitForFunction(() => {
+    const m = window.neckload.motionState();
+    return m && m.scenario === "rear4" && m.t_s > 0.05 ? m : null;
+  }, null, { timeout: 20000 }).then((h) => h.jsonValue(), () => null);
+  check(played !== null, "a link without t= plays the motion", played ? `t = ${(played.t_s * 1000).toFixed(0)} ms, playing ${played.playing}` : "the instant did not move");
+  await page.evaluate(() => window.neckload.showMotion(null));
   // A lesson from a link; answering through the JS API reveals.
   await page.evaluate(() => { location.hash = "#lesson=phone&step=2"; });
   const lesson = await page.waitForFunction(() => {
@@ -440,6 +478,7 @@ try {
       zoom: [], camera: [], notice: [], model: [], setCoordinate: ["pitch1", 5], exportJson: [], exportCsv: [0],
       exportPlotPng: [], runSensitivity: [10], sensitivityComputeSeconds: [1], sensitivityStatus: [],
       lastFrameCpuMs: [], adapterInfo: [], framesDrawn: [], ready: [],
+      simulate: ["rear4"], showMotion: ["rear4"], motionState: [],
     };
     const out = { calls: 0, typeErrors: 0, traps: [], others: [], missing: [], unnamed: [] };
     const names = Object.getOwnPropertyNames(Object.getPrototypeOf(window.neckload)).filter((n) => n !== "constructor" && n !== "free" && !n.startsWith("__") && typeof window.neckload[n] === "function");

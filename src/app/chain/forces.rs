@@ -110,13 +110,13 @@ impl ChainState {
             } else {
                 ""
             };
-        ui.label(
-            RichText::new(format!(
+        let caption = self.motion_caption().unwrap_or_else(|| {
+            format!(
                 "every coordinate in balance: {}, each muscle between its minimum activation and 1{passive}{along}",
                 s.solution.options.criterion.label()
-            ))
-            .color(Color32::from_rgb(120, 220, 140)),
-        );
+            )
+        });
+        ui.label(RichText::new(caption).color(Color32::from_rgb(120, 220, 140)));
         self.reaction_bars(ui, s);
         ui.add_space(8.0);
         ui.label(RichText::new("Muscles: force, and % of full activation").strong());
@@ -138,7 +138,7 @@ impl ChainState {
             }
             let name = joint_label(&self.model, r.child);
             let f = r.force_n.length();
-            let l = joint_load(&self.model, &s.solution, r);
+            let l = joint_load(&self.model, &s.solution.kinematics, r);
             // No "-0" for what rounds to zero.
             let z = |v: f64| crate::core::report::clean(v, 0);
             let texts = [

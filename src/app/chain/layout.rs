@@ -17,6 +17,10 @@ impl NeckloadApp {
         let Some(v) = self.shown.and_then(|i| self.views.get_mut(i)) else {
             return;
         };
+        let dt_s = f64::from(ui.input(|i| i.stable_dt));
+        if v.advance(dt_s) {
+            ui.ctx().request_repaint();
+        }
         if v.update() {
             self.view.mark_dirty();
         }

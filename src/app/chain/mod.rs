@@ -8,6 +8,10 @@
 
 mod forces;
 mod layout;
+mod motion;
+mod motion_api;
+mod motion_frame;
+mod motion_plot;
 mod plot;
 mod posture;
 mod view;
@@ -22,6 +26,7 @@ use crate::scene::anatomy::Bone;
 use crate::scene::chain::{build_chain_scene, chain_bones, ChainBone, ChainPose};
 use crate::scene::{Pick, Scene, SceneStyle};
 
+pub use motion::{MotionMode, Quantity, SPEEDS};
 pub use plot::{ChainPlot, Swept, SWEEP_POSES};
 
 /// One pose of the chain model solved: the static optimum and the joint
@@ -69,6 +74,8 @@ pub struct ChainState {
     /// Each bone's place in the chain model (`None`: not drawn).
     bones: Vec<Option<ChainBone>>,
     pub plot: ChainPlot,
+    /// Motion mode: a scenario run and played.
+    pub motion: MotionMode,
 }
 
 impl ChainState {
@@ -95,6 +102,7 @@ impl ChainState {
             solve_count: 0,
             bones,
             plot,
+            motion: MotionMode::default(),
         };
         s.update();
         s
@@ -154,6 +162,9 @@ impl ChainState {
     ///
     /// Returns: whether it solved.
     pub fn update(&mut self) -> bool {
+        if self.motion.open {
+            return self.update_motion();
+        }
         let now = Solved {
             q_deg: self.q_deg.clone(),
             loads: self.loads,

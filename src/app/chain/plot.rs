@@ -175,7 +175,7 @@ pub fn sweep(
 }
 
 /// A distinct colour for series `i`.
-fn series_color(i: usize) -> Color32 {
+pub(super) fn series_color(i: usize) -> Color32 {
     const C: [[u8; 3]; 12] = [
         [230, 90, 70],
         [240, 170, 60],
@@ -258,6 +258,10 @@ impl ChainState {
 
     /// The plot panel: the choice of what to sweep, then the two plots.
     pub fn plot_panel(&mut self, ui: &mut egui::Ui) {
+        if self.motion.open {
+            self.motion_plot(ui);
+            return;
+        }
         self.update_plot();
         let mut csv = false;
         ui.horizontal_wrapped(|ui| {

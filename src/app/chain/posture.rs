@@ -20,6 +20,15 @@ impl ChainState {
     /// Returns: notes for the notice line (a value clamped).
     pub fn posture_panel(&mut self, ui: &mut egui::Ui) -> Vec<String> {
         ui.heading("Posture (HYOID 1.2)");
+        self.motion_controls(ui);
+        if self.motion.open {
+            ui.label(
+                RichText::new("the pose follows the simulation: leave motion to pose the head")
+                    .small(),
+            );
+            return Vec::new();
+        }
+        ui.separator();
         ui.label(
             RichText::new("Head: each angle spread over the upper and lower neck in proportion to their ranges (docs/model.md §HYOID posture)")
                 .small(),

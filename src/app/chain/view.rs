@@ -17,6 +17,9 @@ impl ModelView for ChainState {
     fn solve_count(&self) -> u64 {
         self.solve_count
     }
+    fn advance(&mut self, dt_s: f64) -> bool {
+        self.motion.advance(dt_s)
+    }
     fn posture_panel(&mut self, ui: &mut egui::Ui) -> Vec<String> {
         ChainState::posture_panel(self, ui)
     }
@@ -38,6 +41,16 @@ impl ModelView for ChainState {
             return None;
         }
         self.plot.csv_wanted = false;
+        if self.motion.open {
+            let run = self.motion.ok_run()?;
+            let text = crate::core::report::motion::motion_csv(&self.model, run);
+            let name = format!(
+                "neckload-{}-{}.csv",
+                self.file_stem(),
+                self.motion.scenario_name()
+            );
+            return Some((name, text));
+        }
         let text = self.sweep_csv();
         let name = format!(
             "neckload-{}-sweep-{}.csv",
@@ -100,9 +113,10 @@ impl ModelView for ChainState {
         if c.options.criterion != Default::default() {
             parts.push(format!("criterion={}", c.options.criterion.name()));
         }
-        if c.plot.open {
+        if c.plot.open && !c.motion.open {
             parts.push("plots=1".into());
         }
+        parts.extend(c.motion.link_parts());
         parts
     }
     fn apply_link(&mut self, parts: &[(&str, &str)]) -> Vec<String> {
@@ -114,6 +128,8 @@ impl ModelView for ChainState {
         c.helmet_kg = 0.0;
         c.helmet_at_mm = super::default_helmet_at_mm(&c.model);
         c.plot.open = false;
+        c.motion = Default::default();
+        let mut motion_t: Option<f64> = None;
         let mut head = [0.0; 3];
         let mut coords: Vec<(usize, f64)> = Vec::new();
         for (key, value) in parts.iter().filter(|(k, _)| *k != "model") {
@@ -140,9 +156,12 @@ impl ModelView for ChainState {
                 "helmet" => c.helmet_kg = v.clamp(0.0, 2.0),
                 "passive" => c.options.passive_fibres = v != 0.0,
                 "plots" => c.plot.open = v != 0.0,
+                "t" => motion_t = Some(v.max(0.0)),
+                "speed" => c.motion.speed = v.clamp(0.01, 1.0),
+                "limits" => c.motion.limits = v != 0.0,
                 k => match c.model.coordinate(k) {
                     Some(i) => coords.push((i, v)),
-                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gx, gy, gz, helmet, helmet_at, passive, fibre_force, criterion, plots and its coordinates)")),
+                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gx, gy, gz, helmet, helmet_at, passive, fibre_force, criterion, plots, its coordinates, and scenario, start, limits, t and speed for motion)")),
                 },
             }
         }
@@ -162,6 +181,20 @@ impl ModelView for ChainState {
             mass_kg: c.helmet_kg,
             com_mm: glam::DVec3::from_array(c.helmet_at_mm),
         });
+        if c.motion.scenario_wanted {
+            c.motion.scenario_wanted = false;
+            let speed = c.motion.speed;
+            c.set_motion(true);
+            c.motion.speed = speed;
+            if let Some(t) = motion_t {
+                c.motion.playing = false;
+                c.motion.t_s = t;
+            }
+        } else if motion_t.is_some() {
+            notices.push(
+                "t= applies to a motion: give scenario= too (e.g. scenario=rear8&t=0.12)".into(),
+            );
+        }
         c.update();
         notices
     }
@@ -214,6 +247,31 @@ fn text_setting(c: &mut ChainState, key: &str, value: &str, notices: &mut Vec<St
                 "fibre_force={value} is not one of {}: ignored",
                 FibreForce::ALL.map(|f| f.name()).join(", ")
             )),
+        }
+        return true;
+    }
+    if key == "scenario" {
+        match crate::core::chain::scenario::SCENARIOS
+            .iter()
+            .position(|s| s.name == value)
+        {
+            Some(i) => {
+                c.motion.scenario = i;
+                c.motion.scenario_wanted = true;
+            }
+            None => notices.push(
+                crate::core::chain::scenario::scenario(value)
+                    .err()
+                    .unwrap_or_default()
+                    + ": ignored",
+            ),
+        }
+        return true;
+    }
+    if key == "start" {
+        match crate::core::chain::scenario::Start::parse(value) {
+            Some(s) => c.motion.start = s,
+            None => notices.push(format!("start={value} is not balanced or rest: ignored")),
         }
         return true;
     }

@@ -14,6 +14,7 @@
 use glam::{DMat3, DVec3};
 
 use super::kinematics::ChainKinematics;
+use super::limits::RangeLimits;
 use super::model::ChainModel;
 use super::paths::chain_paths;
 use super::statics::{
@@ -59,7 +60,7 @@ impl std::error::Error for DynamicsError {}
 
 /// A body's inertia about its centre of mass in the model frame now
 /// (kg·m²): `R I₀ Rᵀ` from the file's tensor at neutral.
-fn inertia_now_kg_m2(model: &ChainModel, kin: &ChainKinematics, body: usize) -> DMat3 {
+pub fn inertia_now_kg_m2(model: &ChainModel, kin: &ChainKinematics, body: usize) -> DMat3 {
     let [xx, yy, zz, xy, xz, yz] = model.bodies[body].inertia_kg_mm2;
     let i0 = DMat3::from_cols(
         DVec3::new(xx, xy, xz),
@@ -143,25 +144,46 @@ pub fn velocity_terms_nm(model: &ChainModel, q_rad: &[f64], qdot_rad_s: &[f64]) 
         .collect()
 }
 
+/// The moment (N·m, model frame) each bushing's damping applies to its
+/// child body (its parent takes the opposite): it resists the rates of its
+/// body-fixed x-y-z angles, `−C θ̇`, through the same map as its stiffness
+/// (`statics::bushing_moments_nm`).
+pub fn bushing_damping_moments_nm(
+    model: &ChainModel,
+    kin: &ChainKinematics,
+    qdot_rad_s: &[f64],
+) -> Vec<DVec3> {
+    model
+        .bushings
+        .iter()
+        .map(|b| {
+            let (frame1, _, e) = bushing_angles(b, kin);
+            let omega: DVec3 = qdot_rad_s
+                .iter()
+                .enumerate()
+                .map(|(k, v)| {
+                    (kin.twists[b.child][k].angular - kin.twists[b.parent][k].angular) * *v
+                })
+                .sum();
+            let theta_dot = e.inverse() * (frame1.transpose() * omega);
+            frame1 * (e.inverse().transpose() * -(b.damping_nm_s_per_rad * theta_dot))
+        })
+        .collect()
+}
+
 /// The bushings' damping (N·m per radian of each coordinate): each
-/// resists the rates of its body-fixed x-y-z angles, `−C θ̇`, through the
-/// same map as its stiffness (`statics::bushing_moments_nm`).
+/// bushing's damping moment on its child times the child's angular rate
+/// relative to its parent.
 pub fn bushing_damping_nm(
     model: &ChainModel,
     kin: &ChainKinematics,
     qdot_rad_s: &[f64],
 ) -> Vec<f64> {
     let mut tau = vec![0.0; model.coordinates.len()];
-    for b in &model.bushings {
-        let (frame1, _, e) = bushing_angles(b, kin);
-        let rates: Vec<DVec3> = (0..tau.len())
-            .map(|k| kin.twists[b.child][k].angular - kin.twists[b.parent][k].angular)
-            .collect();
-        let omega: DVec3 = rates.iter().zip(qdot_rad_s).map(|(r, v)| *r * *v).sum();
-        let theta_dot = e.inverse() * (frame1.transpose() * omega);
-        let moment = frame1 * (e.inverse().transpose() * -(b.damping_nm_s_per_rad * theta_dot));
-        for (t, r) in tau.iter_mut().zip(&rates) {
-            *t += moment.dot(*r);
+    let moments = bushing_damping_moments_nm(model, kin, qdot_rad_s);
+    for (b, moment) in model.bushings.iter().zip(moments) {
+        for (k, t) in tau.iter_mut().enumerate() {
+            *t += moment.dot(kin.twists[b.child][k].angular - kin.twists[b.parent][k].angular);
         }
     }
     tau
@@ -196,6 +218,9 @@ pub struct MotionForces<'a> {
     pub muscle_force_n: Option<&'a [f64]>,
     /// Whether the bushings damp (HYOID's file: 10 % of their stiffness).
     pub bushing_damping: bool,
+    /// Range limits on the independent coordinates, or none (HYOID's
+    /// file has none).
+    pub limits: Option<RangeLimits>,
 }
 
 /// The generalised forces at a state (N·m per radian of each coordinate).
@@ -215,6 +240,9 @@ pub fn generalised_forces_nm(
     add(&mut tau, bushing_generalised_nm(model, kin));
     if forces.bushing_damping {
         add(&mut tau, bushing_damping_nm(model, kin, qdot_rad_s));
+    }
+    if let Some(l) = forces.limits {
+        add(&mut tau, l.forces_nm(model, &kin.q_rad, qdot_rad_s));
     }
     if let Some(f) = forces.muscle_force_n {
         add(

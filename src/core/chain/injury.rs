@@ -8,10 +8,15 @@
 //! neck moves by ẍ relative to T1, so a_rel = −ẍ and v_rel = −ẋ. Its
 //! maximum over the first 150 ms is compared with 15 m²/s² (Boström 1996).
 //!
+//! Nkm (Schmitt et al. 2002) from the upper neck's shear force and
+//! flexion–extension moment (`motion::HeadLoad`), each over its intercept;
+//! its threshold is 1.
+//!
 //! Layer: analyses (tests/layers.rs reads this line).
 
 use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
+use super::motion::HeadLoad;
 use super::simulate::Trajectory;
 
 /// NIC's threshold for a risk of lasting neck symptoms (m²/s², Boström et
@@ -69,4 +74,47 @@ pub fn nic_max(model: &ChainModel, t: &Trajectory) -> Option<(f64, f64)> {
         .filter(|(time, _)| **time <= NIC_WINDOW_S + 1e-12)
         .map(|(time, v)| (v, *time))
         .reduce(|a, b| if b.0 > a.0 { b } else { a })
+}
+
+/// Nkm's intercepts (Schmitt, Muser, Walz and Niederer 2002): the shear
+/// force either way (N), the flexion and the extension moment (N·m).
+pub const NKM_SHEAR_INTERCEPT_N: f64 = 845.0;
+pub const NKM_FLEXION_INTERCEPT_NM: f64 = 88.1;
+pub const NKM_EXTENSION_INTERCEPT_NM: f64 = 47.5;
+/// Nkm's threshold (Schmitt 2002): 1.
+pub const NKM_THRESHOLD: f64 = 1.0;
+
+/// Nkm at one instant: `|F_x| / F_int + |M_y| / M_int`, from the load the
+/// head puts on the top of the neck (minus the neck's on the head,
+/// [`HeadLoad`]), in the head's axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Nkm {
+    pub value: f64,
+    /// Schmitt's four: `f`/`e` for a moment that flexes or extends the
+    /// neck, `a`/`p` for a neck's force on the head that points forward
+    /// (anterior) or back — "fa", "fp", "ea", "ep".
+    pub kind: &'static str,
+}
+
+/// Nkm of the neck's load on the head.
+pub fn nkm(head: &HeadLoad) -> Nkm {
+    // The head's moment on the neck: + y bends the neck forward (flexion).
+    let my_nm = -head.moment_nm.y;
+    let fx_n = head.force_n.x;
+    let (m_int, f) = if my_nm >= 0.0 {
+        (NKM_FLEXION_INTERCEPT_NM, "f")
+    } else {
+        (NKM_EXTENSION_INTERCEPT_NM, "e")
+    };
+    let a = if fx_n >= 0.0 { "a" } else { "p" };
+    let kind = match (f, a) {
+        ("f", "a") => "fa",
+        ("f", _) => "fp",
+        (_, "a") => "ea",
+        _ => "ep",
+    };
+    Nkm {
+        value: fx_n.abs() / NKM_SHEAR_INTERCEPT_N + my_nm.abs() / m_int,
+        kind,
+    }
 }

@@ -9,7 +9,9 @@
 
 use glam::{DMat3, DVec3};
 
+use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
+use super::paths::ChainPaths;
 use super::statics::{bushing_moments_nm, weights, ChainLoads, ChainSolution};
 use crate::core::statics::JointLoad;
 
@@ -25,30 +27,59 @@ pub struct JointReaction {
     pub moment_nm: DVec3,
 }
 
-/// The reaction at the joint of every body that has a parent, in the
-/// order of the bodies.
+/// The reaction at every joint of a chain model at rest, in the order of
+/// the bodies.
 pub fn joint_reactions(
     model: &ChainModel,
     s: &ChainSolution,
     loads: &ChainLoads,
 ) -> Vec<JointReaction> {
+    reactions_of(
+        model,
+        &s.kinematics,
+        Some((&s.paths, &s.force_n)),
+        loads,
+        &[],
+    )
+}
+
+/// What acts on one body besides its muscles, weights and bushings'
+/// stiffness: in motion, its inertia's d'Alembert force and moment and the
+/// bushings' damping (N, and N·mm about the model frame's origin).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ExtraLoad {
+    pub force_n: DVec3,
+    pub moment_nmm: DVec3,
+}
+
+/// The reaction at every joint of a chain model, from the muscles'
+/// tensions along their paths (none: no muscles), the weights, the
+/// bushings' stiffness and `extra` per body (empty: none), in the order
+/// of the bodies.
+pub fn reactions_of(
+    model: &ChainModel,
+    kin: &ChainKinematics,
+    muscles: Option<(&ChainPaths, &[f64])>,
+    loads: &ChainLoads,
+    extra: &[ExtraLoad],
+) -> Vec<JointReaction> {
     let nb = model.bodies.len();
     // Force (N) and moment about the world origin (N·mm) on each body.
     let mut force = vec![DVec3::ZERO; nb];
     let mut moment = vec![DVec3::ZERO; nb];
-    let kin = &s.kinematics;
-    for (m, muscle) in model.muscles.iter().enumerate() {
-        let tension = s.force_n[m];
-        let pts = &s.paths.points_mm[m];
-        for (i, seg) in pts.windows(2).enumerate() {
-            let Some(u) = (seg[1] - seg[0]).try_normalize() else {
-                continue;
-            };
-            let (b0, b1) = (muscle.path[i].body, muscle.path[i + 1].body);
-            force[b0] += tension * u;
-            moment[b0] += seg[0].cross(tension * u);
-            force[b1] -= tension * u;
-            moment[b1] -= seg[1].cross(tension * u);
+    if let Some((paths, tensions)) = muscles {
+        for (m, muscle) in model.muscles.iter().enumerate() {
+            let tension = tensions[m];
+            for (i, seg) in paths.points_mm[m].windows(2).enumerate() {
+                let Some(u) = (seg[1] - seg[0]).try_normalize() else {
+                    continue;
+                };
+                let (b0, b1) = (muscle.path[i].body, muscle.path[i + 1].body);
+                force[b0] += tension * u;
+                moment[b0] += seg[0].cross(tension * u);
+                force[b1] -= tension * u;
+                moment[b1] -= seg[1].cross(tension * u);
+            }
         }
     }
     for (b, at_mm, w) in weights(model, kin, loads) {
@@ -58,6 +89,10 @@ pub fn joint_reactions(
     for (bushing, m_child) in model.bushings.iter().zip(bushing_moments_nm(model, kin)) {
         moment[bushing.child] += m_child * 1000.0;
         moment[bushing.parent] -= m_child * 1000.0;
+    }
+    for (b, e) in extra.iter().enumerate().take(nb) {
+        force[b] += e.force_n;
+        moment[b] += e.moment_nmm;
     }
     // Sum each subtree, children before parents (bodies are listed parents first).
     for b in (0..nb).rev() {
@@ -71,23 +106,28 @@ pub fn joint_reactions(
         .bodies
         .iter()
         .enumerate()
-        .filter_map(|(b, body)| {
-            let p = body.parent?;
-            let centre = body
-                .joint
-                .first()
-                .map(|r| kin.point_mm(p, r.through_mm))
-                .unwrap_or_else(|| kin.point_mm(b, body.frame_origin_mm));
+        .filter(|(_, body)| body.parent.is_some())
+        .map(|(b, _)| {
+            let centre = joint_centre_mm(model, kin, b);
             let f = -force[b];
-            let m_origin = -moment[b];
-            Some(JointReaction {
+            JointReaction {
                 child: b,
                 centre_mm: centre,
                 force_n: f,
-                moment_nm: (m_origin - centre.cross(f)) / 1000.0,
-            })
+                moment_nm: (-moment[b] - centre.cross(f)) / 1000.0,
+            }
         })
         .collect()
+}
+
+/// The centre of body `b`'s joint with its parent now (mm): its first
+/// rotation's point, or the body's frame origin.
+pub fn joint_centre_mm(model: &ChainModel, kin: &ChainKinematics, b: usize) -> DVec3 {
+    let body = &model.bodies[b];
+    match (body.parent, body.joint.first()) {
+        (Some(p), Some(r)) => kin.point_mm(p, r.through_mm),
+        _ => kin.point_mm(b, body.frame_origin_mm),
+    }
 }
 
 /// A joint's reaction as a load in the joint's own frame, with the same
@@ -103,8 +143,7 @@ pub fn joint_reactions(
 /// follows the disc's mid-plane; without one, the child's OpenSim y axis.
 /// Anterior is the mean of the two bodies' OpenSim x axes made
 /// perpendicular to n; left is n × anterior.
-pub fn joint_load(model: &ChainModel, s: &ChainSolution, j: &JointReaction) -> JointLoad {
-    let kin = &s.kinematics;
+pub fn joint_load(model: &ChainModel, kin: &ChainKinematics, j: &JointReaction) -> JointLoad {
     let body = &model.bodies[j.child];
     let turn = |b: usize| kin.world_from_body[b].matrix3;
     let (r_child, r_parent) = (turn(j.child), body.parent.map_or(DMat3::IDENTITY, turn));

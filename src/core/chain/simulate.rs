@@ -8,9 +8,11 @@
 
 use std::cell::RefCell;
 
+use glam::DVec3;
 use ode_solvers::{DVector, Dopri5, Rk4, System};
 
 use super::dynamics::{acceleration_rad_s2, DynamicsError, MotionForces};
+use super::limits::RangeLimits;
 use super::model::ChainModel;
 use super::statics::ChainLoads;
 
@@ -26,18 +28,57 @@ pub const MIN_DT_OUT_S: f64 = 1e-5;
 /// The largest pulse a simulation takes (G), either way.
 pub const MAX_PULSE_G: f64 = 30.0;
 
-/// T1's acceleration against time, forward (+x) in G.
+/// The direction of a pulse on T1 in the thorax's frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PulseAxis {
+    /// +x: T1 driven forward (a rear impact; a negative peak is a frontal
+    /// one).
+    Forward,
+    /// +z: T1 driven up along the trunk (a pilot's +Gz, an ejection seat).
+    Up,
+}
+
+impl PulseAxis {
+    fn unit(self) -> DVec3 {
+        match self {
+            PulseAxis::Forward => DVec3::X,
+            PulseAxis::Up => DVec3::Z,
+        }
+    }
+}
+
+/// One sample of a pulse table: T1's acceleration at a time (G, on top
+/// of gravity's 1 G).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PulseSample {
+    pub t_s: f64,
+    pub forward_g: f64,
+    pub up_g: f64,
+}
+
+/// T1's acceleration against time (G, in the thorax's frame, on top of
+/// gravity's 1 G: the simulation's field is their sum).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Pulse<'a> {
     /// No pulse: gravity only.
     None,
     /// `peak_g · sin(π t / duration)` for `0 ≤ t ≤ duration`, then 0 (a
     /// sled's half-sine: 3.6 G for 100 ms is Δv = 8.1 km/h).
-    HalfSine { peak_g: f64, duration_s: f64 },
-    /// Samples (time s, forward G), times increasing: linear between
-    /// them, 0 before the first and after the last (a pulse from a CSV
-    /// file, [`parse_pulse_csv`]).
-    Table(&'a [(f64, f64)]),
+    HalfSine {
+        peak_g: f64,
+        duration_s: f64,
+        axis: PulseAxis,
+    },
+    /// A ramp from 0 at t = 0 to `to_g` at `rise_s`, held after (a pilot's
+    /// G onset: `to_g` 8 along `Up` takes 1 G to 9 G).
+    Onset {
+        to_g: f64,
+        rise_s: f64,
+        axis: PulseAxis,
+    },
+    /// Samples, times increasing: linear between them, 0 before the first
+    /// and after the last (a pulse from a CSV file, [`parse_pulse_csv`]).
+    Table(&'a [PulseSample]),
 }
 
 /// The JARI volunteers' rear impact: a 3.6 G, 100 ms half-sine on T1
@@ -45,63 +86,88 @@ pub enum Pulse<'a> {
 pub const REAR_8_KM_H: Pulse<'static> = Pulse::HalfSine {
     peak_g: 3.6,
     duration_s: 0.1,
+    axis: PulseAxis::Forward,
 };
 
-/// A pulse file's samples: a header `t_s,forward_g`, then a line per
-/// sample, times strictly increasing from 0 or later, at most
-/// [`MAX_DURATION_S`], accelerations within ±[`MAX_PULSE_G`] G.
+/// A pulse file's header, without and with the upward column.
+pub const PULSE_HEADERS: [&str; 2] = ["t_s,forward_g", "t_s,forward_g,up_g"];
+
+/// A pulse file's samples: a header `t_s,forward_g` (or
+/// `t_s,forward_g,up_g`), then a line per sample, times strictly
+/// increasing from 0 or later, at most [`MAX_DURATION_S`], accelerations
+/// within ±[`MAX_PULSE_G`] G.
 ///
 /// Returns: the samples, or the first problem as `ORIGIN:LINE: what to
 /// change`.
-pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<(f64, f64)>, String> {
+pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<PulseSample>, String> {
     let mut lines = text
         .lines()
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty());
     let at = |i: usize| format!("{origin}:{}", i + 1);
-    match lines.next() {
-        Some((_, h)) if h.trim().replace(' ', "") == "t_s,forward_g" => {}
+    let columns = match lines.next() {
         Some((i, h)) => {
+            let h = h.trim().replace(' ', "");
+            match PULSE_HEADERS.iter().position(|x| *x == h) {
+                Some(p) => p + 2,
+                None => return Err(format!(
+                    "{}: the header is {h:?}: write `t_s,forward_g` or `t_s,forward_g,up_g` (T1's acceleration in G, on top of gravity, against time in s; its rotation is not in yet)",
+                    at(i),
+                )),
+            }
+        }
+        None => {
             return Err(format!(
-                "{}: the header is {:?}: write `t_s,forward_g` (T1's forward acceleration in G against time in s; its rotation is not in yet)",
-                at(i),
-                h.trim()
+                "{origin}: the pulse file is empty: write `t_s,forward_g` and a line per sample"
             ))
         }
-        None => return Err(format!("{origin}: the pulse file is empty: write `t_s,forward_g` and a line per sample")),
-    }
-    let mut out: Vec<(f64, f64)> = Vec::new();
+    };
+    let mut out: Vec<PulseSample> = Vec::new();
     for (i, l) in lines {
         let cells: Vec<&str> = l.split(',').map(str::trim).collect();
-        let [t, g] = cells[..] else {
+        if cells.len() != columns {
             return Err(format!(
-                "{}: {} values: write TIME_S,FORWARD_G",
+                "{}: {} values: write {} per line, as the header",
                 at(i),
-                cells.len()
+                cells.len(),
+                if columns == 2 {
+                    "TIME_S,FORWARD_G"
+                } else {
+                    "TIME_S,FORWARD_G,UP_G"
+                }
             ));
-        };
-        let (Ok(t), Ok(g)) = (t.parse::<f64>(), g.parse::<f64>()) else {
-            return Err(format!("{}: {l:?} is not two numbers", at(i)));
-        };
+        }
+        let values: Vec<f64> = cells.iter().filter_map(|c| c.parse::<f64>().ok()).collect();
+        if values.len() != columns {
+            return Err(format!("{}: {l:?} is not {columns} numbers", at(i)));
+        }
+        let t = values[0];
         if !(t.is_finite() && (0.0..=MAX_DURATION_S).contains(&t)) {
             return Err(format!(
                 "{}: a time of {t} s: give one from 0 to {MAX_DURATION_S} s",
                 at(i)
             ));
         }
-        if !(g.is_finite() && g.abs() <= MAX_PULSE_G) {
+        if let Some(g) = values[1..]
+            .iter()
+            .find(|g| !(g.is_finite() && g.abs() <= MAX_PULSE_G))
+        {
             return Err(format!(
                 "{}: {g} G: give one within ±{MAX_PULSE_G} G",
                 at(i)
             ));
         }
-        if out.last().is_some_and(|(last, _)| t <= *last) {
+        if out.last().is_some_and(|last| t <= last.t_s) {
             return Err(format!(
                 "{}: the time {t} s does not come after the line before's",
                 at(i)
             ));
         }
-        out.push((t, g));
+        out.push(PulseSample {
+            t_s: t,
+            forward_g: values[1],
+            up_g: values.get(2).copied().unwrap_or(0.0),
+        });
     }
     if out.len() < 2 {
         return Err(format!(
@@ -113,42 +179,79 @@ pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<(f64, f64)>, Stri
 }
 
 impl Pulse<'_> {
-    /// T1's forward acceleration at `t_s` (G).
-    pub fn forward_g(&self, t_s: f64) -> f64 {
+    /// T1's acceleration at `t_s` (G, x forward, z up; on top of gravity).
+    pub fn acceleration_g(&self, t_s: f64) -> DVec3 {
         match *self {
-            Pulse::None => 0.0,
-            Pulse::HalfSine { peak_g, duration_s } => {
+            Pulse::None => DVec3::ZERO,
+            Pulse::HalfSine {
+                peak_g,
+                duration_s,
+                axis,
+            } => {
                 if (0.0..=duration_s).contains(&t_s) {
-                    peak_g * (std::f64::consts::PI * t_s / duration_s).sin()
+                    axis.unit() * peak_g * (std::f64::consts::PI * t_s / duration_s).sin()
                 } else {
-                    0.0
+                    DVec3::ZERO
                 }
             }
+            Pulse::Onset { to_g, rise_s, axis } => {
+                axis.unit() * to_g * (t_s / rise_s).clamp(0.0, 1.0)
+            }
             Pulse::Table(samples) => {
-                let i = samples.partition_point(|(t, _)| *t <= t_s);
+                let i = samples.partition_point(|s| s.t_s <= t_s);
+                let g = |s: &PulseSample| DVec3::new(s.forward_g, 0.0, s.up_g);
                 match (
                     i.checked_sub(1).and_then(|j| samples.get(j)),
                     samples.get(i),
                 ) {
-                    (Some(&(t0, g0)), Some(&(t1, g1))) => g0 + (g1 - g0) * (t_s - t0) / (t1 - t0),
-                    (Some(&(t0, g0)), None) if t_s == t0 => g0,
-                    _ => 0.0,
+                    (Some(a), Some(b)) => g(a) + (g(b) - g(a)) * ((t_s - a.t_s) / (b.t_s - a.t_s)),
+                    (Some(a), None) if t_s == a.t_s => g(a),
+                    _ => DVec3::ZERO,
                 }
             }
         }
     }
 
-    /// The change of T1's speed over the pulse (m/s): `2 peak g T / π`.
-    pub fn delta_v_m_s(&self, g_m_s2: f64) -> f64 {
+    /// T1's forward acceleration at `t_s` (G).
+    pub fn forward_g(&self, t_s: f64) -> f64 {
+        self.acceleration_g(t_s).x
+    }
+
+    /// The change of T1's velocity over the pulse, up to `until_s` (m/s,
+    /// x forward, z up): a half-sine's `2 peak g T / π`.
+    pub fn delta_v_m_s(&self, g_m_s2: f64, until_s: f64) -> DVec3 {
         match *self {
-            Pulse::None => 0.0,
-            Pulse::HalfSine { peak_g, duration_s } => {
-                2.0 * peak_g * g_m_s2 * duration_s / std::f64::consts::PI
+            Pulse::None => DVec3::ZERO,
+            Pulse::HalfSine {
+                peak_g,
+                duration_s,
+                axis,
+            } => {
+                let t = until_s.clamp(0.0, duration_s);
+                let area = peak_g * duration_s / std::f64::consts::PI
+                    * (1.0 - (std::f64::consts::PI * t / duration_s).cos());
+                axis.unit() * area * g_m_s2
+            }
+            Pulse::Onset { to_g, rise_s, axis } => {
+                let t = until_s.max(0.0);
+                let area = if t <= rise_s {
+                    0.5 * to_g * t * t / rise_s
+                } else {
+                    to_g * (t - 0.5 * rise_s)
+                };
+                axis.unit() * area * g_m_s2
             }
             Pulse::Table(samples) => {
-                let area: f64 = samples
+                let area: DVec3 = samples
                     .windows(2)
-                    .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+                    .filter(|w| w[0].t_s < until_s)
+                    .map(|w| {
+                        let g = |s: &PulseSample| DVec3::new(s.forward_g, 0.0, s.up_g);
+                        let end = w[1].t_s.min(until_s);
+                        let at_end = g(&w[0])
+                            + (g(&w[1]) - g(&w[0])) * ((end - w[0].t_s) / (w[1].t_s - w[0].t_s));
+                        0.5 * (g(&w[0]) + at_end) * (end - w[0].t_s)
+                    })
                     .sum();
                 area * g_m_s2
             }
@@ -167,10 +270,14 @@ pub struct Simulation<'a> {
     /// Each muscle's tension, held (N), or none: the muscles off.
     pub muscle_force_n: Option<&'a [f64]>,
     pub bushing_damping: bool,
+    /// Range limits on the coordinates (none: as HYOID's file, and
+    /// OpenSim's comparison).
+    pub limits: Option<RangeLimits>,
 }
 
 impl<'a> Simulation<'a> {
-    /// `model` under 1 G and `pulse`, the muscles off, the bushings damped.
+    /// `model` under 1 G and `pulse`, the muscles off, the bushings damped,
+    /// no range limits.
     pub fn passive(model: &'a ChainModel, pulse: Pulse<'a>) -> Simulation<'a> {
         Simulation {
             model,
@@ -178,7 +285,18 @@ impl<'a> Simulation<'a> {
             pulse,
             muscle_force_n: None,
             bushing_damping: true,
+            limits: None,
         }
+    }
+}
+
+impl Simulation<'_> {
+    /// The loads at `t_s`: gravity and the helmet with the pulse's
+    /// acceleration added to the field.
+    pub fn loads_at(&self, t_s: f64) -> ChainLoads {
+        let mut loads = self.loads;
+        loads.acceleration_g += self.pulse.acceleration_g(t_s);
+        loads
     }
 }
 
@@ -233,12 +351,12 @@ impl System<f64, DVector<f64>> for Equations<'_> {
     fn system(&self, t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
         let k = y.len() / 2;
         let (q, v) = (&y.as_slice()[..k], &y.as_slice()[k..]);
-        let mut loads = self.sim.loads;
-        loads.acceleration_g.x += self.sim.pulse.forward_g(t);
+        let loads = self.sim.loads_at(t);
         let forces = MotionForces {
             loads: &loads,
             muscle_force_n: self.sim.muscle_force_n,
             bushing_damping: self.sim.bushing_damping,
+            limits: self.sim.limits,
         };
         match acceleration_rad_s2(self.sim.model, q, v, &forces) {
             Ok(a) => {

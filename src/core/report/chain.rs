@@ -52,7 +52,7 @@ pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReact
     }
     out += "\n\njoint                     force N   compression N   AP shear N   lateral shear N   moment N·m\n";
     for j in reactions {
-        let l = joint_load(model, s, j);
+        let l = joint_load(model, &s.kinematics, j);
         // No "-0.0" for a value that prints as zero.
         let z = |v: f64| super::clean(v, 1);
         out += &format!(
@@ -114,7 +114,7 @@ pub fn chain_json(
     let joints: Vec<Value> = reactions
         .iter()
         .map(|j| {
-            let l = joint_load(model, s, j);
+            let l = joint_load(model, &s.kinematics, j);
             json!({
                 "joint": joint_label(model, j.child), "child": model.bodies[j.child].name,
                 "centre_mm": j.centre_mm.to_array(), "force_n": j.force_n.to_array(),
@@ -195,7 +195,7 @@ pub fn chain_csv_row(
             cells.push("ok".into());
             cells.extend(s.force_n.iter().map(|f| num(*f)));
             for j in reactions {
-                let l = joint_load(model, s, j);
+                let l = joint_load(model, &s.kinematics, j);
                 cells.push(num(j.force_n.length()));
                 cells.push(num(l.compression_n));
                 cells.push(num(l.shear_ap_n));

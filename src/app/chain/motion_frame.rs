@@ -1,0 +1,109 @@
+//! The frame of one instant of a motion for the scene and the forces
+//! panel, and the values the motion plot draws.
+
+use super::motion::Quantity;
+use super::ChainSolved;
+use crate::core::chain::kinematics::ChainKinematics;
+use crate::core::chain::model::ChainModel;
+use crate::core::chain::paths::chain_paths;
+use crate::core::chain::reactions::{joint_centre_mm, JointReaction};
+use crate::core::chain::run::MotionRun;
+use crate::core::chain::statics::{
+    bushing_generalised_nm, full_activation_forces_n, gravity_generalised_nm, ChainOptions,
+    ChainSolution,
+};
+
+/// Linear interpolation between output `i` and `i + 1` at weight `w`.
+fn lerp(a: f64, b: f64, w: f64) -> f64 {
+    a + (b - a) * w
+}
+
+/// The output before `t_s` and the weight of the one after.
+fn bracket(time_s: &[f64], t_s: f64) -> (usize, f64) {
+    let n = time_s.len();
+    if n < 2 {
+        return (0, 0.0);
+    }
+    let i = time_s.partition_point(|t| *t <= t_s).clamp(1, n - 1) - 1;
+    let w = ((t_s - time_s[i]) / (time_s[i + 1] - time_s[i])).clamp(0.0, 1.0);
+    (i, w)
+}
+
+/// The run at `t_s` as a solved pose for the scene and the forces panel:
+/// the coordinates and the joint reactions interpolated between outputs,
+/// the muscles at their held tensions (none at rest).
+pub fn frame_at(model: &ChainModel, run: &MotionRun, t_s: f64) -> ChainSolved {
+    let tr = &run.trajectory;
+    let (i, w) = bracket(&tr.time_s, t_s);
+    let j = (i + 1).min(tr.q_rad.len() - 1);
+    let q: Vec<f64> = tr.q_rad[i]
+        .iter()
+        .zip(&tr.q_rad[j])
+        .map(|(a, b)| lerp(*a, *b, w))
+        .collect();
+    let kin = ChainKinematics::unchecked(model, &q);
+    let paths = chain_paths(model, &kin);
+    let full = full_activation_forces_n(model, &paths, Default::default());
+    let force: Vec<f64> = run
+        .tensions_n
+        .clone()
+        .unwrap_or_else(|| vec![0.0; model.muscles.len()]);
+    let activation = force
+        .iter()
+        .zip(&full)
+        .map(|(f, m)| {
+            if *m > 0.0 {
+                (f / m).clamp(0.0, 1.0)
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let loads = run.request.loads(model);
+    let reactions = run.loads[i]
+        .reactions
+        .iter()
+        .zip(&run.loads[j].reactions)
+        .map(|(a, b)| JointReaction {
+            child: a.child,
+            centre_mm: joint_centre_mm(model, &kin, a.child),
+            force_n: a.force_n.lerp(b.force_n, w),
+            moment_nm: a.moment_nm.lerp(b.moment_nm, w),
+        })
+        .collect();
+    let solution = ChainSolution {
+        gravity_nm: gravity_generalised_nm(model, &kin, &loads),
+        bushing_nm: bushing_generalised_nm(model, &kin),
+        kinematics: kin,
+        paths,
+        full_force_n: full,
+        activation,
+        passive_force_n: vec![0.0; model.muscles.len()],
+        force_n: force,
+        options: ChainOptions::default(),
+    };
+    ChainSolved {
+        solution,
+        reactions,
+    }
+}
+
+/// A value of the run at output `i` for the plot and the readout.
+pub fn value_at(run: &MotionRun, q: Quantity, i: usize, joint: usize) -> f64 {
+    match q {
+        Quantity::HeadExtension => run.head.get(i).map_or(0.0, |h| h.extension_deg),
+        Quantity::Retraction => run.head.get(i).map_or(0.0, |h| h.retraction_mm),
+        Quantity::Nic => run.nic_m2_s2.get(i).copied().unwrap_or(0.0),
+        Quantity::Nkm => run.nkm.get(i).map_or(0.0, |n| n.value),
+        Quantity::Compression => run.loads[i].joint_loads[joint].compression_n,
+        Quantity::Shear => run.loads[i].joint_loads[joint].shear_ap_n,
+        Quantity::Pulse => {
+            let a = run
+                .request
+                .pulse
+                .pulse()
+                .acceleration_g(run.trajectory.time_s[i]);
+            a.x + a.z
+        }
+    }
+}
