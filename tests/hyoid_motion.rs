@@ -12,7 +12,7 @@ use neckload::core::chain::injury::{
 use neckload::core::chain::kinematics::ChainKinematics;
 use neckload::core::chain::motion::{loads_at, HeadLoad};
 use neckload::core::chain::reactions::joint_reactions;
-use neckload::core::chain::scenario::{scenario, start_tensions_n, Start, SCENARIOS};
+use neckload::core::chain::scenario::{scenario, start_drive, MuscleDrive, Start, SCENARIOS};
 use neckload::core::chain::simulate::{simulate, Pulse, Simulation, REAR_8_KM_H};
 use neckload::core::chain::statics::{solve_chain, ChainLoads};
 
@@ -24,15 +24,17 @@ use common::{hyoid, tol};
 fn at_a_balanced_rest_the_reactions_are_the_statics() {
     let m = hyoid();
     let loads = ChainLoads::default();
-    let tensions = start_tensions_n(&m, &loads, Start::Balanced)
-        .expect("neutral balances")
-        .expect("tensions");
+    let MuscleDrive::Held(tensions) =
+        start_drive(&m, &loads, Start::Balanced).expect("neutral balances")
+    else {
+        panic!("held tensions")
+    };
     let rest = vec![0.0; m.coordinates.len()];
     let sim = Simulation {
         muscle_force_n: Some(&tensions),
         ..Simulation::passive(&m, Pulse::None)
     };
-    let got = loads_at(&sim, 0.0, &rest, &rest).expect("loads");
+    let got = loads_at(&sim, 0.0, (&rest, &rest), &[]).expect("loads");
     let worst_acc = got.qddot_rad_s2.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
     assert!(
         worst_acc < tol::BALANCED_ACCELERATION_RAD_S2,
@@ -78,7 +80,7 @@ fn the_neck_pushes_the_head_by_its_mass_times_its_acceleration() {
         let acc = (p(i + 1) - 2.0 * p(i) + p(i - 1)) / (dt * dt) / 1000.0;
         let field = -g * sim.loads_at(t.time_s[i]).acceleration_g;
         let want = mass * (acc - field);
-        let l = loads_at(&sim, t.time_s[i], &t.q_rad[i], &t.qdot_rad_s[i]).expect("loads");
+        let l = loads_at(&sim, t.time_s[i], (&t.q_rad[i], &t.qdot_rad_s[i]), &[]).expect("loads");
         let head = l.head.expect("a head");
         let turn = ChainKinematics::unchecked(&m, &t.q_rad[i]).world_from_body[skull].matrix3;
         let got = turn * head.force_n;
@@ -98,7 +100,7 @@ fn with_the_muscles_off_the_head_load_is_the_skull_joint_reaction() {
     let t = simulate(sim, (&rest, &rest), 0.1, 0.01).expect("runs");
     let skull = m.body("skull").expect("skull");
     for i in [3, 6, 9] {
-        let l = loads_at(&sim, t.time_s[i], &t.q_rad[i], &t.qdot_rad_s[i]).expect("loads");
+        let l = loads_at(&sim, t.time_s[i], (&t.q_rad[i], &t.qdot_rad_s[i]), &[]).expect("loads");
         let head = l.head.expect("head");
         let r = l
             .reactions
@@ -160,9 +162,10 @@ fn every_scenario_has_its_named_pulse() {
 fn a_balanced_start_stays_near_neutral_without_a_pulse() {
     let m = hyoid();
     let loads = ChainLoads::default();
-    let tensions = start_tensions_n(&m, &loads, Start::Balanced)
-        .expect("balances")
-        .expect("tensions");
+    let MuscleDrive::Held(tensions) = start_drive(&m, &loads, Start::Balanced).expect("balances")
+    else {
+        panic!("held tensions")
+    };
     let rest = vec![0.0; m.coordinates.len()];
     let held = Simulation {
         muscle_force_n: Some(&tensions),
@@ -300,7 +303,7 @@ fn the_range_limits_hold_a_rear_impact_near_the_ends() {
     };
     let (f, h) = (past(&free), past(&held));
     println!("rear8 at 300 ms: furthest past an end {f:.1}° without limits, {h:.1}° with");
-    assert!(f > 30.0, "{f}");
+    assert!(f > 10.0, "{f}");
     assert!(h < 8.0, "{h}");
 }
 
@@ -328,7 +331,7 @@ fn simulate_runs_a_scenario_as_csv_and_as_json_with_the_same_numbers() {
     assert_eq!(doc["schema"], 2);
     assert_eq!(doc["kind"], "simulation");
     assert_eq!(doc["scenario"], "rear8");
-    assert_eq!(doc["start"], "balanced");
+    assert_eq!(doc["start"], "excited");
     let times = doc["time_s"].as_array().expect("times");
     assert_eq!(times.len(), 31);
     for key in ["q_deg", "t1_acceleration_g", "in_range"] {
@@ -389,7 +392,7 @@ fn simulate_names_what_is_wrong_with_its_arguments() {
         (vec!["--scenario", "rear9"], "choose one of rear8"),
         (
             vec!["--scenario", "rear8", "--start", "sitting"],
-            "write balanced or rest",
+            "write excited, balanced or rest",
         ),
         (
             vec!["--scenario", "rear8", "--helmet-mass", "9"],
@@ -464,4 +467,53 @@ fn validation_md_holds_the_scenario_table() {
         doc.contains(&table),
         "docs/validation.md §Motion is out of date; paste:\n{table}"
     );
+}
+
+#[test]
+fn an_excited_start_stays_still_without_a_pulse_and_its_muscles_resist_one() {
+    use neckload::core::chain::run::{run_motion, MotionRequest, PulseSource};
+    let m = hyoid();
+    let still = run_motion(
+        &m,
+        MotionRequest {
+            pulse: PulseSource::Fixed(Pulse::None),
+            ..MotionRequest::named("rear8").expect("rear8")
+        },
+    )
+    .expect("runs");
+    let drift = still
+        .trajectory
+        .q_rad
+        .iter()
+        .flatten()
+        .fold(0.0_f64, |a, v| a.max(v.abs().to_degrees()));
+    println!("300 ms from the excited start without a pulse: drift {drift:.1e}°");
+    assert!(drift < 1e-6, "{drift}°");
+    // Under the pulse the muscles' force–velocity and force–length resist:
+    // less extension than with tensions held.
+    let excited = run_motion(&m, MotionRequest::named("rear8").expect("rear8")).expect("runs");
+    let held = run_motion(
+        &m,
+        MotionRequest {
+            start: Start::Balanced,
+            ..MotionRequest::named("rear8").expect("rear8")
+        },
+    )
+    .expect("runs");
+    let peak = |r: &neckload::core::chain::run::MotionRun| {
+        r.head
+            .iter()
+            .map(|h| h.extension_deg)
+            .fold(f64::MIN, f64::max)
+    };
+    println!(
+        "rear8 peak head extension: {:.1}° excited, {:.1}° held",
+        peak(&excited),
+        peak(&held)
+    );
+    assert!(peak(&excited) < peak(&held) - 3.0);
+    // The tensions change as the muscles stretch.
+    let t0 = &excited.loads[0].tension_n;
+    let t1 = &excited.loads[150].tension_n;
+    assert!(t0.iter().zip(t1).any(|(a, b)| (a - b).abs() > 1.0));
 }

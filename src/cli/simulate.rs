@@ -36,11 +36,18 @@ pub struct SimulateCommand {
     /// samples, 0 outside; G on top of gravity's 1 G).
     #[arg(long, value_name = "FILE")]
     pub pulse: Option<PathBuf>,
-    /// How the motion starts: `balanced` (neutral, the muscles holding the
-    /// tensions that balance it under 1 G) or `rest` (neutral, muscles
-    /// off).
-    #[arg(long, default_value = "balanced", value_name = "balanced|rest")]
+    /// How the motion starts: `excited` (neutral, balanced by the statics,
+    /// the muscles then held at the excitations that balance it: their
+    /// force follows their length and speed, rigid tendons), `balanced`
+    /// (the muscles holding the tensions that balance it) or `rest`
+    /// (neutral, muscles off).
+    #[arg(long, default_value = "excited", value_name = "excited|balanced|rest")]
     pub start: String,
+    /// Every muscle held at this excitation (0…1) from neutral at rest, a
+    /// Millard muscle with a rigid tendon and its activation dynamics
+    /// (`--start` then does not apply; 0 is the muscles' minimum activation).
+    #[arg(long, value_name = "U", conflicts_with = "start")]
+    pub excitation: Option<f64>,
     /// A helmet at the skull's centre of mass, kg (a scenario's own if
     /// left out).
     #[arg(long, value_name = "KG")]
@@ -140,7 +147,8 @@ impl SimulateCommand {
             r.helmet_kg = h;
         }
         r.start = Start::parse(&self.start)
-            .ok_or_else(|| format!("--start {:?}: write balanced or rest", self.start))?;
+            .ok_or_else(|| format!("--start {:?}: write excited, balanced or rest", self.start))?;
+        r.excitation = self.excitation;
         r.dt_out_s = self.dt_out;
         r.bushing_damping = !self.no_damping;
         if self.no_limits {

@@ -13,7 +13,8 @@ use super::WebApp;
 #[wasm_bindgen]
 impl WebHandle {
     /// Runs scenario `scenario` (`"rear8"`, `"gz9"` …) on the chain model
-    /// shown from `start` (`"balanced"`, the default, or `"rest"`) and
+    /// shown from `start` (`"excited"`, the default, `"balanced"` or
+    /// `"rest"`) and
     /// returns `neckload simulate --scenario NAME --json`'s series as an
     /// object; `null` (and the notice says why) when it cannot.
     pub fn simulate(&self, scenario: JsValue, start: JsValue) -> Result<JsValue, JsValue> {
@@ -27,7 +28,12 @@ impl WebHandle {
         let start = if start.is_undefined() {
             None
         } else {
-            Some(text(&start, f, "start", "\"balanced\" or \"rest\"")?)
+            Some(text(
+                &start,
+                f,
+                "start",
+                "\"excited\", \"balanced\" or \"rest\"",
+            )?)
         };
         let Some(mut w) = self.runner.app_mut::<WebApp>() else {
             return Ok(JsValue::NULL);

@@ -94,7 +94,7 @@ impl Default for MotionMode {
         MotionMode {
             open: false,
             scenario: 0,
-            start: Start::Balanced,
+            start: Start::Excited,
             limits: true,
             run: None,
             run_for: None,
@@ -243,7 +243,7 @@ impl ChainState {
             "{} at t = {:.0} ms (forward dynamics): {}; the joint loads include the bodies' inertia",
             self.motion.scenario_name(),
             self.motion.t_s * 1000.0,
-            run.request.start.muscles_label()
+            run.request.muscles_words()
         ))
     }
 
@@ -274,10 +274,12 @@ impl ChainState {
                 .labelled_by(label.id);
         }
         ui.horizontal_wrapped(|ui| {
-            ui.label("start");
-            ui.selectable_value(&mut m.start, Start::Balanced, "balanced")
+            ui.label("muscles");
+            ui.selectable_value(&mut m.start, Start::Excited, "react")
+                .on_hover_text(Start::Excited.muscles_label());
+            ui.selectable_value(&mut m.start, Start::Balanced, "hold")
                 .on_hover_text(Start::Balanced.muscles_label());
-            ui.selectable_value(&mut m.start, Start::Rest, "muscles off")
+            ui.selectable_value(&mut m.start, Start::Rest, "off")
                 .on_hover_text(
                     "at rest in neutral with no muscle force: gravity folds the neck at once",
                 );

@@ -9,7 +9,8 @@ use crate::core::report::motion::motion_json;
 
 impl NeckloadApp {
     /// Runs scenario `name` on the chain model shown, from `start`
-    /// (`"balanced"` or `"rest"`; none: balanced), without showing it.
+    /// (`"excited"`, `"balanced"` or `"rest"`; none: excited), without
+    /// showing it.
     ///
     /// Returns: the JSON of `neckload simulate --scenario NAME --json`, or
     /// what is wrong (no chain model shown, no such scenario or start).
@@ -19,8 +20,9 @@ impl NeckloadApp {
             .ok_or("simulate takes a chain model: show HYOID 1.2 first (setModel(\"hyoid12\"))")?;
         let mut request = MotionRequest::of(scenario(name)?);
         if let Some(s) = start {
-            request.start = Start::parse(s)
-                .ok_or_else(|| format!("start {s:?}: give \"balanced\" or \"rest\""))?;
+            request.start = Start::parse(s).ok_or_else(|| {
+                format!("start {s:?}: give \"excited\", \"balanced\" or \"rest\"")
+            })?;
         }
         let run = run_motion(&c.model, request)?;
         Ok(motion_json(&c.model, &run))

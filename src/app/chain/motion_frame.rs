@@ -44,21 +44,28 @@ pub fn frame_at(model: &ChainModel, run: &MotionRun, t_s: f64) -> ChainSolved {
     let kin = ChainKinematics::unchecked(model, &q);
     let paths = chain_paths(model, &kin);
     let full = full_activation_forces_n(model, &paths, Default::default());
-    let force: Vec<f64> = run
-        .tensions_n
-        .clone()
-        .unwrap_or_else(|| vec![0.0; model.muscles.len()]);
-    let activation = force
+    let force: Vec<f64> = run.loads[i]
+        .tension_n
         .iter()
-        .zip(&full)
-        .map(|(f, m)| {
-            if *m > 0.0 {
-                (f / m).clamp(0.0, 1.0)
-            } else {
-                0.0
-            }
-        })
+        .zip(&run.loads[j].tension_n)
+        .map(|(a, b)| lerp(*a, *b, w))
         .collect();
+    // The activation state where the muscles are driven; else the share
+    // of the force at full activation a held tension is.
+    let activation = match (tr.activation.get(i), tr.activation.get(j)) {
+        (Some(a), Some(b)) => a.iter().zip(b).map(|(x, y)| lerp(*x, *y, w)).collect(),
+        _ => force
+            .iter()
+            .zip(&full)
+            .map(|(f, m)| {
+                if *m > 0.0 {
+                    (f / m).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                }
+            })
+            .collect(),
+    };
     let loads = run.request.loads(model);
     let reactions = run.loads[i]
         .reactions

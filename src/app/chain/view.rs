@@ -271,7 +271,9 @@ fn text_setting(c: &mut ChainState, key: &str, value: &str, notices: &mut Vec<St
     if key == "start" {
         match crate::core::chain::scenario::Start::parse(value) {
             Some(s) => c.motion.start = s,
-            None => notices.push(format!("start={value} is not balanced or rest: ignored")),
+            None => notices.push(format!(
+                "start={value} is not excited, balanced or rest: ignored"
+            )),
         }
         return true;
     }

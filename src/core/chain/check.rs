@@ -8,7 +8,7 @@ use glam::DVec3;
 use toml::Spanned;
 
 use super::file::RawMuscle;
-use super::millard::{ActiveForceLength, FiberForceLength};
+use super::millard::{ActiveForceLength, FiberForceLength, ForceVelocity};
 use super::model::{body_index, Body, Muscle, MuscleDynamics, PathPoint};
 use crate::core::error::{line_col, ModelError};
 
@@ -95,6 +95,7 @@ pub(super) fn muscle(
         active_force_length: m.active_force_length,
         curve: ActiveForceLength::new(m.active_force_length),
         passive_curve: FiberForceLength::opensim_default(),
+        velocity_curve: ForceVelocity::new(dynamics.force_velocity),
         path,
         dynamics,
     })
@@ -128,12 +129,12 @@ fn dynamics(
         && m.fibre_damping >= 0.0
         && m.maximum_pennation_rad > 0.0
         && m.maximum_pennation_rad < std::f64::consts::FRAC_PI_2
-        && finite_all(&m.force_velocity);
+        && ForceVelocity::valid_parameters(m.force_velocity);
     if !ok {
         return Err(at.err(
             span,
             format!(
-                "muscle {}: its dynamic properties must be finite, time constants, velocity and tendon strain > 0, default activation within 0…1, damping ≥ 0, maximum pennation within 0…π/2",
+                "muscle {}: its dynamic properties must be finite, time constants, velocity and tendon strain > 0, default activation within 0…1, damping ≥ 0, maximum pennation within 0…π/2, and a force–velocity curve OpenSim would build (its checks: 0 ≤ slope at v_max < 1 < isometric slope, eccentric force multiplier > 1, …)",
                 m.name
             ),
         ));

@@ -229,3 +229,75 @@ impl FiberForceLength {
         }
     }
 }
+
+/// A force–velocity curve: f(ṽ), ṽ the fibre's lengthening velocity over
+/// its maximum contraction velocity (−1 shortening at v_max, 0 isometric,
+/// +1 lengthening at v_max), as OpenSim's `ForceVelocityCurve` builds it
+/// (SmoothSegmentedFunctionFactory::createFiberForceVelocityCurve): four
+/// corners through (−1, 0), (−0.9, ·), (0, 1), (0.9, ·) and (1, f_max E),
+/// linear with the end slopes beyond ±1.
+#[derive(Debug, Clone)]
+pub struct ForceVelocity {
+    segments: Vec<Segment>,
+    slope_concentric: f64,
+    slope_eccentric: f64,
+    eccentric_max: f64,
+}
+
+impl ForceVelocity {
+    /// Whether the file's eight `force_velocity` values make a curve, by
+    /// OpenSim's own checks (0 ≤ dydxC < 1, dydxC < dydxNearC ≤ 1,
+    /// dydxIso > 1, 0 ≤ dydxE ≤ dydxNearE < fmaxE − 1, fmaxE > 1, both
+    /// curvinesses within 0…1).
+    pub fn valid_parameters(p: [f64; 8]) -> bool {
+        let [c, near_c, iso, e, near_e, fmax, cc, ce] = p;
+        p.iter().all(|v| v.is_finite())
+            && fmax > 1.0
+            && (0.0..1.0).contains(&c)
+            && near_c > c
+            && near_c <= 1.0
+            && iso > 1.0
+            && e >= 0.0
+            && e < fmax - 1.0
+            && near_e >= e
+            && near_e < fmax - 1.0
+            && (0.0..=1.0).contains(&cc)
+            && (0.0..=1.0).contains(&ce)
+    }
+
+    /// The curve of `[dydxC, dydxNearC, dydxIso, dydxE, dydxNearE, fmaxE,
+    /// concentric curviness, eccentric curviness]` (the file's
+    /// `force_velocity`).
+    pub fn new(p: [f64; 8]) -> ForceVelocity {
+        let [dc, dnc, diso, de, dne, fmax, cc, ce] = p;
+        let (cc, ce) = (0.1 + 0.8 * cc, 0.1 + 0.8 * ce);
+        let (xc, yc) = (-1.0, 0.0);
+        let xnc = -0.9;
+        let ync = yc + 0.5 * dnc * (xnc - xc) + 0.5 * dc * (xnc - xc);
+        let (xe, ye) = (1.0, fmax);
+        let xne = 0.9;
+        let yne = ye + 0.5 * dne * (xne - xe) + 0.5 * de * (xne - xe);
+        ForceVelocity {
+            segments: vec![
+                corner((xc, yc, dc), (xnc, ync, dnc), cc),
+                corner((xnc, ync, dnc), (0.0, 1.0, diso), cc),
+                corner((0.0, 1.0, diso), (xne, yne, dne), ce),
+                corner((xne, yne, dne), (xe, ye, de), ce),
+            ],
+            slope_concentric: dc,
+            slope_eccentric: de,
+            eccentric_max: fmax,
+        }
+    }
+
+    /// f at the normalised fibre velocity `v`.
+    pub fn value(&self, v: f64) -> f64 {
+        if v <= -1.0 {
+            self.slope_concentric * (v + 1.0)
+        } else if v >= 1.0 {
+            self.eccentric_max + self.slope_eccentric * (v - 1.0)
+        } else {
+            on_segments(&self.segments, v).unwrap_or(1.0)
+        }
+    }
+}

@@ -9,7 +9,7 @@
 
 use glam::{DMat3, DVec3};
 
-use super::millard::{ActiveForceLength, FiberForceLength};
+use super::millard::{ActiveForceLength, FiberForceLength, ForceVelocity};
 
 use crate::core::error::ModelError;
 
@@ -97,6 +97,8 @@ pub struct Muscle {
     /// Its passive fibre force–length curve (OpenSim's default, as every
     /// HYOID muscle has), built once.
     pub passive_curve: FiberForceLength,
+    /// Its force–velocity curve, built once from `dynamics.force_velocity`.
+    pub velocity_curve: ForceVelocity,
     pub path: Vec<PathPoint>,
     /// What only a forward simulation uses (kept from the OpenSim file).
     pub dynamics: MuscleDynamics,

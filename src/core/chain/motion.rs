@@ -18,6 +18,7 @@ use super::dynamics::{
 };
 use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
+use super::muscle_dynamics::tendon_forces_n;
 use super::paths::chain_paths;
 use super::reactions::{joint_centre_mm, joint_load, reactions_of, ExtraLoad, JointReaction};
 use super::simulate::Simulation;
@@ -50,6 +51,9 @@ pub struct MotionLoads {
     pub joint_loads: Vec<JointLoad>,
     /// The neck's load on the head; `None` without a body named `skull`.
     pub head: Option<HeadLoad>,
+    /// Each muscle's tension (N): held, from its activation, length and
+    /// speed, or 0 with the muscles off.
+    pub tension_n: Vec<f64>,
 }
 
 /// A body's acceleration relative to T1 at a state: its centre of mass's
@@ -128,14 +132,22 @@ impl<'a> StateKinematics<'a> {
 pub fn loads_at(
     sim: &Simulation<'_>,
     t_s: f64,
-    q_rad: &[f64],
-    qdot_rad_s: &[f64],
+    (q_rad, qdot_rad_s): (&[f64], &[f64]),
+    activation: &[f64],
 ) -> Result<MotionLoads, DynamicsError> {
     let model = sim.model;
     let loads = sim.loads_at(t_s);
+    let tension_n: Vec<f64> = match (sim.excitation, sim.muscle_force_n) {
+        (Some(_), _) => {
+            let paths = chain_paths(model, &ChainKinematics::unchecked(model, q_rad));
+            tendon_forces_n(model, &paths, qdot_rad_s, activation)
+        }
+        (None, Some(f)) => f.to_vec(),
+        (None, None) => vec![0.0; model.muscles.len()],
+    };
     let forces = MotionForces {
         loads: &loads,
-        muscle_force_n: sim.muscle_force_n,
+        muscle_force_n: Some(&tension_n),
         bushing_damping: sim.bushing_damping,
         limits: sim.limits,
     };
@@ -172,8 +184,8 @@ pub fn loads_at(
             extra[b.parent].moment_nmm -= m * 1000.0;
         }
     }
-    let paths = sim.muscle_force_n.map(|f| (chain_paths(model, kin), f));
-    let muscles = paths.as_ref().map(|(p, f)| (p, *f));
+    let paths = chain_paths(model, kin);
+    let muscles = Some((&paths, &tension_n[..]));
     let reactions = reactions_of(model, kin, muscles, &loads, &extra);
     let joint_loads = reactions
         .iter()
@@ -184,6 +196,7 @@ pub fn loads_at(
         reactions,
         joint_loads,
         head,
+        tension_n,
     })
 }
 
@@ -241,6 +254,10 @@ pub fn loads_along(
     t.time_s
         .iter()
         .zip(t.q_rad.iter().zip(&t.qdot_rad_s))
-        .map(|(time, (q, qd))| loads_at(sim, *time, q, qd).map_err(|e| (*time, e)))
+        .enumerate()
+        .map(|(i, (time, (q, qd)))| {
+            let a = t.activation.get(i).map_or(&[][..], |a| &a[..]);
+            loads_at(sim, *time, (q, qd), a).map_err(|e| (*time, e))
+        })
         .collect()
 }

@@ -12,7 +12,7 @@ use super::kinematics::ChainKinematics;
 use super::limits::{RangeLimits, DEFAULT_LIMITS};
 use super::model::ChainModel;
 use super::motion::{loads_along, MotionLoads};
-use super::scenario::{helmet_at_skull, scenario, start_tensions_n, Scenario, Start};
+use super::scenario::{helmet_at_skull, scenario, start_drive, MuscleDrive, Scenario, Start};
 use super::simulate::{simulate, Pulse, PulseSample, Simulation, Trajectory};
 use super::statics::ChainLoads;
 
@@ -44,14 +44,17 @@ pub struct MotionRequest {
     /// A helmet at the skull's centre of mass (kg), or 0.
     pub helmet_kg: f64,
     pub bushing_damping: bool,
+    /// Every muscle held at this excitation from neutral at rest (the
+    /// start's muscles then do not apply), or none.
+    pub excitation: Option<f64>,
     /// Range limits on the coordinates (a scenario's: [`DEFAULT_LIMITS`]),
     /// or none.
     pub limits: Option<RangeLimits>,
 }
 
 impl MotionRequest {
-    /// A scenario's request: its pulse, duration and helmet, a balanced
-    /// start, damped bushings, the default range limits, output every
+    /// A scenario's request: its pulse, duration and helmet, the excited
+    /// start (muscles at the excitations that balance neutral), damped bushings, the default range limits, output every
     /// millisecond.
     pub fn of(s: &'static Scenario) -> MotionRequest {
         MotionRequest {
@@ -59,9 +62,10 @@ impl MotionRequest {
             pulse: PulseSource::Fixed(s.pulse),
             duration_s: s.duration_s,
             dt_out_s: 0.001,
-            start: Start::Balanced,
+            start: Start::Excited,
             helmet_kg: s.helmet_kg,
             bushing_damping: true,
+            excitation: None,
             limits: Some(DEFAULT_LIMITS),
         }
     }
@@ -71,6 +75,25 @@ impl MotionRequest {
     /// Returns: it, or an error that lists the names.
     pub fn named(name: &str) -> Result<MotionRequest, String> {
         scenario(name).map(MotionRequest::of)
+    }
+
+    /// How it starts, by name: the start's, or `excitation` when every
+    /// muscle is held at one.
+    pub fn start_name(&self) -> &'static str {
+        match self.excitation {
+            Some(_) => "excitation",
+            None => self.start.name(),
+        }
+    }
+
+    /// What the muscles do, in words.
+    pub fn muscles_words(&self) -> String {
+        match self.excitation {
+            Some(u) => format!(
+                "every muscle held at an excitation of {u} from neutral at rest (rigid tendons)"
+            ),
+            None => self.start.muscles_label().to_string(),
+        }
     }
 
     /// The loads besides the pulse: 1 G and the helmet.
@@ -98,8 +121,8 @@ pub struct HeadMotion {
 #[derive(Debug, Clone)]
 pub struct MotionRun {
     pub request: MotionRequest,
-    /// The muscles' held tensions (N) of a balanced start; none at rest.
-    pub tensions_n: Option<Vec<f64>>,
+    /// What the muscles did: held tensions, excitations, or off.
+    pub drive: MuscleDrive,
     pub trajectory: Trajectory,
     pub loads: Vec<MotionLoads>,
     /// The head at each output time; empty without a body named `skull`.
@@ -135,12 +158,26 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
         l.check()?;
     }
     let loads = request.loads(model);
-    let tensions_n = start_tensions_n(model, &loads, request.start)?;
+    let drive = match request.excitation {
+        Some(u) => {
+            if !(u.is_finite() && (0.0..=1.0).contains(&u)) {
+                return Err(format!("an excitation of {u}: give one from 0 to 1"));
+            }
+            let all = vec![u; model.muscles.len()];
+            MuscleDrive::Excited {
+                excitation: all.clone(),
+                activation: all,
+            }
+        }
+        None => start_drive(model, &loads, request.start)?,
+    };
     let sim = Simulation {
         model,
         loads,
         pulse: request.pulse.pulse(),
-        muscle_force_n: tensions_n.as_deref(),
+        muscle_force_n: drive.held_n(),
+        excitation: drive.excited().map(|d| d.0),
+        activation_start: drive.excited().map(|d| d.1),
         bushing_damping: request.bushing_damping,
         limits: request.limits,
     };
@@ -181,7 +218,7 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
     let leaves_range = first_out_of_range(model, &trajectory);
     Ok(MotionRun {
         request,
-        tensions_n,
+        drive,
         trajectory,
         loads: motion_loads,
         head,

@@ -10,7 +10,7 @@
 use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
 use super::simulate::{Pulse, PulseAxis};
-use super::statics::{solve_chain, ChainHelmet, ChainLoads};
+use super::statics::{solve_chain_with, ChainHelmet, ChainLoads, ChainOptions, FibreForce};
 
 /// One named motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -123,25 +123,33 @@ pub fn scenario(name: &str) -> Result<&'static Scenario, String> {
     })
 }
 
-/// How a simulation starts.
+/// How a simulation starts, and what its muscles do.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Start {
     /// Neutral, at rest, balanced by the statics under 1 G (and the
     /// helmet): the muscles then hold those tensions, unchanging, through
-    /// the motion (the default).
-    #[default]
+    /// the motion.
     Balanced,
+    /// Neutral, at rest, balanced by the statics with the passive fibre
+    /// force and the fibre force along the tendon (what a Millard muscle
+    /// gives at rest), each muscle then held at the excitation that
+    /// balanced it: a muscle with a rigid tendon whose force follows its
+    /// length and speed and whose activation its time constants
+    /// (`muscle_dynamics`). The default.
+    #[default]
+    Excited,
     /// Neutral, at rest, the muscles off: gravity starts to fold the neck
     /// at once (OpenSim's comparison starts so).
     Rest,
 }
 
 impl Start {
-    pub const ALL: [Start; 2] = [Start::Balanced, Start::Rest];
+    pub const ALL: [Start; 3] = [Start::Excited, Start::Balanced, Start::Rest];
 
     pub fn name(self) -> &'static str {
         match self {
             Start::Balanced => "balanced",
+            Start::Excited => "excited",
             Start::Rest => "rest",
         }
     }
@@ -154,7 +162,42 @@ impl Start {
     pub fn muscles_label(self) -> &'static str {
         match self {
             Start::Balanced => "muscles hold the tensions that balance neutral under 1 G",
+            Start::Excited => "muscles held at the excitations that balance neutral under 1 G, their force following their length and speed (rigid tendons)",
             Start::Rest => "muscles off",
+        }
+    }
+}
+
+/// What the muscles do through a simulation.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MuscleDrive {
+    Off,
+    /// Each muscle's tension (N), held.
+    Held(Vec<f64>),
+    /// Each muscle's excitation, held, and its activation at the start.
+    Excited {
+        excitation: Vec<f64>,
+        activation: Vec<f64>,
+    },
+}
+
+impl MuscleDrive {
+    /// The held tensions, if the muscles hold some.
+    pub fn held_n(&self) -> Option<&[f64]> {
+        match self {
+            MuscleDrive::Held(t) => Some(t),
+            _ => None,
+        }
+    }
+
+    /// The excitations and start activations, if the muscles are driven.
+    pub fn excited(&self) -> Option<(&[f64], &[f64])> {
+        match self {
+            MuscleDrive::Excited {
+                excitation,
+                activation,
+            } => Some((excitation, activation)),
+            _ => None,
         }
     }
 }
@@ -168,23 +211,38 @@ pub fn helmet_at_skull(model: &ChainModel, mass_kg: f64) -> Option<ChainHelmet> 
     })
 }
 
-/// The muscle tensions a start holds: none at rest; balanced, the
-/// statics' at neutral under `loads` with the pulse's field left out.
+/// What the muscles do from a start: off at rest; balanced, the statics'
+/// tensions at neutral under `loads` (the pulse's field left out);
+/// excited, the activations that balance neutral with the passive force
+/// and the force along the tendon, held as excitations.
 ///
-/// Returns: the tensions, or why neutral has no balance.
-pub fn start_tensions_n(
+/// Returns: the drive, or why neutral has no balance.
+pub fn start_drive(
     model: &ChainModel,
     loads: &ChainLoads,
     start: Start,
-) -> Result<Option<Vec<f64>>, String> {
+) -> Result<MuscleDrive, String> {
+    let neutral = vec![0.0; model.coordinates.len()];
+    let balance = |options: &ChainOptions| {
+        let kin = ChainKinematics::new(model, &neutral).map_err(|e| e.to_string())?;
+        solve_chain_with(model, kin, loads, options)
+            .map_err(|e| format!("the start cannot be balanced: {e}; give --start rest"))
+    };
     match start {
-        Start::Rest => Ok(None),
-        Start::Balanced => {
-            let neutral = vec![0.0; model.coordinates.len()];
-            let kin = ChainKinematics::new(model, &neutral).map_err(|e| e.to_string())?;
-            let s = solve_chain(model, kin, loads)
-                .map_err(|e| format!("the start cannot be balanced: {e}; give --start rest"))?;
-            Ok(Some(s.force_n))
+        Start::Rest => Ok(MuscleDrive::Off),
+        Start::Balanced => Ok(MuscleDrive::Held(
+            balance(&ChainOptions::default())?.force_n,
+        )),
+        Start::Excited => {
+            let s = balance(&ChainOptions {
+                passive_fibres: true,
+                fibre_force: FibreForce::AlongTendon,
+                ..ChainOptions::default()
+            })?;
+            Ok(MuscleDrive::Excited {
+                excitation: s.activation.clone(),
+                activation: s.activation,
+            })
         }
     }
 }

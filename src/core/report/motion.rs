@@ -184,7 +184,7 @@ struct MotionJson<'a> {
     scenario: Option<&'static str>,
     pulse: String,
     start: &'static str,
-    muscles: &'static str,
+    muscles: String,
     helmet_kg: f64,
     bushing_damping: bool,
     range_limits: Option<RangeLimitsJson>,
@@ -231,8 +231,8 @@ pub fn motion_json(model: &ChainModel, run: &MotionRun) -> String {
         model: &model.name,
         scenario: r.scenario,
         pulse: pulse_words(pulse),
-        start: r.start.name(),
-        muscles: r.start.muscles_label(),
+        start: r.start_name(),
+        muscles: r.muscles_words(),
         helmet_kg: r.helmet_kg,
         bushing_damping: r.bushing_damping,
         range_limits: r.limits.map(|l| RangeLimitsJson {
@@ -303,8 +303,8 @@ pub fn motion_summary(run: &MotionRun) -> String {
             |n| format!("{n}: {}", pulse_words(r.pulse.pulse()))
         ),
         r.duration_s,
-        r.start.name(),
-        r.start.muscles_label(),
+        r.start_name(),
+        r.muscles_words(),
         run.trajectory.time_s.len(),
         run.trajectory.evaluations
     );
