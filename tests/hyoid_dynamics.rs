@@ -135,6 +135,7 @@ fn a_pose_the_statics_balance_does_not_accelerate() {
             muscle_force_n: Some(&s.force_n),
             bushing_damping: true,
             limits: None,
+            restraint: None,
         };
         let rest = vec![0.0; q.len()];
         let a = acceleration_rad_s2(&m, &q, &rest, &forces).expect("an acceleration");
@@ -208,6 +209,7 @@ fn without_damping_the_passive_chain_keeps_its_energy() {
         muscle_force_n: None,
         bushing_damping: false,
         limits: None,
+        restraint: None,
     };
     let mut q = released_flexed(&m);
     let mut v = vec![0.0; q.len()];
@@ -265,6 +267,7 @@ fn a_state_of_the_wrong_size_or_not_finite_is_refused() {
         muscle_force_n: None,
         bushing_damping: true,
         limits: None,
+        restraint: None,
     };
     assert_eq!(
         acceleration_rad_s2(&m, &[0.0; 3], &[0.0; 6], &f),

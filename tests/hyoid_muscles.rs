@@ -145,3 +145,57 @@ fn excited_muscles_move_hyoid_as_in_opensims_own_simulation() {
         report.join("; ")
     );
 }
+
+/// OpenSim's forward simulation of a rear impact (a 3.6 G, 100 ms
+/// half-sine on T1 as PrescribedForces −m a(t); make_pulse_reference.py)
+/// against ours over 300 ms: the muscles off, and every muscle at an
+/// excitation of 0.05 (rigid tendons).
+#[test]
+fn a_rear_impact_moves_hyoid_as_in_opensims_own_simulation() {
+    use neckload::core::chain::simulate::REAR_8_KM_H;
+    let m = hyoid();
+    let r = common::hyoid_reference("pulse.json");
+    let rest = vec![0.0; m.coordinates.len()];
+    let mut report = Vec::new();
+    for (name, case) in r["cases"].as_object().expect("cases") {
+        let excitation = case["excitation"]
+            .as_f64()
+            .map(|u| vec![u; m.muscles.len()]);
+        let sim = Simulation {
+            excitation: excitation.as_deref(),
+            ..Simulation::passive(&m, REAR_8_KM_H)
+        };
+        let times: Vec<f64> = case["time_s"]
+            .as_array()
+            .expect("times")
+            .iter()
+            .map(common::num)
+            .collect();
+        let ours =
+            simulate(sim, (&rest, &rest), *times.last().expect("a time"), 0.005).expect("runs");
+        assert_eq!(ours.time_s.len(), times.len());
+        let mut worst = (0.0_f64, String::new(), 0.0);
+        for (i, t) in times.iter().enumerate() {
+            for (c, coord) in m.coordinates.iter().enumerate() {
+                let theirs = common::num(&case["coordinates_rad"][&coord.name][i]);
+                let d = (ours.q_rad[i][c] - theirs).abs().to_degrees();
+                if d > worst.0 {
+                    worst = (d, coord.name.clone(), *t);
+                }
+            }
+        }
+        let pitch2 = m.coordinate("pitch2").expect("pitch2");
+        report.push(format!(
+            "{name}: worst {:.2e}° ({} at {:.3} s), pitch2 at 300 ms {:.1}°",
+            worst.0,
+            worst.1,
+            worst.2,
+            ours.q_rad.last().expect("a state")[pitch2].to_degrees()
+        ));
+        assert!(worst.0 < 1e-3, "{name}: {worst:?}");
+    }
+    println!(
+        "a rear impact against OpenSim's forward simulation: {}",
+        report.join("; ")
+    );
+}

@@ -133,3 +133,35 @@ fn snapshot_hyoid_rear_impact() {
     h.run();
     h.snapshot_options("ui_hyoid_rear8", &snapshot_options());
 }
+
+#[test]
+fn a_head_restraint_from_a_link_is_drawn_and_pushes_the_head() {
+    let mut h = app_harness();
+    h.run();
+    h.state_mut()
+        .apply_link("#model=hyoid12&scenario=rear8&restraint=40,50&t=0.11");
+    h.run();
+    let app = h.state();
+    assert_eq!(
+        app.link(),
+        "#model=hyoid12&scenario=rear8&restraint=40,50&t=0.11"
+    );
+    let c = app.chain_state().expect("HYOID");
+    let scene = c
+        .scene(neckload::scene::SceneStyle::default(), None)
+        .expect("a scene");
+    assert!(!scene.surfaces.is_empty(), "the pad is drawn");
+    let run = c.motion.ok_run().expect("a run");
+    let pushed = run.loads[110].restraint.expect("the pad touches at 110 ms");
+    assert!(pushed.force_n.length() > 100.0, "{:?}", pushed.force_n);
+    assert!(h.query_by_label_contains("head restraint").is_some());
+    // A bad restraint is named and left off.
+    let app = h.state_mut();
+    app.apply_link("#model=hyoid12&scenario=rear8&restraint=500,0");
+    let notice = app.notice.clone().unwrap_or_default();
+    assert!(
+        notice.contains("restraint=500,0") && notice.contains("backset"),
+        "{notice}"
+    );
+    assert!(app.chain_state().expect("HYOID").motion.restraint.is_none());
+}

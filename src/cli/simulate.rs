@@ -70,6 +70,11 @@ pub struct SimulateCommand {
     /// default; docs/model.md §HYOID dynamics, "Range limits").
     #[arg(long, value_name = "NM_PER_DEG", conflicts_with = "no_limits")]
     pub limit_stiffness: Option<f64>,
+    /// A head restraint, BACKSET_MM,HEIGHT_MM: the gap from the back of the
+    /// head to the pad at neutral, and the pad's top above the head's
+    /// centre of mass (below is negative), e.g. 40,50.
+    #[arg(long, value_name = "BACKSET_MM,HEIGHT_MM", allow_hyphen_values = true)]
+    pub restraint: Option<String>,
     /// Write JSON (a series per quantity) instead of CSV.
     #[arg(long)]
     pub json: bool,
@@ -151,6 +156,19 @@ impl SimulateCommand {
         r.excitation = self.excitation;
         r.dt_out_s = self.dt_out;
         r.bushing_damping = !self.no_damping;
+        if let Some(text) = &self.restraint {
+            let bad = || {
+                format!("--restraint '{text}': write BACKSET_MM,HEIGHT_MM, e.g. 40,50 (the pad 40 mm behind the head, its top 50 mm above the head's centre of mass)")
+            };
+            let (b, h) = text.split_once(',').ok_or_else(bad)?;
+            let (b, h): (f64, f64) = (
+                b.trim().parse().map_err(|_| bad())?,
+                h.trim().parse().map_err(|_| bad())?,
+            );
+            let pad = crate::core::chain::restraint::HeadRestraint::new(b, h);
+            pad.check().map_err(|e| format!("--restraint: {e}"))?;
+            r.restraint = Some(pad);
+        }
         if self.no_limits {
             r.limits = None;
         }

@@ -187,11 +187,11 @@ impl ChainState {
             solution: &s.solution,
             reactions: &s.reactions,
         };
-        Some(build_chain_scene(
-            pose,
-            &self.bones,
-            SceneStyle { highlight, ..style },
-        ))
+        let mut scene = build_chain_scene(pose, &self.bones, SceneStyle { highlight, ..style });
+        if self.motion.open {
+            self.add_restraint(&mut scene, style.show_forces);
+        }
+        Some(scene)
     }
 
     /// What the mouse is over, in words.

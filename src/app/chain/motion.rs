@@ -13,6 +13,7 @@ use super::ChainState;
 use crate::core::chain::injury::{NIC_THRESHOLD_M2_S2, NKM_THRESHOLD};
 use crate::core::chain::limits::DEFAULT_LIMITS;
 use crate::core::chain::model::ChainModel;
+use crate::core::chain::restraint::HeadRestraint;
 use crate::core::chain::run::{run_motion, MotionRequest, MotionRun};
 use crate::core::chain::scenario::{Start, SCENARIOS};
 
@@ -63,7 +64,7 @@ impl Quantity {
 }
 
 /// What a run was computed for: the scenario, the start, the limits.
-type RunKey = (usize, Start, bool);
+type RunKey = (usize, Start, bool, Option<[f64; 2]>);
 
 /// The motion mode's state.
 pub struct MotionMode {
@@ -72,6 +73,11 @@ pub struct MotionMode {
     pub scenario: usize,
     pub start: Start,
     pub limits: bool,
+    /// A head restraint's backset and height (mm), or none; and the values
+    /// its sliders show while one is dragged (applied on release: each is
+    /// a new run).
+    pub restraint: Option<[f64; 2]>,
+    pub restraint_edit: [f64; 2],
     /// The last run, or why it failed.
     pub run: Option<Result<MotionRun, String>>,
     run_for: Option<RunKey>,
@@ -96,6 +102,8 @@ impl Default for MotionMode {
             scenario: 0,
             start: Start::Excited,
             limits: true,
+            restraint: None,
+            restraint_edit: [40.0, 50.0],
             run: None,
             run_for: None,
             compute_ms: 0.0,
@@ -111,7 +119,7 @@ impl Default for MotionMode {
 
 impl MotionMode {
     fn key(&self) -> RunKey {
-        (self.scenario, self.start, self.limits)
+        (self.scenario, self.start, self.limits, self.restraint)
     }
 
     /// The scenario's name (`rear8`).
@@ -139,6 +147,7 @@ impl MotionMode {
         let mut request = MotionRequest::of(&SCENARIOS[self.scenario.min(SCENARIOS.len() - 1)]);
         request.start = self.start;
         request.limits = self.limits.then_some(DEFAULT_LIMITS);
+        request.restraint = self.restraint.map(|[b, h]| HeadRestraint::new(b, h));
         let t = crate::app::study::now_s();
         self.run = Some(run_motion(model, request));
         self.compute_ms = (crate::app::study::now_s() - t) * 1e3;
@@ -185,6 +194,10 @@ impl MotionMode {
         }
         if self.limits != d.limits {
             parts.push(format!("limits={}", u8::from(self.limits)));
+        }
+        if let Some([b, h]) = self.restraint {
+            let f = crate::app::hash::fmt;
+            parts.push(format!("restraint={},{}", f(b), f(h)));
         }
         if !self.playing {
             parts.push(format!("t={}", crate::app::hash::fmt(self.t_s)));
@@ -288,8 +301,41 @@ impl ChainState {
             ui.checkbox(&mut m.limits, "range limits")
                 .on_hover_text("a stop at each end of every coordinate's range (docs/model.md §HYOID dynamics, \"Range limits\"); HYOID's file has none");
         });
+        self.restraint_controls(ui);
         self.playback_controls(ui);
         self.motion_summary(ui);
+    }
+
+    /// The head restraint: on or off, its backset and height.
+    fn restraint_controls(&mut self, ui: &mut egui::Ui) {
+        let m = &mut self.motion;
+        let mut on = m.restraint.is_some();
+        ui.checkbox(&mut on, "head restraint")
+            .on_hover_text("a pad on the seat behind the head: its backset (the gap to the back of the head) and its top's height above the head's centre of mass (docs/model.md §HYOID dynamics, \"Head restraint\")");
+        if !on {
+            m.restraint = None;
+            return;
+        }
+        let mut commit = m.restraint.is_none();
+        for (k, (label, lo, hi)) in [("backset", 0.0, 120.0), ("height", -150.0, 100.0)]
+            .into_iter()
+            .enumerate()
+        {
+            ui.horizontal(|ui| {
+                ui.spacing_mut().slider_width = 140.0;
+                let r = ui.add(
+                    egui::Slider::new(&mut m.restraint_edit[k], lo..=hi)
+                        .custom_formatter(|v, _| format!("{v:.0}"))
+                        .suffix(" mm")
+                        .step_by(5.0)
+                        .text(label),
+                );
+                commit |= r.drag_stopped() || (r.changed() && !r.dragged());
+            });
+        }
+        if commit {
+            m.restraint = Some(m.restraint_edit);
+        }
     }
 
     /// Play/pause, step, the speed and the time scrubber.

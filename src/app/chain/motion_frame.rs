@@ -114,3 +114,35 @@ pub fn value_at(run: &MotionRun, q: Quantity, i: usize, joint: usize) -> f64 {
         }
     }
 }
+
+impl super::ChainState {
+    /// The head restraint in the scene: its pad (translucent, across the
+    /// head) and, where it touches, its push as an arrow.
+    pub(super) fn add_restraint(&self, scene: &mut crate::scene::Scene, forces: bool) {
+        use crate::core::chain::restraint::{HeadRestraint, PAD_RADIUS_MM};
+        use crate::scene::{push_arrow, tube_matrix, SurfaceInstance, Unit};
+        let Some([b, h]) = self.motion.restraint else {
+            return;
+        };
+        let Some(axis) = HeadRestraint::new(b, h).pad_axis_mm(&self.model) else {
+            return;
+        };
+        let half = glam::DVec3::Y * 110.0;
+        scene.surfaces.push(SurfaceInstance {
+            unit: Unit::Cylinder,
+            world_from_unit: tube_matrix(
+                (axis - half).as_vec3(),
+                (axis + half).as_vec3(),
+                PAD_RADIUS_MM as f32,
+            ),
+            color: [0.45, 0.55, 0.75, 0.55],
+        });
+        let Some(run) = self.motion.ok_run() else {
+            return;
+        };
+        let (i, _) = bracket(&run.trajectory.time_s, self.motion.t_s);
+        if let (true, Some(c)) = (forces, run.loads.get(i).and_then(|l| l.restraint)) {
+            push_arrow(scene, c.point_mm, c.force_n, [0.45, 0.75, 1.0, 1.0]);
+        }
+    }
+}

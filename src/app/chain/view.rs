@@ -161,7 +161,7 @@ impl ModelView for ChainState {
                 "limits" => c.motion.limits = v != 0.0,
                 k => match c.model.coordinate(k) {
                     Some(i) => coords.push((i, v)),
-                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gx, gy, gz, helmet, helmet_at, passive, fibre_force, criterion, plots, its coordinates, and scenario, start, limits, t and speed for motion)")),
+                    None => notices.push(format!("{key} is not a setting of HYOID 1.2: ignored (it takes beta, alpha, gamma, gx, gy, gz, helmet, helmet_at, passive, fibre_force, criterion, plots, its coordinates, and scenario, start, limits, restraint, t and speed for motion)")),
                 },
             }
         }
@@ -265,6 +265,23 @@ fn text_setting(c: &mut ChainState, key: &str, value: &str, notices: &mut Vec<St
                     .unwrap_or_default()
                     + ": ignored",
             ),
+        }
+        return true;
+    }
+    if key == "restraint" {
+        use crate::core::chain::restraint::HeadRestraint;
+        let parsed = value.split_once(',').and_then(|(b, h)| {
+            Some((b.trim().parse::<f64>().ok()?, h.trim().parse::<f64>().ok()?))
+        });
+        match parsed.map(|(b, h)| (b, h, HeadRestraint::new(b, h).check())) {
+            Some((b, h, Ok(()))) => {
+                c.motion.restraint = Some([b, h]);
+                c.motion.restraint_edit = [b, h];
+            }
+            Some((_, _, Err(e))) => notices.push(format!("restraint={value}: {e}: ignored")),
+            None => notices.push(format!(
+                "restraint={value} is not BACKSET_MM,HEIGHT_MM (e.g. 40,50): ignored"
+            )),
         }
         return true;
     }

@@ -17,6 +17,7 @@ use super::kinematics::ChainKinematics;
 use super::limits::RangeLimits;
 use super::model::ChainModel;
 use super::paths::chain_paths;
+use super::restraint::HeadRestraint;
 use super::statics::{
     bushing_angles, bushing_generalised_nm, gravity_generalised_nm, muscle_generalised_nm, weights,
     ChainLoads,
@@ -221,6 +222,8 @@ pub struct MotionForces<'a> {
     /// Range limits on the independent coordinates, or none (HYOID's
     /// file has none).
     pub limits: Option<RangeLimits>,
+    /// A head restraint, or none.
+    pub restraint: Option<HeadRestraint>,
 }
 
 /// The generalised forces at a state (N·m per radian of each coordinate).
@@ -240,6 +243,9 @@ pub fn generalised_forces_nm(
     add(&mut tau, bushing_generalised_nm(model, kin));
     if forces.bushing_damping {
         add(&mut tau, bushing_damping_nm(model, kin, qdot_rad_s));
+    }
+    if let Some(r) = forces.restraint {
+        add(&mut tau, r.generalised_nm(model, kin, qdot_rad_s));
     }
     if let Some(l) = forces.limits {
         add(&mut tau, l.forces_nm(model, &kin.q_rad, qdot_rad_s));

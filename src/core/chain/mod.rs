@@ -26,6 +26,7 @@ pub mod paths;
 pub mod pose;
 pub mod pulse;
 pub mod reactions;
+pub mod restraint;
 pub mod run;
 pub mod scenario;
 pub mod simulate;

@@ -21,6 +21,7 @@ use super::model::ChainModel;
 use super::muscle_dynamics::tendon_forces_n;
 use super::paths::chain_paths;
 use super::reactions::{joint_centre_mm, joint_load, reactions_of, ExtraLoad, JointReaction};
+use super::restraint::Contact;
 use super::simulate::Simulation;
 use crate::core::statics::JointLoad;
 
@@ -54,6 +55,8 @@ pub struct MotionLoads {
     /// Each muscle's tension (N): held, from its activation, length and
     /// speed, or 0 with the muscles off.
     pub tension_n: Vec<f64>,
+    /// The head restraint's push on the head, if it touches.
+    pub restraint: Option<Contact>,
 }
 
 /// A body's acceleration relative to T1 at a state: its centre of mass's
@@ -150,6 +153,7 @@ pub fn loads_at(
         muscle_force_n: Some(&tension_n),
         bushing_damping: sim.bushing_damping,
         limits: sim.limits,
+        restraint: sim.restraint,
     };
     let qddot = acceleration_rad_s2(model, q_rad, qdot_rad_s, &forces)?;
     let state = StateKinematics::new(model, q_rad, qdot_rad_s, &qddot);
@@ -174,8 +178,16 @@ pub fn loads_at(
         extra[s].force_n += f;
         extra[s].moment_nmm += kin.point_mm(s, h.com_mm).cross(f);
     }
-    // The head's load from its weights and inertia alone: the bushings
-    // and the muscles that cross into it are the neck's.
+    // The restraint's push is on the head, as its weight is.
+    let contact = sim
+        .restraint
+        .and_then(|r| r.contact(model, kin, qdot_rad_s));
+    if let (Some(c), Some(s)) = (contact, skull) {
+        extra[s].force_n += c.force_n;
+        extra[s].moment_nmm += c.point_mm.cross(c.force_n);
+    }
+    // The head's load from its weights, inertia and the restraint: the
+    // bushings and the muscles that cross into it are the neck's.
     let head = skull.map(|s| head_load(model, kin, &loads, &extra, s));
     if sim.bushing_damping {
         let damping = bushing_damping_moments_nm(model, kin, qdot_rad_s);
@@ -197,12 +209,13 @@ pub fn loads_at(
         joint_loads,
         head,
         tension_n,
+        restraint: contact,
     })
 }
 
 /// The neck's load on the head: minus the weights and d'Alembert loads
 /// on the skull and every body beyond it (`extra` holds only the
-/// d'Alembert loads here), about the skull's joint centre,
+/// d'Alembert loads and the restraint's push here), about the skull's joint centre,
 /// in the skull's axes.
 fn head_load(
     model: &ChainModel,

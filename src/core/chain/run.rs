@@ -12,6 +12,7 @@ use super::kinematics::ChainKinematics;
 use super::limits::{RangeLimits, DEFAULT_LIMITS};
 use super::model::ChainModel;
 use super::motion::{loads_along, MotionLoads};
+use super::restraint::HeadRestraint;
 use super::scenario::{helmet_at_skull, scenario, start_drive, MuscleDrive, Scenario, Start};
 use super::simulate::{simulate, Pulse, PulseSample, Simulation, Trajectory};
 use super::statics::ChainLoads;
@@ -50,6 +51,8 @@ pub struct MotionRequest {
     /// Range limits on the coordinates (a scenario's: [`DEFAULT_LIMITS`]),
     /// or none.
     pub limits: Option<RangeLimits>,
+    /// A head restraint (a scenario has none), or none.
+    pub restraint: Option<HeadRestraint>,
 }
 
 impl MotionRequest {
@@ -67,6 +70,7 @@ impl MotionRequest {
             bushing_damping: true,
             excitation: None,
             limits: Some(DEFAULT_LIMITS),
+            restraint: None,
         }
     }
 
@@ -157,6 +161,9 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
     if let Some(l) = &request.limits {
         l.check()?;
     }
+    if let Some(r) = &request.restraint {
+        r.check()?;
+    }
     let loads = request.loads(model);
     let drive = match request.excitation {
         Some(u) => {
@@ -180,6 +187,7 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
         activation_start: drive.excited().map(|d| d.1),
         bushing_damping: request.bushing_damping,
         limits: request.limits,
+        restraint: request.restraint,
     };
     let rest = vec![0.0; model.coordinates.len()];
     let trajectory = simulate(sim, (&rest, &rest), request.duration_s, request.dt_out_s)

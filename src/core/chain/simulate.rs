@@ -16,6 +16,7 @@ use super::limits::RangeLimits;
 use super::model::ChainModel;
 use super::muscle_dynamics::{activation_rate_per_s, tendon_forces_n};
 use super::paths::chain_paths;
+use super::restraint::HeadRestraint;
 use super::statics::ChainLoads;
 
 pub use super::pulse::{
@@ -57,6 +58,8 @@ pub struct Simulation<'a> {
     /// Range limits on the coordinates (none: as HYOID's file, and
     /// OpenSim's comparison).
     pub limits: Option<RangeLimits>,
+    /// A head restraint (none: as HYOID's file, and OpenSim's comparison).
+    pub restraint: Option<HeadRestraint>,
 }
 
 impl<'a> Simulation<'a> {
@@ -72,6 +75,7 @@ impl<'a> Simulation<'a> {
             activation_start: None,
             bushing_damping: true,
             limits: None,
+            restraint: None,
         }
     }
 }
@@ -164,6 +168,7 @@ impl System<f64, DVector<f64>> for Equations<'_> {
                 .map_or(self.sim.muscle_force_n, |d| Some(&d.0[..])),
             bushing_damping: self.sim.bushing_damping,
             limits: self.sim.limits,
+            restraint: self.sim.restraint,
         };
         match acceleration_rad_s2(model, q, v, &forces) {
             Ok(a) => {

@@ -53,6 +53,7 @@ pub fn motion_csv(model: &ChainModel, run: &MotionRun) -> String {
             "head_force_x_n",
             "head_force_z_n",
             "head_moment_y_nm",
+            "restraint_force_n",
             "nic_m2_s2",
             "nkm",
             "nkm_kind",
@@ -81,6 +82,11 @@ pub fn motion_csv(model: &ChainModel, run: &MotionRun) -> String {
         cells.push(opt(load.map(|h| h.force_n.x)));
         cells.push(opt(load.map(|h| h.force_n.z)));
         cells.push(opt(load.map(|h| h.moment_nm.y)));
+        let pad = run
+            .loads
+            .get(i)
+            .map(|l| l.restraint.map_or(0.0, |c| c.force_n.length()));
+        cells.push(opt(pad));
         cells.push(opt(run.nic_m2_s2.get(i).copied()));
         let n = run.nkm.get(i);
         cells.push(opt(n.map(|n| n.value)));
@@ -151,6 +157,16 @@ struct HeadJson {
     /// The neck's load on the head, head axes.
     force_n: Vec<[f64; 3]>,
     moment_nm: Vec<[f64; 3]>,
+    /// The head restraint's push on the head (model frame), 0 apart.
+    restraint_force_n: Vec<[f64; 3]>,
+}
+
+#[derive(Serialize)]
+struct RestraintJson {
+    backset_mm: f64,
+    height_mm: f64,
+    stiffness_n_per_mm: f64,
+    damping_n_s_per_mm: f64,
 }
 
 #[derive(Serialize)]
@@ -188,6 +204,7 @@ struct MotionJson<'a> {
     helmet_kg: f64,
     bushing_damping: bool,
     range_limits: Option<RangeLimitsJson>,
+    restraint: Option<RestraintJson>,
     duration_s: f64,
     dt_out_s: f64,
     integrator: IntegratorJson,
@@ -240,6 +257,12 @@ pub fn motion_json(model: &ChainModel, run: &MotionRun) -> String {
             transition_deg: l.transition_deg,
             damping_nm_s_per_deg: l.damping_nm_s_per_deg,
         }),
+        restraint: r.restraint.map(|p| RestraintJson {
+            backset_mm: p.backset_mm,
+            height_mm: p.height_mm,
+            stiffness_n_per_mm: p.stiffness_n_per_mm,
+            damping_n_s_per_mm: p.damping_n_s_per_mm,
+        }),
         duration_s: r.duration_s,
         dt_out_s: r.dt_out_s,
         integrator: IntegratorJson {
@@ -265,6 +288,11 @@ pub fn motion_json(model: &ChainModel, run: &MotionRun) -> String {
             com_mm: run.head.iter().map(|h| h.com_mm.to_array()).collect(),
             force_n: heads.clone().map(|h| h.force_n.to_array()).collect(),
             moment_nm: heads.map(|h| h.moment_nm.to_array()).collect(),
+            restraint_force_n: run
+                .loads
+                .iter()
+                .map(|l| l.restraint.map_or([0.0; 3], |c| c.force_n.to_array()))
+                .collect(),
         },
         joints,
         nic: CriterionJson {
@@ -318,6 +346,24 @@ pub fn motion_summary(run: &MotionRun) -> String {
             "Nkm max {:.2} ({}) at t = {at:.3} s ({NKM_THRESHOLD} is Schmitt 2002's threshold)\n",
             n.value, n.kind
         );
+    }
+    if let Some(p) = run.request.restraint {
+        let most = run
+            .loads
+            .iter()
+            .zip(&run.trajectory.time_s)
+            .filter_map(|(l, t)| l.restraint.map(|c| (c.force_n.length(), *t)))
+            .reduce(|a, b| if b.0 > a.0 { b } else { a });
+        s += &match most {
+            Some((f, t)) => format!(
+                "the head restraint ({} mm behind, its top {} mm from the head's centre of mass) pushes the head with up to {f:.0} N, at t = {t:.3} s\n",
+                p.backset_mm, p.height_mm
+            ),
+            None => format!(
+                "the head restraint ({} mm behind, its top {} mm from the head's centre of mass) is never touched\n",
+                p.backset_mm, p.height_mm
+            ),
+        };
     }
     match (&run.leaves_range, run.request.limits) {
         (Some((time, name)), None) => s += &format!(
