@@ -21,9 +21,13 @@ pub fn check_flags(cli: &Cli, name: &str, is_chain: bool) -> Result<(), String> 
     match &cli.command {
         None | Some(Command::Solve(_) | Command::Sweep(_) | Command::ImportOsim(_)) => Ok(()),
         Some(
-            Command::Strength(_) | Command::Bench(_) | Command::Render(_) | Command::Simulate(_),
+            Command::Strength(_)
+            | Command::Bench(_)
+            | Command::Render(_)
+            | Command::Simulate(_)
+            | Command::Inverse(_),
         ) if is_chain => Ok(()),
-        Some(_) if is_chain => Err("this command takes the 1991 model only, for now: solve, sweep, strength, render, bench and simulate take --model-name hyoid12".into()),
+        Some(_) if is_chain => Err("this command takes the 1991 model only, for now: solve, sweep, strength, render, bench, simulate and inverse take --model-name hyoid12".into()),
         Some(_) => Err(format!("this command does not take the model {name:?}: solve and sweep take every model")),
     }
 }

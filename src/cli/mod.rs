@@ -1,4 +1,4 @@
-//! The command line: `neckload solve | sweep | table1 | render | sensitivity | strength | bench | simulate | import-bones | import-osim`,
+//! The command line: `neckload solve | sweep | table1 | render | sensitivity | strength | bench | simulate | inverse | import-bones | import-osim`,
 //! one file per command (each a `struct …Command` with `run`), the shared
 //! arguments in `args.rs`.
 //!
@@ -9,6 +9,7 @@ pub mod bench;
 mod chain;
 mod import_bones;
 mod import_osim;
+mod inverse;
 mod render;
 mod sensitivity;
 mod simulate;
@@ -27,6 +28,7 @@ pub use args::{LoadArgs, PoseArgs};
 pub use bench::BenchCommand;
 pub use import_bones::ImportBonesCommand;
 pub use import_osim::ImportOsimCommand;
+pub use inverse::InverseCommand;
 pub use render::RenderCommand;
 pub use sensitivity::SensitivityCommand;
 pub use simulate::SimulateCommand;
@@ -109,10 +111,14 @@ pub enum Command {
     Strength(StrengthCommand),
     /// Time one pose and a 1341-pose β sweep (build with --release).
     Bench(BenchCommand),
-    /// A chain model's motion under a pulse on T1 (a rear or frontal
-    /// impact), the muscles off, from neutral at rest: one CSV row per
-    /// output time (docs/model.md §HYOID dynamics).
+    /// A chain model's motion under a scenario or a pulse on T1 (a rear or
+    /// frontal impact, a G onset, an ejection): one CSV row per output time,
+    /// or JSON (docs/model.md §HYOID dynamics).
     Simulate(SimulateCommand),
+    /// A chain model's inverse dynamics over a motion: the generalised
+    /// forces the muscles must supply and the muscle forces by static
+    /// optimisation with the inertia (CSV or an OpenSim .sto).
+    Inverse(InverseCommand),
     /// Regenerate assets/bones/ from the HYOID 1.2 meshes (docs/model.md §Bones).
     ImportBones(ImportBonesCommand),
     /// Regenerate a chain model file (assets/models/hyoid12.toml) from an
@@ -292,6 +298,7 @@ fn execute(registry: &Registry, cli: &Cli, out: &mut dyn Write) -> Result<(), St
         Some(Command::Strength(cmd)) => cmd.run(&ctx, out),
         Some(Command::Bench(cmd)) => cmd.run(&ctx, out),
         Some(Command::Simulate(cmd)) => cmd.run(&ctx, out),
+        Some(Command::Inverse(cmd)) => cmd.run(&ctx, out),
         Some(Command::ImportBones(cmd)) => cmd.run(&ctx, out),
         Some(Command::ImportOsim(cmd)) => cmd.run(&ctx, out),
     }

@@ -98,6 +98,32 @@ function sameJson(a, b, path = "$", rel = 1e-9) {
   return null;
 }
 
+// Compares two JSON documents of series: equal structure, each number to
+// `rel` of the largest magnitude in the series (array) it belongs to — a
+// force component near zero is held to its series' scale, not its own.
+function sameSeries(a, b, rel, path = "$", scale = 1) {
+  if (typeof a === "number" && typeof b === "number") {
+    return Math.abs(a - b) <= rel * Math.max(scale, Math.abs(a), Math.abs(b)) ? null : `${path}: ${a} vs ${b} (scale ${scale.toPrecision(3)})`;
+  }
+  if (Array.isArray(a) !== Array.isArray(b) || typeof a !== typeof b) return `${path}: type`;
+  if (a === null || b === null || typeof a !== "object") return a === b ? null : `${path}: ${a} vs ${b}`;
+  const ka = Object.keys(a).sort();
+  const kb = Object.keys(b).sort();
+  if (ka.join() !== kb.join()) return `${path}: keys ${ka} vs ${kb}`;
+  const inner = Array.isArray(a) ? Math.max(scale, maxAbs(a)) : scale;
+  for (const k of ka) {
+    const r = sameSeries(a[k], b[k], rel, `${path}.${k}`, inner);
+    if (r) return r;
+  }
+  return null;
+}
+
+function maxAbs(v) {
+  if (typeof v === "number") return Math.abs(v);
+  if (v === null || typeof v !== "object") return 0;
+  return Object.values(v).reduce((m, x) => Math.max(m, maxAbs(x)), 0);
+}
+
 // The largest difference of two JSON values' numbers, relative to
 // max(1, |a|, |b|).
 function worstRel(a, b) {
@@ -341,9 +367,9 @@ try {
   const evals = [sim.s && sim.s.integrator.evaluations, simNative.integrator.evaluations];
   if (sim.s) delete sim.s.integrator;
   delete simNative.integrator;
-  const sdiff = sim.s ? sameJson(sim.s, simNative, "$", 1e-3) : "no series";
+  const sdiff = sim.s ? sameSeries(sim.s, simNative, 1e-3) : "no series";
   const worst = sim.s ? worstRel(sim.s, simNative) : NaN;
-  check(sdiff === null, "window.neckload.simulate(\"rear8\") returns `neckload --model-name hyoid12 simulate --scenario rear8 --json` (to 1e-3)",
+  check(sdiff === null, "window.neckload.simulate(\"rear8\") returns `neckload --model-name hyoid12 simulate --scenario rear8 --json` (each series to 1e-3 of its largest value)",
     sdiff || `worst relative difference ${worst.toExponential(1)}; ${evals[0]} evaluations in the browser, ${evals[1]} native; NIC max ${sim.s.nic.max.toFixed(2)} m²/s², Nkm max ${sim.s.nkm.max.toFixed(2)}, ${sim.s.time_s.length} times`);
   report("a 300 ms rear impact simulated in the browser (HYOID, Dormand–Prince, with the loads at every millisecond)", `${sim.ms.toFixed(0)} ms`);
   const badSim = await page.evaluate(() => [window.neckload.simulate("rear99"), window.neckload.notice()]);

@@ -15,6 +15,7 @@ pub mod criterion;
 pub mod dynamics;
 pub mod file;
 pub mod injury;
+pub mod inverse;
 pub mod kinematics;
 pub mod limits;
 mod load;

@@ -417,6 +417,20 @@ pub fn solve_chain_with(
     loads: &ChainLoads,
     options: &ChainOptions,
 ) -> Result<ChainSolution, ChainStaticsError> {
+    solve_chain_balancing(model, kin, loads, options, None)
+}
+
+/// [`solve_chain_with`] with `other_nm`, a generalised force about each
+/// coordinate beside gravity, the bushings and the passive force (in
+/// motion: the bushings' damping less M q̈ + h, so that the muscles
+/// balance the inertia too — OpenSim's StaticOptimization over a motion).
+pub fn solve_chain_balancing(
+    model: &ChainModel,
+    kin: ChainKinematics,
+    loads: &ChainLoads,
+    options: &ChainOptions,
+    other_nm: Option<&[f64]>,
+) -> Result<ChainSolution, ChainStaticsError> {
     let criterion = options.criterion;
     let paths = chain_paths(model, &kin);
     let full = full_activation_forces_n(model, &paths, options.fibre_force);
@@ -431,8 +445,9 @@ pub fn solve_chain_with(
             a[c * n + i] = arm / 1000.0 * full[i];
         }
     }
+    let other = |c: usize| other_nm.and_then(|o| o.get(c)).copied().unwrap_or(0.0);
     let b: Vec<f64> = (0..k)
-        .map(|c| -(gravity[c] + bushing[c] + passive_nm[c]))
+        .map(|c| -(gravity[c] + bushing[c] + passive_nm[c] + other(c)))
         .collect();
     let lo: Vec<f64> = model.muscles.iter().map(|m| m.minimum_activation).collect();
     // min/max: no activation above the least largest one (a hair above,

@@ -5,6 +5,7 @@
 
 pub mod chain;
 pub mod csv;
+pub mod inverse;
 pub mod json;
 pub mod markdown;
 pub mod motion;
