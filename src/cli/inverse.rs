@@ -23,13 +23,16 @@ pub struct InverseCommand {
     /// `neckload simulate` writes) or an OpenSim `.mot`.
     #[arg(value_name = "MOTION")]
     pub motion: PathBuf,
-    /// The scenario the motion was made under (its pulse on T1 and its
-    /// helmet); without it, gravity alone.
+    /// The scenario the motion was made under (its pulse on T1, its helmet
+    /// and the range limits); without it, gravity alone and no limits.
     #[arg(long, value_name = "NAME")]
     pub scenario: Option<String>,
     /// Leave out the bushings' damping.
     #[arg(long)]
     pub no_damping: bool,
+    /// Leave out the scenario's range limits (as `simulate --no-limits`).
+    #[arg(long)]
+    pub no_limits: bool,
     /// Write to this file (`.sto`: an OpenSim storage file; else CSV)
     /// instead of stdout.
     #[arg(long, value_name = "FILE")]
@@ -52,6 +55,10 @@ impl InverseCommand {
             loads: request.as_ref().map(|r| r.loads(model)).unwrap_or_default(),
             pulse: request.as_ref().map_or(Pulse::None, |r| r.pulse.pulse()),
             bushing_damping: !self.no_damping,
+            limits: request
+                .as_ref()
+                .and_then(|r| r.limits)
+                .filter(|_| !self.no_limits),
             ..Simulation::passive(model, Pulse::None)
         };
         let rows = inverse_dynamics(&sim, &motion, &ChainOptions::default());
