@@ -93,7 +93,7 @@ fn time_motion(model: &ChainModel) -> Result<Vec<(String, f64, u32)>, String> {
             evaluations = run.trajectory.evaluations;
         }
         out.push((
-            format!("scenario {name} as `simulate --scenario {name}` runs it (balanced start, range limits, loads every 1 ms)"),
+            format!("scenario {name} as `simulate --scenario {name}` runs it (the excited start: Millard muscles, range limits, loads every 1 ms)"),
             median(times),
             evaluations,
         ));

@@ -651,3 +651,27 @@ fn the_output_step_does_not_change_the_motion() {
         }
     }
 }
+
+/// The velocity terms two ways: Newton–Euler over the bodies (what the
+/// simulation uses) and Lagrange's from the mass matrix's derivatives.
+#[test]
+fn the_velocity_terms_are_the_same_by_newton_euler_and_by_lagrange() {
+    use neckload::core::chain::dynamics::{velocity_terms_by_mass_matrix_nm, velocity_terms_nm};
+    let m = hyoid();
+    let mut rng = Rng::new(2803);
+    let (mut worst, mut largest) = (0.0_f64, 0.0_f64);
+    for _ in 0..20 {
+        let (q, v) = state(&m, &mut rng);
+        let a = velocity_terms_nm(&m, &q, &v);
+        let b = velocity_terms_by_mass_matrix_nm(&m, &q, &v);
+        for (x, y) in a.iter().zip(&b) {
+            worst = worst.max((x - y).abs());
+            largest = largest.max(y.abs());
+        }
+    }
+    println!(
+        "velocity terms, Newton–Euler against Lagrange: worst {worst:.2e} N·m of {largest:.3} N·m"
+    );
+    assert!(largest > 1e-3);
+    assert!(worst < 1e-6 * largest.max(1.0), "{worst}");
+}

@@ -96,6 +96,7 @@ fn excited_muscles_move_hyoid_as_in_opensims_own_simulation() {
                 ..ChainLoads::default()
             },
             excitation: Some(&excitation),
+            excitation_series: None,
             activation_start: Some(&start),
             ..Simulation::passive(&m, Pulse::None)
         };
@@ -198,4 +199,71 @@ fn a_rear_impact_moves_hyoid_as_in_opensims_own_simulation() {
         "a rear impact against OpenSim's forward simulation: {}",
         report.join("; ")
     );
+}
+
+#[test]
+fn an_excitation_file_drives_the_muscles_against_time() {
+    use neckload::core::chain::excitation::parse_excitation_csv;
+    use neckload::core::chain::run::{run_motion, MotionRequest};
+    let m = hyoid();
+    let base = MotionRequest {
+        duration_s: 0.15,
+        ..MotionRequest::named("rear4").expect("rear4")
+    };
+    // Held at 0.05 in the file is `--excitation 0.05`.
+    let flat =
+        parse_excitation_csv("t_s,all\n0,0.05\n0.15,0.05\n", "flat.csv", &m).expect("a series");
+    let a = run_motion(
+        &m,
+        MotionRequest {
+            excitation_series: Some(flat),
+            ..base.clone()
+        },
+    )
+    .expect("runs");
+    let b = run_motion(
+        &m,
+        MotionRequest {
+            excitation: Some(0.05),
+            ..base.clone()
+        },
+    )
+    .expect("runs");
+    assert_eq!(a.trajectory.q_rad, b.trajectory.q_rad);
+    // A step from 0.02 to 0.5 at 50 ms: activation follows within its time
+    // constants (10 ms rising).
+    let step = parse_excitation_csv("t_s,all\n0,0.02\n0.05,0.02\n0.051,0.5\n", "step.csv", &m)
+        .expect("a series");
+    let c = run_motion(
+        &m,
+        MotionRequest {
+            excitation_series: Some(step),
+            ..base.clone()
+        },
+    )
+    .expect("runs");
+    let act = |t_ms: usize| c.trajectory.activation[t_ms][0];
+    assert!((act(40) - 0.02).abs() < 1e-6, "{}", act(40));
+    assert!(act(100) > 0.45, "{}", act(100));
+    println!(
+        "activation of {} after the step: {:.3} at 60 ms, {:.3} at 100 ms",
+        m.muscles[0].name,
+        act(60),
+        act(100)
+    );
+    // Bad files are named at their line.
+    for (text, says) in [
+        ("t_s,everything\n0,1\n", "no column \"digastric_post\""),
+        (
+            "t_s,all\n0,1.5\n",
+            "x.csv:2: an excitation that is not a number from 0 to 1",
+        ),
+        (
+            "t_s,all\n0.1,0.2\n0.05,0.2\n",
+            "x.csv:3: the time 0.05 s does not come after",
+        ),
+    ] {
+        let e = parse_excitation_csv(text, "x.csv", &m).expect_err(says);
+        assert!(e.contains(says), "{e}");
+    }
 }

@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use clap::Args;
 
 use super::{io_error, Context};
+use crate::core::chain::excitation::parse_excitation_csv;
 use crate::core::chain::run::{run_motion, MotionRequest, PulseSource};
 use crate::core::chain::scenario::{scenario, Start, SCENARIOS};
 use crate::core::chain::simulate::{parse_pulse_csv, Pulse, PulseAxis, PulseSample};
@@ -48,6 +49,12 @@ pub struct SimulateCommand {
     /// (`--start` then does not apply; 0 is the muscles' minimum activation).
     #[arg(long, value_name = "U", conflicts_with = "start")]
     pub excitation: Option<f64>,
+    /// Every muscle's excitation against time from a CSV: a header `t_s`
+    /// and `all` (every muscle the same) or every muscle's name, then a
+    /// line per sample (linear between them, held outside), from neutral at
+    /// rest.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["start", "excitation"])]
+    pub excitation_file: Option<PathBuf>,
     /// A helmet at the skull's centre of mass, kg (a scenario's own if
     /// left out).
     #[arg(long, value_name = "KG")]
@@ -187,7 +194,17 @@ impl SimulateCommand {
         let Some(model) = ctx.chain() else {
             return Err("simulate takes a chain model, for now: --model-name hyoid12".into());
         };
-        let run = run_motion(model, self.request()?)?;
+        let mut request = self.request()?;
+        if let Some(p) = &self.excitation_file {
+            let text = std::fs::read_to_string(p)
+                .map_err(|e| format!("cannot read the excitation file {}: {e}", p.display()))?;
+            request.excitation_series = Some(parse_excitation_csv(
+                &text,
+                &p.display().to_string(),
+                model,
+            )?);
+        }
+        let run = run_motion(model, request)?;
         let text = if self.json {
             motion_json(model, &run) + "\n"
         } else {

@@ -117,10 +117,67 @@ fn mass_at(model: &ChainModel, q: &[f64], dir: &[f64], step: f64) -> Vec<f64> {
     mass_matrix_kg_m2(model, &ChainKinematics::unchecked(model, &moved))
 }
 
+/// The velocity terms h (N·m) as Newton and Euler have them: each moving
+/// body's `m J_vᵀ (J̇_v q̇) + J_ωᵀ (I J̇_ω q̇ + ω × I ω)`, the rates J̇ q̇ of
+/// its centre's velocity and its angular velocity along q̇ by central
+/// differences (two placements a state, where
+/// [`velocity_terms_by_mass_matrix_nm`] takes fourteen mass matrices; the
+/// two agree, tests/hyoid_dynamics.rs).
+pub fn velocity_terms_nm(model: &ChainModel, q_rad: &[f64], qdot_rad_s: &[f64]) -> Vec<f64> {
+    let k = q_rad.len();
+    let mut tau = vec![0.0; k];
+    if qdot_rad_s.iter().all(|v| *v == 0.0) {
+        return tau;
+    }
+    let step = DIFFERENCE_STEP;
+    let moved = |s: f64| -> Vec<f64> {
+        q_rad
+            .iter()
+            .zip(qdot_rad_s)
+            .map(|(q, v)| q + s * v)
+            .collect()
+    };
+    let kin = ChainKinematics::unchecked(model, q_rad);
+    let plus = ChainKinematics::unchecked(model, &moved(step));
+    let minus = ChainKinematics::unchecked(model, &moved(-step));
+    // A body's centre's velocity (m/s) and its angular velocity at `at`.
+    let rates = |at: &ChainKinematics, b: usize, com_mm: DVec3| -> (DVec3, DVec3) {
+        let p = at.point_mm(b, com_mm);
+        at.twists[b]
+            .iter()
+            .zip(qdot_rad_s)
+            .fold((DVec3::ZERO, DVec3::ZERO), |(v, w), (t, qd)| {
+                (v + t.velocity_of(p) * (*qd / 1000.0), w + t.angular * *qd)
+            })
+    };
+    for (b, body) in model.bodies.iter().enumerate() {
+        if body.parent.is_none() || body.mass_kg == 0.0 {
+            continue;
+        }
+        let (v1, w1) = rates(&plus, b, body.com_mm);
+        let (v0, w0) = rates(&minus, b, body.com_mm);
+        let (_, omega) = rates(&kin, b, body.com_mm);
+        let (jv, jw) = ((v1 - v0) / (2.0 * step), (w1 - w0) / (2.0 * step));
+        let inertia = inertia_now_kg_m2(model, &kin, b);
+        let force = body.mass_kg * jv;
+        let moment = inertia * jw + omega.cross(inertia * omega);
+        let p = kin.point_mm(b, body.com_mm);
+        for (i, t) in tau.iter_mut().enumerate() {
+            let tw = &kin.twists[b][i];
+            *t += force.dot(tw.velocity_of(p) / 1000.0) + moment.dot(tw.angular);
+        }
+    }
+    tau
+}
+
 /// The velocity terms `h = Ṁ q̇ − ½ ∂(q̇ᵀ M q̇)/∂q` (N·m), by central
 /// differences of the mass matrix (its derivative along q̇, and along each
-/// coordinate).
-pub fn velocity_terms_nm(model: &ChainModel, q_rad: &[f64], qdot_rad_s: &[f64]) -> Vec<f64> {
+/// coordinate): Lagrange's form, the cross-check of [`velocity_terms_nm`].
+pub fn velocity_terms_by_mass_matrix_nm(
+    model: &ChainModel,
+    q_rad: &[f64],
+    qdot_rad_s: &[f64],
+) -> Vec<f64> {
     let k = q_rad.len();
     if qdot_rad_s.iter().all(|v| *v == 0.0) {
         return vec![0.0; k];

@@ -13,6 +13,7 @@ pub mod boxqp;
 mod check;
 pub mod criterion;
 pub mod dynamics;
+pub mod excitation;
 pub mod file;
 pub mod injury;
 pub mod inverse;

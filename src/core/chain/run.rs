@@ -7,6 +7,7 @@
 //!
 //! Layer: analyses (tests/layers.rs reads this line).
 
+use super::excitation::ExcitationSeries;
 use super::injury::{nic_m2_s2, nic_max, nkm, Nkm};
 use super::kinematics::ChainKinematics;
 use super::limits::{RangeLimits, DEFAULT_LIMITS};
@@ -48,6 +49,10 @@ pub struct MotionRequest {
     /// Every muscle held at this excitation from neutral at rest (the
     /// start's muscles then do not apply), or none.
     pub excitation: Option<f64>,
+    /// Every muscle's excitation against time (from neutral at rest, the
+    /// activations starting at the first sample's), in place of
+    /// `excitation` and the start's muscles; or none.
+    pub excitation_series: Option<ExcitationSeries>,
     /// Range limits on the coordinates (a scenario's: [`DEFAULT_LIMITS`]),
     /// or none.
     pub limits: Option<RangeLimits>,
@@ -69,6 +74,7 @@ impl MotionRequest {
             helmet_kg: s.helmet_kg,
             bushing_damping: true,
             excitation: None,
+            excitation_series: None,
             limits: Some(DEFAULT_LIMITS),
             restraint: None,
         }
@@ -84,14 +90,21 @@ impl MotionRequest {
     /// How it starts, by name: the start's, or `excitation` when every
     /// muscle is held at one.
     pub fn start_name(&self) -> &'static str {
-        match self.excitation {
-            Some(_) => "excitation",
-            None => self.start.name(),
+        match (&self.excitation_series, self.excitation) {
+            (Some(_), _) => "excitation-file",
+            (None, Some(_)) => "excitation",
+            (None, None) => self.start.name(),
         }
     }
 
     /// What the muscles do, in words.
     pub fn muscles_words(&self) -> String {
+        if let Some(s) = &self.excitation_series {
+            return format!(
+                "every muscle driven by the excitation file's {} samples from neutral at rest (rigid tendons)",
+                s.time_s.len()
+            );
+        }
         match self.excitation {
             Some(u) => format!(
                 "every muscle held at an excitation of {u} from neutral at rest (rigid tendons)"
@@ -165,8 +178,17 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
         r.check()?;
     }
     let loads = request.loads(model);
-    let drive = match request.excitation {
-        Some(u) => {
+    let drive = match (&request.excitation_series, request.excitation) {
+        (Some(series), _) => {
+            if series.values.first().map(Vec::len) != Some(model.muscles.len()) {
+                return Err("the excitation file does not give every muscle of this model".into());
+            }
+            MuscleDrive::Excited {
+                excitation: series.at(0.0),
+                activation: series.at(0.0),
+            }
+        }
+        (None, Some(u)) => {
             if !(u.is_finite() && (0.0..=1.0).contains(&u)) {
                 return Err(format!("an excitation of {u}: give one from 0 to 1"));
             }
@@ -176,7 +198,7 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
                 activation: all,
             }
         }
-        None => start_drive(model, &loads, request.start)?,
+        (None, None) => start_drive(model, &loads, request.start)?,
     };
     let sim = Simulation {
         model,
@@ -184,6 +206,7 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
         pulse: request.pulse.pulse(),
         muscle_force_n: drive.held_n(),
         excitation: drive.excited().map(|d| d.0),
+        excitation_series: request.excitation_series.as_ref(),
         activation_start: drive.excited().map(|d| d.1),
         bushing_damping: request.bushing_damping,
         limits: request.limits,

@@ -11,6 +11,7 @@ use std::cell::RefCell;
 use ode_solvers::{DVector, Dopri5, Rk4, System};
 
 use super::dynamics::{acceleration_rad_s2, DynamicsError, MotionForces};
+use super::excitation::ExcitationSeries;
 use super::kinematics::ChainKinematics;
 use super::limits::RangeLimits;
 use super::model::ChainModel;
@@ -51,6 +52,9 @@ pub struct Simulation<'a> {
     /// (`muscle_dynamics`), their activations part of the state. Takes
     /// the place of `muscle_force_n`.
     pub excitation: Option<&'a [f64]>,
+    /// Excitations against time, in place of `excitation`'s held ones
+    /// (which must still be given: they say the muscles are driven).
+    pub excitation_series: Option<&'a ExcitationSeries>,
     /// The activations at the start (none: each muscle's excitation, its
     /// steady state).
     pub activation_start: Option<&'a [f64]>,
@@ -72,6 +76,7 @@ impl<'a> Simulation<'a> {
             pulse,
             muscle_force_n: None,
             excitation: None,
+            excitation_series: None,
             activation_start: None,
             bushing_damping: true,
             limits: None,
@@ -147,7 +152,9 @@ impl System<f64, DVector<f64>> for Equations<'_> {
         let y = y.as_slice();
         let (q, v, act) = (&y[..k], &y[k..2 * k], &y[2 * k..]);
         let loads = self.sim.loads_at(t);
-        let driven = self.sim.excitation.map(|u| {
+        let driven = self.sim.excitation.map(|held| {
+            let series = self.sim.excitation_series.map(|s| s.at(t));
+            let u = series.as_deref().unwrap_or(held);
             let kin = ChainKinematics::unchecked(model, q);
             let paths = chain_paths(model, &kin);
             let rates: Vec<f64> = model
