@@ -133,6 +133,7 @@ fn a_pose_the_statics_balance_does_not_accelerate() {
         let forces = MotionForces {
             loads: &loads,
             muscle_force_n: Some(&s.force_n),
+            muscle_nm: None,
             bushing_damping: true,
             limits: None,
             restraint: None,
@@ -207,6 +208,7 @@ fn without_damping_the_passive_chain_keeps_its_energy() {
     let forces = MotionForces {
         loads: &loads,
         muscle_force_n: None,
+        muscle_nm: None,
         bushing_damping: false,
         limits: None,
         restraint: None,
@@ -265,6 +267,7 @@ fn a_state_of_the_wrong_size_or_not_finite_is_refused() {
     let f = MotionForces {
         loads: &loads,
         muscle_force_n: None,
+        muscle_nm: None,
         bushing_damping: true,
         limits: None,
         restraint: None,

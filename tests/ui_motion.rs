@@ -165,3 +165,78 @@ fn a_head_restraint_from_a_link_is_drawn_and_pushes_the_head() {
     );
     assert!(app.chain_state().expect("HYOID").motion.restraint.is_none());
 }
+
+/// A file dropped on the window, as the integration hands it to egui.
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf, Vec<u8>);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.1.clone())
+    }
+}
+
+#[test]
+fn a_dropped_pulse_file_runs_in_motion_mode_or_is_named_at_its_line() {
+    let mut h = app_harness();
+    h.run();
+    h.state_mut().apply_link("#model=hyoid12");
+    h.run();
+    // A bad file: named at its line, nothing changes.
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(
+            "sled.csv".into(),
+            b"t_s,forward_g\n0,1\n0.05,99\n".to_vec(),
+        )));
+    h.step();
+    let n = h.state().notice.clone().unwrap_or_default();
+    assert!(n.contains("sled.csv:3: 99 G"), "{n}");
+    assert!(!h.state().chain_state().expect("HYOID").motion.open);
+    // A good one: motion mode runs it, and the notice says a link cannot carry it.
+    let mut text = "t_s,forward_g\n".to_string();
+    for i in 0..=100 {
+        let t = i as f64 * 1e-3;
+        text += &format!("{t},{}\n", 3.6 * (std::f64::consts::PI * t / 0.1).sin());
+    }
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(
+            "sled.csv".into(),
+            text.into_bytes(),
+        )));
+    h.step();
+    h.step();
+    let n = h.state().notice.clone().unwrap_or_default();
+    assert!(
+        n.contains("sled.csv: 101 samples") && n.contains("a link cannot carry"),
+        "{n}"
+    );
+    let c = h.state().chain_state().expect("HYOID");
+    assert!(c.motion.open);
+    assert_eq!(c.motion.scenario_name(), "pulse-file");
+    let run = c.motion.ok_run().expect("it ran");
+    assert!((run.request.duration_s - 0.3).abs() < 1e-12);
+    // The same half-sine as rear8: the same motion, to the table's sampling.
+    let rear8 = run_motion(&c.model, MotionRequest::named("rear8").expect("rear8")).expect("runs");
+    let peak = |r: &neckload::core::chain::run::MotionRun| {
+        r.head
+            .iter()
+            .map(|h| h.extension_deg)
+            .fold(f64::MIN, f64::max)
+    };
+    assert!(
+        (peak(run) - peak(&rear8)).abs() < 0.05,
+        "{} against {}",
+        peak(run),
+        peak(&rear8)
+    );
+    assert!(
+        !h.state().link().contains("scenario="),
+        "{}",
+        h.state().link()
+    );
+}

@@ -14,6 +14,9 @@ impl NeckloadApp {
         ui: &mut egui::Ui,
         render_state: Option<&egui_wgpu::RenderState>,
     ) {
+        if let Some((name, text)) = self.take_dropped_file(ui.ctx()) {
+            self.take_dropped_pulse(&name, text);
+        }
         let Some(v) = self.shown.and_then(|i| self.views.get_mut(i)) else {
             return;
         };
@@ -73,6 +76,40 @@ impl NeckloadApp {
             self.status_line(ui, text);
         });
         self.central_view(ui, render_state);
+    }
+
+    /// A file dropped while a model view is shown: a pulse CSV runs in the
+    /// chain model's motion mode; anything else is named in the notice.
+    fn take_dropped_pulse(&mut self, name: &str, text: Result<String, String>) {
+        let text = match text {
+            Ok(t) => t,
+            Err(e) => {
+                self.notice = Some(format!("cannot read {name}: {e}"));
+                return;
+            }
+        };
+        let Some(c) = self.chain_state_shown_mut() else {
+            self.notice = Some(format!(
+                "{name}: this model takes no dropped file (lessons take the 1991 model)"
+            ));
+            return;
+        };
+        match c.motion.load_pulse(name, &text) {
+            Ok(summary) => {
+                c.set_motion(true);
+                c.motion.scenario = crate::app::chain::CUSTOM;
+                c.motion.t_s = 0.0;
+                c.motion.playing = true;
+                self.notice = Some(summary);
+            }
+            Err(e) => self.notice = Some(format!("this pulse file cannot be used: {e}")),
+        }
+        self.view.mark_dirty();
+    }
+
+    /// The chain model's state when it is the model shown.
+    fn chain_state_shown_mut(&mut self) -> Option<&mut crate::app::chain::ChainState> {
+        self.shown_view_mut()?.as_any_mut().downcast_mut()
     }
 
     /// A model view on a narrow screen: the 3D view above, a tab below

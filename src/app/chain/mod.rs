@@ -12,6 +12,7 @@ mod motion;
 mod motion_api;
 mod motion_frame;
 mod motion_plot;
+mod motion_ui;
 mod plot;
 mod posture;
 mod view;
@@ -26,7 +27,7 @@ use crate::scene::anatomy::Bone;
 use crate::scene::chain::{build_chain_scene, chain_bones, ChainBone, ChainPose};
 use crate::scene::{Pick, Scene, SceneStyle};
 
-pub use motion::{MotionMode, Quantity, SPEEDS};
+pub use motion::{MotionMode, Quantity, CUSTOM, SPEEDS};
 pub use plot::{ChainPlot, Swept, SWEEP_POSES};
 
 /// One pose of the chain model solved: the static optimum and the joint

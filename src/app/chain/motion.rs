@@ -6,16 +6,14 @@
 //! instant is `motion_frame`'s. The link keeps
 //! it: `#model=hyoid12&scenario=rear8&t=0.12&speed=0.05`.
 
-use egui::RichText;
-
 use super::motion_frame::frame_at;
 use super::ChainState;
-use crate::core::chain::injury::{NIC_THRESHOLD_M2_S2, NKM_THRESHOLD};
 use crate::core::chain::limits::DEFAULT_LIMITS;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::restraint::HeadRestraint;
-use crate::core::chain::run::{run_motion, MotionRequest, MotionRun};
+use crate::core::chain::run::{run_motion, MotionRequest, MotionRun, PulseSource};
 use crate::core::chain::scenario::{Start, SCENARIOS};
+use crate::core::chain::simulate::{parse_pulse_csv, Pulse, PulseSample, MAX_DURATION_S};
 
 /// The playback speeds offered: (factor of real time, label).
 pub const SPEEDS: [(f64, &str); 5] = [
@@ -64,7 +62,19 @@ impl Quantity {
 }
 
 /// What a run was computed for: the scenario, the start, the limits.
-type RunKey = (usize, Start, bool, Option<[f64; 2]>);
+type RunKey = (usize, Start, bool, Option<[f64; 2]>, u64);
+
+/// The scenario index of a dropped pulse file (after the named ones).
+pub const CUSTOM: usize = SCENARIOS.len();
+
+/// A pulse from a file dropped on the window.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CustomPulse {
+    pub name: String,
+    pub samples: Vec<PulseSample>,
+    /// How many files were dropped before (a new one runs again).
+    generation: u64,
+}
 
 /// The motion mode's state.
 pub struct MotionMode {
@@ -91,6 +101,8 @@ pub struct MotionMode {
     pub quantity: Quantity,
     /// The instant the shown frame is of, and the run it is of.
     frame_for: Option<(f64, RunKey)>,
+    /// A pulse file dropped on the window, if any (scenario [`CUSTOM`]).
+    pub custom: Option<CustomPulse>,
     /// A link named a scenario (applied once the link is read).
     pub(super) scenario_wanted: bool,
 }
@@ -113,18 +125,57 @@ impl Default for MotionMode {
             quantity: Quantity::HeadExtension,
             frame_for: None,
             scenario_wanted: false,
+            custom: None,
         }
     }
 }
 
 impl MotionMode {
     fn key(&self) -> RunKey {
-        (self.scenario, self.start, self.limits, self.restraint)
+        let generation = match (self.scenario, &self.custom) {
+            (CUSTOM, Some(c)) => c.generation,
+            _ => 0,
+        };
+        (
+            self.scenario,
+            self.start,
+            self.limits,
+            self.restraint,
+            generation,
+        )
     }
 
     /// The scenario's name (`rear8`).
     pub fn scenario_name(&self) -> &'static str {
-        SCENARIOS[self.scenario.min(SCENARIOS.len() - 1)].name
+        match self.scenario {
+            CUSTOM => "pulse-file",
+            i => SCENARIOS[i.min(SCENARIOS.len() - 1)].name,
+        }
+    }
+
+    /// Takes a dropped pulse file (`t_s,forward_g[,up_g]`) as the motion
+    /// to run.
+    ///
+    /// Returns: what it read, in words, or the file's first problem
+    /// (`NAME:LINE: …`); the motion shown stays then.
+    pub fn load_pulse(&mut self, name: &str, text: &str) -> Result<String, String> {
+        let samples = parse_pulse_csv(text, name)?;
+        let generation = self.custom.as_ref().map_or(1, |c| c.generation + 1);
+        let dv = Pulse::Table(&samples).delta_v_m_s(9.80665, f64::INFINITY);
+        let summary = format!(
+            "{name}: {} samples to {:.3} s, Δv {:.1} km/h forward and {:.1} km/h up; a link cannot carry a dropped pulse",
+            samples.len(),
+            samples.last().map_or(0.0, |s| s.t_s),
+            dv.x * 3.6,
+            dv.z * 3.6
+        );
+        self.custom = Some(CustomPulse {
+            name: name.to_string(),
+            samples,
+            generation,
+        });
+        self.scenario = CUSTOM;
+        Ok(summary)
     }
 
     /// The run, when it ran.
@@ -144,7 +195,17 @@ impl MotionMode {
         if self.run_for == Some(self.key()) {
             return false;
         }
-        let mut request = MotionRequest::of(&SCENARIOS[self.scenario.min(SCENARIOS.len() - 1)]);
+        let mut request = match (self.scenario, &self.custom) {
+            (CUSTOM, Some(c)) => MotionRequest {
+                scenario: None,
+                pulse: PulseSource::Table(c.samples.clone()),
+                duration_s: (c.samples.last().map_or(0.0, |s| s.t_s) + 0.2)
+                    .clamp(0.05, MAX_DURATION_S),
+                helmet_kg: 0.0,
+                ..MotionRequest::of(&SCENARIOS[0])
+            },
+            (i, _) => MotionRequest::of(&SCENARIOS[i.min(SCENARIOS.len() - 1)]),
+        };
         request.start = self.start;
         request.limits = self.limits.then_some(DEFAULT_LIMITS);
         request.restraint = self.restraint.map(|[b, h]| HeadRestraint::new(b, h));
@@ -176,7 +237,7 @@ impl MotionMode {
     }
 
     /// The output step of the run (s).
-    fn step_s(&self) -> f64 {
+    pub(super) fn step_s(&self) -> f64 {
         self.ok_run().map_or(0.001, |r| r.request.dt_out_s)
     }
 
@@ -184,7 +245,7 @@ impl MotionMode {
     /// scenario, what differs from the defaults, and the instant unless it
     /// plays.
     pub fn link_parts(&self) -> Vec<String> {
-        if !self.open {
+        if !self.open || self.scenario == CUSTOM {
             return Vec::new();
         }
         let d = MotionMode::default();
@@ -258,186 +319,5 @@ impl ChainState {
             self.motion.t_s * 1000.0,
             run.request.muscles_words()
         ))
-    }
-
-    /// The motion controls at the top of the posture panel.
-    pub fn motion_controls(&mut self, ui: &mut egui::Ui) {
-        let mut open = self.motion.open;
-        ui.checkbox(&mut open, RichText::new("Motion: a crash or a G onset").strong())
-            .on_hover_text("forward dynamics: T1 is driven by the scenario's pulse, the neck and head follow (docs/model.md §HYOID dynamics)");
-        if open != self.motion.open {
-            self.set_motion(open);
-        }
-        if !self.motion.open {
-            return;
-        }
-        let m = &mut self.motion;
-        {
-            let label = ui.label("scenario");
-            egui::ComboBox::from_id_salt("scenario")
-                .width(250.0)
-                .selected_text(SCENARIOS[m.scenario].title)
-                .show_ui(ui, |ui| {
-                    for (i, s) in SCENARIOS.iter().enumerate() {
-                        ui.selectable_value(&mut m.scenario, i, s.title)
-                            .on_hover_text(s.source);
-                    }
-                })
-                .response
-                .labelled_by(label.id);
-        }
-        ui.horizontal_wrapped(|ui| {
-            ui.label("muscles");
-            ui.selectable_value(&mut m.start, Start::Excited, "react")
-                .on_hover_text(Start::Excited.muscles_label());
-            ui.selectable_value(&mut m.start, Start::Balanced, "hold")
-                .on_hover_text(Start::Balanced.muscles_label());
-            ui.selectable_value(&mut m.start, Start::Rest, "off")
-                .on_hover_text(
-                    "at rest in neutral with no muscle force: gravity folds the neck at once",
-                );
-        });
-        ui.horizontal_wrapped(|ui| {
-            ui.checkbox(&mut m.limits, "range limits")
-                .on_hover_text("a stop at each end of every coordinate's range (docs/model.md §HYOID dynamics, \"Range limits\"); HYOID's file has none");
-        });
-        self.restraint_controls(ui);
-        self.playback_controls(ui);
-        self.motion_summary(ui);
-    }
-
-    /// The head restraint: on or off, its backset and height.
-    fn restraint_controls(&mut self, ui: &mut egui::Ui) {
-        let m = &mut self.motion;
-        let mut on = m.restraint.is_some();
-        ui.checkbox(&mut on, "head restraint")
-            .on_hover_text("a pad on the seat behind the head: its backset (the gap to the back of the head) and its top's height above the head's centre of mass (docs/model.md §HYOID dynamics, \"Head restraint\")");
-        if !on {
-            m.restraint = None;
-            return;
-        }
-        let mut commit = m.restraint.is_none();
-        for (k, (label, lo, hi)) in [("backset", 0.0, 120.0), ("height", -150.0, 100.0)]
-            .into_iter()
-            .enumerate()
-        {
-            ui.horizontal(|ui| {
-                ui.spacing_mut().slider_width = 140.0;
-                let r = ui.add(
-                    egui::Slider::new(&mut m.restraint_edit[k], lo..=hi)
-                        .custom_formatter(|v, _| format!("{v:.0}"))
-                        .suffix(" mm")
-                        .step_by(5.0)
-                        .text(label),
-                );
-                commit |= r.drag_stopped() || (r.changed() && !r.dragged());
-            });
-        }
-        if commit {
-            m.restraint = Some(m.restraint_edit);
-        }
-    }
-
-    /// Play/pause, step, the speed and the time scrubber.
-    fn playback_controls(&mut self, ui: &mut egui::Ui) {
-        let step = self.motion.step_s();
-        let end = self.motion.duration_s();
-        let m = &mut self.motion;
-        ui.horizontal_wrapped(|ui| {
-            let text = if m.playing { "pause" } else { "play" };
-            if ui.button(text).clicked() {
-                if !m.playing && m.t_s >= end {
-                    m.t_s = 0.0;
-                }
-                m.playing = !m.playing;
-            }
-            for (label, sign) in [("step −", -1.0), ("step +", 1.0)] {
-                if ui
-                    .button(label)
-                    .on_hover_text(format!("one output step ({:.0} ms)", step * 1000.0))
-                    .clicked()
-                {
-                    m.playing = false;
-                    m.t_s = (m.t_s + sign * step).clamp(0.0, end);
-                }
-            }
-            egui::ComboBox::from_id_salt("speed")
-                .width(70.0)
-                .selected_text(
-                    SPEEDS
-                        .iter()
-                        .find(|(s, _)| *s == m.speed)
-                        .map_or("?", |(_, l)| *l),
-                )
-                .show_ui(ui, |ui| {
-                    for (s, label) in SPEEDS {
-                        ui.selectable_value(&mut m.speed, s, label);
-                    }
-                })
-                .response
-                .on_hover_text("playback speed: 1/20 × shows 100 ms in 2 s");
-        });
-        let mut ms = m.t_s * 1000.0;
-        ui.horizontal(|ui| {
-            ui.spacing_mut().slider_width = 200.0;
-            let r = ui.add(
-                egui::Slider::new(&mut ms, 0.0..=end * 1000.0)
-                    // Shown to the millisecond but not rounded: a
-                    // rounded value would count as the user's change.
-                    .custom_formatter(|v, _| format!("{v:.0}"))
-                    .suffix(" ms")
-                    .text("t"),
-            );
-            if r.changed() {
-                m.playing = false;
-                m.t_s = ms / 1000.0;
-            }
-        });
-    }
-
-    /// The run's criteria against their thresholds, and its range.
-    fn motion_summary(&self, ui: &mut egui::Ui) {
-        let m = &self.motion;
-        let run = match &m.run {
-            Some(Ok(r)) => r,
-            Some(Err(e)) => {
-                crate::app::widgets::warning(ui, &format!("the simulation stopped: {e}"));
-                return;
-            }
-            None => return,
-        };
-        let mut lines = vec![
-            format!(
-                "{} s simulated in {:.0} ms ({} evaluations)",
-                run.request.duration_s, m.compute_ms, run.trajectory.evaluations
-            ),
-            "shown relative to T1: the thorax stays put, the pulse acts as a field".to_string(),
-        ];
-        if let Some((nic, at)) = run.nic_max {
-            lines.push(format!(
-                "NIC max {nic:.1} m²/s² at {:.0} ms (threshold {NIC_THRESHOLD_M2_S2})",
-                at * 1000.0
-            ));
-        }
-        if let Some((n, at)) = run.nkm_max {
-            lines.push(format!(
-                "Nkm max {:.2} ({}) at {:.0} ms (threshold {NKM_THRESHOLD})",
-                n.value,
-                n.kind,
-                at * 1000.0
-            ));
-        }
-        if let Some((t, name)) = &run.leaves_range {
-            lines.push(match run.request.limits {
-                Some(_) => format!("{name} reaches its range limit at {:.0} ms", t * 1000.0),
-                None => format!(
-                    "{name} leaves its range at {:.0} ms: no limits hold it, and the motion after is no longer a neck's",
-                    t * 1000.0
-                ),
-            });
-        }
-        for l in lines {
-            ui.label(RichText::new(l).small());
-        }
     }
 }

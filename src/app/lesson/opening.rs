@@ -10,13 +10,27 @@ impl NeckloadApp {
     /// In the browser the file is read asynchronously and taken up on a
     /// later frame.
     pub(in crate::app) fn take_dropped_lesson(&mut self, ctx: &egui::Context) {
+        if let Some((name, text)) = self.take_dropped_file(ctx) {
+            self.open_read_lesson(&name, text);
+        }
+    }
+
+    /// A file dropped on the window, once its text is there: (its name,
+    /// its text or why it could not be read). In the browser the file is
+    /// read asynchronously and comes on a later frame.
+    pub(in crate::app) fn take_dropped_file(
+        &mut self,
+        ctx: &egui::Context,
+    ) -> Option<(String, Result<String, String>)> {
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         for f in dropped {
             let name = f.path().display().to_string();
             #[cfg(not(target_arch = "wasm32"))]
             {
                 let text = f.bytes().map(|b| String::from_utf8_lossy(&b).into_owned());
-                self.open_read_lesson(&name, text);
+                if let Ok(mut s) = self.dropped_text.lock() {
+                    *s = Some((name, text.map_err(|e| e.to_string())));
+                }
             }
             #[cfg(target_arch = "wasm32")]
             {
@@ -34,10 +48,7 @@ impl NeckloadApp {
                 });
             }
         }
-        let arrived = self.dropped_text.lock().ok().and_then(|mut s| s.take());
-        if let Some((name, text)) = arrived {
-            self.open_read_lesson(&name, text);
-        }
+        self.dropped_text.lock().ok().and_then(|mut s| s.take())
     }
 
     /// A dropped file's text, or why it could not be read, as the notice.

@@ -124,6 +124,16 @@ fn mass_at(model: &ChainModel, q: &[f64], dir: &[f64], step: f64) -> Vec<f64> {
 /// [`velocity_terms_by_mass_matrix_nm`] takes fourteen mass matrices; the
 /// two agree, tests/hyoid_dynamics.rs).
 pub fn velocity_terms_nm(model: &ChainModel, q_rad: &[f64], qdot_rad_s: &[f64]) -> Vec<f64> {
+    velocity_terms_at(model, &ChainKinematics::unchecked(model, q_rad), qdot_rad_s)
+}
+
+/// [`velocity_terms_nm`] at placements already made.
+pub fn velocity_terms_at(
+    model: &ChainModel,
+    kin: &ChainKinematics,
+    qdot_rad_s: &[f64],
+) -> Vec<f64> {
+    let q_rad = &kin.q_rad;
     let k = q_rad.len();
     let mut tau = vec![0.0; k];
     if qdot_rad_s.iter().all(|v| *v == 0.0) {
@@ -137,7 +147,6 @@ pub fn velocity_terms_nm(model: &ChainModel, q_rad: &[f64], qdot_rad_s: &[f64]) 
             .map(|(q, v)| q + s * v)
             .collect()
     };
-    let kin = ChainKinematics::unchecked(model, q_rad);
     let plus = ChainKinematics::unchecked(model, &moved(step));
     let minus = ChainKinematics::unchecked(model, &moved(-step));
     // A body's centre's velocity (m/s) and its angular velocity at `at`.
@@ -156,9 +165,9 @@ pub fn velocity_terms_nm(model: &ChainModel, q_rad: &[f64], qdot_rad_s: &[f64]) 
         }
         let (v1, w1) = rates(&plus, b, body.com_mm);
         let (v0, w0) = rates(&minus, b, body.com_mm);
-        let (_, omega) = rates(&kin, b, body.com_mm);
+        let (_, omega) = rates(kin, b, body.com_mm);
         let (jv, jw) = ((v1 - v0) / (2.0 * step), (w1 - w0) / (2.0 * step));
-        let inertia = inertia_now_kg_m2(model, &kin, b);
+        let inertia = inertia_now_kg_m2(model, kin, b);
         let force = body.mass_kg * jv;
         let moment = inertia * jw + omega.cross(inertia * omega);
         let p = kin.point_mm(b, body.com_mm);
@@ -274,6 +283,9 @@ pub struct MotionForces<'a> {
     pub loads: &'a ChainLoads,
     /// Each muscle's tension (N), or none (passive, no muscles).
     pub muscle_force_n: Option<&'a [f64]>,
+    /// The muscles' generalised forces (N·m), computed already: in place
+    /// of `muscle_force_n`'s when given.
+    pub muscle_nm: Option<&'a [f64]>,
     /// Whether the bushings damp (HYOID's file: 10 % of their stiffness).
     pub bushing_damping: bool,
     /// Range limits on the independent coordinates, or none (HYOID's
@@ -307,7 +319,9 @@ pub fn generalised_forces_nm(
     if let Some(l) = forces.limits {
         add(&mut tau, l.forces_nm(model, &kin.q_rad, qdot_rad_s));
     }
-    if let Some(f) = forces.muscle_force_n {
+    if let Some(nm) = forces.muscle_nm {
+        add(&mut tau, nm.to_vec());
+    } else if let Some(f) = forces.muscle_force_n {
         add(
             &mut tau,
             muscle_generalised_nm(&chain_paths(model, kin), f, k),
@@ -336,9 +350,21 @@ pub fn acceleration_rad_s2(
         return Err(DynamicsError::NotFinite);
     }
     let kin = ChainKinematics::unchecked(model, q_rad);
-    let mut m = mass_matrix_kg_m2(model, &kin);
-    let tau = generalised_forces_nm(model, &kin, qdot_rad_s, forces);
-    let h = velocity_terms_nm(model, q_rad, qdot_rad_s);
+    acceleration_at(model, &kin, qdot_rad_s, forces)
+}
+
+/// [`acceleration_rad_s2`] at placements already made (their sizes and
+/// values checked by the caller).
+pub fn acceleration_at(
+    model: &ChainModel,
+    kin: &ChainKinematics,
+    qdot_rad_s: &[f64],
+    forces: &MotionForces<'_>,
+) -> Result<Vec<f64>, DynamicsError> {
+    let k = model.coordinates.len();
+    let mut m = mass_matrix_kg_m2(model, kin);
+    let tau = generalised_forces_nm(model, kin, qdot_rad_s, forces);
+    let h = velocity_terms_at(model, kin, qdot_rad_s);
     let mut rhs: Vec<f64> = tau.iter().zip(&h).map(|(t, h)| t - h).collect();
     solve_dense(&mut m, &mut rhs, k, 1e-14).ok_or(DynamicsError::Singular)
 }

@@ -151,6 +151,7 @@ pub fn loads_at(
     let forces = MotionForces {
         loads: &loads,
         muscle_force_n: Some(&tension_n),
+        muscle_nm: None,
         bushing_damping: sim.bushing_damping,
         limits: sim.limits,
         restraint: sim.restraint,

@@ -10,7 +10,7 @@ use std::cell::RefCell;
 
 use ode_solvers::{DVector, Dopri5, Rk4, System};
 
-use super::dynamics::{acceleration_rad_s2, DynamicsError, MotionForces};
+use super::dynamics::{acceleration_at, DynamicsError, MotionForces};
 use super::excitation::ExcitationSeries;
 use super::kinematics::ChainKinematics;
 use super::limits::RangeLimits;
@@ -18,6 +18,7 @@ use super::model::ChainModel;
 use super::muscle_dynamics::{activation_rate_per_s, tendon_forces_n};
 use super::paths::chain_paths;
 use super::restraint::HeadRestraint;
+use super::statics::muscle_generalised_nm;
 use super::statics::ChainLoads;
 
 pub use super::pulse::{
@@ -152,10 +153,10 @@ impl System<f64, DVector<f64>> for Equations<'_> {
         let y = y.as_slice();
         let (q, v, act) = (&y[..k], &y[k..2 * k], &y[2 * k..]);
         let loads = self.sim.loads_at(t);
+        let kin = ChainKinematics::unchecked(model, q);
         let driven = self.sim.excitation.map(|held| {
             let series = self.sim.excitation_series.map(|s| s.at(t));
             let u = series.as_deref().unwrap_or(held);
-            let kin = ChainKinematics::unchecked(model, q);
             let paths = chain_paths(model, &kin);
             let rates: Vec<f64> = model
                 .muscles
@@ -166,18 +167,23 @@ impl System<f64, DVector<f64>> for Equations<'_> {
                     false => 0.0,
                 })
                 .collect();
-            (tendon_forces_n(model, &paths, v, act), rates)
+            let tensions = tendon_forces_n(model, &paths, v, act);
+            (muscle_generalised_nm(&paths, &tensions, k), rates)
         });
         let forces = MotionForces {
             loads: &loads,
-            muscle_force_n: driven
-                .as_ref()
-                .map_or(self.sim.muscle_force_n, |d| Some(&d.0[..])),
+            muscle_force_n: self.sim.muscle_force_n,
+            muscle_nm: driven.as_ref().map(|d| &d.0[..]),
             bushing_damping: self.sim.bushing_damping,
             limits: self.sim.limits,
             restraint: self.sim.restraint,
         };
-        match acceleration_rad_s2(model, q, v, &forces) {
+        let checked = if q.iter().chain(v).all(|x| x.is_finite()) {
+            acceleration_at(model, &kin, v, &forces)
+        } else {
+            Err(DynamicsError::NotFinite)
+        };
+        match checked {
             Ok(a) => {
                 for i in 0..k {
                     dy[i] = v[i];
