@@ -1,7 +1,6 @@
 //! The frame of one instant of a motion for the scene and the forces
-//! panel, and the values the motion plot draws.
+//! panel, and the head restraint drawn in it.
 
-use super::motion::Quantity;
 use super::ChainSolved;
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
@@ -92,26 +91,6 @@ pub fn frame_at(model: &ChainModel, run: &MotionRun, t_s: f64) -> ChainSolved {
     ChainSolved {
         solution,
         reactions,
-    }
-}
-
-/// A value of the run at output `i` for the plot and the readout.
-pub fn value_at(run: &MotionRun, q: Quantity, i: usize, joint: usize) -> f64 {
-    match q {
-        Quantity::HeadExtension => run.head.get(i).map_or(0.0, |h| h.extension_deg),
-        Quantity::Retraction => run.head.get(i).map_or(0.0, |h| h.retraction_mm),
-        Quantity::Nic => run.nic_m2_s2.get(i).copied().unwrap_or(0.0),
-        Quantity::Nkm => run.nkm.get(i).map_or(0.0, |n| n.value),
-        Quantity::Compression => run.loads[i].joint_loads[joint].compression_n,
-        Quantity::Shear => run.loads[i].joint_loads[joint].shear_ap_n,
-        Quantity::Pulse => {
-            let a = run
-                .request
-                .pulse
-                .pulse()
-                .acceleration_g(run.trajectory.time_s[i]);
-            a.x + a.z
-        }
     }
 }
 

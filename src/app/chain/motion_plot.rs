@@ -7,9 +7,9 @@ use egui::{Color32, RichText};
 use egui_plot::{HLine, Legend, Line, Plot, VLine};
 
 use super::motion::Quantity;
-use super::motion_frame::value_at;
 use super::ChainState;
 use crate::core::chain::injury::{NIC_THRESHOLD_M2_S2, NKM_THRESHOLD};
+use crate::core::chain::run::MotionRun;
 use crate::core::report::chain::{is_welded, joint_label};
 
 impl ChainState {
@@ -120,6 +120,26 @@ impl ChainState {
                 self.motion.playing = false;
                 self.motion.t_s = (at.x / 1000.0).clamp(0.0, end);
             }
+        }
+    }
+}
+
+/// A value of the run at output `i` for the plot and the readout.
+pub fn value_at(run: &MotionRun, q: Quantity, i: usize, joint: usize) -> f64 {
+    match q {
+        Quantity::HeadExtension => run.head.get(i).map_or(0.0, |h| h.extension_deg),
+        Quantity::Retraction => run.head.get(i).map_or(0.0, |h| h.retraction_mm),
+        Quantity::Nic => run.nic_m2_s2.get(i).copied().unwrap_or(0.0),
+        Quantity::Nkm => run.nkm.get(i).map_or(0.0, |n| n.value),
+        Quantity::Compression => run.loads[i].joint_loads[joint].compression_n,
+        Quantity::Shear => run.loads[i].joint_loads[joint].shear_ap_n,
+        Quantity::Pulse => {
+            let a = run
+                .request
+                .pulse
+                .pulse()
+                .acceleration_g(run.trajectory.time_s[i]);
+            a.x + a.z
         }
     }
 }

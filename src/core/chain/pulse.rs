@@ -5,7 +5,12 @@
 
 use glam::DVec3;
 
-use super::simulate::{MAX_DURATION_S, MAX_PULSE_G};
+/// The longest simulation one call runs, and the latest time a pulse file
+/// may have (s).
+pub const MAX_DURATION_S: f64 = 10.0;
+
+/// The largest pulse a simulation takes (G), either way.
+pub const MAX_PULSE_G: f64 = 30.0;
 
 /// The direction of a pulse on T1 in the thorax's frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -22,7 +22,8 @@ use super::statics::muscle_generalised_nm;
 use super::statics::ChainLoads;
 
 pub use super::pulse::{
-    parse_pulse_csv, Pulse, PulseAxis, PulseSample, PULSE_HEADERS, REAR_8_KM_H,
+    parse_pulse_csv, Pulse, PulseAxis, PulseSample, MAX_DURATION_S, MAX_PULSE_G, PULSE_HEADERS,
+    REAR_8_KM_H,
 };
 
 /// The integrator's tolerances: relative, and absolute in radians (and
@@ -30,12 +31,8 @@ pub use super::pulse::{
 pub const RTOL: f64 = 1e-7;
 pub const ATOL: f64 = 1e-9;
 
-/// The longest simulation one call runs (s) and the finest output step.
-pub const MAX_DURATION_S: f64 = 10.0;
+/// The finest output step (s).
 pub const MIN_DT_OUT_S: f64 = 1e-5;
-
-/// The largest pulse a simulation takes (G), either way.
-pub const MAX_PULSE_G: f64 = 30.0;
 
 /// What a simulation runs.
 #[derive(Debug, Clone, Copy)]
