@@ -78,50 +78,64 @@ impl ChainState {
             ))
             .small(),
         );
-        let height = (ui.available_height() - 8.0).max(80.0);
-        let times = &run.trajectory.time_s;
-        let threshold = match q {
-            Quantity::Nic => Some(("NIC threshold (Boström 1996)", NIC_THRESHOLD_M2_S2)),
-            Quantity::Nkm => Some(("Nkm threshold (Schmitt 2002)", NKM_THRESHOLD)),
-            _ => None,
-        };
-        let response = Plot::new("hyoid motion")
-            .height(height)
-            .include_y(0.0)
-            .x_axis_label("t (ms)")
-            .y_axis_label(q.label())
-            .legend(
-                Legend::default()
-                    .background_alpha(0.55)
-                    .text_style(egui::TextStyle::Small),
-            )
-            .allow_drag(false)
-            .allow_zoom(false)
-            .allow_scroll(false)
-            .show(ui, |p| {
-                for (s, (name, j)) in series.iter().enumerate() {
-                    let pts: Vec<[f64; 2]> = times
-                        .iter()
-                        .enumerate()
-                        .map(|(i, t)| [t * 1000.0, value_at(run, q, i, *j)])
-                        .collect();
-                    p.line(Line::new(name.as_str(), pts).color(super::plot::series_color(s)));
-                }
-                if let Some((name, y)) = threshold {
-                    p.add(HLine::new(name, y).color(Color32::from_rgb(230, 90, 70)));
-                }
-                p.add(VLine::new("now", t_now * 1000.0).color(Color32::YELLOW));
-                p.pointer_coordinate()
-            });
-        let r = &response.response;
-        if r.clicked() || r.dragged() {
-            if let Some(at) = response.inner {
-                let end = self.motion.duration_s();
-                self.motion.playing = false;
-                self.motion.t_s = (at.x / 1000.0).clamp(0.0, end);
-            }
+        let clicked = draw_plot(ui, run, q, &series, t_now);
+        if let Some(at_s) = clicked {
+            let end = self.motion.duration_s();
+            self.motion.playing = false;
+            self.motion.t_s = at_s.clamp(0.0, end);
         }
     }
+}
+/// The plot of `q` against time with the instant `t_now` marked.
+///
+/// Returns: the instant a click or a drag on it asks for (s).
+fn draw_plot(
+    ui: &mut egui::Ui,
+    run: &MotionRun,
+    q: Quantity,
+    series: &[(String, usize)],
+    t_now: f64,
+) -> Option<f64> {
+    let height = (ui.available_height() - 8.0).max(80.0);
+    let times = &run.trajectory.time_s;
+    let threshold = match q {
+        Quantity::Nic => Some(("NIC threshold (Boström 1996)", NIC_THRESHOLD_M2_S2)),
+        Quantity::Nkm => Some(("Nkm threshold (Schmitt 2002)", NKM_THRESHOLD)),
+        _ => None,
+    };
+    let response = Plot::new("hyoid motion")
+        .height(height)
+        .include_y(0.0)
+        .x_axis_label("t (ms)")
+        .y_axis_label(q.label())
+        .legend(
+            Legend::default()
+                .background_alpha(0.55)
+                .text_style(egui::TextStyle::Small),
+        )
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .show(ui, |p| {
+            for (s, (name, j)) in series.iter().enumerate() {
+                let pts: Vec<[f64; 2]> = times
+                    .iter()
+                    .enumerate()
+                    .map(|(i, t)| [t * 1000.0, value_at(run, q, i, *j)])
+                    .collect();
+                p.line(Line::new(name.as_str(), pts).color(super::plot::series_color(s)));
+            }
+            if let Some((name, y)) = threshold {
+                p.add(HLine::new(name, y).color(Color32::from_rgb(230, 90, 70)));
+            }
+            p.add(VLine::new("now", t_now * 1000.0).color(Color32::YELLOW));
+            p.pointer_coordinate()
+        });
+    let r = &response.response;
+    if r.clicked() || r.dragged() {
+        return response.inner.map(|at| at.x / 1000.0);
+    }
+    None
 }
 
 /// A value of the run at output `i` for the plot and the readout.

@@ -30,6 +30,40 @@ pub struct Motion {
     pub q_rad: Vec<Vec<f64>>,
 }
 
+/// The time's column and each independent coordinate's in a motion's
+/// header (a storage file names them bare, a CSV as `{name}_deg`).
+fn motion_columns(
+    header: &[String],
+    storage: bool,
+    model: &ChainModel,
+) -> Result<(usize, Vec<usize>), String> {
+    let time_col = header
+        .iter()
+        .position(|h| h == "t_s" || h == "time")
+        .ok_or("no t_s (or time) column")?;
+    let mut cols = Vec::new();
+    for c in &model.coordinates {
+        let want = if storage {
+            c.name.clone()
+        } else {
+            format!("{}_deg", c.name)
+        };
+        let i = header.iter().position(|h| *h == want).ok_or_else(|| {
+            format!(
+                "no column {want}: the motion needs every independent coordinate ({})",
+                model
+                    .coordinates
+                    .iter()
+                    .map(|c| c.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        })?;
+        cols.push(i);
+    }
+    Ok((time_col, cols))
+}
+
 /// Reads a motion for `model` from a CSV (a header with `t_s` — or
 /// `time` — and every independent coordinate as `{name}_deg`, other
 /// columns ignored) or an OpenSim `.mot`/`.sto` (a header ending in
@@ -72,31 +106,8 @@ pub fn parse_motion(text: &str, origin: &str, model: &ChainModel) -> Result<Moti
     };
     let header = split(header);
     let at = |i: usize| format!("{origin}:{}", i + 1);
-    let time_col = header
-        .iter()
-        .position(|h| h == "t_s" || h == "time")
-        .ok_or_else(|| format!("{}: no t_s (or time) column", at(hi)))?;
-    let mut cols = Vec::new();
-    for c in &model.coordinates {
-        let want = if storage {
-            c.name.clone()
-        } else {
-            format!("{}_deg", c.name)
-        };
-        let i = header.iter().position(|h| *h == want).ok_or_else(|| {
-            format!(
-                "{}: no column {want}: the motion needs every independent coordinate ({})",
-                at(hi),
-                model
-                    .coordinates
-                    .iter()
-                    .map(|c| c.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )
-        })?;
-        cols.push(i);
-    }
+    let (time_col, cols) =
+        motion_columns(&header, storage, model).map_err(|e| format!("{}: {e}", at(hi)))?;
     let mut m = Motion {
         time_s: Vec::new(),
         q_rad: Vec::new(),

@@ -129,6 +129,37 @@ impl<'a> StateKinematics<'a> {
     }
 }
 
+/// Every body's d'Alembert load at a state: −m a at its centre of mass
+/// and −(I α + ω × I ω), and the helmet's −m a on the skull.
+fn inertial_loads(
+    model: &ChainModel,
+    state: &StateKinematics<'_>,
+    helmet: Option<super::statics::ChainHelmet>,
+    skull: Option<usize>,
+) -> Vec<ExtraLoad> {
+    let kin = &state.now;
+    let mut extra = vec![ExtraLoad::default(); model.bodies.len()];
+    for (b, body) in model.bodies.iter().enumerate() {
+        if body.parent.is_none() || body.mass_kg == 0.0 {
+            continue;
+        }
+        let m = state.body_motion(b, body.com_mm);
+        let inertia = inertia_now_kg_m2(model, kin, b);
+        let f = -body.mass_kg * m.com_m_s2;
+        let spin = inertia * m.angular_rad_s2 + m.angular_rad_s.cross(inertia * m.angular_rad_s);
+        let com = kin.point_mm(b, body.com_mm);
+        extra[b].force_n += f;
+        extra[b].moment_nmm += com.cross(f) - spin * 1000.0;
+    }
+    if let (Some(h), Some(s)) = (helmet, skull) {
+        let m = state.body_motion(s, h.com_mm);
+        let f = -h.mass_kg * m.com_m_s2;
+        extra[s].force_n += f;
+        extra[s].moment_nmm += kin.point_mm(s, h.com_mm).cross(f);
+    }
+    extra
+}
+
 /// The loads at time `t_s` of `sim` in state (`q_rad`, `qdot_rad_s`).
 ///
 /// Returns: them, or why the state has no acceleration.
@@ -159,26 +190,8 @@ pub fn loads_at(
     let qddot = acceleration_rad_s2(model, q_rad, qdot_rad_s, &forces)?;
     let state = StateKinematics::new(model, q_rad, qdot_rad_s, &qddot);
     let kin = &state.now;
-    let mut extra = vec![ExtraLoad::default(); model.bodies.len()];
-    for (b, body) in model.bodies.iter().enumerate() {
-        if body.parent.is_none() || body.mass_kg == 0.0 {
-            continue;
-        }
-        let m = state.body_motion(b, body.com_mm);
-        let inertia = inertia_now_kg_m2(model, kin, b);
-        let f = -body.mass_kg * m.com_m_s2;
-        let spin = inertia * m.angular_rad_s2 + m.angular_rad_s.cross(inertia * m.angular_rad_s);
-        let com = kin.point_mm(b, body.com_mm);
-        extra[b].force_n += f;
-        extra[b].moment_nmm += com.cross(f) - spin * 1000.0;
-    }
     let skull = model.body("skull");
-    if let (Some(h), Some(s)) = (loads.helmet, skull) {
-        let m = state.body_motion(s, h.com_mm);
-        let f = -h.mass_kg * m.com_m_s2;
-        extra[s].force_n += f;
-        extra[s].moment_nmm += kin.point_mm(s, h.com_mm).cross(f);
-    }
+    let mut extra = inertial_loads(model, &state, loads.helmet, skull);
     // The restraint's push is on the head, as its weight is.
     let contact = sim
         .restraint

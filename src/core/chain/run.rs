@@ -167,18 +167,14 @@ fn head_at(model: &ChainModel, skull: usize, q_rad: &[f64]) -> (f64, glam::DVec3
     )
 }
 
-/// Runs `request` on `model`.
-///
-/// Returns: the run, or what stopped it, in words for the user.
-pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRun, String> {
-    if let Some(l) = &request.limits {
-        l.check()?;
-    }
-    if let Some(r) = &request.restraint {
-        r.check()?;
-    }
-    let loads = request.loads(model);
-    let drive = match (&request.excitation_series, request.excitation) {
+/// What the muscles do through a request: an excitation file's, a held
+/// excitation's, or the start's.
+fn muscle_drive(
+    model: &ChainModel,
+    request: &MotionRequest,
+    loads: &ChainLoads,
+) -> Result<MuscleDrive, String> {
+    Ok(match (&request.excitation_series, request.excitation) {
         (Some(series), _) => {
             if series.values.first().map(Vec::len) != Some(model.muscles.len()) {
                 return Err("the excitation file does not give every muscle of this model".into());
@@ -198,8 +194,45 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
                 activation: all,
             }
         }
-        (None, None) => start_drive(model, &loads, request.start)?,
-    };
+        (None, None) => start_drive(model, loads, request.start)?,
+    })
+}
+
+/// The head relative to T1 at every output time (none without a skull).
+fn head_series(model: &ChainModel, trajectory: &Trajectory) -> Vec<HeadMotion> {
+    let rest = vec![0.0; model.coordinates.len()];
+    match model.body("skull") {
+        Some(skull) => {
+            let start_x = head_at(model, skull, &rest).1.x;
+            trajectory
+                .q_rad
+                .iter()
+                .map(|q| {
+                    let (extension_deg, com_mm) = head_at(model, skull, q);
+                    HeadMotion {
+                        extension_deg,
+                        retraction_mm: com_mm.x - start_x,
+                        com_mm,
+                    }
+                })
+                .collect()
+        }
+        None => Vec::new(),
+    }
+}
+
+/// Runs `request` on `model`.
+///
+/// Returns: the run, or what stopped it, in words for the user.
+pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRun, String> {
+    if let Some(l) = &request.limits {
+        l.check()?;
+    }
+    if let Some(r) = &request.restraint {
+        r.check()?;
+    }
+    let loads = request.loads(model);
+    let drive = muscle_drive(model, &request, &loads)?;
     let sim = Simulation {
         model,
         loads,
@@ -217,24 +250,7 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
         .map_err(|e| e.to_string())?;
     let motion_loads =
         loads_along(&sim, &trajectory).map_err(|(t, e)| format!("at t = {t:.4} s: {e}"))?;
-    let head = match model.body("skull") {
-        Some(skull) => {
-            let start_x = head_at(model, skull, &rest).1.x;
-            trajectory
-                .q_rad
-                .iter()
-                .map(|q| {
-                    let (extension_deg, com_mm) = head_at(model, skull, q);
-                    HeadMotion {
-                        extension_deg,
-                        retraction_mm: com_mm.x - start_x,
-                        com_mm,
-                    }
-                })
-                .collect()
-        }
-        None => Vec::new(),
-    };
+    let head = head_series(model, &trajectory);
     let nic = nic_m2_s2(model, &trajectory).unwrap_or_default();
     let nic_max = nic_max(model, &trajectory);
     let nkm_series: Vec<Nkm> = motion_loads

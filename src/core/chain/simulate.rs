@@ -229,6 +229,33 @@ pub fn simulate(
     simulate_with(sim, start, duration_s, dt_out_s, Method::Dopri5)
 }
 
+/// The activations a simulation starts from (none without excitation),
+/// checked against the model's muscles.
+fn start_activations(sim: &Simulation<'_>) -> Result<Vec<f64>, SimulationError> {
+    let n = sim.model.muscles.len();
+    let Some(u) = sim.excitation else {
+        return Ok(Vec::new());
+    };
+    let a0 = sim.activation_start.unwrap_or(u);
+    if u.len() != n || a0.len() != n {
+        return Err(SimulationError::Input(format!(
+            "{} excitations and {} start activations for a model of {n} muscles",
+            u.len(),
+            a0.len()
+        )));
+    }
+    if !u
+        .iter()
+        .chain(a0)
+        .all(|x| x.is_finite() && (0.0..=1.0).contains(x))
+    {
+        return Err(SimulationError::Input(
+            "an excitation or activation outside 0 … 1: give each from 0 to 1".into(),
+        ));
+    }
+    Ok(a0.to_vec())
+}
+
 /// [`simulate`] by `method`.
 pub fn simulate_with(
     sim: Simulation<'_>,
@@ -255,30 +282,7 @@ pub fn simulate_with(
             qdot0.len()
         )));
     }
-    let n = sim.model.muscles.len();
-    let activations: Vec<f64> = match (sim.excitation, sim.activation_start) {
-        (None, _) => Vec::new(),
-        (Some(u), start) => {
-            let a0 = start.unwrap_or(u);
-            if u.len() != n || a0.len() != n {
-                return Err(SimulationError::Input(format!(
-                    "{} excitations and {} start activations for a model of {n} muscles",
-                    u.len(),
-                    a0.len()
-                )));
-            }
-            if !u
-                .iter()
-                .chain(a0)
-                .all(|x| x.is_finite() && (0.0..=1.0).contains(x))
-            {
-                return Err(SimulationError::Input(
-                    "an excitation or activation outside 0 … 1: give each from 0 to 1".into(),
-                ));
-            }
-            a0.to_vec()
-        }
-    };
+    let activations = start_activations(&sim)?;
     let y0 = DVector::from_iterator(
         2 * k + activations.len(),
         q0.iter().chain(qdot0).chain(&activations).copied(),

@@ -221,13 +221,9 @@ struct MotionJson<'a> {
     leaves_range: Option<LeavesRangeJson>,
 }
 
-/// The run's JSON (docs/json.md §Simulation).
-pub fn motion_json(model: &ChainModel, run: &MotionRun) -> String {
-    let t = &run.trajectory;
-    let r = &run.request;
-    let pulse = r.pulse.pulse();
-    let deg = |v: &Vec<f64>| v.iter().map(|x| x.to_degrees()).collect::<Vec<f64>>();
-    let joints = reported_joints(model, run)
+/// Each reported joint's series.
+fn joints_json(model: &ChainModel, run: &MotionRun) -> Vec<JointSeriesJson> {
+    reported_joints(model, run)
         .into_iter()
         .map(|(j, name)| {
             let get = |f: fn(&crate::core::statics::JointLoad) -> f64| {
@@ -240,8 +236,57 @@ pub fn motion_json(model: &ChainModel, run: &MotionRun) -> String {
                 shear_lateral_n: get(|l| l.shear_lateral_n),
             }
         })
-        .collect();
+        .collect()
+}
+
+/// The head's series.
+fn head_json(run: &MotionRun) -> HeadJson {
     let heads = run.loads.iter().filter_map(|l| l.head);
+    HeadJson {
+        extension_deg: run.head.iter().map(|h| h.extension_deg).collect(),
+        retraction_mm: run.head.iter().map(|h| h.retraction_mm).collect(),
+        com_mm: run.head.iter().map(|h| h.com_mm.to_array()).collect(),
+        force_n: heads.clone().map(|h| h.force_n.to_array()).collect(),
+        moment_nm: heads.map(|h| h.moment_nm.to_array()).collect(),
+        restraint_force_n: run
+            .loads
+            .iter()
+            .map(|l| l.restraint.map_or([0.0; 3], |c| c.force_n.to_array()))
+            .collect(),
+    }
+}
+
+/// NIC's series, maximum and threshold.
+fn nic_json(run: &MotionRun) -> CriterionJson {
+    CriterionJson {
+        max: run.nic_max.map(|m| m.0),
+        at_s: run.nic_max.map(|m| m.1),
+        kind: None,
+        threshold: NIC_THRESHOLD_M2_S2,
+        window_s: Some(NIC_WINDOW_S),
+        values: run.nic_m2_s2.clone(),
+    }
+}
+
+/// Nkm's series, maximum, kind and threshold.
+fn nkm_json(run: &MotionRun) -> CriterionJson {
+    CriterionJson {
+        max: run.nkm_max.map(|m| m.0.value),
+        at_s: run.nkm_max.map(|m| m.1),
+        kind: run.nkm_max.map(|m| m.0.kind),
+        threshold: NKM_THRESHOLD,
+        window_s: None,
+        values: run.nkm.iter().map(|n| n.value).collect(),
+    }
+}
+
+/// The run's JSON (docs/json.md §Simulation).
+pub fn motion_json(model: &ChainModel, run: &MotionRun) -> String {
+    let t = &run.trajectory;
+    let r = &run.request;
+    let pulse = r.pulse.pulse();
+    let deg = |v: &Vec<f64>| v.iter().map(|x| x.to_degrees()).collect::<Vec<f64>>();
+    let joints = joints_json(model, run);
     let doc = MotionJson {
         schema: 2,
         kind: "simulation",
@@ -282,35 +327,10 @@ pub fn motion_json(model: &ChainModel, run: &MotionRun) -> String {
             .collect(),
         q_deg: t.q_rad.iter().map(deg).collect(),
         qdot_deg_s: t.qdot_rad_s.iter().map(deg).collect(),
-        head: HeadJson {
-            extension_deg: run.head.iter().map(|h| h.extension_deg).collect(),
-            retraction_mm: run.head.iter().map(|h| h.retraction_mm).collect(),
-            com_mm: run.head.iter().map(|h| h.com_mm.to_array()).collect(),
-            force_n: heads.clone().map(|h| h.force_n.to_array()).collect(),
-            moment_nm: heads.map(|h| h.moment_nm.to_array()).collect(),
-            restraint_force_n: run
-                .loads
-                .iter()
-                .map(|l| l.restraint.map_or([0.0; 3], |c| c.force_n.to_array()))
-                .collect(),
-        },
+        head: head_json(run),
         joints,
-        nic: CriterionJson {
-            max: run.nic_max.map(|m| m.0),
-            at_s: run.nic_max.map(|m| m.1),
-            kind: None,
-            threshold: NIC_THRESHOLD_M2_S2,
-            window_s: Some(NIC_WINDOW_S),
-            values: run.nic_m2_s2.clone(),
-        },
-        nkm: CriterionJson {
-            max: run.nkm_max.map(|m| m.0.value),
-            at_s: run.nkm_max.map(|m| m.1),
-            kind: run.nkm_max.map(|m| m.0.kind),
-            threshold: NKM_THRESHOLD,
-            window_s: None,
-            values: run.nkm.iter().map(|n| n.value).collect(),
-        },
+        nic: nic_json(run),
+        nkm: nkm_json(run),
         in_range: t.q_rad.iter().map(|q| in_range(model, q)).collect(),
         leaves_range: run.leaves_range.as_ref().map(|(t_s, c)| LeavesRangeJson {
             t_s: *t_s,
