@@ -379,6 +379,9 @@ fn read_dynamics(m: Node, at: At) -> Result<OsimMuscleDynamics, Located> {
         for (k, tag) in FORCE_VELOCITY.iter().enumerate() {
             force_velocity[k] = number_at(fv, tag, Range::Finite, Some(d[k]), at)?;
         }
+        if !crate::core::chain::millard::ForceVelocity::valid_parameters(force_velocity) {
+            return Err(at(fv, "a ForceVelocityCurve needs 0 ≤ concentric_slope_at_vmax < concentric_slope_near_vmax ≤ 1 < isometric_slope, 0 ≤ eccentric_slope_at_vmax ≤ eccentric_slope_near_vmax < max_eccentric_velocity_force_multiplier − 1, that multiplier > 1 and both curvinesses within 0 … 1 (OpenSim's own checks)".into()));
+        }
     }
     let tendon_strain = match child(m, "TendonForceLengthCurve") {
         Some(t) => number_at(
