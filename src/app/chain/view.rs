@@ -157,7 +157,14 @@ impl ModelView for ChainState {
                 "passive" => c.options.passive_fibres = v != 0.0,
                 "plots" => c.plot.open = v != 0.0,
                 "t" => motion_t = Some(v.max(0.0)),
-                "speed" => c.motion.speed = v.clamp(0.01, 1.0),
+                "speed" => {
+                    if !(0.01..=1.0).contains(&v) {
+                        notices.push(format!(
+                            "speed={value} is outside 0.01 … 1 (a share of real time): clamped"
+                        ));
+                    }
+                    c.motion.speed = v.clamp(0.01, 1.0);
+                }
                 "limits" => c.motion.limits = v != 0.0,
                 k => match c.model.coordinate(k) {
                     Some(i) => coords.push((i, v)),
