@@ -157,14 +157,7 @@ impl ModelView for ChainState {
                 "passive" => c.options.passive_fibres = v != 0.0,
                 "plots" => c.plot.open = v != 0.0,
                 "t" => motion_t = Some(v.max(0.0)),
-                "speed" => {
-                    if !(0.01..=1.0).contains(&v) {
-                        notices.push(format!(
-                            "speed={value} is outside 0.01 … 1 (a share of real time): clamped"
-                        ));
-                    }
-                    c.motion.speed = v.clamp(0.01, 1.0);
-                }
+                "speed" => set_speed(c, v, &mut notices),
                 "limits" => c.motion.limits = v != 0.0,
                 k => match c.model.coordinate(k) {
                     Some(i) => coords.push((i, v)),
@@ -188,20 +181,7 @@ impl ModelView for ChainState {
             mass_kg: c.helmet_kg,
             com_mm: glam::DVec3::from_array(c.helmet_at_mm),
         });
-        if c.motion.scenario_wanted {
-            c.motion.scenario_wanted = false;
-            let speed = c.motion.speed;
-            c.set_motion(true);
-            c.motion.speed = speed;
-            if let Some(t) = motion_t {
-                c.motion.playing = false;
-                c.motion.t_s = t;
-            }
-        } else if motion_t.is_some() {
-            notices.push(
-                "t= applies to a motion: give scenario= too (e.g. scenario=rear8&t=0.12)".into(),
-            );
-        }
+        open_linked_motion(c, motion_t, &mut notices);
         c.update();
         notices
     }
@@ -311,4 +291,32 @@ fn text_setting(c: &mut ChainState, key: &str, value: &str, notices: &mut Vec<St
         return true;
     }
     false
+}
+
+/// A link's `speed=`: clamped to 0.01 … 1 of real time, named if it was not.
+fn set_speed(c: &mut ChainState, v: f64, notices: &mut Vec<String>) {
+    if !(0.01..=1.0).contains(&v) {
+        notices.push(format!(
+            "speed={v} is outside 0.01 … 1 (a share of real time): clamped"
+        ));
+    }
+    c.motion.speed = v.clamp(0.01, 1.0);
+}
+
+/// Opens the motion a link named (paused at its `t=`, or playing), or
+/// names a `t=` without a scenario.
+fn open_linked_motion(c: &mut ChainState, motion_t: Option<f64>, notices: &mut Vec<String>) {
+    if c.motion.scenario_wanted {
+        c.motion.scenario_wanted = false;
+        let speed = c.motion.speed;
+        c.set_motion(true);
+        c.motion.speed = speed;
+        if let Some(t) = motion_t {
+            c.motion.playing = false;
+            c.motion.t_s = t;
+        }
+    } else if motion_t.is_some() {
+        notices
+            .push("t= applies to a motion: give scenario= too (e.g. scenario=rear8&t=0.12)".into());
+    }
 }
