@@ -8,7 +8,9 @@
 
 use std::cell::RefCell;
 
-use ode_solvers::{DVector, Dopri5, Rk4, System};
+#[cfg(not(target_arch = "wasm32"))]
+use ode_solvers::Rk4;
+use ode_solvers::{DVector, Dopri5, System};
 
 use super::dynamics::{acceleration_at, DynamicsError, MotionForces};
 use super::excitation::ExcitationSeries;
@@ -212,7 +214,9 @@ pub enum Method {
     /// output at the output step (the default).
     Dopri5,
     /// The classical Runge–Kutta at a fixed step (output at every step):
-    /// what `neckload bench` times Dormand–Prince against.
+    /// what `neckload bench` times Dormand–Prince against (not in the web
+    /// build, which keeps its size under its budget).
+    #[cfg(not(target_arch = "wasm32"))]
     Rk4 { step_s: f64 },
 }
 
@@ -314,6 +318,7 @@ pub fn simulate_with(
                 stepper.y_out()[..keep].to_vec(),
             )
         }
+        #[cfg(not(target_arch = "wasm32"))]
         Method::Rk4 { step_s } => {
             let mut stepper = Rk4::new(eq, 0.0, y0, duration_s, step_s);
             let r = stepper.integrate();
