@@ -17,6 +17,7 @@ impl NeckloadApp {
         if let Some((name, text)) = self.take_dropped_file(ui.ctx()) {
             self.take_dropped_pulse(&name, text);
         }
+
         let Some(v) = self.shown.and_then(|i| self.views.get_mut(i)) else {
             return;
         };
@@ -80,6 +81,18 @@ impl NeckloadApp {
 
     /// A file dropped while a model view is shown: a pulse CSV runs in the
     /// chain model's motion mode; anything else is named in the notice.
+    #[cfg(target_arch = "wasm32")]
+    fn take_dropped_pulse(&mut self, name: &str, _text: Result<String, String>) {
+        // The web build stays under its size budget without the pulse
+        // reader: the window and the command line (--pulse) read them.
+        self.notice = Some(format!(
+            "{name}: a pulse file runs in the desktop window or with `neckload simulate --pulse`; here, pick a scenario"
+        ));
+    }
+
+    /// A file dropped while a model view is shown: a pulse CSV runs in the
+    /// chain model's motion mode; anything else is named in the notice.
+    #[cfg(not(target_arch = "wasm32"))]
     fn take_dropped_pulse(&mut self, name: &str, text: Result<String, String>) {
         let text = match text {
             Ok(t) => t,
@@ -108,6 +121,7 @@ impl NeckloadApp {
     }
 
     /// The chain model's state when it is the model shown.
+    #[cfg(not(target_arch = "wasm32"))]
     fn chain_state_shown_mut(&mut self) -> Option<&mut crate::app::chain::ChainState> {
         self.shown_view_mut()?.as_any_mut().downcast_mut()
     }

@@ -46,6 +46,7 @@ impl ChainState {
                 })
                 .response
                 .labelled_by(label.id);
+            #[cfg(not(target_arch = "wasm32"))]
             ui.label(
                 RichText::new(
                     "or drop a pulse CSV (t_s,forward_g or t_s,forward_g,up_g) on the window",

@@ -329,7 +329,19 @@ pub fn simulate_with(
         return Err(SimulationError::Dynamics { time_s, error });
     }
     let stats = result.map_err(|e| SimulationError::Integrator(e.to_string()))?;
-    Ok(Trajectory {
+    Ok(trajectory(sim, x, y, stats, k))
+}
+
+/// The outputs as a trajectory: the state split into coordinates, rates
+/// and activations.
+fn trajectory(
+    sim: Simulation<'_>,
+    x: Vec<f64>,
+    y: Vec<DVector<f64>>,
+    stats: ode_solvers::dop_shared::Stats,
+    k: usize,
+) -> Trajectory {
+    Trajectory {
         time_s: x,
         q_rad: y.iter().map(|s| s.as_slice()[..k].to_vec()).collect(),
         qdot_rad_s: y.iter().map(|s| s.as_slice()[k..2 * k].to_vec()).collect(),
@@ -340,5 +352,5 @@ pub fn simulate_with(
         evaluations: stats.num_eval,
         accepted_steps: stats.accepted_steps,
         rejected_steps: stats.rejected_steps,
-    })
+    }
 }
