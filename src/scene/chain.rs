@@ -11,7 +11,7 @@ use glam::Mat4;
 use super::anatomy::Bone;
 use super::{
     bone_instance, brighten, mat4, muscle_radius_mm, push_arrow, Marker, Pick, Scene, SceneStyle,
-    Tube, FR_RGBA, INACTIVE_RGBA,
+    Tube, BONE_RGBA, FR_RGBA, INACTIVE_RGBA,
 };
 use crate::core::chain::kinematics::OSIM_FROM_MODEL_AXES;
 use crate::core::chain::model::ChainModel;
@@ -80,8 +80,10 @@ pub fn build_chain_scene(
         let world_from_mesh = mat4(&kin.world_from_body[b.body]) * b.neutral_from_mesh;
         scene.bones.push(bone_instance(i, world_from_mesh, style));
     }
+    push_meshless_bodies(&mut scene, pose, bones);
     if style.show_muscles {
         push_chain_muscles(&mut scene, pose, style);
+        push_dampers(&mut scene, pose, style);
     }
     if style.show_forces {
         for r in pose.reactions {
@@ -94,6 +96,53 @@ pub fn build_chain_scene(
         }
     }
     scene
+}
+
+/// A body no bone mesh stands for (the nine-body chain's): a bead at its
+/// centre of mass, the head a ball (a fixed body too, T1).
+fn push_meshless_bodies(scene: &mut Scene, pose: ChainPose<'_>, bones: &[Option<ChainBone>]) {
+    let kin = &pose.solution.kinematics;
+    let head = pose.model.head();
+    for (b, body) in pose.model.bodies.iter().enumerate() {
+        if bones.iter().flatten().any(|c| c.body == b) || body.mass_kg <= 0.0 {
+            continue;
+        }
+        scene.markers.push(Marker {
+            centre_mm: kin.point_mm(b, body.com_mm).as_vec3(),
+            radius_mm: if Some(b) == head { 42.0 } else { 7.0 },
+            color: BONE_RGBA,
+        });
+    }
+}
+
+/// Colour of a damper (seed 001's muscles): steel.
+const DAMPER_RGBA: super::Rgba = [0.45, 0.55, 0.70, 1.0];
+
+/// Each damper as tubes through its points; its pick index follows the
+/// muscles' (`muscles.len() + d`).
+fn push_dampers(scene: &mut Scene, pose: ChainPose<'_>, style: SceneStyle) {
+    let kin = &pose.solution.kinematics;
+    let n = pose.model.muscles.len();
+    for (d, damper) in pose.model.dampers.iter().enumerate() {
+        let mut color = DAMPER_RGBA;
+        if style.highlight == Some(Pick::Muscle(n + d)) {
+            color = brighten(color);
+        }
+        let pts: Vec<_> = damper
+            .path
+            .iter()
+            .map(|p| kin.point_mm(p.body, p.xyz_mm).as_vec3())
+            .collect();
+        for ab in pts.windows(2) {
+            scene.tubes.push(Tube {
+                a_mm: ab[0],
+                b_mm: ab[1],
+                radius_mm: 2.5,
+                color,
+                muscle: n + d,
+            });
+        }
+    }
 }
 
 /// Each muscle as tubes through its via points.

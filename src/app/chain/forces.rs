@@ -91,7 +91,7 @@ fn split_side(label: &str) -> (&str, &str) {
 impl ChainState {
     /// The forces panel.
     pub fn forces_panel(&self, ui: &mut egui::Ui) {
-        ui.heading("Forces (HYOID 1.2)");
+        ui.heading(format!("Forces ({})", self.model.short_name()));
         let s = match &self.solved {
             Ok(s) => s,
             Err(e) => {
@@ -110,17 +110,52 @@ impl ChainState {
             } else {
                 ""
             };
-        let caption = self.motion_caption().unwrap_or_else(|| {
-            format!(
+        let caption = self.motion_caption().unwrap_or_else(|| match self.model.muscles.is_empty() {
+            true => "no muscles: every joint held by its static torque (seed 001's Ts, eqs. 4.33–4.41)".into(),
+            false => format!(
                 "every coordinate in balance: {}, each muscle between its minimum activation and 1{passive}{along}",
                 s.solution.options.criterion.label()
-            )
+            ),
         });
         ui.label(RichText::new(caption).color(Color32::from_rgb(120, 220, 140)));
         self.reaction_bars(ui, s);
         ui.add_space(8.0);
+        if self.model.muscles.is_empty() {
+            self.static_torque_bars(ui, s);
+            return;
+        }
         ui.label(RichText::new("Muscles: force, and % of full activation").strong());
         self.muscle_groups(ui, s);
+    }
+
+    /// A model without muscles: the static torque each joint needs, and
+    /// its dampers.
+    fn static_torque_bars(&self, ui: &mut egui::Ui, s: &ChainSolved) {
+        let sol = &s.solution;
+        if !self.motion.open {
+            ui.label(RichText::new("Static torque: what muscles must supply (+ extends)").strong());
+            let torque: Vec<f64> = (0..self.model.coordinates.len())
+                .map(|k| -(sol.gravity_nm[k] + sol.bushing_nm[k]))
+                .collect();
+            let scale = torque.iter().map(|t| t.abs()).fold(0.1, f64::max);
+            let full = ui.available_width().min(340.0);
+            for (c, t) in self.model.coordinates.iter().zip(&torque).rev() {
+                let text = format!("{} {t:.2} N·m", c.name);
+                let resp = labelled_bar(ui, full, t.abs() / scale, palette::reaction(2), &[text]);
+                resp.on_hover_text(format!(
+                    "{}: the torque that holds it against gravity and its spring (seed 001's Ts)",
+                    c.label
+                ));
+            }
+        }
+        ui.add_space(8.0);
+        ui.label(RichText::new("Dampers (seed 001's muscles: F = c·v, pulling)").strong());
+        for d in &self.model.dampers {
+            ui.label(format!(
+                "{} · c = {:.0} N·s/m",
+                d.label, d.damping_n_s_per_m
+            ));
+        }
     }
 
     /// A bar per joint, to the largest reaction, with compression and shear.

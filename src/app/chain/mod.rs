@@ -208,7 +208,15 @@ impl ChainState {
                 format!("{} · HYOID body {} ({body})", b.label, b.osim_body)
             }),
             Pick::Muscle(i) => {
-                let m = &self.model.muscles[i];
+                let Some(m) = self.model.muscles.get(i) else {
+                    let n = self.model.muscles.len();
+                    return self.model.dampers.get(i - n).map_or_else(String::new, |d| {
+                        format!(
+                            "{} · a damper (seed 001's muscle): F = {:.0} N·s/m × its lengthening speed",
+                            d.label, d.damping_n_s_per_m
+                        )
+                    });
+                };
                 match &self.solved {
                     Ok(s) => format!(
                         "{} · {:.1} N, activation {:.2} (full {:.0} N)",
@@ -261,7 +269,7 @@ impl ChainState {
 /// Where a helmet sits unless placed: the skull's centre of mass, 20 mm
 /// forward (the 1991 model's pilot preset puts it 20 mm forward of TC).
 pub fn default_helmet_at_mm(model: &ChainModel) -> [f64; 3] {
-    model.body("skull").map_or([0.0; 3], |b| {
+    model.head().map_or([0.0; 3], |b| {
         (model.bodies[b].com_mm + glam::DVec3::X * 20.0).to_array()
     })
 }

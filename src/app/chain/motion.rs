@@ -317,7 +317,7 @@ impl ChainState {
             "{} at t = {:.0} ms (forward dynamics): {}; the joint loads include the bodies' inertia",
             self.motion.scenario_name(),
             self.motion.t_s * 1000.0,
-            run.request.muscles_words()
+            run.muscles_words
         ))
     }
 }

@@ -21,6 +21,7 @@ impl ChainState {
         if !self.motion.open {
             return;
         }
+        let has_muscles = !self.model.muscles.is_empty();
         let m = &mut self.motion;
         {
             let label = ui.label("scenario");
@@ -54,17 +55,20 @@ impl ChainState {
                 .small(),
             );
         }
-        ui.horizontal_wrapped(|ui| {
-            ui.label("muscles");
-            ui.selectable_value(&mut m.start, Start::Excited, "react")
-                .on_hover_text(Start::Excited.muscles_label());
-            ui.selectable_value(&mut m.start, Start::Balanced, "hold")
-                .on_hover_text(Start::Balanced.muscles_label());
-            ui.selectable_value(&mut m.start, Start::Rest, "off")
-                .on_hover_text(
-                    "at rest in neutral with no muscle force: gravity folds the neck at once",
-                );
-        });
+        // A model without muscles (the nine-body chain) has nothing to start.
+        if has_muscles {
+            ui.horizontal_wrapped(|ui| {
+                ui.label("muscles");
+                ui.selectable_value(&mut m.start, Start::Excited, "react")
+                    .on_hover_text(Start::Excited.muscles_label());
+                ui.selectable_value(&mut m.start, Start::Balanced, "hold")
+                    .on_hover_text(Start::Balanced.muscles_label());
+                ui.selectable_value(&mut m.start, Start::Rest, "off")
+                    .on_hover_text(
+                        "at rest in neutral with no muscle force: gravity folds the neck at once",
+                    );
+            });
+        }
         ui.horizontal_wrapped(|ui| {
             ui.checkbox(&mut m.limits, "range limits")
                 .on_hover_text("a stop at each end of every coordinate's range (docs/model.md §HYOID dynamics, \"Range limits\"); HYOID's file has none");

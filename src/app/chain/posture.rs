@@ -19,7 +19,7 @@ impl ChainState {
     ///
     /// Returns: notes for the notice line (a value clamped).
     pub fn posture_panel(&mut self, ui: &mut egui::Ui) -> Vec<String> {
-        ui.heading("Posture (HYOID 1.2)");
+        ui.heading(format!("Posture ({})", self.model.short_name()));
         self.motion_controls(ui);
         if self.motion.open {
             ui.label(
@@ -30,7 +30,7 @@ impl ChainState {
         }
         ui.separator();
         ui.label(
-            RichText::new("Head: each angle spread over the upper and lower neck in proportion to their ranges (docs/model.md §HYOID posture)")
+            RichText::new("Head: each angle spread over the joints that turn the head, in proportion to their ranges (docs/model.md §HYOID posture)")
                 .small(),
         );
         let mut head = self.head_deg;

@@ -7,9 +7,9 @@
 use glam::DVec3;
 use toml::Spanned;
 
-use super::file::RawMuscle;
+use super::file::{RawDamper, RawMuscle, RawPathPoint};
 use super::millard::{ActiveForceLength, FiberForceLength, ForceVelocity};
-use super::model::{body_index, Body, Muscle, MuscleDynamics, PathPoint};
+use super::model::{body_index, Body, Damper, Muscle, MuscleDynamics, PathPoint};
 use crate::core::error::{line_col, ModelError};
 
 /// Builds errors at places in one file's text.
@@ -81,7 +81,7 @@ pub(super) fn muscle(
             format!("muscle {}: a path needs two points or more", m.name),
         ));
     }
-    let path = path_points(m, bodies, at)?;
+    let path = path_points(&m.name, &m.path, bodies, at)?;
     Ok(Muscle {
         name: m.name.clone(),
         label: m.label.clone(),
@@ -154,14 +154,18 @@ fn dynamics(
 }
 
 /// A muscle's path points, each finite and on a body of the file.
-fn path_points(m: &RawMuscle, bodies: &[Body], at: &At) -> Result<Vec<PathPoint>, ModelError> {
-    m.path
-        .iter()
+fn path_points(
+    name: &str,
+    path: &[RawPathPoint],
+    bodies: &[Body],
+    at: &At,
+) -> Result<Vec<PathPoint>, ModelError> {
+    path.iter()
         .map(|p| {
             if !finite_all(&p.xyz_mm) {
                 return Err(at.err(
                     p.body.span(),
-                    format!("muscle {}: a path point must be finite", m.name),
+                    format!("{name}: a path point must be finite"),
                 ));
             }
             Ok(PathPoint {
@@ -175,4 +179,36 @@ fn path_points(m: &RawMuscle, bodies: &[Body], at: &At) -> Result<Vec<PathPoint>
             })
         })
         .collect::<Result<_, ModelError>>()
+}
+
+/// One `[[damper]]` table checked and built: a damping ≥ 0 and a path of
+/// at least two points on bodies of the file.
+pub(super) fn damper(
+    d: &Spanned<RawDamper>,
+    bodies: &[Body],
+    at: &At,
+) -> Result<Damper, ModelError> {
+    let span = d.span();
+    let d = d.get_ref();
+    if !(d.damping_n_s_per_m.is_finite() && d.damping_n_s_per_m >= 0.0) {
+        return Err(at.err(
+            span,
+            format!(
+                "damper {}: damping_n_s_per_m must be finite and ≥ 0",
+                d.name
+            ),
+        ));
+    }
+    if d.path.len() < 2 {
+        return Err(at.err(
+            span,
+            format!("damper {}: a path needs at least two points", d.name),
+        ));
+    }
+    Ok(Damper {
+        name: d.name.clone(),
+        label: d.label.clone(),
+        damping_n_s_per_m: d.damping_n_s_per_m,
+        path: path_points(&d.name, &d.path, bodies, at)?,
+    })
 }

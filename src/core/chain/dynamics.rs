@@ -13,6 +13,7 @@
 
 use glam::{DMat3, DVec3};
 
+use super::dampers::damper_generalised_nm;
 use super::kinematics::ChainKinematics;
 use super::limits::RangeLimits;
 use super::model::ChainModel;
@@ -286,7 +287,8 @@ pub struct MotionForces<'a> {
     /// The muscles' generalised forces (N·m), computed already: in place
     /// of `muscle_force_n`'s when given.
     pub muscle_nm: Option<&'a [f64]>,
-    /// Whether the bushings damp (HYOID's file: 10 % of their stiffness).
+    /// Whether the bushings damp (HYOID's file: 10 % of their stiffness)
+    /// and the dampers pull (seed 001's muscles).
     pub bushing_damping: bool,
     /// Range limits on the independent coordinates, or none (HYOID's
     /// file has none).
@@ -312,6 +314,7 @@ pub fn generalised_forces_nm(
     add(&mut tau, bushing_generalised_nm(model, kin));
     if forces.bushing_damping {
         add(&mut tau, bushing_damping_nm(model, kin, qdot_rad_s));
+        add(&mut tau, damper_generalised_nm(model, kin, qdot_rad_s));
     }
     if let Some(r) = forces.restraint {
         add(&mut tau, r.generalised_nm(model, kin, qdot_rad_s));

@@ -23,9 +23,12 @@ pub(crate) struct RawChain {
     #[serde(default)]
     pub(crate) coupler: Vec<Spanned<RawCoupler>>,
     pub(crate) body: Vec<Spanned<RawBody>>,
+    #[serde(default)]
     pub(crate) muscle: Vec<Spanned<RawMuscle>>,
     #[serde(default)]
     pub(crate) bushing: Vec<Spanned<RawBushing>>,
+    #[serde(default)]
+    pub(crate) damper: Vec<Spanned<RawDamper>>,
 }
 
 #[derive(Deserialize)]
@@ -156,6 +159,19 @@ pub(crate) struct RawBushing {
     pub(crate) rotational_stiffness_nm_per_rad: [f64; 3],
     #[serde(default)]
     pub(crate) rotational_damping_nm_s_per_rad: [f64; 3],
+    #[allow(dead_code)]
+    pub(crate) source: String,
+}
+
+/// A linear damper along a path (seed 001's muscles: F = c·v, pulling
+/// only).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawDamper {
+    pub(crate) name: String,
+    pub(crate) label: String,
+    pub(crate) damping_n_s_per_m: f64,
+    pub(crate) path: Vec<RawPathPoint>,
     #[allow(dead_code)]
     pub(crate) source: String,
 }

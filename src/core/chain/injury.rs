@@ -29,7 +29,7 @@ pub const NIC_WINDOW_S: f64 = 0.15;
 /// relative to T1 at each output time; `None` without a body named
 /// `skull`.
 pub fn neck_top_x(model: &ChainModel, t: &Trajectory) -> Option<(Vec<f64>, Vec<f64>)> {
-    let skull = model.body("skull")?;
+    let skull = model.head()?;
     let top = model.bodies[skull].frame_origin_mm;
     let (mut x, mut v) = (Vec::new(), Vec::new());
     for (q, qd) in t.q_rad.iter().zip(&t.qdot_rad_s) {

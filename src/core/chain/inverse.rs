@@ -11,6 +11,7 @@
 //!
 //! Layer: analyses (tests/layers.rs reads this line).
 
+use super::dampers::damper_generalised_nm;
 use super::dynamics::{bushing_damping_nm, mass_matrix_kg_m2, velocity_terms_nm};
 use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
@@ -209,7 +210,11 @@ pub fn inverse_at(
     let bushing = bushing_generalised_nm(model, &kin);
     let zeros = || vec![0.0; k];
     let damping = match sim.bushing_damping {
-        true => bushing_damping_nm(model, &kin, qdot),
+        true => bushing_damping_nm(model, &kin, qdot)
+            .iter()
+            .zip(damper_generalised_nm(model, &kin, qdot))
+            .map(|(b, d)| b + d)
+            .collect(),
         false => zeros(),
     };
     let limits = sim

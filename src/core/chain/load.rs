@@ -7,7 +7,7 @@
 use glam::{DMat3, DVec3};
 use toml::Spanned;
 
-use super::check::{finite_all, muscle, At};
+use super::check::{damper, finite_all, muscle, At};
 use super::file::{RawBody, RawChain};
 use super::model::{body_index, Body, Bushing, ChainModel, Coordinate, Coupler, Rotation};
 use crate::core::error::{toml_error, ModelError};
@@ -68,6 +68,18 @@ impl ChainModel {
             &at,
             "muscle",
         )?;
+        let dampers = raw
+            .damper
+            .iter()
+            .map(|d| damper(d, &bodies, &at))
+            .collect::<Result<Vec<_>, _>>()?;
+        unique(
+            raw.damper
+                .iter()
+                .map(|d| (d.get_ref().name.as_str(), d.span())),
+            &at,
+            "damper",
+        )?;
         Ok(ChainModel {
             name: raw.name,
             source: raw.source,
@@ -78,6 +90,7 @@ impl ChainModel {
             bodies,
             muscles,
             bushings,
+            dampers,
         })
     }
 }

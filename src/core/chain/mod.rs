@@ -10,8 +10,10 @@
 //! folder needs no edit of the test.
 
 pub mod boxqp;
+pub mod bushings;
 mod check;
 pub mod criterion;
+pub mod dampers;
 pub mod dynamics;
 pub mod excitation;
 pub mod file;

@@ -18,6 +18,12 @@ pub const HYOID12_TOML: &str = include_str!("../../../assets/models/hyoid12.toml
 /// Its name in errors and on the command line.
 pub const HYOID12_NAME: &str = "hyoid12.toml";
 
+/// The built-in nine-body chain of seed 001 (written by
+/// `assets/models/make_ninebody.py`).
+pub const NINEBODY_TOML: &str = include_str!("../../../assets/models/ninebody.toml");
+/// Its name in errors and on the command line.
+pub const NINEBODY_NAME: &str = "ninebody.toml";
+
 /// An independent coordinate.
 #[derive(Debug, Clone)]
 pub struct Coordinate {
@@ -146,6 +152,18 @@ pub struct Bushing {
     pub damping_nm_s_per_rad: DVec3,
 }
 
+/// A linear damper along a path of points (seed 001's muscles, §4: a
+/// piston on a steel cable): it pulls with `damping_n_s_per_m` × its
+/// lengthening speed, and not at all while it shortens. Only a forward
+/// simulation uses it (at rest it does nothing).
+#[derive(Debug, Clone)]
+pub struct Damper {
+    pub name: String,
+    pub label: String,
+    pub damping_n_s_per_m: f64,
+    pub path: Vec<PathPoint>,
+}
+
 #[derive(Debug, Clone)]
 pub struct ChainModel {
     pub name: String,
@@ -160,6 +178,7 @@ pub struct ChainModel {
     pub bodies: Vec<Body>,
     pub muscles: Vec<Muscle>,
     pub bushings: Vec<Bushing>,
+    pub dampers: Vec<Damper>,
 }
 
 impl ChainModel {
@@ -174,6 +193,18 @@ impl ChainModel {
     /// The index of a body by name.
     pub fn body(&self, name: &str) -> Option<usize> {
         body_index(&self.bodies, name)
+    }
+
+    /// The head: the body named "skull" (HYOID's name) or "head" (the
+    /// nine-body chain's); every head-based output (its extension, the
+    /// helmet, NIC, Nkm, the restraint) acts on it.
+    pub fn head(&self) -> Option<usize> {
+        self.body("skull").or_else(|| self.body("head"))
+    }
+
+    /// The name up to its first " (": "HYOID 1.2", "Nine-body chain".
+    pub fn short_name(&self) -> &str {
+        self.name.split(" (").next().unwrap_or(&self.name)
     }
 
     /// The index of a muscle by name.

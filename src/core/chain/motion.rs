@@ -190,7 +190,7 @@ pub fn loads_at(
     let qddot = acceleration_rad_s2(model, q_rad, qdot_rad_s, &forces)?;
     let state = StateKinematics::new(model, q_rad, qdot_rad_s, &qddot);
     let kin = &state.now;
-    let skull = model.body("skull");
+    let skull = model.head();
     let mut extra = inertial_loads(model, &state, loads.helmet, skull);
     // The restraint's push is on the head, as its weight is.
     let contact = sim

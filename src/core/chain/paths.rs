@@ -9,7 +9,7 @@
 use glam::DVec3;
 
 use super::kinematics::ChainKinematics;
-use super::model::ChainModel;
+use super::model::{ChainModel, PathPoint};
 
 /// Every muscle's path in one pose.
 #[derive(Debug, Clone)]
@@ -28,15 +28,26 @@ pub struct ChainPaths {
 /// times the difference of its ends' rates (from the bodies' twists).
 /// Two path points at one place add nothing to either.
 pub fn chain_paths(model: &ChainModel, kin: &ChainKinematics) -> ChainPaths {
-    let n = model.coordinates.len();
+    paths_of(model.muscles.iter().map(|m| &m.path[..]), kin)
+}
+
+/// The paths of `model`'s dampers placed by `kin` (as [`chain_paths`]).
+pub fn damper_paths(model: &ChainModel, kin: &ChainKinematics) -> ChainPaths {
+    paths_of(model.dampers.iter().map(|d| &d.path[..]), kin)
+}
+
+fn paths_of<'a>(
+    paths: impl ExactSizeIterator<Item = &'a [PathPoint]>,
+    kin: &ChainKinematics,
+) -> ChainPaths {
+    let n = kin.q_rad.len();
     let mut out = ChainPaths {
-        points_mm: Vec::with_capacity(model.muscles.len()),
-        length_mm: Vec::with_capacity(model.muscles.len()),
-        moment_arm_mm: Vec::with_capacity(model.muscles.len()),
+        points_mm: Vec::with_capacity(paths.len()),
+        length_mm: Vec::with_capacity(paths.len()),
+        moment_arm_mm: Vec::with_capacity(paths.len()),
     };
-    for m in &model.muscles {
-        let pts: Vec<DVec3> = m
-            .path
+    for path in paths {
+        let pts: Vec<DVec3> = path
             .iter()
             .map(|p| kin.point_mm(p.body, p.xyz_mm))
             .collect();
@@ -49,7 +60,7 @@ pub fn chain_paths(model: &ChainModel, kin: &ChainKinematics) -> ChainPaths {
             let Some(u) = d.try_normalize() else {
                 continue;
             };
-            let (b0, b1) = (m.path[i].body, m.path[i + 1].body);
+            let (b0, b1) = (path[i].body, path[i + 1].body);
             if b0 == b1 {
                 continue;
             }

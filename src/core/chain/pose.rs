@@ -42,7 +42,7 @@ pub struct HeadAngles {
 impl HeadAngles {
     /// The split of `model`; `None` without a body named `skull`.
     pub fn new(model: &ChainModel) -> Option<HeadAngles> {
-        let skull = model.body("skull")?;
+        let skull = model.head()?;
         let kin = ChainKinematics::unchecked(model, &vec![0.0; model.coordinates.len()]);
         let mut parts: [Vec<(usize, f64)>; 3] = Default::default();
         let mut ranges_deg = [(0.0, 0.0); 3];

@@ -87,7 +87,7 @@ impl HeadRestraint {
 
     /// The head sphere's centre at neutral (mm): the skull's centre of mass.
     fn head_centre_mm(model: &ChainModel) -> Option<(usize, DVec3)> {
-        let skull = model.body("skull")?;
+        let skull = model.head()?;
         Some((skull, model.bodies[skull].com_mm))
     }
 
@@ -144,7 +144,7 @@ impl HeadRestraint {
         qdot_rad_s: &[f64],
     ) -> Vec<f64> {
         let k = model.coordinates.len();
-        match (self.contact(model, kin, qdot_rad_s), model.body("skull")) {
+        match (self.contact(model, kin, qdot_rad_s), model.head()) {
             (Some(c), Some(skull)) => kin.twists[skull]
                 .iter()
                 .map(|t| c.force_n.dot(t.velocity_of(c.point_mm)) / 1000.0)

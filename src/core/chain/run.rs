@@ -97,8 +97,18 @@ impl MotionRequest {
         }
     }
 
-    /// What the muscles do, in words.
-    pub fn muscles_words(&self) -> String {
+    /// What the muscles do in `model`, in words.
+    pub fn muscles_words(&self, model: &ChainModel) -> String {
+        if model.muscles.is_empty() {
+            let names: Vec<&str> = model.dampers.iter().map(|d| d.name.as_str()).collect();
+            return match names.is_empty() {
+                true => "no muscles".into(),
+                false => format!(
+                    "no muscles: the dampers ({}) pull c·v as they lengthen",
+                    names.join(", ")
+                ),
+            };
+        }
         if let Some(s) = &self.excitation_series {
             return format!(
                 "every muscle driven by the excitation file's {} samples from neutral at rest (rigid tendons)",
@@ -140,6 +150,8 @@ pub struct MotionRun {
     pub request: MotionRequest,
     /// What the muscles did: held tensions, excitations, or off.
     pub drive: MuscleDrive,
+    /// The same in words (the request's, for its model).
+    pub muscles_words: String,
     pub trajectory: Trajectory,
     pub loads: Vec<MotionLoads>,
     /// The head at each output time; empty without a body named `skull`.
@@ -201,7 +213,7 @@ fn muscle_drive(
 /// The head relative to T1 at every output time (none without a skull).
 fn head_series(model: &ChainModel, trajectory: &Trajectory) -> Vec<HeadMotion> {
     let rest = vec![0.0; model.coordinates.len()];
-    match model.body("skull") {
+    match model.head() {
         Some(skull) => {
             let start_x = head_at(model, skull, &rest).1.x;
             trajectory
@@ -264,6 +276,7 @@ pub fn run_motion(model: &ChainModel, request: MotionRequest) -> Result<MotionRu
         .reduce(|a, b| if b.0.value > a.0.value { b } else { a });
     let leaves_range = first_out_of_range(model, &trajectory);
     Ok(MotionRun {
+        muscles_words: request.muscles_words(model),
         request,
         drive,
         trajectory,

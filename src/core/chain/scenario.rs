@@ -204,7 +204,7 @@ impl MuscleDrive {
 
 /// A helmet of `mass_kg` at the skull's centre of mass (none for 0).
 pub fn helmet_at_skull(model: &ChainModel, mass_kg: f64) -> Option<ChainHelmet> {
-    let skull = model.body("skull")?;
+    let skull = model.head()?;
     (mass_kg > 0.0).then(|| ChainHelmet {
         mass_kg,
         com_mm: model.bodies[skull].com_mm,
@@ -229,6 +229,9 @@ pub fn start_drive(
             .map_err(|e| format!("the start cannot be balanced: {e}; give --start rest"))
     };
     match start {
+        // No muscles to excite or hold (the nine-body chain, whose dampers
+        // act in every start): every start is the rest.
+        _ if model.muscles.is_empty() => Ok(MuscleDrive::Off),
         Start::Rest => Ok(MuscleDrive::Off),
         Start::Balanced => Ok(MuscleDrive::Held(
             balance(&ChainOptions::default())?.force_n,

@@ -84,7 +84,7 @@ impl ChainStrength {
         loads: &ChainLoads,
         options: &ChainOptions,
     ) -> Option<ChainStrength> {
-        let skull = model.body("skull")?;
+        let skull = model.head()?;
         let paths = chain_paths(model, kin);
         let full = full_activation_forces_n(model, &paths, options.fibre_force);
         let g = gravity_generalised_nm(model, kin, loads);

@@ -79,7 +79,7 @@ pub fn chain_loads(model: &ChainModel, loads: &RequestLoads) -> Result<ChainLoad
             com_mm: match com {
                 Some(c) => c,
                 None => model
-                    .body("skull")
+                    .head()
                     .map(|b| model.bodies[b].com_mm)
                     .ok_or("this model has no skull to carry a helmet")?,
             },

@@ -7,7 +7,7 @@
 //! ```
 //! use neckload::core::models::Registry;
 //! let registry = Registry::builtin();
-//! assert_eq!(registry.names(), ["snijders1991", "hyoid12"]);
+//! assert_eq!(registry.names(), ["snijders1991", "hyoid12", "ninebody"]);
 //! let hyoid = registry.build("hyoid12").expect("shipped model");
 //! assert_eq!(hyoid.name(), "hyoid12");
 //! ```
@@ -17,7 +17,9 @@ use std::sync::Arc;
 use super::chain::Chain;
 use super::snijders::Snijders1991;
 use super::NeckModel;
-use crate::core::chain::model::{ChainModel, HYOID12_NAME, HYOID12_TOML};
+use crate::core::chain::model::{
+    ChainModel, HYOID12_NAME, HYOID12_TOML, NINEBODY_NAME, NINEBODY_TOML,
+};
 use crate::core::model::Model;
 
 /// Builds a model (the error is the message for the user).
@@ -86,6 +88,15 @@ impl Registry {
                 let model =
                     ChainModel::from_toml(HYOID12_TOML, HYOID12_NAME).map_err(|e| e.to_string())?;
                 Ok(Box::new(Chain::new("hyoid12", model)))
+            }),
+        });
+        r.register(Entry {
+            name: "ninebody".into(),
+            label: "Nine-body chain · seed 001".into(),
+            build: Arc::new(|| {
+                let model = ChainModel::from_toml(NINEBODY_TOML, NINEBODY_NAME)
+                    .map_err(|e| e.to_string())?;
+                Ok(Box::new(Chain::new("ninebody", model)))
             }),
         });
         r.register_kind(FileKind {

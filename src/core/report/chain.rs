@@ -26,10 +26,11 @@ pub fn joint_label(model: &ChainModel, child: usize) -> String {
         .map(|p| model.bodies[p].name.as_str())
         .unwrap_or("");
     let level = |n: &str| match n {
-        "spine" => "T1".to_string(),
-        "skull" => "C0".to_string(),
+        "spine" | "t1" => "T1".to_string(),
+        "skull" | "head" => "C0".to_string(),
         n => n
             .strip_prefix("cerv")
+            .or_else(|| n.strip_prefix('c').filter(|k| k.parse::<u8>().is_ok()))
             .map(|k| format!("C{k}"))
             .unwrap_or_else(|| n.to_string()),
     };
@@ -66,6 +67,14 @@ pub fn chain_text(model: &ChainModel, s: &ChainSolution, reactions: &[JointReact
         );
     }
     out += "(compression + squeezes the joint; shear: + when the body above pushes the one below forward / to the left)\n";
+    if model.muscles.is_empty() {
+        out += "\nstatic torque (what muscles must supply to hold the pose, N·m; + extends)\n";
+        for (k, c) in model.coordinates.iter().enumerate() {
+            let t = super::clean(-(s.gravity_nm[k] + s.bushing_nm[k]), 3);
+            out += &format!("{:24} {t:8.3}\n", c.name);
+        }
+        return out;
+    }
     out += "\nmuscle (above its minimum activation)         activation   force N   of full N\n";
     for (i, m) in model.muscles.iter().enumerate() {
         if s.activation[i] > m.minimum_activation + 1e-6 {
@@ -97,6 +106,14 @@ pub fn chain_json(
         .iter()
         .zip(&s.kinematics.q_rad)
         .map(|(c, q)| (c.name.clone(), json!(q.to_degrees())))
+        .collect();
+    // What the muscles (active and passive) must supply about each
+    // coordinate: seed 001's static torque Ts (eqs. 4.33-4.41).
+    let static_torque: serde_json::Map<String, Value> = model
+        .coordinates
+        .iter()
+        .enumerate()
+        .map(|(k, c)| (c.name.clone(), json!(-(s.gravity_nm[k] + s.bushing_nm[k]))))
         .collect();
     let muscles: Vec<Value> = model
         .muscles
@@ -134,6 +151,7 @@ pub fn chain_json(
         "status": "ok",
         "criterion": s.options.criterion.name(),
         "coordinates_deg": coordinates,
+        "static_torque_nm": static_torque,
         "loads": {
             "gravity_g": loads.acceleration_g.z,
             "acceleration_g": loads.acceleration_g.to_array(),

@@ -294,7 +294,7 @@ pub fn motion_json(model: &ChainModel, run: &MotionRun) -> String {
         scenario: r.scenario,
         pulse: pulse_words(pulse),
         start: r.start_name(),
-        muscles: r.muscles_words(),
+        muscles: run.muscles_words.clone(),
         helmet_kg: r.helmet_kg,
         bushing_damping: r.bushing_damping,
         range_limits: r.limits.map(|l| RangeLimitsJson {
@@ -352,7 +352,7 @@ pub fn motion_summary(run: &MotionRun) -> String {
         ),
         r.duration_s,
         r.start_name(),
-        r.muscles_words(),
+        run.muscles_words,
         run.trajectory.time_s.len(),
         run.trajectory.evaluations
     );

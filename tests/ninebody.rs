@@ -1,0 +1,291 @@
+//! The nine-body chain of seed 001 (assets/models/ninebody.toml): its
+//! geometry against Table 4.1, Table 4.2 and Fig. 4.3; its static torques
+//! against the seed's virtual-work formulas (eqs. 4.4-4.41) in neutral and
+//! tilted postures; its dampers (F = c·v, the seed's 140 N at 0.4 m/s);
+//! and its motion under a rear-impact pulse against an independent planar
+//! Lagrangian (tests/common/ninebody.rs: its own kinematics, mass matrix, velocity
+//! terms and a fixed-step Runge–Kutta), which shares nothing with the
+//! core's twists and Newton–Euler terms but the model file's numbers.
+
+// The seed's formulas are written by index (m_i, b_i, θ_i): so are these.
+#![allow(clippy::needless_range_loop)]
+
+mod common;
+#[path = "common/ninebody.rs"]
+mod seed;
+
+use glam::DVec3;
+use neckload::core::chain::dampers::damper_tensions_n;
+use neckload::core::chain::dynamics::mass_matrix_kg_m2;
+use neckload::core::chain::kinematics::ChainKinematics;
+use neckload::core::chain::paths::damper_paths;
+use neckload::core::chain::simulate::{simulate, Pulse, PulseAxis, Simulation};
+use neckload::core::chain::statics::{bushing_generalised_nm, gravity_generalised_nm, ChainLoads};
+
+use seed::{
+    body, joint, model, neutral_theta, seed_static_torques, theta, Planar, G, LENGTH_M, MASS_KG,
+};
+
+#[test]
+fn the_file_is_tables_4_1_and_4_2_on_the_arc_of_fig_4_3() {
+    let m = model();
+    assert_eq!(m.bodies.len(), 9);
+    assert_eq!(m.coordinates.len(), 8);
+    let names: Vec<&str> = m.dampers.iter().map(|d| d.name.as_str()).collect();
+    assert_eq!(names, ["splenius", "sternocleidomastoid", "sternohyoid"]);
+    for i in 0..9 {
+        assert_eq!(m.bodies[body(i)].mass_kg, MASS_KG[i], "m{i}");
+    }
+    // Each link's length is its Table 4.2 height; the centres of mass lie
+    // half way (the seed's b/2), the head's r0 from the condyles.
+    let low = |i: usize| m.bodies[body(i)].frame_origin_mm;
+    for i in 1..8 {
+        let length = (low(i - 1) - low(i)).length() / 1000.0;
+        assert!((length - LENGTH_M[i]).abs() < 1e-9, "b{i}: {length}");
+        let mid = (low(i - 1) + low(i)) / 2.0;
+        assert!((m.bodies[body(i)].com_mm - mid).length() < 1e-5, "body {i}");
+    }
+    let r0 = (m.bodies[body(0)].com_mm - low(0)).length() / 1000.0;
+    assert!((r0 - LENGTH_M[0]).abs() < 1e-9);
+    // C7's lower end plate … the condyles: on one circle of 190 mm, 37°.
+    let points: Vec<DVec3> = (0..8).map(low).collect();
+    let (a, b, c) = (points[7], points[3], points[0]);
+    let centre = circumcentre(a, b, c);
+    for p in &points {
+        assert!(((*p - centre).length() - 190.0).abs() < 1e-4, "{p}");
+    }
+    let sector = (a - centre).angle_between(c - centre).to_degrees();
+    assert!((sector - 37.0).abs() < 0.05, "{sector}°");
+    // Concave dorsally (a lordosis): the centre lies behind the neck.
+    assert!(centre.x < points[3].x - 150.0);
+}
+
+fn circumcentre(a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
+    let (ab, ac) = (b - a, c - a);
+    let n = ab.cross(ac);
+    a + (ac.length_squared() * n.cross(ab) + ab.length_squared() * ac.cross(n))
+        / (2.0 * n.length_squared())
+}
+
+#[test]
+fn static_torques_are_the_seeds_virtual_work_in_neutral_and_tilted_postures() {
+    let m = model();
+    let th0 = neutral_theta(&m);
+    let deg = |d: f64| d.to_radians();
+    let postures: [(f64, [f64; 8]); 5] = [
+        (0.0, [0.0; 8]),
+        (deg(20.0), [0.0; 8]),
+        (deg(-15.0), [deg(4.0); 8]),
+        (
+            0.0,
+            [
+                deg(3.0),
+                deg(-2.0),
+                deg(5.0),
+                deg(-4.0),
+                deg(1.0),
+                deg(2.0),
+                deg(-6.0),
+                deg(8.0),
+            ],
+        ),
+        (
+            deg(-30.0),
+            [
+                deg(-3.0),
+                deg(-4.0),
+                deg(-5.0),
+                deg(-5.0),
+                deg(-5.0),
+                deg(-4.0),
+                deg(-7.0),
+                deg(-9.0),
+            ],
+        ),
+    ];
+    for (tilt, q) in postures {
+        let kin = ChainKinematics::new(&m, &q).expect("in range");
+        let loads = ChainLoads {
+            acceleration_g: DVec3::new(tilt.sin(), 0.0, tilt.cos()),
+            ..ChainLoads::default()
+        };
+        let gravity = gravity_generalised_nm(&m, &kin, &loads);
+        let springs = bushing_generalised_nm(&m, &kin);
+        let mut tr = [0.0; 8];
+        for (i, t) in tr.iter_mut().enumerate() {
+            *t = springs[joint(i)];
+        }
+        // The resistive torque is the spring's: −k × the joint's angle.
+        let k0 = m
+            .bushings
+            .iter()
+            .find(|b| b.child == body(0))
+            .expect("C0-C1");
+        assert!((tr[0] + k0.stiffness_nm_per_rad.y * q[joint(0)]).abs() < 1e-9);
+        let ts = seed_static_torques(&theta(&th0, tilt, &q), &tr);
+        for i in 0..8 {
+            // What the muscles must add: −(gravity's + the springs').
+            let ours = -(gravity[joint(i)] + springs[joint(i)]);
+            assert!(
+                (ours - ts[i]).abs() < 1e-9,
+                "Ts{i} at tilt {tilt}: {ours} vs {}",
+                ts[i]
+            );
+        }
+        // Ts8 (eq. 4.41): the moment about T1's lower end of every weight.
+        let t1_low = m.bodies[body(8)].frame_origin_mm;
+        let w = -G * loads.acceleration_g;
+        let moment: f64 = (0..9)
+            .map(|i| {
+                let b = body(i);
+                let r = kin.point_mm(b, m.bodies[b].com_mm) - t1_low;
+                // About −y (extension +), the weight's lever.
+                -(r.cross(w * MASS_KG[i]).y) / 1000.0
+            })
+            .sum();
+        assert!(
+            (-moment - ts[8]).abs() < 1e-9,
+            "Ts8: {} vs {}",
+            -moment,
+            ts[8]
+        );
+    }
+}
+
+#[test]
+fn a_damper_pulls_its_c_times_its_lengthening_speed_and_never_pushes() {
+    let m = model();
+    let kin = ChainKinematics::new(&m, &[0.0; 8]).expect("neutral");
+    let paths = damper_paths(&m, &kin);
+    // Flexing the upper neck lengthens the splenius (an extensor).
+    let c = joint(0);
+    let arm_mm = paths.moment_arm_mm[0][c];
+    assert!(arm_mm > 0.0, "the splenius extends: {arm_mm}");
+    let mut qdot = [0.0; 8];
+    qdot[c] = -400.0 / arm_mm; // 0.4 m/s of lengthening
+    let f = damper_tensions_n(&m, &paths, &qdot);
+    assert!((f[0] - 140.0).abs() < 1e-9, "the seed's 140 N: {}", f[0]);
+    qdot[c] = -qdot[c];
+    assert_eq!(damper_tensions_n(&m, &paths, &qdot)[0], 0.0);
+}
+
+#[test]
+fn the_mass_matrix_is_the_planar_lagrangians() {
+    let m = model();
+    let planar = Planar::new(&m);
+    let q = [0.05, -0.03, 0.08, 0.02, -0.06, 0.04, 0.1, -0.05];
+    let kin = ChainKinematics::new(&m, &q).expect("in range");
+    let ours = mass_matrix_kg_m2(&m, &kin);
+    let (planar_m, _) = planar.equations(&q, &[0.0; 8], [0.0, 1.0]);
+    for (a, b) in ours.iter().zip(&planar_m) {
+        assert!((a - b).abs() < 1e-10, "{a} vs {b}");
+    }
+    for i in 0..9 {
+        let com = planar.com(&q, i);
+        let b = body(i);
+        let p = kin.point_mm(b, m.bodies[b].com_mm) / 1000.0;
+        assert!(
+            (p.x - com[0]).abs() < 1e-12 && (p.z - com[1]).abs() < 1e-12,
+            "com {i}"
+        );
+    }
+}
+
+#[test]
+fn a_rear_impact_moves_it_as_the_planar_lagrangian_does() {
+    let m = model();
+    let planar = Planar::new(&m);
+    let pulse = Pulse::HalfSine {
+        peak_g: 3.6,
+        duration_s: 0.1,
+        axis: PulseAxis::Forward,
+    };
+    let run = simulate(
+        Simulation::passive(&m, pulse),
+        (&[0.0; 8], &[0.0; 8]),
+        0.2,
+        0.05,
+    )
+    .expect("it runs");
+    // The planar chain by the classical Runge–Kutta at 10 µs.
+    let (mut q, mut v) = (vec![0.0; 8], vec![0.0; 8]);
+    let dt = 1e-5;
+    let field = |t: f64| {
+        let a = pulse.acceleration_g(t);
+        [a.x, 1.0 + a.z]
+    };
+    let deriv = |t: f64, q: &[f64], v: &[f64]| (v.to_vec(), planar.acceleration(q, v, field(t)));
+    let steps = 20_000;
+    let mut worst = 0.0f64;
+    for s in 0..steps {
+        let t = s as f64 * dt;
+        let add = |x: &[f64], d: &[f64], h: f64| -> Vec<f64> {
+            x.iter().zip(d).map(|(a, b)| a + h * b).collect()
+        };
+        let (k1q, k1v) = deriv(t, &q, &v);
+        let (k2q, k2v) = deriv(
+            t + dt / 2.0,
+            &add(&q, &k1q, dt / 2.0),
+            &add(&v, &k1v, dt / 2.0),
+        );
+        let (k3q, k3v) = deriv(
+            t + dt / 2.0,
+            &add(&q, &k2q, dt / 2.0),
+            &add(&v, &k2v, dt / 2.0),
+        );
+        let (k4q, k4v) = deriv(t + dt, &add(&q, &k3q, dt), &add(&v, &k3v, dt));
+        for j in 0..8 {
+            q[j] += dt / 6.0 * (k1q[j] + 2.0 * k2q[j] + 2.0 * k3q[j] + k4q[j]);
+            v[j] += dt / 6.0 * (k1v[j] + 2.0 * k2v[j] + 2.0 * k3v[j] + k4v[j]);
+        }
+        let now = (s + 1) as f64 * dt;
+        if let Some(row) = run.time_s.iter().position(|t| (t - now).abs() < dt / 4.0) {
+            for j in 0..8 {
+                worst = worst.max((run.q_rad[row][j] - q[j]).abs());
+            }
+        }
+    }
+    // The head has moved (an extension of the upper neck), and the two
+    // agree to well under a hundredth of a degree.
+    assert!(run.q_rad.last().expect("rows")[joint(0)].abs() > 0.01);
+    assert!(
+        worst.to_degrees() < 1e-3,
+        "worst {:.2e}°",
+        worst.to_degrees()
+    );
+}
+
+#[test]
+fn the_command_line_solves_and_simulates_it() {
+    let (code, out, err) = common::neckload(&["--model-name", "ninebody", "solve", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    // The static torques of the seed's eqs. 4.33-4.41 at neutral, the
+    // springs slack: Ts7 (C7-T1) the largest, Ts0 the head's weight times
+    // its lever r0 cos θ0.
+    let ts = &doc["static_torque_nm"];
+    let (c7t1, c0c1) = (
+        ts["c7t1"].as_f64().expect("c7t1"),
+        ts["c0c1"].as_f64().expect("c0c1"),
+    );
+    let m = model();
+    let th0 = neutral_theta(&m);
+    let seed = seed_static_torques(&th0, &[0.0; 8]);
+    assert!(
+        (c7t1 - seed[7]).abs() < 1e-9 && (c0c1 - seed[0]).abs() < 1e-9,
+        "{ts}"
+    );
+    assert_eq!(doc["muscles"].as_array().map(Vec::len), Some(0));
+    let (code, out, err) = common::neckload(&[
+        "--model-name",
+        "ninebody",
+        "simulate",
+        "--scenario",
+        "rear8",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let run: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    let words = run["muscles"].as_str().expect("muscles");
+    assert!(words.contains("dampers"), "{words}");
+}
