@@ -1,4 +1,4 @@
-//! Timing of a chain model (HYOID 1.2): one pose (kinematics, 72 paths
+//! Timing of a chain model (HYOID 1.2, the nine-body chain): one pose (kinematics, its paths
 //! with their moment arms, static optimisation, joint reactions), a
 //! 135-pose β sweep as the plots would take it, and the strength in the
 //! six principal directions. Used by `neckload --model-name hyoid12 bench`.
@@ -17,6 +17,8 @@ use crate::core::strength::Principal;
 /// Median timings.
 #[derive(Debug, Clone)]
 pub struct ChainBenchReport {
+    /// The model's short name and its muscle count, for the summary.
+    pub model: (String, usize),
     pub pose_median_us: f64,
     pub sweep_poses: usize,
     pub sweep_median_ms: f64,
@@ -34,8 +36,8 @@ pub struct ChainBenchReport {
 impl ChainBenchReport {
     pub fn summary(&self) -> String {
         format!(
-            "one HYOID pose (kinematics + 72 paths and moment arms + static optimisation + joint reactions): median {:.1} µs\n{}-pose β sweep: median {:.2} ms\nstrength, 6 principal directions (neutral): median {:.2} ms\n({} of the timed poses beyond the model's strength; medians of {} repeats)",
-            self.pose_median_us, self.sweep_poses, self.sweep_median_ms, self.strength_median_ms, self.beyond_strength, self.repeats
+            "one {} pose (kinematics + {} muscle paths and moment arms + static optimisation + joint reactions): median {:.1} µs\n{}-pose β sweep: median {:.2} ms\nstrength, 6 principal directions (neutral): median {:.2} ms\n({} of the timed poses beyond the model's strength; medians of {} repeats)",
+            self.model.0, self.model.1, self.pose_median_us, self.sweep_poses, self.sweep_median_ms, self.strength_median_ms, self.beyond_strength, self.repeats
         ) + &self
             .other_us
             .iter()
@@ -92,8 +94,12 @@ fn time_motion(model: &ChainModel) -> Result<Vec<(String, f64, u32)>, String> {
             times.push(t0.elapsed().as_secs_f64() * 1e3);
             evaluations = run.trajectory.evaluations;
         }
+        let muscles = match model.muscles.is_empty() {
+            true => "no muscles: its dampers",
+            false => "the excited start: Millard muscles",
+        };
         out.push((
-            format!("scenario {name} as `simulate --scenario {name}` runs it (the excited start: Millard muscles, range limits, loads every 1 ms)"),
+            format!("scenario {name} as `simulate --scenario {name}` runs it ({muscles}, range limits, loads every 1 ms)"),
             median(times),
             evaluations,
         ));
@@ -215,6 +221,7 @@ pub fn run(model: &ChainModel, repeats: usize) -> Result<ChainBenchReport, Strin
     let other_us = time_others(model, &poses, loads, repeats, &mut sink);
     std::hint::black_box(sink);
     Ok(ChainBenchReport {
+        model: (model.short_name().to_string(), model.muscles.len()),
         pose_median_us: median(per_pose),
         sweep_poses: sweep.len(),
         sweep_median_ms: median(per_sweep),

@@ -198,7 +198,10 @@ fn the_toy_sweeps_through_the_default_sweep() {
 fn the_registry_lists_the_toy_and_its_errors_reach_the_user() {
     let (code, _, err) = run(&["--model-name", "nope", "solve"]);
     assert_eq!(code, 2);
-    assert!(err.contains("snijders1991, hyoid12, ninebody, toy"), "{err}");
+    assert!(
+        err.contains("snijders1991, hyoid12, ninebody, toy"),
+        "{err}"
+    );
     let (code, _, err) = run(&["--model-name", "toy", "solve", "--beta", "70"]);
     assert_eq!(code, 2);
     assert!(err.contains("outside the toy's range"), "{err}");

@@ -440,17 +440,29 @@ fn the_model_switch_shows_the_nine_body_chain_with_its_static_torques() {
     h.run();
     h.run();
     assert_eq!(h.state().shown_name(), "ninebody");
-    assert!(h.query_by_label_contains("Forces (Nine-body chain)").is_some());
-    assert!(h.query_by_label_contains("held by its static torque").is_some());
+    assert!(h
+        .query_by_label_contains("Forces (Nine-body chain)")
+        .is_some());
+    assert!(h
+        .query_by_label_contains("held by its static torque")
+        .is_some());
     // C7–T1's static torque at neutral, as `solve` gives it (1.58 N·m).
     assert!(h.query_by_label_contains("c7t1 1.58 N·m").is_some());
-    assert!(h.query_by_label_contains("splenius (extensor) · c = 350 N·s/m").is_some());
-    assert!(h.query_by_label_contains("react").is_none(), "no muscles to start");
+    assert!(h
+        .query_by_label_contains("splenius (extensor) · c = 350 N·s/m")
+        .is_some());
+    assert!(
+        h.query_by_label_contains("react").is_none(),
+        "no muscles to start"
+    );
     let chain = h.state().chain_state().expect("chain state");
     let scene = chain.scene(SceneStyle::default(), None).expect("a scene");
     // Nine bodies as beads (the head a ball), three dampers as tubes.
     assert_eq!(scene.markers.len(), 9);
     assert_eq!(scene.tubes.len(), 3);
     let words = chain.describe(Pick::Muscle(0), &[]);
-    assert!(words.contains("splenius") && words.contains("350 N·s/m"), "{words}");
+    assert!(
+        words.contains("splenius") && words.contains("350 N·s/m"),
+        "{words}"
+    );
 }
