@@ -12,7 +12,7 @@ use neckload::app::lesson::{
 };
 use neckload::app::Inputs;
 use neckload::core::Model;
-use ui_common::{app_harness, snapshot_options};
+use ui_common::{app_harness, at_lesson_step, snapshot_options};
 
 fn model() -> Model {
     Model::builtin().expect("the built-in model")
@@ -179,21 +179,9 @@ fn a_link_opens_a_lesson_at_its_step_and_the_answer_reveals() {
     assert!(h.state().lesson.is_none());
 }
 
-/// The harness at a lesson step, the body arrived at its pose.
-fn at_step(id: &str, step: usize) -> egui_kittest::Harness<'static, neckload::app::NeckloadApp> {
-    let mut h = app_harness();
-    h.run();
-    h.state_mut().start_lesson(id, step).expect("a lesson");
-    std::thread::sleep(std::time::Duration::from_millis(700));
-    for _ in 0..3 {
-        h.run();
-    }
-    h
-}
-
 #[test]
 fn snapshot_a_lesson_question_and_its_reveal() {
-    let mut h = at_step("phone", 2);
+    let mut h = at_lesson_step("phone", 2);
     h.snapshot_options("ui_lesson_question", &snapshot_options());
     assert!(h.state_mut().answer_lesson("higher"));
     h.run();
@@ -451,7 +439,7 @@ fn a_lessons_controls_are_finger_sized() {
     use neckload::app::lesson::LESSON_TARGET_PT;
     // A choice question (radio buttons), and a comparison (three labels to tap).
     for (id, step) in [("neutral", 2), ("phone", 2)] {
-        let h = at_step(id, step);
+        let h = at_lesson_step(id, step);
         let mut seen = 0;
         for role in [
             Role::Button,
@@ -482,7 +470,7 @@ fn a_lessons_controls_are_finger_sized() {
 #[test]
 fn copy_link_and_a_lesson_file_opened_from_disk() {
     use egui_kittest::kittest::Queryable;
-    let mut h = at_step("turning", 3);
+    let mut h = at_lesson_step("turning", 3);
     h.get_by_label("copy link").click();
     h.run();
     let notice = h.state().notice.clone().unwrap_or_default();

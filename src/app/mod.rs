@@ -320,6 +320,11 @@ impl NeckloadApp {
 
     /// The plot panel's figures, with compare mode's A if pinned.
     pub(in crate::app) fn plots_ui(&mut self, ui: &mut egui::Ui) -> Option<plots::Action> {
+        if self.lesson_hides_any() {
+            // The curves would show the answer to the lesson's question.
+            ui.label("The plots return once you have predicted and revealed the lesson's answer.");
+            return None;
+        }
         let pinned = self
             .compare
             .as_ref()

@@ -37,3 +37,15 @@ pub fn set_pose(h: &mut Harness<'static, NeckloadApp>, beta: f64, alpha: f64, ga
     h.state_mut().set_pose_deg(beta, alpha, gamma);
     h.run();
 }
+
+/// The harness at a lesson step, the body arrived at its pose.
+pub fn at_lesson_step(id: &str, step: usize) -> Harness<'static, NeckloadApp> {
+    let mut h = app_harness();
+    h.run();
+    h.state_mut().start_lesson(id, step).expect("a lesson");
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    for _ in 0..3 {
+        h.run();
+    }
+    h
+}

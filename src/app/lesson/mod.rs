@@ -7,6 +7,7 @@
 //! with every earlier step's settings applied in order, so that a step
 //! opened by a link is the same as one reached by "next".
 
+mod bars;
 pub mod file;
 mod layout;
 mod opening;

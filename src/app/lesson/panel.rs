@@ -4,7 +4,7 @@
 
 use egui::{Color32, RichText};
 
-use super::{builtin_lessons, render_text, value_of, Answer, LessonRun, Question, Trend};
+use super::{builtin_lessons, render_text, Answer, LessonRun, Question, Trend};
 use crate::app::NeckloadApp;
 use crate::scene::{Camera, Emphasis};
 
@@ -151,45 +151,6 @@ impl NeckloadApp {
                 reveal_ui(ui, run, model, &q);
             }
         });
-    }
-
-    /// Large bars of the forces the step points at.
-    fn lesson_bars(&self, ui: &mut egui::Ui) {
-        let (Some(run), Ok(sol)) = (self.lesson.as_ref(), self.solution.as_ref()) else {
-            return;
-        };
-        let names = &run.current().highlight;
-        let values: Vec<(String, f64)> = names
-            .iter()
-            .filter_map(|n| {
-                let q = super::Quantity {
-                    name: n.clone(),
-                    per_w: false,
-                };
-                value_of(&self.model, sol, &q).map(|v| (n.clone(), v))
-            })
-            .collect();
-        let w = sol.loads.head_weight_n.max(1e-9);
-        let scale = values.iter().map(|v| v.1).fold(2.0 * w, f64::max);
-        let width = ui.available_width().min(320.0);
-        for (name, v) in values {
-            let (rect, _) = ui.allocate_exact_size(egui::vec2(width, 30.0), egui::Sense::hover());
-            let p = ui.painter();
-            p.rect_filled(rect, 3.0, Color32::from_gray(40));
-            let bar = egui::Rect::from_min_size(
-                rect.min,
-                egui::vec2(rect.width() * (v / scale) as f32, rect.height()),
-            );
-            p.rect_filled(bar, 3.0, Color32::from_rgb(230, 120, 40));
-            p.text(
-                rect.left_center() + egui::vec2(6.0, 0.0),
-                egui::Align2::LEFT_CENTER,
-                format!("{name}  {v:.0} N = {:.2} W", v / w),
-                egui::FontId::proportional(16.0),
-                Color32::WHITE,
-            );
-            ui.add_space(2.0);
-        }
     }
 
     /// Back, next, the recap at the end, and leaving.

@@ -178,6 +178,24 @@ impl LessonRun {
         self.answers[k] = Some(a);
     }
 
+    /// The forces this step's question asks about while it is not yet
+    /// revealed, hidden wherever they would show ("predict, then reveal"):
+    /// a number's or a comparison's quantity; for a choice, the forces
+    /// the step points at (its bars would answer "which pulls hardest").
+    pub fn hidden(&self) -> Vec<String> {
+        let k = self.step;
+        if self.revealed[k] {
+            return Vec::new();
+        }
+        match &self.current().question {
+            Some(Question::Number { value, .. } | Question::Compare { value, .. }) => {
+                vec![value.name.clone()]
+            }
+            Some(Question::Choice { .. }) => self.current().highlight.clone(),
+            None => Vec::new(),
+        }
+    }
+
     /// Reveals this step's answer.
     pub fn reveal(&mut self) {
         let k = self.step;

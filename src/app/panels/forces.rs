@@ -140,6 +140,10 @@ impl NeckloadApp {
                 ui.spacing_mut().item_spacing.x = 4.0;
                 for &i in muscles.iter() {
                     let f = sol.muscle_n[i];
+                    if self.lesson_hides(&model.muscles[i].name) {
+                        hidden_bar(ui, &model.muscles[i].name);
+                        continue;
+                    }
                     ForceBar {
                         name: &model.muscles[i].name,
                         value_n: f,
@@ -166,6 +170,10 @@ impl NeckloadApp {
         let full = ui.available_width().min(340.0);
         for (si, step) in model.steps.iter().enumerate() {
             ui.label(RichText::new(&step.reaction.label).small());
+            if self.lesson_hides(&step.reaction.name) {
+                hidden_bar(ui, &step.reaction.name);
+                continue;
+            }
             ForceBar {
                 name: &step.reaction.name,
                 value_n: sol.steps[si].map(|r| r.reaction_n.length()).unwrap_or(0.0),
@@ -191,6 +199,10 @@ impl NeckloadApp {
                 "dens presses the arch"
             };
             ui.label(RichText::new(format!("{} ({sense})", c.label)).small());
+            if self.lesson_hides(&c.name) {
+                hidden_bar(ui, &c.name);
+                continue;
+            }
             ForceBar {
                 name: &c.name,
                 value_n: v.abs(),
@@ -228,6 +240,7 @@ impl NeckloadApp {
             Pick::Muscle(i) => {
                 let m = &self.model.muscles[i];
                 let f = match &self.solution {
+                    _ if self.lesson_hides(&m.name) => "? (predict first)".into(),
                     Ok(s) if muscle_solved(&self.model, s, i) => format!("{:.1} N", s.muscle_n[i]),
                     _ => "not solved".into(),
                 };
@@ -237,17 +250,27 @@ impl NeckloadApp {
     }
 }
 
+/// A force the lesson's question asks about, before the reveal: its name
+/// and "?", no number, no length.
+fn hidden_bar(ui: &mut egui::Ui, name: &str) {
+    ui.label(RichText::new(format!("{name}  ?  (the lesson asks: predict first)")).strong());
+}
+
 /// A common scale for the bars: the largest force drawn, at least twice
 /// the head weight.
+/// A force a lesson hides leaves the scale out too (the scale would quote it).
 fn bar_scale_n(app: &NeckloadApp, sol: &Solution) -> f64 {
+    let model = &app.model;
     let mut scale = (2.0 * sol.loads.head_weight_n).max(1.0);
     for (i, f) in sol.muscle_n.iter().enumerate() {
-        if muscle_solved(&app.model, sol, i) {
+        if muscle_solved(model, sol, i) && !app.lesson_hides(&model.muscles[i].name) {
             scale = scale.max(*f);
         }
     }
-    for r in sol.steps.iter().flatten() {
-        scale = scale.max(r.reaction_n.length());
+    for (step, r) in model.steps.iter().zip(&sol.steps) {
+        if let Some(r) = r.filter(|_| !app.lesson_hides(&step.reaction.name)) {
+            scale = scale.max(r.reaction_n.length());
+        }
     }
     scale
 }
