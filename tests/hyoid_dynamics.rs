@@ -137,6 +137,7 @@ fn a_pose_the_statics_balance_does_not_accelerate() {
             bushing_damping: true,
             limits: None,
             restraint: None,
+            base_rotation: Default::default(),
         };
         let rest = vec![0.0; q.len()];
         let a = acceleration_rad_s2(&m, &q, &rest, &forces).expect("an acceleration");
@@ -212,6 +213,7 @@ fn without_damping_the_passive_chain_keeps_its_energy() {
         bushing_damping: false,
         limits: None,
         restraint: None,
+        base_rotation: Default::default(),
     };
     let mut q = released_flexed(&m);
     let mut v = vec![0.0; q.len()];
@@ -271,6 +273,7 @@ fn a_state_of_the_wrong_size_or_not_finite_is_refused() {
         bushing_damping: true,
         limits: None,
         restraint: None,
+        base_rotation: Default::default(),
     };
     assert_eq!(
         acceleration_rad_s2(&m, &[0.0; 3], &[0.0; 6], &f),

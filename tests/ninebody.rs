@@ -289,3 +289,157 @@ fn the_command_line_solves_and_simulates_it() {
     let words = run["muscles"].as_str().expect("muscles");
     assert!(words.contains("dampers"), "{words}");
 }
+
+/// T1 turning back as in the JARI sled tests (a pulse file's
+/// `t1_extension_rad_s2`): the core's equations in T1's turning frame
+/// against the planar Lagrangian in the world's, with T1's angle and rate
+/// integrated beside the chain.
+#[test]
+fn t1_turning_moves_it_as_the_planar_lagrangian_in_the_world_does() {
+    use neckload::core::chain::simulate::PulseSample;
+    let m = model();
+    let planar = Planar::new(&m);
+    // 3.6 G forward for 100 ms and T1 rocked back and forth by ±150 rad/s²
+    // (it ends 13.7° extended and still), sampled every millisecond.
+    let samples: Vec<PulseSample> = (0..=300)
+        .map(|i| {
+            let t = i as f64 * 1e-3;
+            let on = t <= 0.1;
+            PulseSample {
+                t_s: t,
+                forward_g: if on {
+                    3.6 * (std::f64::consts::PI * t / 0.1).sin()
+                } else {
+                    0.0
+                },
+                up_g: 0.0,
+                extension_rad_s2: if on {
+                    150.0 * (2.0 * std::f64::consts::PI * t / 0.1).sin()
+                } else {
+                    0.0
+                },
+            }
+        })
+        .collect();
+    let pulse = Pulse::Table(&samples);
+    let run = simulate(
+        Simulation::passive(&m, pulse),
+        (&[0.0; 8], &[0.0; 8]),
+        0.2,
+        0.05,
+    )
+    .expect("it runs");
+    // The test's own linear interpolation of the samples.
+    let at = |t: f64, f: &dyn Fn(&PulseSample) -> f64| {
+        let i = ((t / 1e-3).floor() as usize).min(299);
+        let (a, b) = (&samples[i], &samples[i + 1]);
+        f(a) + (f(b) - f(a)) * (t - a.t_s) / 1e-3
+    };
+    let (mut q, mut v) = (vec![0.0; 8], vec![0.0; 8]);
+    let (mut phi, mut phidot) = (0.0f64, 0.0f64);
+    let dt = 1e-5;
+    type State = (Vec<f64>, Vec<f64>, f64, f64);
+    let deriv = |t: f64, s: &State| -> State {
+        let accel = at(t, &|p| p.extension_rad_s2);
+        let fwd = at(t, &|p| p.forward_g) * G;
+        // T1's origin accelerates along T1's own x, turned by φ in the world.
+        let a_world = [fwd * s.2.cos(), fwd * s.2.sin()];
+        let base = seed::Base {
+            angle: s.2,
+            rate: s.3,
+            accel,
+            field_world_m_s2: [-a_world[0], -G - a_world[1]],
+        };
+        let (mass, rhs) = planar.equations_turning(&s.0, &s.1, base);
+        (s.1.clone(), seed::solve(mass, rhs), s.3, accel)
+    };
+    let mut worst = 0.0f64;
+    for step in 0..20_000 {
+        let t = step as f64 * dt;
+        let s0: State = (q.clone(), v.clone(), phi, phidot);
+        let add = |s: &State, d: &State, h: f64| -> State {
+            let f = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(a, b)| a + h * b).collect();
+            (f(&s.0, &d.0), f(&s.1, &d.1), s.2 + h * d.2, s.3 + h * d.3)
+        };
+        let k1 = deriv(t, &s0);
+        let k2 = deriv(t + dt / 2.0, &add(&s0, &k1, dt / 2.0));
+        let k3 = deriv(t + dt / 2.0, &add(&s0, &k2, dt / 2.0));
+        let k4 = deriv(t + dt, &add(&s0, &k3, dt));
+        for j in 0..8 {
+            q[j] += dt / 6.0 * (k1.0[j] + 2.0 * k2.0[j] + 2.0 * k3.0[j] + k4.0[j]);
+            v[j] += dt / 6.0 * (k1.1[j] + 2.0 * k2.1[j] + 2.0 * k3.1[j] + k4.1[j]);
+        }
+        phi += dt / 6.0 * (k1.2 + 2.0 * k2.2 + 2.0 * k3.2 + k4.2);
+        phidot += dt / 6.0 * (k1.3 + 2.0 * k2.3 + 2.0 * k3.3 + k4.3);
+        let now = (step + 1) as f64 * dt;
+        if let Some(row) = run.time_s.iter().position(|t| (t - now).abs() < dt / 4.0) {
+            for j in 0..8 {
+                worst = worst.max((run.q_rad[row][j] - q[j]).abs());
+            }
+        }
+    }
+    assert!(
+        (phi.to_degrees() - 13.68).abs() < 0.05,
+        "T1 ends at {:.2}°",
+        phi.to_degrees()
+    );
+    eprintln!(
+        "with T1 turning the planar Lagrangian and the core differ by {:.2e}° at most",
+        worst.to_degrees()
+    );
+    assert!(
+        worst.to_degrees() < 1e-3,
+        "worst {:.2e}°",
+        worst.to_degrees()
+    );
+}
+
+/// A pulse file with T1's rotation from the command line: T1's angle in
+/// the output, and a bad angular acceleration named at its line.
+#[test]
+fn a_pulse_file_turns_t1_from_the_command_line() {
+    let dir = std::env::temp_dir().join(format!("neckload-t1-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temp folder");
+    let good = dir.join("turn.csv");
+    // 100 rad/s² for 50 ms, then -100 for 50 ms: T1 ends 14.3° back, still.
+    std::fs::write(
+        &good,
+        "t_s,forward_g,up_g,t1_extension_rad_s2\n0,0,0,100\n0.05,0,0,100\n0.05001,0,0,-100\n0.1,0,0,-100\n",
+    )
+    .expect("written");
+    let path = good.to_string_lossy().to_string();
+    let (code, out, err) = common::neckload(&[
+        "--model-name",
+        "ninebody",
+        "simulate",
+        "--pulse",
+        &path,
+        "--duration",
+        "0.15",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    let t1 = doc["t1_extension_deg"].as_array().expect("T1's angle");
+    let last = t1.last().and_then(|v| v.as_f64()).expect("a number");
+    // ∫∫α: ½ 100 0.05² twice, 0.25 rad (the 10 µs ramp between is negligible).
+    assert!((last - 14.32).abs() < 0.05, "T1 ends at {last}°");
+    let bad = dir.join("bad.csv");
+    std::fs::write(
+        &bad,
+        "t_s,forward_g,up_g,t1_extension_rad_s2\n0,0,0,0\n0.1,0,0,9000\n",
+    )
+    .expect("written");
+    let (code, _, err) = common::neckload(&[
+        "--model-name",
+        "ninebody",
+        "simulate",
+        "--pulse",
+        &bad.to_string_lossy(),
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("bad.csv:3") && err.contains("9000 rad/s²"),
+        "{err}"
+    );
+}

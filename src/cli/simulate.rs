@@ -33,8 +33,9 @@ pub struct SimulateCommand {
     )]
     pub half_sine: Option<String>,
     /// T1's acceleration from a CSV file: a header `t_s,forward_g` (or
-    /// `t_s,forward_g,up_g`), then a line per sample (linear between
-    /// samples, 0 outside; G on top of gravity's 1 G).
+    /// `t_s,forward_g,up_g`, or `t_s,forward_g,up_g,t1_extension_rad_s2`
+    /// with T1's angular acceleration), then a line per sample (linear
+    /// between samples, 0 outside; G on top of gravity's 1 G).
     #[arg(long, value_name = "FILE")]
     pub pulse: Option<PathBuf>,
     /// How the motion starts: `excited` (neutral, balanced by the statics,

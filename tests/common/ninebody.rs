@@ -75,6 +75,17 @@ pub fn seed_static_torques(th: &[f64; 9], tr: &[f64; 8]) -> [f64; 9] {
     ts
 }
 
+/// T1's motion in the world for [`Planar::equations_turning`]: its angle,
+/// rate and angular acceleration (extension +) and the field on every mass
+/// (m/s², world x and z: gravity less T1's origin's acceleration).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Base {
+    pub angle: f64,
+    pub rate: f64,
+    pub accel: f64,
+    pub field_world_m_s2: [f64; 2],
+}
+
 /// A damper's point: its body (seed order) and its place at neutral (m).
 type DamperPoint = (usize, [f64; 2]);
 
@@ -173,7 +184,23 @@ impl Planar {
 
     /// M and τ − h at (q, q̇).
     pub fn equations(&self, q: &[f64], v: &[f64], a_g: [f64; 2]) -> (Vec<f64>, Vec<f64>) {
-        let (_, th) = self.place(q);
+        let field = [-G * a_g[0], -G * a_g[1]];
+        self.equations_turning(
+            q,
+            v,
+            Base {
+                field_world_m_s2: field,
+                ..Base::default()
+            },
+        )
+    }
+
+    /// M and τ − h at (q, q̇) in the world's frame, T1 turned by
+    /// `base.angle` (extension +) and the field (gravity less T1's origin's
+    /// acceleration) `base.field_world_m_s2`.
+    pub fn equations_turning(&self, q: &[f64], v: &[f64], base: Base) -> (Vec<f64>, Vec<f64>) {
+        let (_, th_base) = self.place(q);
+        let th: Vec<f64> = th_base.iter().map(|t| t + base.angle).collect();
         let n = 8;
         // ∂θ_i/∂q_c: 1 for every joint below body i.
         let a = |i: usize, c: usize| {
@@ -184,7 +211,7 @@ impl Planar {
             }
         };
         let thdot: Vec<f64> = (0..9)
-            .map(|i| (0..n).map(|c| a(i, c) * v[c]).sum())
+            .map(|i| base.rate + (0..n).map(|c| a(i, c) * v[c]).sum::<f64>())
             .collect();
         let mut mass = vec![0.0; n * n];
         let mut rhs = vec![0.0; n];
@@ -206,17 +233,24 @@ impl Planar {
                     jc[0] += -len * th[l].sin() * a(l, c);
                     jc[1] += len * th[l].cos() * a(l, c);
                 }
-                jdot_v[0] -= len * th[l].cos() * thdot[l] * thdot[l];
-                jdot_v[1] -= len * th[l].sin() * thdot[l] * thdot[l];
+                // The velocity product, and T1's angular acceleration's share.
+                jdot_v[0] -=
+                    len * th[l].cos() * thdot[l] * thdot[l] + len * th[l].sin() * base.accel;
+                jdot_v[1] -=
+                    len * th[l].sin() * thdot[l] * thdot[l] - len * th[l].cos() * base.accel;
             }
-            let w = [-G * a_g[0] * MASS_KG[i], -G * a_g[1] * MASS_KG[i]];
+            let w = [
+                base.field_world_m_s2[0] * MASS_KG[i],
+                base.field_world_m_s2[1] * MASS_KG[i],
+            ];
             for r in 0..n {
                 for c in 0..n {
                     mass[r * n + c] += MASS_KG[i] * (jac[r][0] * jac[c][0] + jac[r][1] * jac[c][1])
                         + self.inertia[i] * a(i, r) * a(i, c);
                 }
                 rhs[r] += jac[r][0] * (w[0] - MASS_KG[i] * jdot_v[0])
-                    + jac[r][1] * (w[1] - MASS_KG[i] * jdot_v[1]);
+                    + jac[r][1] * (w[1] - MASS_KG[i] * jdot_v[1])
+                    - self.inertia[i] * a(i, r) * base.accel;
             }
         }
         for i in 0..8 {

@@ -153,7 +153,7 @@ impl MotionMode {
         }
     }
 
-    /// Takes a dropped pulse file (`t_s,forward_g[,up_g]`) as the motion
+    /// Takes a dropped pulse file (`t_s,forward_g[,up_g[,t1_extension_rad_s2]]`) as the motion
     /// to run.
     ///
     /// Returns: what it read, in words, or the file's first problem

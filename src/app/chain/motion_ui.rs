@@ -50,7 +50,7 @@ impl ChainState {
             #[cfg(not(target_arch = "wasm32"))]
             ui.label(
                 RichText::new(
-                    "or drop a pulse CSV (t_s,forward_g or t_s,forward_g,up_g) on the window",
+                    "or drop a pulse CSV (t_s,forward_g[,up_g[,t1_extension_rad_s2]]) on the window",
                 )
                 .small(),
             );

@@ -13,6 +13,7 @@
 
 use glam::{DMat3, DVec3};
 
+use super::base_motion::{rotation_generalised_nm, BaseRotation};
 use super::dampers::damper_generalised_nm;
 use super::kinematics::ChainKinematics;
 use super::limits::RangeLimits;
@@ -295,6 +296,8 @@ pub struct MotionForces<'a> {
     pub limits: Option<RangeLimits>,
     /// A head restraint, or none.
     pub restraint: Option<HeadRestraint>,
+    /// T1's turning now (`base_motion`; still for every built-in pulse).
+    pub base_rotation: BaseRotation,
 }
 
 /// The generalised forces at a state (N·m per radian of each coordinate).
@@ -318,6 +321,13 @@ pub fn generalised_forces_nm(
     }
     if let Some(r) = forces.restraint {
         add(&mut tau, r.generalised_nm(model, kin, qdot_rad_s));
+    }
+    let rot = forces.base_rotation;
+    if !rot.is_still() {
+        add(
+            &mut tau,
+            rotation_generalised_nm(model, kin, qdot_rad_s, forces.loads, rot),
+        );
     }
     if let Some(l) = forces.limits {
         add(&mut tau, l.forces_nm(model, &kin.q_rad, qdot_rad_s));

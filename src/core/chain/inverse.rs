@@ -11,6 +11,7 @@
 //!
 //! Layer: analyses (tests/layers.rs reads this line).
 
+use super::base_motion::{pulse_rotation, rotation_generalised_nm};
 use super::dampers::damper_generalised_nm;
 use super::dynamics::{bushing_damping_nm, mass_matrix_kg_m2, velocity_terms_nm};
 use super::kinematics::ChainKinematics;
@@ -223,13 +224,21 @@ pub fn inverse_at(
     let restraint = sim
         .restraint
         .map_or_else(zeros, |r| r.generalised_nm(model, &kin, qdot));
+    let turning = rotation_generalised_nm(
+        model,
+        &kin,
+        qdot,
+        &loads,
+        pulse_rotation(&sim.pulse, time_s),
+    );
     let inertia: Vec<f64> = (0..k)
         .map(|r| (0..k).map(|c| m[r * k + c] * qddot[c]).sum::<f64>() + h[r])
         .collect();
     // Besides gravity and the bushings' stiffness (the statics' own
-    // terms): the damping, the limits, the restraint, less the inertia.
+    // terms): the damping, the limits, the restraint, T1's turning, less
+    // the inertia.
     let other: Vec<f64> = (0..k)
-        .map(|c| damping[c] + limits[c] + restraint[c] - inertia[c])
+        .map(|c| damping[c] + limits[c] + restraint[c] + turning[c] - inertia[c])
         .collect();
     let muscles_nm = (0..k)
         .map(|c| -(gravity[c] + bushing[c] + other[c]))

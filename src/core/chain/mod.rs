@@ -9,6 +9,7 @@
 //! own in a `//! Layer: …` line, which tests/layers.rs reads: a new model's
 //! folder needs no edit of the test.
 
+pub mod base_motion;
 pub mod boxqp;
 pub mod bushings;
 mod check;

@@ -13,13 +13,15 @@
 
 use glam::{DMat3, DVec3};
 
+use super::base_motion::{pulse_rotation, BaseRotation};
+use super::dampers::damper_tensions_n;
 use super::dynamics::{
     acceleration_rad_s2, bushing_damping_moments_nm, inertia_now_kg_m2, DynamicsError, MotionForces,
 };
 use super::kinematics::ChainKinematics;
 use super::model::ChainModel;
 use super::muscle_dynamics::tendon_forces_n;
-use super::paths::chain_paths;
+use super::paths::{chain_paths, damper_paths, ChainPaths};
 use super::reactions::{joint_centre_mm, joint_load, reactions_of, ExtraLoad, JointReaction};
 use super::restraint::Contact;
 use super::simulate::Simulation;
@@ -65,6 +67,24 @@ struct BodyMotion {
     com_m_s2: DVec3,
     angular_rad_s2: DVec3,
     angular_rad_s: DVec3,
+    /// The point's velocity relative to T1 (m/s).
+    velocity_m_s: DVec3,
+}
+
+impl BodyMotion {
+    /// The same with T1's turning added (its frame's transport
+    /// accelerations; `base_motion`): the point at `at_mm` now.
+    fn turned(self, rot: BaseRotation, at_mm: DVec3) -> BodyMotion {
+        if rot.is_still() {
+            return self;
+        }
+        BodyMotion {
+            com_m_s2: self.com_m_s2 + rot.transport_m_s2(at_mm / 1000.0, self.velocity_m_s),
+            angular_rad_s2: self.angular_rad_s2 + rot.angular_transport(self.angular_rad_s),
+            angular_rad_s: self.angular_rad_s + rot.omega(),
+            velocity_m_s: self.velocity_m_s,
+        }
+    }
 }
 
 /// The velocity of point `p_mm` (at neutral) fixed in body `b` (mm/s)
@@ -112,7 +132,7 @@ impl<'a> StateKinematics<'a> {
     /// differences of the velocity along q̇ (q̇ held).
     fn body_motion(&self, b: usize, point_mm: DVec3) -> BodyMotion {
         let (a0, alpha0) = body_velocity(&self.now, self.qddot, b, point_mm);
-        let (_, omega) = body_velocity(&self.now, self.qdot, b, point_mm);
+        let (velocity, omega) = body_velocity(&self.now, self.qdot, b, point_mm);
         let (mut a, mut alpha) = (a0, alpha0);
         if let Some((plus, minus)) = &self.either_side {
             let h = DIFFERENCE_STEP_S;
@@ -125,6 +145,7 @@ impl<'a> StateKinematics<'a> {
             com_m_s2: a / 1000.0,
             angular_rad_s2: alpha,
             angular_rad_s: omega,
+            velocity_m_s: velocity / 1000.0,
         }
     }
 }
@@ -134,7 +155,7 @@ impl<'a> StateKinematics<'a> {
 fn inertial_loads(
     model: &ChainModel,
     state: &StateKinematics<'_>,
-    helmet: Option<super::statics::ChainHelmet>,
+    (helmet, rot): (Option<super::statics::ChainHelmet>, BaseRotation),
     skull: Option<usize>,
 ) -> Vec<ExtraLoad> {
     let kin = &state.now;
@@ -143,7 +164,9 @@ fn inertial_loads(
         if body.parent.is_none() || body.mass_kg == 0.0 {
             continue;
         }
-        let m = state.body_motion(b, body.com_mm);
+        let m = state
+            .body_motion(b, body.com_mm)
+            .turned(rot, kin.point_mm(b, body.com_mm));
         let inertia = inertia_now_kg_m2(model, kin, b);
         let f = -body.mass_kg * m.com_m_s2;
         let spin = inertia * m.angular_rad_s2 + m.angular_rad_s.cross(inertia * m.angular_rad_s);
@@ -152,7 +175,9 @@ fn inertial_loads(
         extra[b].moment_nmm += com.cross(f) - spin * 1000.0;
     }
     if let (Some(h), Some(s)) = (helmet, skull) {
-        let m = state.body_motion(s, h.com_mm);
+        let m = state
+            .body_motion(s, h.com_mm)
+            .turned(rot, kin.point_mm(s, h.com_mm));
         let f = -h.mass_kg * m.com_m_s2;
         extra[s].force_n += f;
         extra[s].moment_nmm += kin.point_mm(s, h.com_mm).cross(f);
@@ -171,6 +196,7 @@ pub fn loads_at(
 ) -> Result<MotionLoads, DynamicsError> {
     let model = sim.model;
     let loads = sim.loads_at(t_s);
+    let rot = pulse_rotation(&sim.pulse, t_s);
     let tension_n: Vec<f64> = match (sim.excitation, sim.muscle_force_n) {
         (Some(_), _) => {
             let paths = chain_paths(model, &ChainKinematics::unchecked(model, q_rad));
@@ -186,12 +212,13 @@ pub fn loads_at(
         bushing_damping: sim.bushing_damping,
         limits: sim.limits,
         restraint: sim.restraint,
+        base_rotation: rot,
     };
     let qddot = acceleration_rad_s2(model, q_rad, qdot_rad_s, &forces)?;
     let state = StateKinematics::new(model, q_rad, qdot_rad_s, &qddot);
     let kin = &state.now;
     let skull = model.head();
-    let mut extra = inertial_loads(model, &state, loads.helmet, skull);
+    let mut extra = inertial_loads(model, &state, (loads.helmet, rot), skull);
     // The restraint's push is on the head, as its weight is.
     let contact = sim
         .restraint
@@ -210,8 +237,9 @@ pub fn loads_at(
             extra[b.parent].moment_nmm -= m * 1000.0;
         }
     }
-    let paths = chain_paths(model, kin);
-    let muscles = Some((&paths, &tension_n[..]));
+    // The dampers pull between bodies as the muscles do.
+    let (paths, pulls) = pulling_elements(model, kin, qdot_rad_s, &tension_n, sim.bushing_damping);
+    let muscles = Some((&paths, &pulls[..]));
     let reactions = reactions_of(model, kin, muscles, &loads, &extra);
     let joint_loads = reactions
         .iter()
@@ -225,6 +253,27 @@ pub fn loads_at(
         tension_n,
         restraint: contact,
     })
+}
+
+/// The muscles' paths and tensions, and after them the dampers' (when
+/// the damping acts), as one list for the reactions.
+fn pulling_elements(
+    model: &ChainModel,
+    kin: &ChainKinematics,
+    qdot_rad_s: &[f64],
+    tension_n: &[f64],
+    damping: bool,
+) -> (ChainPaths, Vec<f64>) {
+    let mut paths = chain_paths(model, kin);
+    let mut pulls = tension_n.to_vec();
+    if damping && !model.dampers.is_empty() {
+        let d = damper_paths(model, kin);
+        pulls.extend(damper_tensions_n(model, &d, qdot_rad_s));
+        paths.points_mm.extend(d.points_mm);
+        paths.length_mm.extend(d.length_mm);
+        paths.moment_arm_mm.extend(d.moment_arm_mm);
+    }
+    (paths, pulls)
 }
 
 /// The neck's load on the head: minus the weights and d'Alembert loads

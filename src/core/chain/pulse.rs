@@ -38,6 +38,9 @@ pub struct PulseSample {
     pub t_s: f64,
     pub forward_g: f64,
     pub up_g: f64,
+    /// T1's angular acceleration in extension (rad/s², + the head's way
+    /// back; about −y), linear between samples (`base_motion`).
+    pub extension_rad_s2: f64,
 }
 
 /// T1's acceleration against time (G, in the thorax's frame, on top of
@@ -73,13 +76,23 @@ pub const REAR_8_KM_H: Pulse<'static> = Pulse::HalfSine {
     axis: PulseAxis::Forward,
 };
 
-/// A pulse file's header, without and with the upward column.
-pub const PULSE_HEADERS: [&str; 2] = ["t_s,forward_g", "t_s,forward_g,up_g"];
+/// A pulse file's header: without and with the upward column, and with
+/// T1's rotation too.
+pub const PULSE_HEADERS: [&str; 3] = [
+    "t_s,forward_g",
+    "t_s,forward_g,up_g",
+    "t_s,forward_g,up_g,t1_extension_rad_s2",
+];
+
+/// The largest angular acceleration of T1 a pulse file may give (rad/s²;
+/// the JARI volunteers' T1 peaks near 150 rad/s² at 8 km/h).
+pub const MAX_T1_RAD_S2: f64 = 5000.0;
 
 /// A pulse file's samples: a header `t_s,forward_g` (or
-/// `t_s,forward_g,up_g`), then a line per sample, times strictly
-/// increasing from 0 or later, at most [`MAX_DURATION_S`], accelerations
-/// within ±[`MAX_PULSE_G`] G.
+/// `t_s,forward_g,up_g`, or `t_s,forward_g,up_g,t1_extension_rad_s2`),
+/// then a line per sample, times strictly increasing from 0 or later, at
+/// most [`MAX_DURATION_S`], accelerations within ±[`MAX_PULSE_G`] G and
+/// T1's angular one within ±[`MAX_T1_RAD_S2`] rad/s².
 ///
 /// Returns: the samples, or the first problem as `ORIGIN:LINE: what to
 /// change`.
@@ -95,7 +108,7 @@ pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<PulseSample>, Str
             match PULSE_HEADERS.iter().position(|x| *x == h) {
                 Some(p) => p + 2,
                 None => return Err(format!(
-                    "{}: the header is {h:?}: write `t_s,forward_g` or `t_s,forward_g,up_g` (T1's acceleration in G, on top of gravity, against time in s; its rotation is not in yet)",
+                    "{}: the header is {h:?}: write `t_s,forward_g`, `t_s,forward_g,up_g` or `t_s,forward_g,up_g,t1_extension_rad_s2` (T1's acceleration in G, on top of gravity, and its angular acceleration in extension, against time in s)",
                     at(i),
                 )),
             }
@@ -114,11 +127,11 @@ pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<PulseSample>, Str
                 "{}: {} values: write {} per line, as the header",
                 at(i),
                 cells.len(),
-                if columns == 2 {
-                    "TIME_S,FORWARD_G"
-                } else {
-                    "TIME_S,FORWARD_G,UP_G"
-                }
+                [
+                    "TIME_S,FORWARD_G",
+                    "TIME_S,FORWARD_G,UP_G",
+                    "TIME_S,FORWARD_G,UP_G,T1_EXTENSION_RAD_S2"
+                ][columns - 2]
             ));
         }
         let values: Vec<f64> = cells.iter().filter_map(|c| c.parse::<f64>().ok()).collect();
@@ -132,7 +145,14 @@ pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<PulseSample>, Str
                 at(i)
             ));
         }
-        if let Some(g) = values[1..]
+        let rotation = values.get(3).copied().unwrap_or(0.0);
+        if !(rotation.is_finite() && rotation.abs() <= MAX_T1_RAD_S2) {
+            return Err(format!(
+                "{}: T1's angular acceleration {rotation} rad/s²: give one within ±{MAX_T1_RAD_S2} rad/s²",
+                at(i)
+            ));
+        }
+        if let Some(g) = values[1..values.len().min(3)]
             .iter()
             .find(|g| !(g.is_finite() && g.abs() <= MAX_PULSE_G))
         {
@@ -151,6 +171,7 @@ pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<PulseSample>, Str
             t_s: t,
             forward_g: values[1],
             up_g: values.get(2).copied().unwrap_or(0.0),
+            extension_rad_s2: rotation,
         });
     }
     if out.len() < 2 {

@@ -12,6 +12,7 @@ use std::cell::RefCell;
 use ode_solvers::Rk4;
 use ode_solvers::{DVector, Dopri5, System};
 
+use super::base_motion::pulse_rotation;
 use super::dynamics::{acceleration_at, DynamicsError, MotionForces};
 use super::excitation::ExcitationSeries;
 use super::kinematics::ChainKinematics;
@@ -24,8 +25,8 @@ use super::statics::muscle_generalised_nm;
 use super::statics::ChainLoads;
 
 pub use super::pulse::{
-    parse_pulse_csv, Pulse, PulseAxis, PulseSample, MAX_DURATION_S, MAX_PULSE_G, PULSE_HEADERS,
-    REAR_8_KM_H,
+    parse_pulse_csv, Pulse, PulseAxis, PulseSample, MAX_DURATION_S, MAX_PULSE_G, MAX_T1_RAD_S2,
+    PULSE_HEADERS, REAR_8_KM_H,
 };
 
 /// The integrator's tolerances: relative, and absolute in radians (and
@@ -90,7 +91,10 @@ impl Simulation<'_> {
     /// acceleration added to the field.
     pub fn loads_at(&self, t_s: f64) -> ChainLoads {
         let mut loads = self.loads;
-        loads.acceleration_g += self.pulse.acceleration_g(t_s);
+        // The field fixed in the world turns in T1's frame as T1 turns.
+        let rot = pulse_rotation(&self.pulse, t_s);
+        loads.acceleration_g =
+            rot.field_in_base(loads.acceleration_g) + self.pulse.acceleration_g(t_s);
         loads
     }
 }
@@ -176,6 +180,7 @@ impl System<f64, DVector<f64>> for Equations<'_> {
             bushing_damping: self.sim.bushing_damping,
             limits: self.sim.limits,
             restraint: self.sim.restraint,
+            base_rotation: pulse_rotation(&self.sim.pulse, t),
         };
         let checked = if q.iter().chain(v).all(|x| x.is_finite()) {
             acceleration_at(model, &kin, v, &forces)

@@ -13,6 +13,7 @@ use serde::Serialize;
 
 use super::chain::{is_welded, joint_label};
 use super::csv::fmt_num;
+use crate::core::chain::base_motion::pulse_rotation;
 use crate::core::chain::injury::{neck_top_x, NIC_THRESHOLD_M2_S2, NIC_WINDOW_S, NKM_THRESHOLD};
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::run::{in_range, MotionRun};
@@ -41,7 +42,7 @@ fn reported_joints(model: &ChainModel, run: &MotionRun) -> Vec<(usize, String)> 
 pub fn motion_csv(model: &ChainModel, run: &MotionRun) -> String {
     let t = &run.trajectory;
     let joints = reported_joints(model, run);
-    let mut cols: Vec<String> = ["t_s", "t1_forward_g", "t1_up_g"]
+    let mut cols: Vec<String> = ["t_s", "t1_forward_g", "t1_up_g", "t1_extension_deg"]
         .map(String::from)
         .to_vec();
     cols.extend(model.coordinates.iter().map(|c| format!("{}_deg", c.name)));
@@ -72,7 +73,13 @@ pub fn motion_csv(model: &ChainModel, run: &MotionRun) -> String {
     for (i, (time, q)) in t.time_s.iter().zip(&t.q_rad).enumerate() {
         let a = pulse.acceleration_g(*time);
         // Output times to 1e-9 s: no 0.09999999999999999.
-        let mut cells = vec![fmt_num(super::round_deg(*time)), fmt_num(a.x), fmt_num(a.z)];
+        let t1 = pulse_rotation(&pulse, *time).angle_rad.to_degrees();
+        let mut cells = vec![
+            fmt_num(super::round_deg(*time)),
+            fmt_num(a.x),
+            fmt_num(a.z),
+            fmt_num(t1),
+        ];
         cells.extend(q.iter().map(|v| fmt_num(v.to_degrees())));
         let head = run.head.get(i);
         cells.push(opt(head.map(|h| h.extension_deg)));
@@ -125,6 +132,9 @@ pub fn pulse_words(pulse: Pulse<'_>) -> String {
             along(axis),
             1.0 + to_g
         ),
+        Pulse::Table(s) if s.iter().any(|p| p.extension_rad_s2 != 0.0) => {
+            format!("{} samples from a file, T1 turning", s.len())
+        }
         Pulse::Table(s) => format!("{} samples from a file", s.len()),
     }
 }
@@ -211,6 +221,7 @@ struct MotionJson<'a> {
     coordinates: Vec<&'a str>,
     time_s: Vec<f64>,
     t1_acceleration_g: Vec<[f64; 3]>,
+    t1_extension_deg: Vec<f64>,
     q_deg: Vec<Vec<f64>>,
     qdot_deg_s: Vec<Vec<f64>>,
     head: HeadJson,
@@ -324,6 +335,11 @@ pub fn motion_json(model: &ChainModel, run: &MotionRun) -> String {
             .time_s
             .iter()
             .map(|v| pulse.acceleration_g(*v).to_array())
+            .collect(),
+        t1_extension_deg: t
+            .time_s
+            .iter()
+            .map(|v| pulse_rotation(&pulse, *v).angle_rad.to_degrees())
             .collect(),
         q_deg: t.q_rad.iter().map(deg).collect(),
         qdot_deg_s: t.qdot_rad_s.iter().map(deg).collect(),
