@@ -208,43 +208,15 @@ fn a_rear_impact_moves_it_as_the_planar_lagrangian_does() {
     )
     .expect("it runs");
     // The planar chain by the classical Runge–Kutta at 10 µs.
-    let (mut q, mut v) = (vec![0.0; 8], vec![0.0; 8]);
-    let dt = 1e-5;
-    let field = |t: f64| {
-        let a = pulse.acceleration_g(t);
-        [a.x, 1.0 + a.z]
-    };
-    let deriv = |t: f64, q: &[f64], v: &[f64]| (v.to_vec(), planar.acceleration(q, v, field(t)));
-    let steps = 20_000;
-    let mut worst = 0.0f64;
-    for s in 0..steps {
-        let t = s as f64 * dt;
-        let add = |x: &[f64], d: &[f64], h: f64| -> Vec<f64> {
-            x.iter().zip(d).map(|(a, b)| a + h * b).collect()
-        };
-        let (k1q, k1v) = deriv(t, &q, &v);
-        let (k2q, k2v) = deriv(
-            t + dt / 2.0,
-            &add(&q, &k1q, dt / 2.0),
-            &add(&v, &k1v, dt / 2.0),
-        );
-        let (k3q, k3v) = deriv(
-            t + dt / 2.0,
-            &add(&q, &k2q, dt / 2.0),
-            &add(&v, &k2v, dt / 2.0),
-        );
-        let (k4q, k4v) = deriv(t + dt, &add(&q, &k3q, dt), &add(&v, &k3v, dt));
-        for j in 0..8 {
-            q[j] += dt / 6.0 * (k1q[j] + 2.0 * k2q[j] + 2.0 * k3q[j] + k4q[j]);
-            v[j] += dt / 6.0 * (k1v[j] + 2.0 * k2v[j] + 2.0 * k3v[j] + k4v[j]);
-        }
-        let now = (s + 1) as f64 * dt;
-        if let Some(row) = run.time_s.iter().position(|t| (t - now).abs() < dt / 4.0) {
-            for j in 0..8 {
-                worst = worst.max((run.q_rad[row][j] - q[j]).abs());
-            }
-        }
-    }
+    let states = planar.run(1e-5, 20_000, &|t| {
+        let a = pulse.acceleration_g(t) * G;
+        (a.x, a.z, 0.0)
+    });
+    let worst = worst_difference(&run, &states);
+    eprintln!(
+        "the planar Lagrangian and the core differ by {:.2e}° at most",
+        worst.to_degrees()
+    );
     // The head has moved (an extension of the upper neck), and the two
     // agree to well under a hundredth of a degree.
     assert!(run.q_rad.last().expect("rows")[joint(0)].abs() > 0.01);
@@ -335,49 +307,12 @@ fn t1_turning_moves_it_as_the_planar_lagrangian_in_the_world_does() {
         let (a, b) = (&samples[i], &samples[i + 1]);
         f(a) + (f(b) - f(a)) * (t - a.t_s) / 1e-3
     };
-    let (mut q, mut v) = (vec![0.0; 8], vec![0.0; 8]);
-    let (mut phi, mut phidot) = (0.0f64, 0.0f64);
-    let dt = 1e-5;
-    type State = (Vec<f64>, Vec<f64>, f64, f64);
-    let deriv = |t: f64, s: &State| -> State {
-        let accel = at(t, &|p| p.extension_rad_s2);
-        let fwd = at(t, &|p| p.forward_g) * G;
-        // T1's origin accelerates along T1's own x, turned by φ in the world.
-        let a_world = [fwd * s.2.cos(), fwd * s.2.sin()];
-        let base = seed::Base {
-            angle: s.2,
-            rate: s.3,
-            accel,
-            field_world_m_s2: [-a_world[0], -G - a_world[1]],
-        };
-        let (mass, rhs) = planar.equations_turning(&s.0, &s.1, base);
-        (s.1.clone(), seed::solve(mass, rhs), s.3, accel)
-    };
-    let mut worst = 0.0f64;
-    for step in 0..20_000 {
-        let t = step as f64 * dt;
-        let s0: State = (q.clone(), v.clone(), phi, phidot);
-        let add = |s: &State, d: &State, h: f64| -> State {
-            let f = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(a, b)| a + h * b).collect();
-            (f(&s.0, &d.0), f(&s.1, &d.1), s.2 + h * d.2, s.3 + h * d.3)
-        };
-        let k1 = deriv(t, &s0);
-        let k2 = deriv(t + dt / 2.0, &add(&s0, &k1, dt / 2.0));
-        let k3 = deriv(t + dt / 2.0, &add(&s0, &k2, dt / 2.0));
-        let k4 = deriv(t + dt, &add(&s0, &k3, dt));
-        for j in 0..8 {
-            q[j] += dt / 6.0 * (k1.0[j] + 2.0 * k2.0[j] + 2.0 * k3.0[j] + k4.0[j]);
-            v[j] += dt / 6.0 * (k1.1[j] + 2.0 * k2.1[j] + 2.0 * k3.1[j] + k4.1[j]);
-        }
-        phi += dt / 6.0 * (k1.2 + 2.0 * k2.2 + 2.0 * k3.2 + k4.2);
-        phidot += dt / 6.0 * (k1.3 + 2.0 * k2.3 + 2.0 * k3.3 + k4.3);
-        let now = (step + 1) as f64 * dt;
-        if let Some(row) = run.time_s.iter().position(|t| (t - now).abs() < dt / 4.0) {
-            for j in 0..8 {
-                worst = worst.max((run.q_rad[row][j] - q[j]).abs());
-            }
-        }
-    }
+    let states = planar.run(1e-5, 20_000, &|t| {
+        let f = |g: &dyn Fn(&PulseSample) -> f64| at(t, g);
+        (f(&|p| p.forward_g) * G, 0.0, f(&|p| p.extension_rad_s2))
+    });
+    let worst = worst_difference(&run, &states);
+    let phi = states.last().expect("states").t1_rad;
     assert!(
         (phi.to_degrees() - 13.68).abs() < 0.05,
         "T1 ends at {:.2}°",
@@ -442,4 +377,24 @@ fn a_pulse_file_turns_t1_from_the_command_line() {
         err.contains("bad.csv:3") && err.contains("9000 rad/s²"),
         "{err}"
     );
+}
+
+/// The largest difference of any coordinate (rad) between the core's
+/// outputs and the planar states at the same times.
+fn worst_difference(
+    run: &neckload::core::chain::simulate::Trajectory,
+    states: &[seed::PlanarState],
+) -> f64 {
+    let mut worst = 0.0f64;
+    let mut compared = 0;
+    for (t, q) in run.time_s.iter().zip(&run.q_rad) {
+        if let Some(s) = states.iter().find(|s| (s.t_s - t).abs() < 2.5e-6) {
+            compared += 1;
+            for (a, b) in q.iter().zip(&s.q_rad) {
+                worst = worst.max((a - b).abs());
+            }
+        }
+    }
+    assert!(compared >= 4, "only {compared} output times compared");
+    worst
 }

@@ -277,28 +277,72 @@ impl Planar {
     }
 }
 
+/// The linear solve (the core's Gaussian elimination: shared code, but not
+/// the mechanics under test).
 pub fn solve(mut a: Vec<f64>, mut b: Vec<f64>) -> Vec<f64> {
     let n = b.len();
-    for col in 0..n {
-        let p = (col..n)
-            .max_by(|x, y| a[x * n + col].abs().total_cmp(&a[y * n + col].abs()))
-            .expect("rows");
-        for c in 0..n {
-            a.swap(col * n + c, p * n + c);
-        }
-        b.swap(col, p);
-        for r in col + 1..n {
-            let f = a[r * n + col] / a[col * n + col];
-            for c in col..n {
-                a[r * n + c] -= f * a[col * n + c];
+    neckload::core::linalg::solve_dense(&mut a, &mut b, n, 1e-14).expect("a regular mass matrix")
+}
+
+/// One state of [`Planar::run`]: the time, the coordinates, T1's angle.
+pub struct PlanarState {
+    pub t_s: f64,
+    pub q_rad: Vec<f64>,
+    pub t1_rad: f64,
+}
+
+impl Planar {
+    /// The chain by the classical Runge–Kutta at `dt_s` for `steps`, T1's
+    /// angle and rate integrated beside it: `pulse(t)` gives T1's origin's
+    /// acceleration in T1's own axes (forward, up; m/s²) and T1's angular
+    /// acceleration in extension (rad/s²).
+    pub fn run(
+        &self,
+        dt_s: f64,
+        steps: usize,
+        pulse: &dyn Fn(f64) -> (f64, f64, f64),
+    ) -> Vec<PlanarState> {
+        type State = (Vec<f64>, Vec<f64>, f64, f64);
+        let deriv = |t: f64, s: &State| -> State {
+            let (fwd, up, accel) = pulse(t);
+            let (c, si) = (s.2.cos(), s.2.sin());
+            // T1's axes turned by φ in the world; the field is gravity less
+            // T1's origin's acceleration.
+            let a_world = [fwd * c - up * si, fwd * si + up * c];
+            let base = Base {
+                angle: s.2,
+                rate: s.3,
+                accel,
+                field_world_m_s2: [-a_world[0], -G - a_world[1]],
+            };
+            let (mass, rhs) = self.equations_turning(&s.0, &s.1, base);
+            (s.1.clone(), solve(mass, rhs), s.3, accel)
+        };
+        let add = |s: &State, d: &State, h: f64| -> State {
+            let f = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(a, b)| a + h * b).collect();
+            (f(&s.0, &d.0), f(&s.1, &d.1), s.2 + h * d.2, s.3 + h * d.3)
+        };
+        let mut s: State = (vec![0.0; 8], vec![0.0; 8], 0.0, 0.0);
+        let mut out = Vec::with_capacity(steps);
+        for step in 0..steps {
+            let t = step as f64 * dt_s;
+            let k1 = deriv(t, &s);
+            let k2 = deriv(t + dt_s / 2.0, &add(&s, &k1, dt_s / 2.0));
+            let k3 = deriv(t + dt_s / 2.0, &add(&s, &k2, dt_s / 2.0));
+            let k4 = deriv(t + dt_s, &add(&s, &k3, dt_s));
+            let mix = |a: f64, b: f64, c: f64, d: f64| dt_s / 6.0 * (a + 2.0 * b + 2.0 * c + d);
+            for j in 0..8 {
+                s.0[j] += mix(k1.0[j], k2.0[j], k3.0[j], k4.0[j]);
+                s.1[j] += mix(k1.1[j], k2.1[j], k3.1[j], k4.1[j]);
             }
-            b[r] -= f * b[col];
+            s.2 += mix(k1.2, k2.2, k3.2, k4.2);
+            s.3 += mix(k1.3, k2.3, k3.3, k4.3);
+            out.push(PlanarState {
+                t_s: (step + 1) as f64 * dt_s,
+                q_rad: s.0.clone(),
+                t1_rad: s.2,
+            });
         }
+        out
     }
-    let mut x = vec![0.0; n];
-    for r in (0..n).rev() {
-        let s: f64 = (r + 1..n).map(|c| a[r * n + c] * x[c]).sum();
-        x[r] = (b[r] - s) / a[r * n + r];
-    }
-    x
 }
