@@ -398,3 +398,55 @@ fn worst_difference(
     assert!(compared >= 4, "only {compared} output times compared");
     worst
 }
+
+/// The S-shape of a rear impact: the nine-body chain's upper neck flexes
+/// while its lower neck extends in the first tens of milliseconds (then
+/// both extend); HYOID's two lumped levels turn together and show none
+/// (docs/validation.md §Motion).
+#[test]
+fn the_nine_body_chain_takes_an_s_shape_in_a_rear_impact_and_hyoid_does_not() {
+    use neckload::core::chain::run::{run_motion, MotionRequest};
+    let m = model();
+    let run = run_motion(&m, MotionRequest::named("rear8").expect("rear8")).expect("it runs");
+    let t = &run.trajectory;
+    let upper = |i: usize| (t.q_rad[i][joint(0)] + t.q_rad[i][joint(1)]).to_degrees();
+    let lower = |i: usize| {
+        (4..8)
+            .map(|j| t.q_rad[i][joint(j)])
+            .sum::<f64>()
+            .to_degrees()
+    };
+    let early: Vec<usize> = (0..t.time_s.len())
+        .filter(|i| t.time_s[*i] <= 0.04)
+        .collect();
+    let s = early
+        .iter()
+        .copied()
+        .min_by(|a, b| upper(*a).total_cmp(&upper(*b)))
+        .expect("times");
+    assert!(
+        upper(s) < -0.1 && lower(s) > 0.3,
+        "at {} s: upper {:.3}°, lower {:.3}°",
+        t.time_s[s],
+        upper(s),
+        lower(s)
+    );
+    let at_60 = t
+        .time_s
+        .iter()
+        .position(|x| (*x - 0.06).abs() < 1e-9)
+        .expect("60 ms");
+    assert!(upper(at_60) > 0.0, "upper {:.3}° at 60 ms", upper(at_60));
+    let h = neckload::core::chain::model::ChainModel::hyoid12().expect("HYOID");
+    let run = run_motion(&h, MotionRequest::named("rear8").expect("rear8")).expect("it runs");
+    let pitch1 = h.coordinate("pitch1").expect("pitch1");
+    let least = run
+        .trajectory
+        .time_s
+        .iter()
+        .zip(&run.trajectory.q_rad)
+        .filter(|(t, _)| **t <= 0.1)
+        .map(|(_, q)| q[pitch1].to_degrees())
+        .fold(f64::INFINITY, f64::min);
+    assert!(least > -0.01, "HYOID's pitch1 flexes to {least:.3}°");
+}

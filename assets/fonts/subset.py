@@ -13,11 +13,13 @@ from pathlib import Path
 
 from fontTools import subset
 
-# Latin (basic, Latin-1, Extended-A), Greek, punctuation, super- and
-# subscripts, currency, letterlike symbols, number forms, arrows,
-# mathematical operators, geometric shapes, and the replacement character.
+# Latin (basic, Latin-1), Greek, punctuation, super- and subscripts,
+# currency, letterlike symbols, number forms, arrows, mathematical
+# operators, geometric shapes, and the replacement character. Latin
+# Extended-A (Polish, Czech, Turkish…) is left out to keep the web build
+# within its budget: a lesson in such a language brings it back.
 RANGES = [
-    (0x0020, 0x007E), (0x00A0, 0x017F), (0x0370, 0x03FF),
+    (0x0020, 0x007E), (0x00A0, 0x00FF), (0x0370, 0x03FF),
     (0x2000, 0x206F), (0x2070, 0x209F), (0x20A0, 0x20CF),
     (0x2100, 0x214F), (0x2150, 0x218F), (0x2190, 0x21FF),
     (0x2200, 0x22FF), (0x25A0, 0x25FF), (0xFFFD, 0xFFFD),
@@ -29,11 +31,15 @@ def main() -> None:
     out = Path(__file__).with_name("Ubuntu-Light-subset.ttf")
     options = subset.Options()
     # Keep the layout (kerning) and hinting, so text renders as before;
-    # drop only glyphs outside RANGES. No timestamps: the same bytes.
+    # drop only glyphs outside RANGES and two tables egui never reads. No
+    # timestamps: the same bytes.
     options.layout_features = ["*"]
     options.name_IDs = ["*"]
     options.notdef_outline = True
     options.recalc_timestamp = False
+    # Device metrics for GDI's hinted widths, which egui's rasteriser
+    # (skrifa, with its own hinting from fpgm/prep/glyf) never reads.
+    options.drop_tables += ["hdmx", "VDMX"]
     font = subset.load_font(str(src), options)
     subsetter = subset.Subsetter(options)
     subsetter.populate(unicodes=[c for lo, hi in RANGES for c in range(lo, hi + 1)])
