@@ -5,6 +5,7 @@
 //  - window.neckload.solution() equals the native `neckload solve --json`;
 //  - window.neckload.setPose() works, a bad hash is ignored with a notice;
 //  - #model=hyoid12 shows HYOID 1.2, whose solution equals the native one;
+//  - #model=ninebody shows the nine-body chain, its static torques the native ones;
 //  - #model=hyoid12&scenario=rear8&t=0.12 opens motion mode, and
 //    window.neckload.simulate("rear8") equals `neckload simulate --json`;
 //  - #lesson=…&step=… opens a lesson, and answering through the JS API reveals;
@@ -318,6 +319,22 @@ try {
   if (process.env.NECKLOAD_SHOTS) {
     await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "hyoid-1280x720.png") });
   }
+  // Seed 001's nine-body chain: a link shows it; its static torques and
+  // joint loads are the native command line's.
+  await page.evaluate(() => { location.hash = "#model=ninebody&beta=-10"; });
+  const nine = await page.waitForFunction(() => {
+    const s = window.neckload.model() === "ninebody" && window.neckload.solution();
+    return s && s.kind === "chain" && s.static_torque_nm && s.static_torque_nm.c7t1 !== undefined ? s : null;
+  }, null, { timeout: 20000 }).then((h) => h.jsonValue(), () => null);
+  const nineNative = JSON.parse(execFileSync(bin, ["--model-name", "ninebody", "solve", "--beta", "-10", "--json"]).toString());
+  const ndiff = nine ? sameJson(nine, nineNative) : "no nine-body solution";
+  check(ndiff === null, "#model=ninebody shows seed 001's nine-body chain, and its solution (static torques, joint loads) equals `neckload --model-name ninebody solve --json`", ndiff || `identical to 1e-9; C7–T1 needs ${nine.static_torque_nm.c7t1.toFixed(2)} N·m`);
+  if (process.env.NECKLOAD_SHOTS) {
+    await page.waitForTimeout(800);
+    await page.screenshot({ path: join(process.env.NECKLOAD_SHOTS, "ninebody-1280x720.png") });
+  }
+  await page.evaluate(() => { location.hash = "#model=hyoid12&beta=20&gamma=10"; });
+  await page.waitForFunction(() => window.neckload.model() === "hyoid12", null, { timeout: 20000 });
   // HYOID's solve time in the browser: setPose solves at once.
   const hyoidSolve = await page.evaluate(() => {
     const t0 = performance.now();
