@@ -8,7 +8,7 @@
 #[path = "common/ui.rs"]
 mod ui_common;
 
-use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::kittest::NodeT;
 use egui_kittest::Harness;
 use neckload::app::NeckloadApp;
 use ui_common::at_lesson_step;
@@ -17,7 +17,7 @@ use ui_common::at_lesson_step;
 /// value (egui gives a text label its text as the value).
 fn labels(h: &Harness<'static, NeckloadApp>) -> Vec<String> {
     let root = h.root();
-    std::iter::once(root.clone())
+    std::iter::once(root)
         .chain(root.children_recursive())
         .flat_map(|n| {
             let a = n.accesskit_node();
