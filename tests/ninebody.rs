@@ -450,3 +450,55 @@ fn the_nine_body_chain_takes_an_s_shape_in_a_rear_impact_and_hyoid_does_not() {
         .fold(f64::INFINITY, f64::min);
     assert!(least > -0.01, "HYOID's pitch1 flexes to {least:.3}°");
 }
+
+/// Against MuJoCo (tests/reference/ninebody/make_mujoco_reference.py: the
+/// same file built into MJCF, hinge joints with the bushings' stiffness and
+/// damping, the dampers as tendons pulling c × their lengthening speed,
+/// RK4 at 10 µs): rear8 without range limits, every coordinate every 10 ms
+/// for 300 ms.
+#[test]
+fn a_rear_impact_moves_it_as_mujoco_does() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/reference/ninebody/mujoco_rear8.json"
+    ))
+    .expect("the committed reference");
+    let doc: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    let m = model();
+    let names: Vec<&str> = doc["coordinates"]
+        .as_array()
+        .expect("names")
+        .iter()
+        .filter_map(|v| v.as_str())
+        .collect();
+    let ours: Vec<&str> = m.coordinates.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ours, "the same coordinates in the same order");
+    let run = simulate(
+        Simulation::passive(&m, neckload::core::chain::simulate::REAR_8_KM_H),
+        (&[0.0; 8], &[0.0; 8]),
+        0.3,
+        0.01,
+    )
+    .expect("it runs");
+    let rows = doc["rows"].as_array().expect("rows");
+    assert_eq!(rows.len(), run.time_s.len());
+    let mut worst = 0.0f64;
+    for (row, (t, q)) in rows.iter().zip(run.time_s.iter().zip(&run.q_rad)) {
+        assert!((row["t_s"].as_f64().expect("t") - t).abs() < 1e-9);
+        let theirs = row["q_rad"].as_array().expect("q");
+        for (a, b) in q.iter().zip(theirs) {
+            worst = worst.max((a - b.as_f64().expect("a number")).abs());
+        }
+    }
+    let head = run.q_rad.last().expect("rows")[joint(0)].to_degrees();
+    eprintln!(
+        "MuJoCo and the core differ by {:.2e}° at most over 300 ms (C0–C1 at {head:.2}°)",
+        worst.to_degrees()
+    );
+    assert!(head > 10.0, "the upper neck has extended: {head}°");
+    assert!(
+        worst.to_degrees() < 1e-3,
+        "worst {:.2e}°",
+        worst.to_degrees()
+    );
+}

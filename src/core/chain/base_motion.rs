@@ -10,8 +10,7 @@
 
 use glam::{DMat3, DVec3};
 
-use super::dynamics::inertia_now_kg_m2;
-use super::kinematics::ChainKinematics;
+use super::kinematics::{inertia_now_kg_m2, ChainKinematics};
 use super::model::ChainModel;
 use super::pulse::{Pulse, PulseSample};
 use super::statics::ChainLoads;

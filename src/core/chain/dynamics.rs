@@ -11,7 +11,7 @@
 //!
 //! Layer: analyses (tests/layers.rs reads this line).
 
-use glam::{DMat3, DVec3};
+use glam::DVec3;
 
 use super::base_motion::{rotation_generalised_nm, BaseRotation};
 use super::dampers::damper_generalised_nm;
@@ -61,18 +61,7 @@ impl std::fmt::Display for DynamicsError {
 
 impl std::error::Error for DynamicsError {}
 
-/// A body's inertia about its centre of mass in the model frame now
-/// (kg·m²): `R I₀ Rᵀ` from the file's tensor at neutral.
-pub fn inertia_now_kg_m2(model: &ChainModel, kin: &ChainKinematics, body: usize) -> DMat3 {
-    let [xx, yy, zz, xy, xz, yz] = model.bodies[body].inertia_kg_mm2;
-    let i0 = DMat3::from_cols(
-        DVec3::new(xx, xy, xz),
-        DVec3::new(xy, yy, yz),
-        DVec3::new(xz, yz, zz),
-    ) * 1e-6;
-    let r = kin.world_from_body[body].matrix3;
-    r * i0 * r.transpose()
-}
+pub use super::kinematics::inertia_now_kg_m2;
 
 /// The mass matrix at `kin` (row-major k×k, kg·m²): each moving body's
 /// mass times its centre's rates and its inertia times its angular rates.

@@ -145,3 +145,16 @@ fn check_coordinates(model: &ChainModel, q_rad: &[f64]) -> Result<(), InputError
     }
     Ok(())
 }
+
+/// A body's inertia about its centre of mass in the model frame now
+/// (kg·m²): `R I₀ Rᵀ` from the file's tensor at neutral.
+pub fn inertia_now_kg_m2(model: &ChainModel, kin: &ChainKinematics, body: usize) -> DMat3 {
+    let [xx, yy, zz, xy, xz, yz] = model.bodies[body].inertia_kg_mm2;
+    let i0 = DMat3::from_cols(
+        DVec3::new(xx, xy, xz),
+        DVec3::new(xy, yy, yz),
+        DVec3::new(xz, yz, zz),
+    ) * 1e-6;
+    let r = kin.world_from_body[body].matrix3;
+    r * i0 * r.transpose()
+}
