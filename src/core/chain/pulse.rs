@@ -138,41 +138,15 @@ pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<PulseSample>, Str
         if values.len() != columns {
             return Err(format!("{}: {l:?} is not {columns} numbers", at(i)));
         }
-        let t = values[0];
-        if !(t.is_finite() && (0.0..=MAX_DURATION_S).contains(&t)) {
-            return Err(format!(
-                "{}: a time of {t} s: give one from 0 to {MAX_DURATION_S} s",
-                at(i)
-            ));
-        }
-        let rotation = values.get(3).copied().unwrap_or(0.0);
-        if !(rotation.is_finite() && rotation.abs() <= MAX_T1_RAD_S2) {
-            return Err(format!(
-                "{}: T1's angular acceleration {rotation} rad/s²: give one within ±{MAX_T1_RAD_S2} rad/s²",
-                at(i)
-            ));
-        }
-        if let Some(g) = values[1..values.len().min(3)]
-            .iter()
-            .find(|g| !(g.is_finite() && g.abs() <= MAX_PULSE_G))
-        {
-            return Err(format!(
-                "{}: {g} G: give one within ±{MAX_PULSE_G} G",
-                at(i)
-            ));
-        }
+        let sample = sample_of(&values, &at(i))?;
+        let t = sample.t_s;
         if out.last().is_some_and(|last| t <= last.t_s) {
             return Err(format!(
                 "{}: the time {t} s does not come after the line before's",
                 at(i)
             ));
         }
-        out.push(PulseSample {
-            t_s: t,
-            forward_g: values[1],
-            up_g: values.get(2).copied().unwrap_or(0.0),
-            extension_rad_s2: rotation,
-        });
+        out.push(sample);
     }
     if out.len() < 2 {
         return Err(format!(
@@ -181,6 +155,35 @@ pub fn parse_pulse_csv(text: &str, origin: &str) -> Result<Vec<PulseSample>, Str
         ));
     }
     Ok(out)
+}
+
+/// One line's numbers as a sample, each within its range; `at` the line's
+/// place for the message.
+fn sample_of(values: &[f64], at: &str) -> Result<PulseSample, String> {
+    let t = values[0];
+    if !(t.is_finite() && (0.0..=MAX_DURATION_S).contains(&t)) {
+        return Err(format!(
+            "{at}: a time of {t} s: give one from 0 to {MAX_DURATION_S} s"
+        ));
+    }
+    let rotation = values.get(3).copied().unwrap_or(0.0);
+    if !(rotation.is_finite() && rotation.abs() <= MAX_T1_RAD_S2) {
+        return Err(format!(
+            "{at}: T1's angular acceleration {rotation} rad/s²: give one within ±{MAX_T1_RAD_S2} rad/s²"
+        ));
+    }
+    if let Some(g) = values[1..values.len().min(3)]
+        .iter()
+        .find(|g| !(g.is_finite() && g.abs() <= MAX_PULSE_G))
+    {
+        return Err(format!("{at}: {g} G: give one within ±{MAX_PULSE_G} G"));
+    }
+    Ok(PulseSample {
+        t_s: t,
+        forward_g: values[1],
+        up_g: values.get(2).copied().unwrap_or(0.0),
+        extension_rad_s2: rotation,
+    })
 }
 
 impl Pulse<'_> {
