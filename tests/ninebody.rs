@@ -359,6 +359,59 @@ fn a_pulse_file_turns_t1_from_the_command_line() {
     let last = t1.last().and_then(|v| v.as_f64()).expect("a number");
     // ∫∫α: ½ 100 0.05² twice, 0.25 rad (the 10 µs ramp between is negligible).
     assert!((last - 14.32).abs() < 0.05, "T1 ends at {last}°");
+    // The inverse dynamics of that motion under the same file: a passive
+    // motion, so the muscles need supply nothing (but where T1's angular
+    // acceleration jumps, which 1 ms differences cannot follow); without
+    // the file, T1's turning is missing and they would have to.
+    let motion = dir.join("motion.csv");
+    let (code, _, err) = common::neckload(&[
+        "--model-name",
+        "ninebody",
+        "simulate",
+        "--pulse",
+        &path,
+        "--duration",
+        "0.15",
+        "--out",
+        &motion.to_string_lossy(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let inverse = |extra: &[&str]| -> Vec<f64> {
+        let m = motion.to_string_lossy().to_string();
+        let mut args = vec!["--model-name", "ninebody", "inverse", m.as_str()];
+        args.extend_from_slice(extra);
+        let (code, out, err) = common::neckload(&args);
+        assert_eq!(code, 0, "{err}");
+        let mut lines = out.lines();
+        let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+        let cols: Vec<usize> = (0..header.len())
+            .filter(|i| header[*i].ends_with("_muscles_nm"))
+            .collect();
+        assert_eq!(cols.len(), 8);
+        lines
+            .map(|l| {
+                l.split(',')
+                    .map(|c| c.parse::<f64>().unwrap_or(f64::NAN))
+                    .collect::<Vec<f64>>()
+            })
+            .filter(|row| {
+                [0.0, 0.05, 0.1, 0.15]
+                    .iter()
+                    .all(|j| (row[0] - j).abs() > 0.0025)
+            })
+            .map(|row| cols.iter().map(|c| row[*c].abs()).fold(0.0, f64::max))
+            .collect()
+    };
+    let with = inverse(&["--pulse", &path]);
+    let worst = with.iter().copied().fold(0.0, f64::max);
+    assert!(
+        worst < 0.05,
+        "with the pulse file the muscles supply up to {worst} N·m"
+    );
+    let without = inverse(&[]);
+    let mut sorted = without.clone();
+    sorted.sort_by(f64::total_cmp);
+    assert!(sorted[sorted.len() / 2] > 1.0, "without it: {sorted:?}");
     let bad = dir.join("bad.csv");
     std::fs::write(
         &bad,

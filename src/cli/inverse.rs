@@ -27,6 +27,11 @@ pub struct InverseCommand {
     /// and the range limits); without it, gravity alone and no limits.
     #[arg(long, value_name = "NAME")]
     pub scenario: Option<String>,
+    /// The pulse file the motion was made under (as `simulate --pulse`:
+    /// T1's acceleration, and its turning if the file has it), in place of
+    /// a scenario's pulse.
+    #[arg(long, value_name = "FILE", conflicts_with = "scenario")]
+    pub pulse: Option<PathBuf>,
     /// Leave out the bushings' damping.
     #[arg(long)]
     pub no_damping: bool,
@@ -51,9 +56,18 @@ impl InverseCommand {
             Some(name) => Some(MotionRequest::of(scenario(name)?)),
             None => None,
         };
+        let samples = self
+            .pulse
+            .as_deref()
+            .map(super::simulate::read_pulse_file)
+            .transpose()?;
+        let pulse = match &samples {
+            Some(s) => Pulse::Table(s),
+            None => request.as_ref().map_or(Pulse::None, |r| r.pulse.pulse()),
+        };
         let sim = Simulation {
             loads: request.as_ref().map(|r| r.loads(model)).unwrap_or_default(),
-            pulse: request.as_ref().map_or(Pulse::None, |r| r.pulse.pulse()),
+            pulse,
             bushing_damping: !self.no_damping,
             limits: request
                 .as_ref()

@@ -92,15 +92,19 @@ pub struct SimulateCommand {
     pub csv: Option<PathBuf>,
 }
 
+/// A pulse file's samples (`--pulse FILE` of `simulate` and `inverse`).
+///
+/// Returns: them, or what is wrong at its `FILE:LINE`.
+pub(super) fn read_pulse_file(p: &std::path::Path) -> Result<Vec<PulseSample>, String> {
+    let text = std::fs::read_to_string(p)
+        .map_err(|e| format!("cannot read the pulse file {}: {e}", p.display()))?;
+    parse_pulse_csv(&text, &p.display().to_string())
+}
+
 impl SimulateCommand {
     /// The samples of `--pulse FILE`, if given.
     fn pulse_samples(&self) -> Result<Option<Vec<PulseSample>>, String> {
-        let Some(p) = &self.pulse else {
-            return Ok(None);
-        };
-        let text = std::fs::read_to_string(p)
-            .map_err(|e| format!("cannot read the pulse file {}: {e}", p.display()))?;
-        parse_pulse_csv(&text, &p.display().to_string()).map(Some)
+        self.pulse.as_deref().map(read_pulse_file).transpose()
     }
 
     fn half_sine(&self, s: &str) -> Result<Pulse<'static>, String> {
