@@ -12,7 +12,7 @@ use neckload::app::lesson::{
 };
 use neckload::app::Inputs;
 use neckload::core::Model;
-use ui_common::{app_harness, at_lesson_step, snapshot_options};
+use ui_common::{app_harness, at_lesson_step, snapshot_options, Dropped};
 
 fn model() -> Model {
     Model::builtin().expect("the built-in model")
@@ -298,19 +298,6 @@ fn a_link_sets_the_zoom_and_starts_an_animation() {
     h.state_mut().apply_link("#zoom=9&play=nod");
     let n = h.state().notice.clone().unwrap_or_default();
     assert!(n.contains("zoom=9") && n.contains("play=nod"), "{n}");
-}
-
-/// A file dropped on the window, as the integration hands it to egui.
-#[derive(Debug)]
-struct Dropped(std::path::PathBuf, Vec<u8>);
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &std::path::Path {
-        &self.0
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        Ok(self.1.clone())
-    }
 }
 
 #[test]

@@ -213,18 +213,10 @@ fn a_rear_impact_moves_it_as_the_planar_lagrangian_does() {
         (a.x, a.z, 0.0)
     });
     let worst = worst_difference(&run, &states);
-    eprintln!(
-        "the planar Lagrangian and the core differ by {:.2e}° at most",
-        worst.to_degrees()
-    );
+    agrees("the planar Lagrangian", worst);
     // The head has moved (an extension of the upper neck), and the two
     // agree to well under a hundredth of a degree.
     assert!(run.q_rad.last().expect("rows")[joint(0)].abs() > 0.01);
-    assert!(
-        worst.to_degrees() < 1e-3,
-        "worst {:.2e}°",
-        worst.to_degrees()
-    );
 }
 
 #[test]
@@ -318,15 +310,7 @@ fn t1_turning_moves_it_as_the_planar_lagrangian_in_the_world_does() {
         "T1 ends at {:.2}°",
         phi.to_degrees()
     );
-    eprintln!(
-        "with T1 turning the planar Lagrangian and the core differ by {:.2e}° at most",
-        worst.to_degrees()
-    );
-    assert!(
-        worst.to_degrees() < 1e-3,
-        "worst {:.2e}°",
-        worst.to_degrees()
-    );
+    agrees("with T1 turning the planar Lagrangian", worst);
 }
 
 /// A pulse file with T1's rotation from the command line: T1's angle in
@@ -544,14 +528,20 @@ fn a_rear_impact_moves_it_as_mujoco_does() {
         }
     }
     let head = run.q_rad.last().expect("rows")[joint(0)].to_degrees();
+    assert!(head > 10.0, "the upper neck has extended: {head}°");
+    agrees("MuJoCo (rear8, 300 ms)", worst);
+}
+
+/// Says how far `what` and the core differ (rad, any coordinate) and holds
+/// it under a thousandth of a degree.
+fn agrees(what: &str, worst: f64) {
     eprintln!(
-        "MuJoCo and the core differ by {:.2e}° at most over 300 ms (C0–C1 at {head:.2}°)",
+        "{what} and the core differ by {:.2e}° at most",
         worst.to_degrees()
     );
-    assert!(head > 10.0, "the upper neck has extended: {head}°");
     assert!(
         worst.to_degrees() < 1e-3,
-        "worst {:.2e}°",
+        "{what}: worst {:.2e}°",
         worst.to_degrees()
     );
 }

@@ -9,7 +9,7 @@ mod ui_common;
 
 use egui_kittest::kittest::Queryable;
 use neckload::core::chain::run::{run_motion, MotionRequest};
-use ui_common::{app_harness, snapshot_options};
+use ui_common::{app_harness, snapshot_options, Dropped};
 
 #[test]
 fn a_link_opens_a_scenario_at_its_instant_with_the_simulations_pose() {
@@ -164,19 +164,6 @@ fn a_head_restraint_from_a_link_is_drawn_and_pushes_the_head() {
         "{notice}"
     );
     assert!(app.chain_state().expect("HYOID").motion.restraint.is_none());
-}
-
-/// A file dropped on the window, as the integration hands it to egui.
-#[derive(Debug)]
-struct Dropped(std::path::PathBuf, Vec<u8>);
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &std::path::Path {
-        &self.0
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        Ok(self.1.clone())
-    }
 }
 
 #[test]

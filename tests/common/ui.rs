@@ -49,3 +49,16 @@ pub fn at_lesson_step(id: &str, step: usize) -> Harness<'static, NeckloadApp> {
     }
     h
 }
+
+/// A file dropped on the window, as the integration hands it to egui.
+#[derive(Debug)]
+pub struct Dropped(pub std::path::PathBuf, pub Vec<u8>);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.1.clone())
+    }
+}

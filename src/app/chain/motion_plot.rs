@@ -4,7 +4,7 @@
 //! or a drag on it moves the instant.
 
 use egui::{Color32, RichText};
-use egui_plot::{HLine, Legend, Line, Plot, VLine};
+use egui_plot::{HLine, Line, VLine};
 
 use super::motion::Quantity;
 use super::ChainState;
@@ -103,20 +103,8 @@ fn draw_plot(
         Quantity::Nkm => Some(("Nkm threshold (Schmitt 2002)", NKM_THRESHOLD)),
         _ => None,
     };
-    let response = Plot::new("hyoid motion")
-        .height(height)
-        .include_y(0.0)
-        .x_axis_label("t (ms)")
-        .y_axis_label(q.label())
-        .legend(
-            Legend::default()
-                .background_alpha(0.55)
-                .text_style(egui::TextStyle::Small),
-        )
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .show(ui, |p| {
+    let response =
+        super::plot::fixed_plot("hyoid motion", height, "t (ms)", q.label()).show(ui, |p| {
             for (s, (name, j)) in series.iter().enumerate() {
                 let pts: Vec<[f64; 2]> = times
                     .iter()

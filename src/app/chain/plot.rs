@@ -338,22 +338,10 @@ fn sweep_plot(
         sw.x_deg.first().copied().unwrap_or(0.0),
         sw.x_deg.last().copied().unwrap_or(0.0),
     );
-    Plot::new(id)
-        .height(height)
+    fixed_plot(id, height, x_label, y_label)
         // The whole range, the poses beyond strength included.
         .include_x(lo)
         .include_x(hi)
-        .include_y(0.0)
-        .x_axis_label(x_label)
-        .y_axis_label(y_label)
-        .legend(
-            Legend::default()
-                .background_alpha(0.55)
-                .text_style(egui::TextStyle::Small),
-        )
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
         .show(ui, |p| {
             let step = sw
                 .x_deg
@@ -387,4 +375,23 @@ fn sweep_plot(
             }
             p.add(VLine::new("current pose", x_now).color(Color32::YELLOW));
         });
+}
+
+/// A chain model's plot as both its sweep and its motion plots draw it:
+/// from zero up, its axes named, a small legend, and held in place (no
+/// drag, zoom or scroll: a click sets the pose or the instant).
+pub(super) fn fixed_plot<'a>(id: &str, height: f32, x_label: &str, y_label: &str) -> Plot<'a> {
+    Plot::new(id.to_string())
+        .height(height)
+        .include_y(0.0)
+        .x_axis_label(x_label.to_string())
+        .y_axis_label(y_label.to_string())
+        .legend(
+            Legend::default()
+                .background_alpha(0.55)
+                .text_style(egui::TextStyle::Small),
+        )
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
 }

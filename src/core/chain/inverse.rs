@@ -53,12 +53,7 @@ fn motion_columns(
         let i = header.iter().position(|h| *h == want).ok_or_else(|| {
             format!(
                 "no column {want}: the motion needs every independent coordinate ({})",
-                model
-                    .coordinates
-                    .iter()
-                    .map(|c| c.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                model.coordinate_names()
             )
         })?;
         cols.push(i);

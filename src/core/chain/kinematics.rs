@@ -120,12 +120,7 @@ fn check_coordinates(model: &ChainModel, q_rad: &[f64]) -> Result<(), InputError
                 "{} coordinates given, the model has {} ({})",
                 q_rad.len(),
                 model.coordinates.len(),
-                model
-                    .coordinates
-                    .iter()
-                    .map(|c| c.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                model.coordinate_names()
             ),
         });
     }

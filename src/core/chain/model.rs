@@ -212,6 +212,12 @@ impl ChainModel {
         self.muscles.iter().position(|m| m.name == name)
     }
 
+    /// The independent coordinates' names, joined by commas (for messages).
+    pub fn coordinate_names(&self) -> String {
+        let names: Vec<&str> = self.coordinates.iter().map(|c| c.name.as_str()).collect();
+        names.join(", ")
+    }
+
     /// The index of an independent coordinate by name.
     pub fn coordinate(&self, name: &str) -> Option<usize> {
         self.coordinates.iter().position(|c| c.name == name)

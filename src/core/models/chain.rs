@@ -111,10 +111,9 @@ fn chain_coordinates_with(
     let mut q = split.coordinates(b, a, g).map_err(|e| e.to_string())?;
     for (name, deg) in &request.coordinates_deg {
         let k = model.coordinate(name.trim()).ok_or_else(|| {
-            let names: Vec<&str> = model.coordinates.iter().map(|c| c.name.as_str()).collect();
             format!(
                 "--coordinate {name:?}: the model's coordinates are {}",
-                names.join(", ")
+                model.coordinate_names()
             )
         })?;
         q[k] = deg.to_radians();
