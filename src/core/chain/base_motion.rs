@@ -120,9 +120,7 @@ pub fn rotation_generalised_nm(
 /// `t1_extension_rad_s2`; none for the built-in pulses.
 pub fn pulse_rotation(pulse: &Pulse<'_>, t_s: f64) -> BaseRotation {
     match pulse {
-        Pulse::Table(samples) if samples.iter().any(|s| s.extension_rad_s2 != 0.0) => {
-            rotation_of_samples(samples, t_s)
-        }
+        Pulse::Table(samples) => rotation_of_samples(samples, t_s),
         _ => BaseRotation::default(),
     }
 }

@@ -11,7 +11,7 @@
 //!
 //! Layer: analyses (tests/layers.rs reads this line).
 
-use super::base_motion::{pulse_rotation, rotation_generalised_nm};
+use super::base_motion::rotation_generalised_nm;
 use super::dampers::damper_generalised_nm;
 use super::dynamics::{bushing_damping_nm, mass_matrix_kg_m2, velocity_terms_nm};
 use super::kinematics::ChainKinematics;
@@ -198,7 +198,7 @@ pub fn inverse_at(
 ) -> InverseRow {
     let model = sim.model;
     let kin = ChainKinematics::unchecked(model, q);
-    let loads = sim.loads_at(time_s);
+    let (loads, rot) = sim.loads_turned_at(time_s);
     let m = mass_matrix_kg_m2(model, &kin);
     let h = velocity_terms_nm(model, q, qdot);
     let k = q.len();
@@ -219,13 +219,7 @@ pub fn inverse_at(
     let restraint = sim
         .restraint
         .map_or_else(zeros, |r| r.generalised_nm(model, &kin, qdot));
-    let turning = rotation_generalised_nm(
-        model,
-        &kin,
-        qdot,
-        &loads,
-        pulse_rotation(&sim.pulse, time_s),
-    );
+    let turning = rotation_generalised_nm(model, &kin, qdot, &loads, rot);
     let inertia: Vec<f64> = (0..k)
         .map(|r| (0..k).map(|c| m[r * k + c] * qddot[c]).sum::<f64>() + h[r])
         .collect();

@@ -13,7 +13,7 @@
 
 use glam::{DMat3, DVec3};
 
-use super::base_motion::{pulse_rotation, BaseRotation};
+use super::base_motion::BaseRotation;
 use super::dampers::damper_tensions_n;
 use super::dynamics::{
     acceleration_rad_s2, bushing_damping_moments_nm, inertia_now_kg_m2, DynamicsError, MotionForces,
@@ -195,8 +195,7 @@ pub fn loads_at(
     activation: &[f64],
 ) -> Result<MotionLoads, DynamicsError> {
     let model = sim.model;
-    let loads = sim.loads_at(t_s);
-    let rot = pulse_rotation(&sim.pulse, t_s);
+    let (loads, rot) = sim.loads_turned_at(t_s);
     let tension_n: Vec<f64> = match (sim.excitation, sim.muscle_force_n) {
         (Some(_), _) => {
             let paths = chain_paths(model, &ChainKinematics::unchecked(model, q_rad));

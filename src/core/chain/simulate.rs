@@ -12,7 +12,7 @@ use std::cell::RefCell;
 use ode_solvers::Rk4;
 use ode_solvers::{DVector, Dopri5, System};
 
-use super::base_motion::pulse_rotation;
+use super::base_motion::{pulse_rotation, BaseRotation};
 use super::dynamics::{acceleration_at, DynamicsError, MotionForces};
 use super::excitation::ExcitationSeries;
 use super::kinematics::ChainKinematics;
@@ -90,12 +90,17 @@ impl Simulation<'_> {
     /// The loads at `t_s`: gravity and the helmet with the pulse's
     /// acceleration added to the field.
     pub fn loads_at(&self, t_s: f64) -> ChainLoads {
+        self.loads_turned_at(t_s).0
+    }
+
+    /// [`Simulation::loads_at`] and T1's turning at `t_s`, found once.
+    pub fn loads_turned_at(&self, t_s: f64) -> (ChainLoads, BaseRotation) {
         let mut loads = self.loads;
         // The field fixed in the world turns in T1's frame as T1 turns.
         let rot = pulse_rotation(&self.pulse, t_s);
         loads.acceleration_g =
             rot.field_in_base(loads.acceleration_g) + self.pulse.acceleration_g(t_s);
-        loads
+        (loads, rot)
     }
 }
 
@@ -155,7 +160,7 @@ impl System<f64, DVector<f64>> for Equations<'_> {
         let k = model.coordinates.len();
         let y = y.as_slice();
         let (q, v, act) = (&y[..k], &y[k..2 * k], &y[2 * k..]);
-        let loads = self.sim.loads_at(t);
+        let (loads, rot) = self.sim.loads_turned_at(t);
         let kin = ChainKinematics::unchecked(model, q);
         let driven = self.sim.excitation.map(|held| {
             let series = self.sim.excitation_series.map(|s| s.at(t));
@@ -180,7 +185,7 @@ impl System<f64, DVector<f64>> for Equations<'_> {
             bushing_damping: self.sim.bushing_damping,
             limits: self.sim.limits,
             restraint: self.sim.restraint,
-            base_rotation: pulse_rotation(&self.sim.pulse, t),
+            base_rotation: rot,
         };
         let checked = if q.iter().chain(v).all(|x| x.is_finite()) {
             acceleration_at(model, &kin, v, &forces)
