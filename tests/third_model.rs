@@ -6,7 +6,10 @@
 
 use std::sync::Arc;
 
-use neckload::core::models::{CoordinateInfo, Entry, ModelSolution, NeckModel, Registry, Request};
+use neckload::core::models::{
+    CoordinateInfo, Entry, ForceNames, ModelSolution, NeckModel, Registry, Request,
+    SolutionNumbers,
+};
 use neckload::core::Angle;
 
 /// Head weight, N; its centre of mass above the pivot, mm; the muscles'
@@ -42,6 +45,12 @@ impl ToySolution {
 }
 
 impl ModelSolution for ToySolution {
+    fn numbers(&self) -> SolutionNumbers {
+        SolutionNumbers {
+            muscle_force_n: vec![self.flexor_n, self.extensor_n],
+            joint_load_n: vec![[self.pivot_n, 0.0, 0.0]],
+        }
+    }
     fn json(&self) -> Result<String, String> {
         let doc = serde_json::json!({
             "model": "toy",
@@ -101,6 +110,12 @@ impl NeckModel for Toy {
             return Err("the toy only flexes: leave out --alpha and --gamma".into());
         }
         Ok(Box::new(ToySolution::at(b, r.loads.acceleration_g.z)))
+    }
+    fn force_names(&self) -> ForceNames {
+        ForceNames {
+            muscles: vec!["flexor".into(), "extensor".into()],
+            joints: vec!["pivot".into()],
+        }
     }
     fn csv_header(&self) -> String {
         "beta_deg,flexor_n,extensor_n,pivot_n".into()

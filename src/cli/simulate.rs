@@ -9,9 +9,9 @@ use clap::Args;
 
 use super::{io_error, Context};
 use crate::core::chain::excitation::parse_excitation_csv;
-use crate::core::chain::run::{run_motion, MotionRequest, PulseSource};
-use crate::core::chain::scenario::{scenario, Start, SCENARIOS};
-use crate::core::chain::simulate::{parse_pulse_csv, Pulse, PulseAxis, PulseSample};
+use crate::core::chain::motion_spec::{half_sine_pulse, MotionSpec};
+use crate::core::chain::run::{run_motion, MotionRequest};
+use crate::core::chain::simulate::{parse_pulse_csv, PulseSample};
 use crate::core::report::motion::{motion_csv, motion_json, motion_summary};
 
 /// The arguments of `neckload simulate`.
@@ -107,92 +107,53 @@ impl SimulateCommand {
         self.pulse.as_deref().map(read_pulse_file).transpose()
     }
 
-    fn half_sine(&self, s: &str) -> Result<Pulse<'static>, String> {
+    /// `--half-sine PEAK_G,DURATION_S` read.
+    fn half_sine(&self) -> Result<Option<(f64, f64)>, String> {
+        let Some(s) = &self.half_sine else {
+            return Ok(None);
+        };
         let bad = || {
             format!("--half-sine '{s}': write PEAK_G,DURATION_S, e.g. 3.6,0.1 (a peak within ±30 G, a duration from 1 ms to 1 s)")
         };
         let (p, d) = s.split_once(',').ok_or_else(bad)?;
-        let (peak_g, duration_s): (f64, f64) = (
-            p.trim().parse().map_err(|_| bad())?,
-            d.trim().parse().map_err(|_| bad())?,
-        );
-        if !(peak_g.is_finite()
-            && peak_g.abs() <= crate::core::chain::simulate::MAX_PULSE_G
-            && (0.001..=1.0).contains(&duration_s))
-        {
-            return Err(bad());
-        }
-        Ok(Pulse::HalfSine {
-            peak_g,
-            duration_s,
-            axis: PulseAxis::Forward,
-        })
+        let peak_g = p.trim().parse().map_err(|_| bad())?;
+        let duration_s = d.trim().parse().map_err(|_| bad())?;
+        half_sine_pulse(peak_g, duration_s).map_err(|_| bad())?;
+        Ok(Some((peak_g, duration_s)))
     }
 
-    /// The request the arguments make.
-    fn request(&self) -> Result<MotionRequest, String> {
-        let mut r = match (&self.scenario, self.pulse_samples()?, &self.half_sine) {
-            (Some(name), _, _) => MotionRequest::of(scenario(name)?),
-            (None, Some(samples), _) => MotionRequest {
-                scenario: None,
-                pulse: PulseSource::Table(samples),
-                ..MotionRequest::of(&SCENARIOS[0])
-            },
-            (None, None, Some(s)) => MotionRequest {
-                scenario: None,
-                pulse: PulseSource::Fixed(self.half_sine(s)?),
-                ..MotionRequest::of(&SCENARIOS[0])
-            },
-            (None, None, None) => MotionRequest {
-                scenario: None,
-                pulse: PulseSource::Fixed(Pulse::None),
-                ..MotionRequest::of(&SCENARIOS[0])
-            },
+    /// `--restraint BACKSET_MM,HEIGHT_MM` read.
+    fn restraint(&self) -> Result<Option<(f64, f64)>, String> {
+        let Some(text) = &self.restraint else {
+            return Ok(None);
         };
-        if self.scenario.is_none() {
-            r.duration_s = 0.3;
-            r.helmet_kg = 0.0;
+        let bad = || {
+            format!("--restraint '{text}': write BACKSET_MM,HEIGHT_MM, e.g. 40,50 (the pad 40 mm behind the head, its top 50 mm above the head's centre of mass)")
+        };
+        let (b, h) = text.split_once(',').ok_or_else(bad)?;
+        let b = b.trim().parse().map_err(|_| bad())?;
+        let h = h.trim().parse().map_err(|_| bad())?;
+        Ok(Some((b, h)))
+    }
+
+    /// The request the arguments make (checked by the core's
+    /// [`MotionSpec`]).
+    fn request(&self) -> Result<MotionRequest, String> {
+        MotionSpec {
+            scenario: self.scenario.clone(),
+            half_sine: self.half_sine()?,
+            pulse: self.pulse_samples()?,
+            start: Some(self.start.clone()),
+            excitation: self.excitation,
+            helmet_kg: self.helmet_mass,
+            duration_s: self.duration,
+            dt_out_s: self.dt_out,
+            damping: !self.no_damping,
+            limits: !self.no_limits,
+            limit_stiffness_nm_per_deg: self.limit_stiffness,
+            restraint_mm: self.restraint()?,
         }
-        if let Some(d) = self.duration {
-            r.duration_s = d;
-        }
-        if let Some(h) = self.helmet_mass {
-            let most = crate::core::chain::statics::MAX_CHAIN_HELMET_KG;
-            if !(h.is_finite() && (0.0..=most).contains(&h)) {
-                return Err(format!("--helmet-mass {h}: give one from 0 to {most} kg"));
-            }
-            r.helmet_kg = h;
-        }
-        r.start = Start::parse(&self.start)
-            .ok_or_else(|| format!("--start {:?}: write excited, balanced or rest", self.start))?;
-        r.excitation = self.excitation;
-        r.dt_out_s = self.dt_out;
-        r.bushing_damping = !self.no_damping;
-        if let Some(text) = &self.restraint {
-            let bad = || {
-                format!("--restraint '{text}': write BACKSET_MM,HEIGHT_MM, e.g. 40,50 (the pad 40 mm behind the head, its top 50 mm above the head's centre of mass)")
-            };
-            let (b, h) = text.split_once(',').ok_or_else(bad)?;
-            let (b, h): (f64, f64) = (
-                b.trim().parse().map_err(|_| bad())?,
-                h.trim().parse().map_err(|_| bad())?,
-            );
-            let pad = crate::core::chain::restraint::HeadRestraint::new(b, h);
-            pad.check().map_err(|e| format!("--restraint: {e}"))?;
-            r.restraint = Some(pad);
-        }
-        if self.no_limits {
-            r.limits = None;
-        }
-        if let (Some(k), Some(l)) = (self.limit_stiffness, r.limits.as_mut()) {
-            if !(k.is_finite() && (0.0..=1000.0).contains(&k)) {
-                return Err(format!(
-                    "--limit-stiffness {k}: give one from 0 to 1000 N·m per degree"
-                ));
-            }
-            l.stiffness_nm_per_deg = k;
-        }
-        Ok(r)
+        .request()
     }
 
     pub fn run(&self, ctx: &Context, out: &mut dyn Write) -> Result<(), String> {

@@ -26,6 +26,7 @@ mod load;
 pub mod millard;
 pub mod model;
 pub mod motion;
+pub mod motion_spec;
 pub mod muscle_dynamics;
 pub mod paths;
 pub mod pose;

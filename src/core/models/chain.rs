@@ -2,12 +2,15 @@
 //! and coordinates, the solve (kinematics → statics → reactions) written
 //! once, its reports and its sweep.
 
-use super::{CoordinateInfo, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions};
+use super::{
+    CoordinateInfo, ForceNames, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions,
+    SolutionNumbers,
+};
 use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
-use crate::core::chain::reactions::{joint_reactions, JointReaction};
+use crate::core::chain::reactions::{joint_load, joint_reactions, JointReaction};
 use crate::core::chain::statics::{
     solve_chain_with, ChainHelmet, ChainLoads, ChainOptions, ChainSolution,
 };
@@ -132,10 +135,36 @@ struct Solved<'m> {
 }
 
 impl ModelSolution for Solved<'_> {
+    fn numbers(&self) -> SolutionNumbers {
+        let joints = csv_joint_names(self.model).len();
+        match &self.solved {
+            Ok((s, r)) => SolutionNumbers {
+                muscle_force_n: s.force_n.clone(),
+                joint_load_n: r
+                    .iter()
+                    .map(|j| {
+                        let l = joint_load(self.model, &s.kinematics, j);
+                        [l.compression_n, l.shear_ap_n, l.shear_lateral_n]
+                    })
+                    .collect(),
+            },
+            Err(_) => SolutionNumbers {
+                muscle_force_n: vec![f64::NAN; self.model.muscles.len()],
+                joint_load_n: vec![[f64::NAN; 3]; joints],
+            },
+        }
+    }
+    /// A posture beyond the muscles is the document `status:
+    /// "beyond-strength"` with the message (docs/json.md §Chain models).
     fn json(&self) -> Result<String, String> {
-        let (s, r) = self.solved.as_ref().map_err(Clone::clone)?;
-        serde_json::to_string_pretty(&chain_json(self.model, s, r, &self.loads))
-            .map_err(|e| e.to_string())
+        let doc = match &self.solved {
+            Ok((s, r)) => chain_json(self.model, s, r, &self.loads),
+            Err(e) => serde_json::json!({
+                "schema": crate::core::report::JSON_SCHEMA, "model": self.model.name,
+                "kind": "chain", "status": "beyond-strength", "message": e,
+            }),
+        };
+        serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())
     }
     fn text(&self) -> String {
         match &self.solved {
@@ -215,6 +244,18 @@ impl NeckModel for Chain {
             return Err(e.clone());
         }
         Ok(Box::new(s))
+    }
+    fn force_names(&self) -> ForceNames {
+        ForceNames {
+            muscles: self.model.muscles.iter().map(|m| m.name.clone()).collect(),
+            joints: csv_joint_names(&self.model),
+        }
+    }
+    fn solve_keeping<'m>(
+        &'m self,
+        request: &Request,
+    ) -> Result<Box<dyn ModelSolution + 'm>, String> {
+        Ok(Box::new(self.solved(request)?))
     }
     fn csv_header(&self) -> String {
         let header = chain_csv_header(&self.model, &csv_joint_names(&self.model));

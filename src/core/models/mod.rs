@@ -93,8 +93,32 @@ pub struct Request {
     pub options: RequestOptions,
 }
 
+/// A model's muscles and framed joints by name: the columns of
+/// [`SolutionNumbers`] (the Python package's batch arrays).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ForceNames {
+    pub muscles: Vec<String>,
+    /// The joints whose load has a frame (the 1991 model's `FN`, `FK`,
+    /// `FR`; a chain's `C7-T1` … `C1-C0`).
+    pub joints: Vec<String>,
+}
+
+/// A solved posture's forces as numbers, in the orders of
+/// [`NeckModel::force_names`]: the same values as its JSON's
+/// (`forces[].value_n` or `muscles[].force_n`, and `joint_load`).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SolutionNumbers {
+    /// Every muscle's force, N (NaN where its step was not solved).
+    pub muscle_force_n: Vec<f64>,
+    /// Every framed joint's load: [compression, AP shear, lateral shear],
+    /// N, as `joint_load` (NaN where its step was not solved).
+    pub joint_load_n: Vec<[f64; 3]>,
+}
+
 /// A solved posture: what the reports print.
 pub trait ModelSolution {
+    /// Its forces as numbers (the JSON's values, without the document).
+    fn numbers(&self) -> SolutionNumbers;
     /// The JSON document (docs/json.md), pretty-printed as `solve --json`
     /// prints it (the fields in the model's own order).
     fn json(&self) -> Result<String, String>;
@@ -131,6 +155,17 @@ pub trait NeckModel: Send + Sync {
     /// posture beyond the muscles is a solution that says so, or an error
     /// where the model has no such document.
     fn solve<'m>(&'m self, request: &Request) -> Result<Box<dyn ModelSolution + 'm>, String>;
+    /// Solves one request, a posture beyond the muscles kept as a solution
+    /// that says so (`is_ok` false; its JSON's `status` is not `ok`): only
+    /// bad input is the error. The default is `solve`.
+    fn solve_keeping<'m>(
+        &'m self,
+        request: &Request,
+    ) -> Result<Box<dyn ModelSolution + 'm>, String> {
+        self.solve(request)
+    }
+    /// The names of [`ModelSolution::numbers`]'s columns.
+    fn force_names(&self) -> ForceNames;
     /// The sweep CSV's header line (no newline).
     fn csv_header(&self) -> String;
     /// One pose's sweep row and whether the muscles hold it. The default

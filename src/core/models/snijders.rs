@@ -2,12 +2,14 @@
 //! own solve, report and sweep, unchanged, reached through [`NeckModel`].
 
 use super::{
-    CoordinateInfo, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions, SweepTable,
+    CoordinateInfo, ForceNames, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions,
+    SolutionNumbers, SweepTable,
 };
 use crate::core::chain::statics::FibreForce;
-use crate::core::ids::Angle;
+use crate::core::ids::{Angle, MuscleId};
 use crate::core::kinematics::Pose;
 use crate::core::model::Model;
+use crate::core::model::Unknown;
 use crate::core::options::SolveOptions;
 use crate::core::report;
 use crate::core::statics::{Helmet, Loads, Solution};
@@ -70,12 +72,36 @@ fn no_coordinates(request: &Request) -> Result<(), String> {
     }
 }
 
+/// The steps whose reaction has a joint frame (`joint_load`), in order.
+fn framed_steps(model: &Model) -> impl Iterator<Item = usize> + '_ {
+    (0..model.steps.len()).filter(|&i| model.steps[i].reaction.frame.is_some())
+}
+
 struct Solved<'m> {
     model: &'m Model,
     solution: Solution,
 }
 
 impl ModelSolution for Solved<'_> {
+    fn numbers(&self) -> SolutionNumbers {
+        let (model, sol) = (self.model, &self.solution);
+        let muscle_force_n = (0..model.muscles.len())
+            .map(|i| match sol.solved(model, Unknown::Muscle(MuscleId(i))) {
+                true => sol.muscle_n[i],
+                false => f64::NAN,
+            })
+            .collect();
+        let joint_load_n = framed_steps(model)
+            .map(|i| match sol.joint_load(model, i) {
+                Some(j) => [j.compression_n, j.shear_ap_n, j.shear_lateral_n],
+                None => [f64::NAN; 3],
+            })
+            .collect();
+        SolutionNumbers {
+            muscle_force_n,
+            joint_load_n,
+        }
+    }
     fn json(&self) -> Result<String, String> {
         serde_json::to_string_pretty(&report::to_json(self.model, &self.solution))
             .map_err(|e| e.to_string())
@@ -133,6 +159,15 @@ impl NeckModel for Snijders1991 {
             model: &self.model,
             solution,
         }))
+    }
+    fn force_names(&self) -> ForceNames {
+        let m = &self.model;
+        ForceNames {
+            muscles: m.muscles.iter().map(|x| x.name.clone()).collect(),
+            joints: framed_steps(m)
+                .map(|i| m.steps[i].reaction.name.clone())
+                .collect(),
+        }
     }
     fn csv_header(&self) -> String {
         report::csv::csv_header(&self.model)
