@@ -59,6 +59,22 @@ fn from_json(doc: &Value) -> (Vec<(String, f64)>, Vec<(String, [f64; 3])>) {
 
 /// Equal, or both NaN; to 1e-15 relative, as serde_json's parser (without
 /// `float_roundtrip`) may read a printed number one ulp off.
+/// A muscle's capacity in the JSON: the 1991 model's `capacity[]` (NaN if
+/// not listed), a chain's `full_activation_force_n`.
+fn capacity_of(doc: &Value, muscle: &str) -> f64 {
+    let list = doc["capacity"]
+        .as_array()
+        .or(doc["muscles"].as_array())
+        .expect("capacities");
+    let field = match doc.get("capacity") {
+        Some(_) => "capacity_n",
+        None => "full_activation_force_n",
+    };
+    list.iter()
+        .find(|c| c["name"] == muscle)
+        .map_or(f64::NAN, |c| num(&c[field]))
+}
+
 fn same(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-15 * a.abs().max(b.abs()).max(1.0) || (a.is_nan() && b.is_nan())
 }
@@ -68,6 +84,11 @@ fn check(model: &dyn NeckModel, request: &Request) {
     let doc: Value = serde_json::from_str(&s.json().expect("json")).expect("parses");
     let n = s.numbers();
     let names = model.force_names();
+    let k = doc["validity"]["capacity_factor"].as_f64();
+    assert_eq!(s.capacity_factor().is_some(), k.is_some(), "{}", model.name());
+    if let (Some(a), Some(b)) = (s.capacity_factor(), k) {
+        assert!(same(a, b), "capacity factor {a} vs {b}");
+    }
     if !s.is_ok() {
         assert!(n.muscle_force_n.iter().all(|f| f.is_nan()));
         assert_eq!(n.joint_load_n.len(), names.joints.len());
@@ -80,6 +101,7 @@ fn check(model: &dyn NeckModel, request: &Request) {
     assert_eq!(joint_names, names.joints.iter().collect::<Vec<_>>());
     for (i, (m, f)) in muscles.iter().enumerate() {
         assert!(same(n.muscle_force_n[i], *f), "{m}: {} vs {f}", n.muscle_force_n[i]);
+        assert!(same(n.muscle_capacity_n[i], capacity_of(&doc, m)), "{m}'s capacity");
     }
     for (i, (j, l)) in joints.iter().enumerate() {
         for k in 0..3 {

@@ -48,6 +48,7 @@ impl ModelSolution for ToySolution {
     fn numbers(&self) -> SolutionNumbers {
         SolutionNumbers {
             muscle_force_n: vec![self.flexor_n, self.extensor_n],
+            muscle_capacity_n: vec![f64::NAN; 2],
             joint_load_n: vec![[self.pivot_n, 0.0, 0.0]],
         }
     }

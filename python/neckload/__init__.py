@@ -32,7 +32,8 @@ import numpy as np
 from . import _neckload
 
 __version__: str = _neckload.__version__
-__all__ = ["Model", "Solution", "Batch", "Sweep", "Simulation", "Coordinate", "builtin_names"]
+__all__ = ["Model", "Solution", "Batch", "Sweep", "Simulation", "Coordinate", "builtin_names",
+           "read_sto"]
 
 ArrayLike = Union[float, Sequence[float], np.ndarray]
 
@@ -40,6 +41,32 @@ ArrayLike = Union[float, Sequence[float], np.ndarray]
 def builtin_names() -> List[str]:
     """The names of the built-in models ("snijders1991", "hyoid12", "ninebody")."""
     return _neckload.Model.builtin_names()
+
+
+def read_sto(path: Union[str, "os.PathLike[str]"]) -> Tuple[Dict[str, str], Dict[str, np.ndarray]]:
+    """An OpenSim storage or motion file (``.sto``, ``.mot``; as ``neckload
+    sweep --csv F.sto``, ``simulate --csv F.sto`` or ``F.mot`` and
+    ``inverse --out F.sto`` write them, or OpenSim's own tools): its header
+    (the title under ``"name"``, then every ``key=value`` line) and its
+    columns by label as float arrays (NaN kept), ``time`` first."""
+    with open(os.fspath(path)) as f:
+        lines = f.read().splitlines()
+    try:
+        end = next(i for i, l in enumerate(lines) if l.strip() == "endheader")
+    except StopIteration:
+        raise ValueError(f"{os.fspath(path)}: no 'endheader' line: not an OpenSim storage file") from None
+    header: Dict[str, str] = {"name": lines[0].strip()} if end > 0 and "=" not in lines[0] else {}
+    for l in lines[:end]:
+        if "=" in l:
+            k, v = l.split("=", 1)
+            header[k.strip()] = v.strip()
+    labels = lines[end + 1].split("\t")
+    rows = [l.split("\t") for l in lines[end + 2:] if l.strip()]
+    for i, r in enumerate(rows):
+        if len(r) != len(labels):
+            raise ValueError(f"{os.fspath(path)}:{end + 3 + i}: {len(r)} cells for {len(labels)} columns")
+    data = np.asarray(rows, dtype=float).reshape(len(rows), len(labels))
+    return header, {name: data[:, i] for i, name in enumerate(labels)}
 
 
 class Coordinate(NamedTuple):
@@ -153,11 +180,16 @@ class Batch(dict):
     """Many postures solved at once (``Model.solve_batch``), a dict of arrays:
 
     - ``muscle_force_n``: N × muscles, N (NaN where a step was not solved);
+    - ``muscle_capacity_n``: N × muscles, each muscle's force at full
+      activation in that posture, N (the 1991 model's ``capacity_n``, a
+      chain's ``full_activation_force_n``): force / capacity is the share
+      of its strength a muscle uses;
     - ``joint_load_n``: N × joints × 3, N: (compression, AP shear, lateral
       shear) per framed joint, as the JSON's ``joint_load``;
     - ``status``: N, int8: 0 the muscles hold the posture, 1 they do not
       (the 1991 model's ``infeasible``, a chain's ``beyond-strength``);
-    - ``muscles``, ``joints``: the column names.
+    - ``muscles``, ``joints``: the column names;
+    - ``capacity_factor``: N, only with ``capacity=True``.
     """
 
     def __getattr__(self, name: str) -> Any:
@@ -312,13 +344,18 @@ class Model:
                     criterion: Optional[str] = None, paths: Optional[str] = None,
                     muscle_curve: Optional[str] = None, bounded: bool = False,
                     passive: bool = False, fibre_force: Optional[str] = None,
-                    threads: Optional[int] = None) -> Batch:
+                    threads: Optional[int] = None, capacity: bool = False) -> Batch:
         """Many postures at once, solved in Rust on every core (``threads``
         to limit them) with the GIL released.
 
         angles: N × 3 (β, α, γ, degrees), or coordinates: N × k (the
         model's coordinates in ``Model.coordinates`` order, degrees). gx,
         gy, gz, head_weight, helmet: one value for every row or N values.
+        capacity: also compute each row's ``capacity_factor`` (the 1991
+        model: the smallest multiple of the muscles' capacities that holds
+        the posture, the JSON's ``validity.capacity_factor``; a linear
+        programme per row; NaN where none holds it, and for the chain
+        models, whose statics bounds every activation by 1 itself).
         Returns a :class:`Batch`; a bad row raises ``ValueError`` naming it
         ("row 17: …"). The same numbers as ``solve`` row by row.
         """
@@ -338,7 +375,7 @@ class Model:
         }
         out = self._m._solve_batch(a, c, loads,
                                    _options(criterion, paths, muscle_curve, bounded, passive, fibre_force),
-                                   threads)
+                                   {"threads": threads, "capacity": bool(capacity)})
         return Batch(out)
 
     def sweep(self, angle: str = "beta", start: Optional[float] = None, stop: Optional[float] = None,

@@ -41,7 +41,7 @@ class Model:
         coordinates: Optional[npt.NDArray[np.float64]],
         loads: Dict[str, Any],
         options: Dict[str, Any],
-        threads: Optional[int],
+        run: Dict[str, Any],
     ) -> Dict[str, Any]: ...
     def _sweep(
         self,

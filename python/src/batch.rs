@@ -128,6 +128,9 @@ fn requests(
 /// What the batch computed: flat arrays, row by row.
 struct Solved {
     muscle_force_n: Vec<f64>,
+    muscle_capacity_n: Vec<f64>,
+    /// Per row, `ModelSolution::capacity_factor` (NaN: none), if asked.
+    capacity_factor: Option<Vec<f64>>,
     joint_load_n: Vec<f64>,
     status: Vec<i8>,
 }
@@ -139,8 +142,14 @@ fn solve_rows(
     model: &dyn NeckModel,
     rows: &[Request],
     threads: Option<usize>,
+    capacity: bool,
 ) -> Result<Solved, String> {
-    let solve = |r: &Request| model.solve_keeping(r).map(|s| (s.numbers(), s.is_ok()));
+    let solve = |r: &Request| {
+        model.solve_keeping(r).map(|s| {
+            let k = capacity.then(|| s.capacity_factor().unwrap_or(f64::NAN));
+            (s.numbers(), s.is_ok(), k)
+        })
+    };
     let run = || -> Vec<_> { rows.par_iter().map(solve).collect() };
     let out = match threads {
         None => run(),
@@ -152,17 +161,32 @@ fn solve_rows(
     };
     let mut s = Solved {
         muscle_force_n: Vec::new(),
+        muscle_capacity_n: Vec::new(),
+        capacity_factor: capacity.then(Vec::new),
         joint_load_n: Vec::new(),
         status: Vec::with_capacity(out.len()),
     };
     for (i, r) in out.into_iter().enumerate() {
-        let (numbers, ok) = r.map_err(|e| format!("row {i}: {e}"))?;
+        let (numbers, ok, k) = r.map_err(|e| format!("row {i}: {e}"))?;
+        if let (Some(all), Some(k)) = (s.capacity_factor.as_mut(), k) {
+            all.push(k);
+        }
         s.muscle_force_n.extend(numbers.muscle_force_n);
+        s.muscle_capacity_n.extend(numbers.muscle_capacity_n);
         s.joint_load_n
             .extend(numbers.joint_load_n.iter().flatten().copied());
         s.status.push(i8::from(!ok));
     }
     Ok(s)
+}
+
+/// How a batch runs: on how many threads (none: every core), and whether
+/// each row's capacity factor is computed (a linear programme per row).
+#[derive(FromPyObject)]
+#[pyo3(from_item_all)]
+pub struct BatchRun {
+    pub threads: Option<usize>,
+    pub capacity: bool,
 }
 
 /// `Model._solve_batch`: the arrays of every row, in a dict.
@@ -172,13 +196,13 @@ pub fn solve_batch<'py>(
     postures: Postures,
     loads: BatchLoads<'py>,
     options: RequestOptions,
-    threads: Option<usize>,
+    run: BatchRun,
 ) -> Result<Bound<'py, PyDict>, PyErr> {
     let to_py = |e: String| pyo3::exceptions::PyValueError::new_err(e);
     let rows = requests(model, &postures, &loads, options).map_err(to_py)?;
     let n = rows.len();
     let solved = py
-        .detach(|| solve_rows(model, &rows, threads))
+        .detach(|| solve_rows(model, &rows, run.threads, run.capacity))
         .map_err(to_py)?;
     let names = model.force_names();
     let (m, j) = (names.muscles.len(), names.joints.len());
@@ -189,9 +213,16 @@ pub fn solve_batch<'py>(
         "muscle_force_n",
         PyArray1::from_vec(py, solved.muscle_force_n).reshape([n, m])?,
     )?;
+    d.set_item(
+        "muscle_capacity_n",
+        PyArray1::from_vec(py, solved.muscle_capacity_n).reshape([n, m])?,
+    )?;
     let loads: Bound<'py, PyArray3<f64>> =
         PyArray1::from_vec(py, solved.joint_load_n).reshape([n, j, 3])?;
     d.set_item("joint_load_n", loads)?;
     d.set_item("status", PyArray1::from_vec(py, solved.status))?;
+    if let Some(k) = solved.capacity_factor {
+        d.set_item("capacity_factor", PyArray1::from_vec(py, k))?;
+    }
     Ok(d)
 }

@@ -171,7 +171,7 @@ impl Model {
     }
 
     /// Many postures: a dict of arrays (see `neckload.Model.solve_batch`).
-    #[pyo3(signature = (angles, coordinates, loads, options, threads))]
+    #[pyo3(signature = (angles, coordinates, loads, options, run))]
     fn _solve_batch<'py>(
         &self,
         py: Python<'py>,
@@ -179,12 +179,12 @@ impl Model {
         coordinates: Option<numpy::PyReadonlyArray2<'py, f64>>,
         loads: batch::BatchLoads<'py>,
         options: request::OptionsArg,
-        threads: Option<usize>,
+        run: batch::BatchRun,
     ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
         let o = options.request_options().map_err(value_error)?;
         let postures =
             batch::postures(self.model.as_ref(), angles, coordinates).map_err(value_error)?;
-        batch::solve_batch(py, self.model.as_ref(), postures, loads, o, threads)
+        batch::solve_batch(py, self.model.as_ref(), postures, loads, o, run)
     }
 
     /// One head angle stepped over its range: (the sweep CSV, poses,

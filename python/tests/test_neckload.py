@@ -126,6 +126,10 @@ def test_batch_equals_solve_row_by_row(snijders, hyoid):
                 continue
             forces = s.forces_n()
             np.testing.assert_array_equal(b.muscle_force_n[i], [forces[k] for k in m.muscles])
+            d = s.to_dict()
+            caps = ({c["name"]: c["capacity_n"] for c in d["capacity"]} if "capacity" in d
+                    else {x["name"]: x["full_activation_force_n"] for x in d["muscles"]})
+            np.testing.assert_array_equal(b.muscle_capacity_n[i], [caps.get(k, np.nan) for k in m.muscles])
             loads = s.joint_loads_n()
             np.testing.assert_array_equal(b.joint_load_n[i], [loads[k] for k in m.joints])
 
@@ -140,6 +144,16 @@ def test_batch_by_coordinates_and_threads(snijders, hyoid):
     b = hyoid.solve_batch(coordinates=q)
     s = hyoid.solve(coordinates={hyoid.coordinates[0].name: 10.0})
     np.testing.assert_array_equal(b.joint_load_n[1], [s.joint_loads_n()[k] for k in hyoid.joints])
+
+
+def test_capacity_factor_is_the_json_validity(snijders, hyoid):
+    poses = seeded_poses(snijders, 6, 11)
+    b = snijders.solve_batch(poses, gz=3, capacity=True)
+    for i, p in enumerate(poses):
+        k = snijders.solve(*p, gz=3).validity["capacity_factor"]
+        assert (k is None and np.isnan(b.capacity_factor[i])) or b.capacity_factor[i] == k
+    assert np.isnan(hyoid.solve_batch([[0, 0, 0]], capacity=True).capacity_factor).all()
+    assert "capacity_factor" not in snijders.solve_batch(poses)
 
 
 def test_a_posture_beyond_the_muscles_is_a_status_not_an_error(snijders, hyoid):
@@ -243,3 +257,25 @@ def test_the_readme_example_runs(capsys):
     exec(compile(code, "README.md (## Python)", "exec"), {})
     out = capsys.readouterr().out.split()
     assert out[0] == "ok" and float(out[1]) > 0, out
+
+
+def test_read_sto_reads_the_clis_storage_files(snijders, hyoid, tmp_path):
+    f = tmp_path / "sweep.sto"
+    cli("sweep", "--angle", "beta", "--from", "-20", "--to", "20", "--step", "10", "--csv", str(f))
+    header, cols = neckload.read_sto(f)
+    assert header["inDegrees"] == "yes" and header["nRows"] == "5"
+    sw = snijders.sweep("beta", -20, 20, 10)
+    np.testing.assert_array_equal(cols["time"], sw["beta_deg"])
+    np.testing.assert_array_equal(cols["FR_n"], sw["FR_n"])
+    assert "status" not in cols, "words are left out of a storage file"
+    mot = tmp_path / "rear8.mot"
+    cli("--model-name", "hyoid12", "simulate", "--scenario", "rear8", "--duration", "0.02",
+        "--csv", str(mot))
+    header, cols = neckload.read_sto(mot)
+    assert header["inDegrees"] == "no" and list(cols)[1:] == [c.name for c in hyoid.coordinates]
+    sim = hyoid.simulate("rear8", duration=0.02)
+    np.testing.assert_allclose(cols["pitch2"], np.radians(sim.q_deg[:, 0]), rtol=1e-12, atol=1e-15)
+    bad = tmp_path / "bad.sto"
+    bad.write_text("no header\n1\t2\n")
+    with pytest.raises(ValueError, match="no 'endheader' line"):
+        neckload.read_sto(bad)

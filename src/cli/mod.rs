@@ -10,6 +10,7 @@ mod chain;
 mod import_bones;
 mod import_osim;
 mod inverse;
+mod output;
 mod render;
 mod sensitivity;
 mod simulate;

@@ -87,7 +87,9 @@ pub struct SimulateCommand {
     #[arg(long)]
     pub json: bool,
     /// Write the CSV (or JSON) to this file instead of stdout, and a
-    /// summary to stdout (`--out` is the same).
+    /// summary to stdout (`--out` is the same); a `.sto` file is an OpenSim
+    /// storage file of every numeric column, a `.mot` the coordinates as an
+    /// OpenSim motion (radians).
     #[arg(long, value_name = "FILE", visible_alias = "out")]
     pub csv: Option<PathBuf>,
 }
@@ -178,6 +180,15 @@ impl SimulateCommand {
         };
         match &self.csv {
             Some(path) => {
+                let text = match self.json {
+                    true => text,
+                    false => {
+                        let title = format!("neckload simulate ({})", model.name);
+                        let names: Vec<String> =
+                            model.coordinates.iter().map(|c| c.name.clone()).collect();
+                        super::output::table_for(path, &title, &text, "t_s", &names)?
+                    }
+                };
                 std::fs::write(path, text)
                     .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
                 writeln!(out, "wrote {}", path.display()).map_err(io_error)?;

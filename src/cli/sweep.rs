@@ -29,7 +29,9 @@ pub struct SweepCommand {
     pub pose: PoseArgs,
     #[command(flatten)]
     pub loads: LoadArgs,
-    /// Write the CSV to this file instead of stdout.
+    /// Write the CSV to this file instead of stdout (`.sto`: an OpenSim
+    /// storage file, its `time` the swept angle in degrees; `.mot`: the
+    /// three head angles as a motion).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
 }
@@ -42,7 +44,16 @@ impl SweepCommand {
             .sweep(&request, self.angle, (self.from, self.to), self.step)?;
         match &self.csv {
             Some(path) => {
-                std::fs::write(path, &table.csv)
+                let title = format!(
+                    "neckload sweep of {} ({}; time is {} in degrees)",
+                    self.angle.name(),
+                    ctx.shown.name(),
+                    self.angle.name()
+                );
+                let angles = Angle::ALL.map(|a| a.name().to_string());
+                let time = format!("{}_deg", self.angle.name());
+                let text = super::output::table_for(path, &title, &table.csv, &time, &angles)?;
+                std::fs::write(path, text)
                     .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
                 writeln!(
                     out,

@@ -140,6 +140,7 @@ impl ModelSolution for Solved<'_> {
         match &self.solved {
             Ok((s, r)) => SolutionNumbers {
                 muscle_force_n: s.force_n.clone(),
+                muscle_capacity_n: s.full_force_n.clone(),
                 joint_load_n: r
                     .iter()
                     .map(|j| {
@@ -150,6 +151,7 @@ impl ModelSolution for Solved<'_> {
             },
             Err(_) => SolutionNumbers {
                 muscle_force_n: vec![f64::NAN; self.model.muscles.len()],
+                muscle_capacity_n: vec![f64::NAN; self.model.muscles.len()],
                 joint_load_n: vec![[f64::NAN; 3]; joints],
             },
         }

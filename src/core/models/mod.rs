@@ -110,6 +110,11 @@ pub struct ForceNames {
 pub struct SolutionNumbers {
     /// Every muscle's force, N (NaN where its step was not solved).
     pub muscle_force_n: Vec<f64>,
+    /// Every muscle's force at full activation in this pose, N: the 1991
+    /// model's `capacity[].capacity_n` (NaN for a muscle without a
+    /// cross-section), a chain's `full_activation_force_n`. Force over it
+    /// is the share of its strength a muscle uses.
+    pub muscle_capacity_n: Vec<f64>,
     /// Every framed joint's load: [compression, AP shear, lateral shear],
     /// N, as `joint_load` (NaN where its step was not solved).
     pub joint_load_n: Vec<[f64; 3]>,
@@ -119,6 +124,15 @@ pub struct SolutionNumbers {
 pub trait ModelSolution {
     /// Its forces as numbers (the JSON's values, without the document).
     fn numbers(&self) -> SolutionNumbers;
+    /// The smallest multiple of the muscles' capacities that holds the
+    /// posture, whatever the criterion (the JSON's
+    /// `validity.capacity_factor`; a linear programme): muscles `s` times
+    /// as strong hold it when this is at most `s`. None where the model
+    /// has no such measure (the chain models: their statics bounds every
+    /// activation by 1 itself) or none holds it.
+    fn capacity_factor(&self) -> Option<f64> {
+        None
+    }
     /// The JSON document (docs/json.md), pretty-printed as `solve --json`
     /// prints it (the fields in the model's own order).
     fn json(&self) -> Result<String, String>;

@@ -97,10 +97,22 @@ impl ModelSolution for Solved<'_> {
                 None => [f64::NAN; 3],
             })
             .collect();
+        let neutral = crate::core::capacity::neutral_lengths_mm(model, sol.options.paths);
+        let muscle_capacity_n =
+            crate::core::capacity::capacities(model, sol, neutral, sol.options.stress)
+                .iter()
+                .map(|c| c.map_or(f64::NAN, |c| c.capacity_n))
+                .collect();
         SolutionNumbers {
             muscle_force_n,
+            muscle_capacity_n,
             joint_load_n,
         }
+    }
+    fn capacity_factor(&self) -> Option<f64> {
+        crate::core::validity::assess(self.model, &self.solution)
+            .ok()
+            .and_then(|a| a.capacity_factor)
     }
     fn json(&self) -> Result<String, String> {
         serde_json::to_string_pretty(&report::to_json(self.model, &self.solution))
