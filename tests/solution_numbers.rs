@@ -13,8 +13,11 @@ fn num(v: &Value) -> f64 {
     v.as_f64().unwrap_or(f64::NAN)
 }
 
+/// Named values: muscle forces, or joint loads.
+type Named<T> = Vec<(String, T)>;
+
 /// The JSON's muscle forces and framed joint loads, by name.
-fn from_json(doc: &Value) -> (Vec<(String, f64)>, Vec<(String, [f64; 3])>) {
+fn from_json(doc: &Value) -> (Named<f64>, Named<[f64; 3]>) {
     let load = |l: &Value| {
         [
             num(&l["compression_n"]),
@@ -85,7 +88,12 @@ fn check(model: &dyn NeckModel, request: &Request) {
     let n = s.numbers();
     let names = model.force_names();
     let k = doc["validity"]["capacity_factor"].as_f64();
-    assert_eq!(s.capacity_factor().is_some(), k.is_some(), "{}", model.name());
+    assert_eq!(
+        s.capacity_factor().is_some(),
+        k.is_some(),
+        "{}",
+        model.name()
+    );
     if let (Some(a), Some(b)) = (s.capacity_factor(), k) {
         assert!(same(a, b), "capacity factor {a} vs {b}");
     }
@@ -100,12 +108,19 @@ fn check(model: &dyn NeckModel, request: &Request) {
     let joint_names: Vec<&String> = joints.iter().map(|j| &j.0).collect();
     assert_eq!(joint_names, names.joints.iter().collect::<Vec<_>>());
     for (i, (m, f)) in muscles.iter().enumerate() {
-        assert!(same(n.muscle_force_n[i], *f), "{m}: {} vs {f}", n.muscle_force_n[i]);
-        assert!(same(n.muscle_capacity_n[i], capacity_of(&doc, m)), "{m}'s capacity");
+        assert!(
+            same(n.muscle_force_n[i], *f),
+            "{m}: {} vs {f}",
+            n.muscle_force_n[i]
+        );
+        assert!(
+            same(n.muscle_capacity_n[i], capacity_of(&doc, m)),
+            "{m}'s capacity"
+        );
     }
     for (i, (j, l)) in joints.iter().enumerate() {
-        for k in 0..3 {
-            assert!(same(n.joint_load_n[i][k], l[k]), "{j}[{k}]");
+        for (k, want) in l.iter().enumerate() {
+            assert!(same(n.joint_load_n[i][k], *want), "{j}[{k}]");
         }
     }
 }

@@ -99,7 +99,12 @@ fn opensim_reads_what_neckload_writes() {
         assert_eq!(got.times.len(), times.len(), "{name}'s rows");
         for (i, t) in times.iter().enumerate() {
             assert!(same(got.times[i], num(t)), "{name} row {i}'s time");
-            for (c, v) in want["values"][i].as_array().expect("a row").iter().enumerate() {
+            for (c, v) in want["values"][i]
+                .as_array()
+                .expect("a row")
+                .iter()
+                .enumerate()
+            {
                 // OpenSim writes NaN as null in its JSON.
                 let v = v.as_f64().unwrap_or(f64::NAN);
                 assert!(same(got.values[i][c], v), "{name} row {i} {}", labels[c]);

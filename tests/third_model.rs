@@ -7,8 +7,7 @@
 use std::sync::Arc;
 
 use neckload::core::models::{
-    CoordinateInfo, Entry, ForceNames, ModelSolution, NeckModel, Registry, Request,
-    SolutionNumbers,
+    CoordinateInfo, Entry, ForceNames, ModelSolution, NeckModel, Registry, Request, SolutionNumbers,
 };
 use neckload::core::Angle;
 

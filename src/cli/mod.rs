@@ -7,6 +7,7 @@
 mod args;
 pub mod bench;
 mod chain;
+mod export_osim;
 mod import_bones;
 mod import_osim;
 mod inverse;
@@ -27,6 +28,7 @@ use clap::{Parser, Subcommand};
 
 pub use args::{LoadArgs, PoseArgs};
 pub use bench::BenchCommand;
+pub use export_osim::ExportOsimCommand;
 pub use import_bones::ImportBonesCommand;
 pub use import_osim::ImportOsimCommand;
 pub use inverse::InverseCommand;
@@ -125,6 +127,10 @@ pub enum Command {
     /// Regenerate a chain model file (assets/models/hyoid12.toml) from an
     /// OpenSim model (docs/model.md §HYOID).
     ImportOsim(ImportOsimCommand),
+    /// Write the 1991 model as an OpenSim 4 model (.osim): its bodies, its
+    /// coupling laws as coordinate coupler constraints, its wrap surfaces
+    /// and muscles (docs/model.md §OpenSim export).
+    ExportOsim(ExportOsimCommand),
 }
 
 /// What every command gets: the model the command line names (through the
@@ -302,5 +308,6 @@ fn execute(registry: &Registry, cli: &Cli, out: &mut dyn Write) -> Result<(), St
         Some(Command::Inverse(cmd)) => cmd.run(&ctx, out),
         Some(Command::ImportBones(cmd)) => cmd.run(&ctx, out),
         Some(Command::ImportOsim(cmd)) => cmd.run(&ctx, out),
+        Some(Command::ExportOsim(cmd)) => cmd.run(&ctx, out),
     }
 }

@@ -9,6 +9,7 @@ pub mod inverse;
 pub mod json;
 pub mod markdown;
 pub mod motion;
+pub mod osim;
 pub mod storage;
 pub mod strength;
 pub mod text;
