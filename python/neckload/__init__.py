@@ -32,8 +32,8 @@ import numpy as np
 from . import _neckload
 
 __version__: str = _neckload.__version__
-__all__ = ["Model", "Solution", "Batch", "Sweep", "Simulation", "Coordinate", "builtin_names",
-           "read_sto"]
+__all__ = ["Model", "Solution", "Batch", "Sweep", "Simulation", "Strength", "Coordinate",
+           "builtin_names", "read_sto"]
 
 ArrayLike = Union[float, Sequence[float], np.ndarray]
 
@@ -140,6 +140,18 @@ class Solution(_Document):
             l = j["joint_load"]
             out[j["joint"].replace("\u2013", "-").split(" ")[0]] = (l["compression_n"], l["shear_ap_n"], l["shear_lateral_n"])
         return out
+
+
+class Strength(_Document):
+    """The 1991 model's neck strength at one posture: the fields of
+    ``neckload strength --json`` (docs/json.md §Strength)."""
+
+    def principal_strengths(self) -> Dict[str, Optional[float]]:
+        """The six principal strengths by direction (N·m, or N for a pad)."""
+        return {d["direction"]: d["strength"] for d in self._doc["principal"]}
+
+    def __repr__(self) -> str:
+        return f"<Strength at {self._doc.get('pose_deg')} push={self._doc.get('push')!r}>"
 
 
 def _arrays(value: Any) -> Any:
@@ -395,6 +407,58 @@ class Model:
             _options(criterion, paths, muscle_curve, bounded, passive, fibre_force),
         )
         return Sweep(text, poses, failed)
+
+    def strength(self, beta: float = 0.0, alpha: float = 0.0, gamma: float = 0.0, *,
+                 directions: int = 26, pad: Optional[Sequence[float]] = None, stress: int = 50,
+                 gx: float = 0.0, gy: float = 0.0, gz: float = 1.0,
+                 head_weight: Optional[float] = None, helmet: Optional[float] = None,
+                 helmet_com: Optional[Sequence[float]] = None, segment_weights: bool = False,
+                 paths: Optional[str] = None, muscle_curve: Optional[str] = None) -> Strength:
+        """The 1991 model's neck strength as a dynamometer measures it:
+        the largest push of the muscles on the head in each of six principal
+        directions and ``directions`` more over the sphere, every joint in
+        balance; ``neckload strength --json`` (docs/json.md §Strength).
+
+        pad: a pad's point on the head (mm, head coordinates) to push with a
+        force (N) instead of a pure moment (N·m). stress: 50 or 46 N/cm².
+        """
+        doc = self._m._strength(
+            [float(beta), float(alpha), float(gamma)],
+            _loads(gx, gy, gz, head_weight, helmet, helmet_com, segment_weights),
+            _options(None, paths, muscle_curve, False, False, None),
+            {"directions": int(directions), "stress": int(stress),
+             "pad": None if pad is None else [float(v) for v in pad]},
+        )
+        return Strength(json.loads(doc))
+
+    def strength_batch(self, angles: Any, *, pad: Optional[Sequence[float]] = None, stress: int = 50,
+                       gx: ArrayLike = 0.0, gy: ArrayLike = 0.0, gz: ArrayLike = 1.0,
+                       head_weight: Optional[ArrayLike] = None, helmet: Optional[ArrayLike] = None,
+                       helmet_com: Optional[Sequence[float]] = None, segment_weights: bool = False,
+                       paths: Optional[str] = None, muscle_curve: Optional[str] = None,
+                       threads: Optional[int] = None) -> Batch:
+        """The six principal strengths at N postures (N × 3 angles, per-row
+        loads as ``solve_batch``), in Rust on every core: a :class:`Batch`
+        with ``strength`` (N × 6, N·m or N for a pad; NaN where the muscles
+        cannot hold the posture's own loads), ``limited_at_step`` (N × 6:
+        the index into ``steps`` of the joint whose ceiling limits, −1
+        where the chain as a whole does), ``directions``, ``steps``,
+        ``unit``. The same numbers as ``strength`` row by row."""
+        a = np.ascontiguousarray(np.asarray(angles, dtype=np.float64).reshape(-1, 3))
+        n = len(a)
+        loads = {
+            "gx": _column(gx, n, "gx"), "gy": _column(gy, n, "gy"), "gz": _column(gz, n, "gz"),
+            "head_weight": _column(head_weight, n, "head_weight"),
+            "helmet": _column(helmet, n, "helmet"),
+            "helmet_com": None if helmet_com is None else [float(v) for v in helmet_com],
+            "segment_weights": bool(segment_weights),
+        }
+        out = self._m._strength_batch(
+            a, loads, _options(None, paths, muscle_curve, False, False, None),
+            {"directions": 0, "stress": int(stress),
+             "pad": None if pad is None else [float(v) for v in pad]},
+            threads)
+        return Batch(out)
 
     def simulate(self, scenario: Optional[str] = None, *,
                  half_sine: Optional[Tuple[float, float]] = None,

@@ -54,4 +54,19 @@ class Model:
         options: Dict[str, Any],
     ) -> Tuple[str, int, int]: ...
     def _simulate(self, arg: Dict[str, Any]) -> str: ...
+    def _strength(
+        self,
+        head_deg: Sequence[float],
+        loads: Dict[str, Any],
+        options: Dict[str, Any],
+        arg: Dict[str, Any],
+    ) -> str: ...
+    def _strength_batch(
+        self,
+        angles: npt.NDArray[np.float64],
+        loads: Dict[str, Any],
+        options: Dict[str, Any],
+        arg: Dict[str, Any],
+        threads: Optional[int],
+    ) -> Dict[str, Any]: ...
     def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...

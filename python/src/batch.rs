@@ -71,7 +71,7 @@ pub fn rows_of(a: &PyReadonlyArray2<'_, f64>, k: usize, what: &str) -> Result<Ve
 }
 
 /// Every row's request.
-fn requests(
+pub fn requests(
     model: &dyn NeckModel,
     postures: &Postures,
     loads: &BatchLoads<'_>,

@@ -12,6 +12,7 @@
 mod batch;
 mod request;
 mod simulate;
+mod strength;
 
 use pyo3::exceptions::{PyOSError, PyValueError};
 use pyo3::prelude::*;
@@ -210,6 +211,41 @@ impl Model {
             .detach(|| self.model.sweep(&r, a, (start, stop), step))
             .map_err(value_error)?;
         Ok((t.csv, t.poses, t.failed))
+    }
+
+    /// The 1991 model's strength at one posture: the JSON of `neckload
+    /// strength --json`.
+    #[pyo3(signature = (head_deg, loads, options, arg))]
+    fn _strength(
+        &self,
+        py: Python<'_>,
+        head_deg: [f64; 3],
+        loads: request::LoadsArg,
+        options: request::OptionsArg,
+        arg: strength::StrengthArg,
+    ) -> PyResult<String> {
+        let o = options.request_options().map_err(value_error)?;
+        let r = request::request(head_deg, Vec::new(), &loads, o);
+        py.detach(|| strength::strength_json(self.model.as_ref(), &r, &arg))
+            .map_err(value_error)
+    }
+
+    /// The 1991 model's six principal strengths at many postures.
+    #[pyo3(signature = (angles, loads, options, arg, threads))]
+    fn _strength_batch<'py>(
+        &self,
+        py: Python<'py>,
+        angles: numpy::PyReadonlyArray2<'py, f64>,
+        loads: batch::BatchLoads<'py>,
+        options: request::OptionsArg,
+        arg: strength::StrengthArg,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        let o = options.request_options().map_err(value_error)?;
+        let model = self.model.as_ref();
+        let postures = batch::postures(model, Some(angles), None).map_err(value_error)?;
+        let rows = batch::requests(model, &postures, &loads, o).map_err(value_error)?;
+        strength::strength_batch(py, model, rows, arg, threads)
     }
 
     /// A chain model's simulation: the JSON of `neckload simulate --json`.

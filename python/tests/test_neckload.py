@@ -279,3 +279,29 @@ def test_read_sto_reads_the_clis_storage_files(snijders, hyoid, tmp_path):
     bad.write_text("no header\n1\t2\n")
     with pytest.raises(ValueError, match="no 'endheader' line"):
         neckload.read_sto(bad)
+
+
+def test_strength_equals_the_cli_and_batch_equals_strength(snijders, hyoid):
+    got = snijders.strength(20, 0, -30, directions=8, gz=2).to_dict()
+    want = json.loads(cli("strength", "--at", "20,0,-30", "--directions", "8", "--gz", "2", "--json"))
+    close(got, want)
+    pad = snijders.strength(0, 0, 0, directions=0, pad=(71, 0, 162)).to_dict()
+    close(pad, json.loads(cli("strength", "--pad", "71,0,162", "--directions", "0", "--json")))
+    poses = seeded_poses(snijders, 4, 5)
+    b = snijders.strength_batch(poses, gz=[1, 1.5, 2, 1])
+    assert b.strength.shape == (4, 6) and b.limited_at_step.shape == (4, 6)
+    assert b.directions[0] == "flexion" and b.unit == "N·m" and b.steps == ["FN", "FK", "FR"]
+    for i, p in enumerate(poses):
+        s = snijders.strength(*p, directions=0, gz=[1, 1.5, 2, 1][i])
+        for k, d in enumerate(s.principal):
+            if d["strength"] is None:
+                assert np.isnan(b.strength[i, k])
+                continue
+            # The JSON gives strengths to 1e-3 (N·m).
+            assert abs(b.strength[i, k] - d["strength"]) <= 5e-4 + 1e-12
+            limited = d["limited_at"]
+            assert (b.steps[b.limited_at_step[i, k]] if b.limited_at_step[i, k] >= 0 else None) == limited
+    with pytest.raises(ValueError, match="strength in Python takes the 1991 model"):
+        hyoid.strength()
+    with pytest.raises(ValueError, match="stress 47: give 50"):
+        snijders.strength(stress=47)

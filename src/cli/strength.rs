@@ -59,7 +59,7 @@ impl StrengthCommand {
                 alpha: deg(pose.alpha_rad),
                 gamma: deg(pose.gamma_rad),
             };
-            if self.directions > 10_000 {
+            if self.directions > crate::core::strength::MAX_DIRECTIONS {
                 return Err(format!(
                     "--directions {}: give at most 10000",
                     self.directions
@@ -85,16 +85,13 @@ impl StrengthCommand {
                 })?,
             },
         };
-        let stress = match self.stress {
-            50 => Stress::Table003,
-            46 => Stress::Specific002,
-            v => {
-                return Err(format!(
-                    "--stress {v}: give 50 (0.5 MPa, 003 Table B2) or 46 (002 §4.2) N/cm²"
-                ))
-            }
-        };
-        if self.directions > 10_000 {
+        let stress = Stress::from_n_per_cm2(self.stress).ok_or_else(|| {
+            format!(
+                "--stress {}: give 50 (0.5 MPa, 003 Table B2) or 46 (002 §4.2) N/cm²",
+                self.stress
+            )
+        })?;
+        if self.directions > crate::core::strength::MAX_DIRECTIONS {
             return Err(format!(
                 "--directions {}: give at most 10000",
                 self.directions

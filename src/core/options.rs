@@ -194,6 +194,13 @@ pub enum Stress {
 impl Stress {
     pub const ALL: [Stress; 2] = [Stress::Table003, Stress::Specific002];
 
+    /// The stress of `n_per_cm2` N/cm² (50 or 46), if it is one of them.
+    pub fn from_n_per_cm2(n_per_cm2: u32) -> Option<Stress> {
+        Stress::ALL
+            .into_iter()
+            .find(|s| s.n_per_cm2() == f64::from(n_per_cm2))
+    }
+
     /// N per cm² of cross-section.
     pub fn n_per_cm2(self) -> f64 {
         match self {

@@ -116,6 +116,9 @@ impl Plane {
     }
 }
 
+/// The most directions a study spreads over the sphere.
+pub const MAX_DIRECTIONS: usize = 10_000;
+
 /// `n` directions spread evenly over the sphere (a Fibonacci lattice;
 /// `n` ≥ 1), deterministic.
 pub fn sphere(n: usize) -> Vec<DVec3> {

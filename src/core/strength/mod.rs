@@ -34,7 +34,7 @@ mod measured;
 
 use glam::DVec3;
 
-pub use directions::{sphere, Plane, Principal};
+pub use directions::{sphere, Plane, Principal, MAX_DIRECTIONS};
 use lp::{Lp, LpError, LpSolution};
 pub use measured::{measured, Measured, MEASURED};
 
