@@ -53,6 +53,11 @@ fn run_window(choice: String) -> i32 {
         Box::new(move |cc| {
             let mut app = neckload::app::NeckloadApp::new(cc)?;
             app.set_model(&choice)?;
+            // A lesson opens in the system's language where its file has it.
+            app.lang = std::env::var("LANG")
+                .ok()
+                .and_then(|l| l.split(['_', '.']).next().map(str::to_lowercase))
+                .filter(|l| l.len() >= 2 && l != "posix");
             Ok(Box::new(app) as Box<dyn eframe::App>)
         }),
     );

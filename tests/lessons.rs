@@ -7,6 +7,7 @@
 #[path = "common/ui.rs"]
 mod ui_common;
 
+use egui_kittest::kittest::{NodeT, Queryable};
 use neckload::app::lesson::{
     builtin_lessons, parse_lesson, render_text, Answer, LessonRun, Question,
 };
@@ -41,8 +42,15 @@ fn six_lessons_ship_each_with_four_to_eight_steps() {
 #[test]
 fn every_lesson_walks_through_with_live_numbers_and_answerable_questions() {
     let m = model();
-    for lesson in builtin_lessons(&m).unwrap_or_else(|e| panic!("{e}")) {
-        let id = lesson.id.clone();
+    let every: Vec<_> = builtin_lessons(&m)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .into_iter()
+        .flat_map(|l| l.translations)
+        .collect();
+    assert_eq!(every.len(), 12, "six lessons in English and Dutch");
+    for lesson in every {
+        let lang = lesson.lang.clone();
+        let id = format!("{} ({lang})", lesson.id);
         let mut run = LessonRun::new(lesson, Inputs::defaults(&m));
         for k in 0..run.lesson.steps.len() {
             run.enter(&m, k, [0.0; 3], 0.0);
@@ -57,7 +65,7 @@ fn every_lesson_walks_through_with_live_numbers_and_answerable_questions() {
             );
             let step = run.current().clone();
             for t in std::iter::once(&step.text).chain(step.explain.as_ref()) {
-                let r = render_text(t, &m, Some(sol), run.prev.as_ref());
+                let r = render_text(t, &m, (Some(sol), run.prev.as_ref()), &lang);
                 assert!(
                     !r.contains('{') && !r.contains("not solved"),
                     "{id} step {}: {r}",
@@ -72,10 +80,10 @@ fn every_lesson_walks_through_with_live_numbers_and_answerable_questions() {
                 // The explanation opens with the model's own answer.
                 let e = step.explain.as_deref().unwrap_or_default().to_lowercase();
                 assert!(
-                    e.starts_with(t.label()),
+                    e.starts_with(t.label_in(&lang)),
                     "{id} step {}: the model says {:?}, the text {e:?}",
                     k + 1,
-                    t.label()
+                    t.label_in(&lang)
                 );
             }
             // The model's own answer counts as right.
@@ -108,12 +116,22 @@ fn a_broken_lesson_names_its_line_and_column() {
             "is not choice, compare or number",
         ),
         (
-            good.replacen("title =", "title = = ", 1),
-            "lesson.toml:3:",
+            good.replacen("title.en =", "title.en = = ", 1),
+            "lesson.toml:7:",
             "",
         ),
         (
-            good.replacen("{FR}", "{FX}", 1),
+            good.replacen("\ntext.nl = \"Nu buigt", "\ntext.de = \"Nu buigt", 1),
+            "lesson.toml:",
+            "this text has no \"nl\", which the lesson's title has",
+        ),
+        (
+            good.replacen("title.nl =", "title.Dutch =", 1),
+            "lesson.toml:",
+            "\"Dutch\" is not a language code",
+        ),
+        (
+            good.replacen("FR = {FR},", "FR = {FX},", 1),
             "lesson.toml:",
             "\"FX\" is not a force",
         ),
@@ -530,4 +548,55 @@ fn a_tablet_works_in_either_orientation() {
     h.get_by_label("lesson").click();
     h.run_steps(2);
     assert!(h.query_by_label_contains("step 1 of").is_some());
+}
+
+#[test]
+fn a_lesson_opens_in_dutch_from_its_link_and_switches_language() {
+    let mut h = app_harness();
+    h.run();
+    h.state_mut().apply_link("#lesson=phone&step=3&lang=nl");
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    for _ in 0..3 {
+        h.run();
+    }
+    let app = h.state();
+    let run = app.lesson.as_ref().expect("a lesson");
+    assert_eq!((run.lesson.lang.as_str(), run.step), ("nl", 2));
+    assert_eq!(app.link(), "#lesson=phone&step=3&lang=nl");
+    assert!(h
+        .query_by_label_contains("Kijken naar een telefoon")
+        .is_some());
+    assert!(h
+        .query_by_label_contains("Bij 40°, een typische telefoonhouding")
+        .is_some());
+    // Numbers as Dutch writes them: a decimal comma in FR/W once revealed.
+    assert!(h.state_mut().answer_lesson("4"));
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    h.run_steps(3);
+    let explain = h
+        .query_by_label_contains("FR = ")
+        .and_then(|n| n.accesskit_node().value())
+        .unwrap_or_default();
+    let ratio = explain
+        .split(" = ")
+        .nth(2)
+        .and_then(|r| r.split(' ').next())
+        .unwrap_or_default();
+    assert!(ratio.contains(',') && !ratio.contains('.'), "{explain}");
+    // The switch shows the English, and the link follows.
+    h.get_by_label("English").click();
+    h.run_steps(3);
+    assert_eq!(h.state().link(), "#lesson=phone&step=3");
+    assert!(h
+        .query_by_label_contains("At 40°, a typical phone posture")
+        .is_some());
+    // A language the lesson lacks: English, and a notice that says so.
+    h.state_mut().apply_link("#lesson=phone&step=2&lang=fr");
+    let n = h.state().notice.clone().unwrap_or_default();
+    assert!(n.contains("lang=fr") && n.contains("en, nl"), "{n}");
+    // A compare question's buttons in Dutch, its answer in either word.
+    h.state_mut().apply_link("#lesson=phone&step=2&lang=nl");
+    h.run_steps(3);
+    assert!(h.query_by_label("hoger").is_some());
+    assert!(h.state_mut().answer_lesson("hoger"));
 }

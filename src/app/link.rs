@@ -29,24 +29,9 @@ impl NeckloadApp {
         type Parts<'a> = Vec<(&'a str, &'a str)>;
         let (general, parts): (Parts, Parts) = parts
             .into_iter()
-            .partition(|(k, _)| *k == "zoom" || *k == "play");
-        self.play = None;
-        for (k, v) in general {
-            match k {
-                "zoom" => match v.parse::<f32>() {
-                    Ok(z) if z.is_finite() && (0.5..=3.0).contains(&z) => {
-                        self.zoom_wanted = Some(z)
-                    }
-                    _ => notices.push(format!("zoom={v} is not a zoom from 0.5 to 3: ignored")),
-                },
-                _ => match super::play::Played::parse(v) {
-                    Some(p) => self.start_play(p),
-                    None => {
-                        notices.push(format!("play={v} is not beta, alpha, gamma or gz: ignored"))
-                    }
-                },
-            }
-        }
+            .partition(|(k, _)| matches!(*k, "zoom" | "play" | "lang"));
+        let lang_given = general.iter().any(|(k, _)| *k == "lang");
+        self.window_settings(&general, &mut notices);
         if let Some((_, id)) = parts.iter().find(|(k, _)| *k == "lesson") {
             let step = parts
                 .iter()
@@ -55,6 +40,15 @@ impl NeckloadApp {
                 .unwrap_or(1);
             if let Err(e) = self.start_lesson(id, step) {
                 notices.push(e);
+            }
+            if let (Some(run), Some(want)) = (&self.lesson, &self.lang) {
+                if run.lesson.lang != *want && lang_given {
+                    notices.push(format!(
+                        "lang={want}: this lesson is in {}; shown in {}",
+                        run.lesson.languages().join(", "),
+                        super::lesson::language_name(&run.lesson.lang)
+                    ));
+                }
             }
             if !notices.is_empty() {
                 self.notice = Some(notices.join("; "));
@@ -133,10 +127,38 @@ impl NeckloadApp {
         link
     }
 
+    /// A link's settings of the window, whatever it shows: the zoom, an
+    /// animation, the language a lesson opens in.
+    fn window_settings(&mut self, general: &[(&str, &str)], notices: &mut Vec<String>) {
+        self.play = None;
+        for &(k, v) in general {
+            match k {
+                // The language a lesson opens in (where its file has it).
+                "lang" => self.lang = Some(v.to_lowercase()),
+                "zoom" => match v.parse::<f32>() {
+                    Ok(z) if z.is_finite() && (0.5..=3.0).contains(&z) => {
+                        self.zoom_wanted = Some(z)
+                    }
+                    _ => notices.push(format!("zoom={v} is not a zoom from 0.5 to 3: ignored")),
+                },
+                _ => match super::play::Played::parse(v) {
+                    Some(p) => self.start_play(p),
+                    None => {
+                        notices.push(format!("play={v} is not beta, alpha, gamma or gz: ignored"))
+                    }
+                },
+            }
+        }
+    }
+
     /// The link of the model shown, its lesson or its settings.
     fn model_link(&self) -> String {
         if let Some(run) = &self.lesson {
-            return format!("#lesson={}&step={}", run.lesson.id, run.step + 1);
+            let lang = match run.lesson.lang.as_str() {
+                super::lesson::DEFAULT_LANG => String::new(),
+                l => format!("&lang={l}"),
+            };
+            return format!("#lesson={}&step={}{lang}", run.lesson.id, run.step + 1);
         }
         let Some(v) = self.shown_view() else {
             let mut link = to_hash(&self.inputs, &self.default_inputs, self.plots.open);

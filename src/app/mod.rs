@@ -54,6 +54,10 @@ pub struct NeckloadApp {
     shown: Option<usize>,
     /// The built-in lessons, read the first time they are needed.
     pub lessons: Option<Vec<lesson::Lesson>>,
+    /// The language a lesson opens in where its file has it (`#lang=`,
+    /// the browser's language, a click on the lesson's switch); none:
+    /// the file's first (English).
+    pub lang: Option<String>,
     /// The lesson in progress.
     pub lesson: Option<lesson::LessonRun>,
     /// In a lesson: the expert panels shown too.
@@ -175,6 +179,7 @@ impl NeckloadApp {
             views: Vec::new(),
             shown: None,
             lessons: None,
+            lang: None,
             lesson: None,
             all_controls: false,
             compare: None,

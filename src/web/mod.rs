@@ -116,6 +116,11 @@ fn on_start(w: &mut WebApp, ctx: &egui::Context) {
             l.search().ok()?
         ))
     });
+    // A lesson opens in the browser's language where its file has it
+    // (`#lang=` in the link overrides it).
+    w.app.lang = window()
+        .and_then(|w| w.navigator().language())
+        .and_then(|l| l.split('-').next().map(str::to_lowercase));
     let start = location_hash();
     apply_hash(&mut w.app, &start);
     w.web.last_hash = start;

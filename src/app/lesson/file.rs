@@ -28,13 +28,24 @@ use crate::scene::View;
 /// The lesson files' schema version.
 pub const LESSON_SCHEMA: u32 = 1;
 
+/// A text in one language (a string), or in several (a table keyed by
+/// language: `text.en = "…"`, `text.nl = "…"`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+enum LocalText<T> {
+    One(T),
+    Many(std::collections::BTreeMap<String, T>),
+}
+
+type Text = Spanned<LocalText<String>>;
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawLesson {
     schema: Spanned<u32>,
     id: String,
-    title: String,
-    goal: String,
+    title: Text,
+    goal: Text,
     #[serde(rename = "step")]
     steps: Vec<RawStep>,
 }
@@ -42,7 +53,7 @@ struct RawLesson {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawStep {
-    text: Spanned<String>,
+    text: Text,
     pose: Option<Spanned<[f64; 3]>>,
     gz: Option<Spanned<f64>>,
     helmet_kg: Option<Spanned<f64>>,
@@ -53,16 +64,15 @@ struct RawStep {
     #[serde(default)]
     highlight: Vec<Spanned<String>>,
     question: Option<RawQuestion>,
-    explain: Option<Spanned<String>>,
+    explain: Option<Text>,
 }
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawQuestion {
     kind: Spanned<String>,
-    prompt: String,
-    #[serde(default)]
-    choices: Vec<String>,
+    prompt: Text,
+    choices: Option<Spanned<LocalText<Vec<String>>>>,
     answer: Option<Spanned<usize>>,
     value: Option<Spanned<String>>,
     tolerance: Option<f64>,
@@ -114,13 +124,48 @@ pub struct Step {
     pub explain: Option<String>,
 }
 
-/// A checked lesson.
+/// A checked lesson, in one of its languages.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Lesson {
     pub id: String,
     pub title: String,
     pub goal: String,
     pub steps: Vec<Step>,
+    /// The language of these texts (`en`, `nl`, …: the file's keys).
+    pub lang: String,
+    /// The lesson in every language its file carries, this one included
+    /// (each with no `translations` of its own).
+    pub translations: Vec<Lesson>,
+}
+
+impl Lesson {
+    /// The languages the file carries, in its order (English first).
+    pub fn languages(&self) -> Vec<&str> {
+        self.translations.iter().map(|t| t.lang.as_str()).collect()
+    }
+
+    /// This lesson in `lang`, if its file carries it.
+    pub fn in_language(&self, lang: &str) -> Option<Lesson> {
+        let t = self.translations.iter().find(|t| t.lang == lang)?;
+        Some(Lesson {
+            translations: self.translations.clone(),
+            ..t.clone()
+        })
+    }
+}
+
+/// The language a file's plain strings are in.
+pub const DEFAULT_LANG: &str = "en";
+
+/// A language's name in itself, for the lesson's switch.
+pub fn language_name(lang: &str) -> &str {
+    match lang {
+        "en" => "English",
+        "nl" => "Nederlands",
+        "de" => "Deutsch",
+        "fr" => "Français",
+        other => other,
+    }
 }
 
 /// Where a problem is: the file, the text and a byte offset.
@@ -172,8 +217,8 @@ fn quantity(s: &str, names: &[String]) -> Result<Quantity, String> {
 }
 
 /// Every `{…}` of a text, checked; the error names the first bad one.
-fn check_text(at: &At, t: &Spanned<String>, names: &[String]) -> Result<(), ModelError> {
-    let s = t.get_ref();
+fn check_text(at: &At, t: &Text, lang: &Langs, names: &[String]) -> Result<String, ModelError> {
+    let s = pick(at, t, lang)?;
     let mut rest = s.as_str();
     while let Some(i) = rest.find('{') {
         let Some(j) = rest[i..].find('}') else {
@@ -182,14 +227,73 @@ fn check_text(at: &At, t: &Spanned<String>, names: &[String]) -> Result<(), Mode
         quantity(&rest[i + 1..i + j], names).map_err(|m| at.err(t.span().start, m))?;
         rest = &rest[i + j + 1..];
     }
-    Ok(())
+    Ok(s.clone())
 }
 
-/// Reads and checks a lesson file.
+/// The language being read and every language of the lesson (its
+/// title's).
+struct Langs<'a> {
+    now: &'a str,
+    all: &'a [String],
+}
+
+/// `t` in the language being read: a plain string in a lesson of one
+/// language, its entry in a table otherwise.
+///
+/// Returns: it, or which language it lacks.
+fn pick<'t, T>(at: &At, t: &'t Spanned<LocalText<T>>, lang: &Langs) -> Result<&'t T, ModelError> {
+    let every = || lang.all.join(", ");
+    match t.get_ref() {
+        LocalText::One(v) if lang.all.len() == 1 && lang.all[0] == DEFAULT_LANG => Ok(v),
+        LocalText::One(_) => Err(at.err(
+            t.span().start,
+            format!(
+                "the lesson's title is in {}: give this text in each, e.g. text.{} = \"…\"",
+                every(),
+                lang.now
+            ),
+        )),
+        LocalText::Many(m) => m.get(lang.now).ok_or_else(|| {
+            at.err(
+                t.span().start,
+                format!(
+                    "this text has no {:?}, which the lesson's title has: give every text in {}",
+                    lang.now,
+                    every()
+                ),
+            )
+        }),
+    }
+}
+
+/// The lesson's languages: its title's keys, English first (a plain title:
+/// English alone).
+///
+/// Returns: them, or which key is not a language code.
+fn languages(at: &At, title: &Text) -> Result<Vec<String>, ModelError> {
+    let LocalText::Many(m) = title.get_ref() else {
+        return Ok(vec![DEFAULT_LANG.to_string()]);
+    };
+    let mut all: Vec<String> = m.keys().cloned().collect();
+    if let Some(bad) = all.iter().find(|l| {
+        !(2..=8).contains(&l.len()) || !l.chars().all(|c| c.is_ascii_lowercase() || c == '-')
+    }) {
+        return Err(at.err(
+            title.span().start,
+            format!("{bad:?} is not a language code: write e.g. en, nl, de"),
+        ));
+    }
+    all.sort_by_key(|l| (l != DEFAULT_LANG, l.clone()));
+    Ok(all)
+}
+
+/// Reads and checks a lesson file, in the first of its languages
+/// (English where it has English), every other one in `translations`.
 ///
 /// Returns: the lesson, or the first problem at its `FILE:LINE:COL`: a
 /// syntax error, an unknown field, a name the model lacks, a pose outside
-/// the model's ranges, a question without what it needs.
+/// the model's ranges, a question without what it needs, a text missing
+/// one of the lesson's languages.
 pub fn parse_lesson(text: &str, file: &str, model: &Model) -> Result<Lesson, ModelError> {
     let raw: RawLesson = toml::from_str(text).map_err(|e| toml_error(text, file, &e))?;
     let at = At { file, text };
@@ -206,25 +310,37 @@ pub fn parse_lesson(text: &str, file: &str, model: &Model) -> Result<Lesson, Mod
         return Err(at.err(0, "a lesson needs at least one [[step]]".into()));
     }
     let names = force_names(model);
-    let steps = raw
-        .steps
-        .into_iter()
-        .map(|s| step(&at, s, model, &names))
-        .collect::<Result<_, _>>()?;
+    let all = languages(&at, &raw.title)?;
+    let mut translations = Vec::new();
+    for l in &all {
+        let lang = Langs { now: l, all: &all };
+        let steps = raw
+            .steps
+            .iter()
+            .map(|s| step(&at, s, model, &names, &lang))
+            .collect::<Result<_, _>>()?;
+        translations.push(Lesson {
+            id: raw.id.clone(),
+            title: pick(&at, &raw.title, &lang)?.clone(),
+            goal: pick(&at, &raw.goal, &lang)?.clone(),
+            steps,
+            lang: l.clone(),
+            translations: Vec::new(),
+        });
+    }
+    let first = translations
+        .first()
+        .cloned()
+        .ok_or_else(|| at.err(0, "a lesson needs a title".into()))?;
     Ok(Lesson {
-        id: raw.id,
-        title: raw.title,
-        goal: raw.goal,
-        steps,
+        translations,
+        ..first
     })
 }
 
-/// One step checked.
-fn step(at: &At, s: RawStep, model: &Model, names: &[String]) -> Result<Step, ModelError> {
-    check_text(at, &s.text, names)?;
-    if let Some(e) = &s.explain {
-        check_text(at, e, names)?;
-    }
+/// A step's settings checked: its pose within the model's ranges, its
+/// words, its highlighted names, its loads within theirs.
+fn check_settings(at: &At, s: &RawStep, model: &Model, names: &[String]) -> Result<(), ModelError> {
     if let Some(p) = &s.pose {
         for (a, v) in crate::core::Angle::ALL.iter().zip(p.get_ref()) {
             let r = model.range(*a);
@@ -274,24 +390,59 @@ fn step(at: &At, s: RawStep, model: &Model, names: &[String]) -> Result<Step, Mo
             }
         }
     }
-    let question = s.question.map(|q| question(at, q, names)).transpose()?;
+    Ok(())
+}
+
+/// One step checked, in one language.
+fn step(
+    at: &At,
+    s: &RawStep,
+    model: &Model,
+    names: &[String],
+    lang: &Langs,
+) -> Result<Step, ModelError> {
+    let text = check_text(at, &s.text, lang, names)?;
+    let explain = s
+        .explain
+        .as_ref()
+        .map(|e| check_text(at, e, lang, names))
+        .transpose()?;
+    check_settings(at, s, model, names)?;
+    let question = s
+        .question
+        .as_ref()
+        .map(|q| question(at, q, names, lang))
+        .transpose()?;
     Ok(Step {
-        text: s.text.into_inner(),
-        pose_deg: s.pose.map(Spanned::into_inner),
-        gz: s.gz.map(Spanned::into_inner),
-        helmet_kg: s.helmet_kg.map(Spanned::into_inner),
-        criterion: s.criterion.and_then(|c| Criterion::parse(c.get_ref())),
-        paths: s.paths.and_then(|p| PathMode::parse(p.get_ref())),
-        view: s.view.and_then(|v| View::parse(v.get_ref())),
+        text,
+        pose_deg: s.pose.as_ref().map(|p| *p.get_ref()),
+        gz: s.gz.as_ref().map(|v| *v.get_ref()),
+        helmet_kg: s.helmet_kg.as_ref().map(|v| *v.get_ref()),
+        criterion: s
+            .criterion
+            .as_ref()
+            .and_then(|c| Criterion::parse(c.get_ref())),
+        paths: s.paths.as_ref().and_then(|p| PathMode::parse(p.get_ref())),
+        view: s.view.as_ref().and_then(|v| View::parse(v.get_ref())),
         plots: s.plots,
-        highlight: s.highlight.into_iter().map(Spanned::into_inner).collect(),
+        highlight: s.highlight.iter().map(|h| h.get_ref().clone()).collect(),
         question,
-        explain: s.explain.map(Spanned::into_inner),
+        explain,
     })
 }
 
 /// A question checked: what its kind needs is there.
-fn question(at: &At, q: RawQuestion, names: &[String]) -> Result<Question, ModelError> {
+fn question(
+    at: &At,
+    q: &RawQuestion,
+    names: &[String],
+    lang: &Langs,
+) -> Result<Question, ModelError> {
+    let prompt = pick(at, &q.prompt, lang)?.clone();
+    let choices = match &q.choices {
+        Some(c) => pick(at, c, lang)?.clone(),
+        None => Vec::new(),
+    };
     let kind_at = q.kind.span().start;
     let value = |v: &Option<Spanned<String>>| -> Result<Quantity, ModelError> {
         let v = v.as_ref().ok_or_else(|| {
@@ -304,34 +455,34 @@ fn question(at: &At, q: RawQuestion, names: &[String]) -> Result<Question, Model
     };
     match q.kind.get_ref().as_str() {
         "choice" => {
-            let answer = q.answer.ok_or_else(|| {
+            let answer = q.answer.as_ref().ok_or_else(|| {
                 at.err(
                     kind_at,
                     "a choice question needs `answer`, the right choice's index from 0".into(),
                 )
             })?;
-            if q.choices.len() < 2 || *answer.get_ref() >= q.choices.len() {
+            if choices.len() < 2 || *answer.get_ref() >= choices.len() {
                 return Err(at.err(
                     answer.span().start,
                     format!(
                         "`answer` {} is not one of the {} choices (from 0)",
                         answer.get_ref(),
-                        q.choices.len()
+                        choices.len()
                     ),
                 ));
             }
             Ok(Question::Choice {
-                prompt: q.prompt,
-                choices: q.choices,
-                answer: answer.into_inner(),
+                prompt,
+                choices,
+                answer: *answer.get_ref(),
             })
         }
         "compare" => Ok(Question::Compare {
-            prompt: q.prompt,
+            prompt,
             value: value(&q.value)?,
         }),
         "number" => Ok(Question::Number {
-            prompt: q.prompt,
+            prompt,
             value: value(&q.value)?,
             tolerance: q.tolerance.unwrap_or(0.1).abs(),
         }),

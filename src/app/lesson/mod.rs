@@ -15,7 +15,7 @@ mod panel;
 pub use panel::LESSON_TARGET_PT;
 pub mod run;
 
-pub use file::{parse_lesson, Lesson, Quantity, Question, Step};
+pub use file::{language_name, parse_lesson, Lesson, Quantity, Question, Step, DEFAULT_LANG};
 pub use run::{Answer, LessonRun, Trend};
 
 use crate::core::error::ModelError;
@@ -87,22 +87,28 @@ pub fn value_of(model: &Model, sol: &Solution, q: &Quantity) -> Option<f64> {
     Some(if q.per_w { v / w.max(1e-9) } else { v })
 }
 
-/// A value for a text: newtons without decimals, multiples of W with two.
-pub fn format_value(q: &Quantity, v: Option<f64>) -> String {
+/// A value for a text in the lesson's language: newtons without decimals,
+/// multiples of W with two, the decimal comma where the language writes
+/// one (nl, de, fr).
+pub fn format_value(q: &Quantity, v: Option<f64>, lang: &str) -> String {
+    let comma = matches!(lang, "nl" | "de" | "fr");
     match v {
+        None if lang == "nl" => "— (hier niet opgelost)".into(),
         None => "— (not solved here)".into(),
+        Some(v) if q.per_w && comma => format!("{v:.2}").replace('.', ","),
         Some(v) if q.per_w => format!("{v:.2}"),
         Some(v) => format!("{v:.0} N"),
     }
 }
 
 /// `text` with every `{X}`, `{X/W}` and `{X@prev}` replaced by its value in
-/// `now` (or `prev`, the previous step's solution).
+/// `now` (or `prev`, the previous step's solution), written as `lang`
+/// writes numbers.
 pub fn render_text(
     text: &str,
     model: &Model,
-    now: Option<&Solution>,
-    prev: Option<&Solution>,
+    (now, prev): (Option<&Solution>, Option<&Solution>),
+    lang: &str,
 ) -> String {
     let names = file::force_names(model);
     let mut out = String::new();
@@ -122,7 +128,11 @@ pub fn render_text(
             per_w: token_now.ends_with("/W"),
         };
         if names.contains(&q.name) {
-            out.push_str(&format_value(&q, sol.and_then(|s| value_of(model, s, &q))));
+            out.push_str(&format_value(
+                &q,
+                sol.and_then(|s| value_of(model, s, &q)),
+                lang,
+            ));
         } else {
             out.push_str(&rest[i..i + j + 1]);
         }

@@ -31,6 +31,11 @@ impl NeckloadApp {
                 ids.join(", ")
             ));
         };
+        let lesson = self
+            .lang
+            .as_deref()
+            .and_then(|l| lesson.in_language(l))
+            .unwrap_or(lesson);
         let _ = self.set_model(crate::app::SNIJDERS1991);
         self.lesson = Some(LessonRun::new(lesson, self.default_inputs));
         self.narrow_tab = crate::app::NarrowTab::Main;
@@ -104,10 +109,20 @@ impl NeckloadApp {
         ui.spacing_mut().button_padding.y = 6.0;
         ui.heading(&run.lesson.title);
         ui.label(RichText::new(&run.lesson.goal).italics());
+        self.language_switch(ui);
+        let Some(run) = self.lesson.as_ref() else {
+            return;
+        };
         ui.label(RichText::new(format!("step {} of {n}", k + 1)).strong());
         ui.separator();
         let sol = self.solution.as_ref().ok();
-        let text = render_text(&run.current().text, &self.model, sol, run.prev.as_ref());
+        let lang = run.lesson.lang.as_str();
+        let text = render_text(
+            &run.current().text,
+            &self.model,
+            (sol, run.prev.as_ref()),
+            lang,
+        );
         ui.label(RichText::new(text).size(15.0));
         ui.add_space(6.0);
         self.question_ui(ui);
@@ -115,6 +130,36 @@ impl NeckloadApp {
         self.lesson_bars(ui);
         ui.add_space(8.0);
         self.step_buttons(ui);
+    }
+
+    /// The lesson's languages, one button each, where it has several: a
+    /// click shows its text in that language (and the link keeps it).
+    fn language_switch(&mut self, ui: &mut egui::Ui) {
+        let Some(run) = self.lesson.as_mut() else {
+            return;
+        };
+        let langs: Vec<String> = run
+            .lesson
+            .languages()
+            .iter()
+            .map(|l| l.to_string())
+            .collect();
+        if langs.len() < 2 {
+            return;
+        }
+        let mut chosen = None;
+        ui.horizontal_wrapped(|ui| {
+            for l in &langs {
+                let on = run.lesson.lang == *l;
+                if ui.selectable_label(on, super::language_name(l)).clicked() && !on {
+                    chosen = Some(l.clone());
+                }
+            }
+        });
+        if let Some(l) = chosen {
+            run.set_language(&l);
+            self.lang = Some(l);
+        }
     }
 
     /// The question, its choices, "reveal", and the explanation after it.
@@ -235,7 +280,10 @@ fn answer_widgets(ui: &mut egui::Ui, run: &mut LessonRun, q: &Question) {
                 for t in Trend::ALL {
                     let on = run.answers[k] == Some(Answer::Trend(t));
                     if ui
-                        .selectable_label(on, RichText::new(t.label()).size(15.0))
+                        .selectable_label(
+                            on,
+                            RichText::new(t.label_in(&run.lesson.lang)).size(15.0),
+                        )
                         .clicked()
                     {
                         run.answer(Answer::Trend(t));
@@ -269,9 +317,9 @@ fn reveal_ui(ui: &mut egui::Ui, run: &LessonRun, model: &crate::core::Model, q: 
         (Some(Answer::Choice(i)), Question::Choice { choices, .. }) => {
             choices.get(i).cloned().unwrap_or_default()
         }
-        (Some(Answer::Trend(t)), _) => t.label().to_string(),
+        (Some(Answer::Trend(t)), _) => t.label_in(&run.lesson.lang).to_string(),
         (Some(Answer::Number(v)), Question::Number { value, .. }) => {
-            super::format_value(value, Some(v))
+            super::format_value(value, Some(v), &run.lesson.lang)
         }
         _ => "—".into(),
     };
@@ -294,8 +342,8 @@ fn reveal_ui(ui: &mut egui::Ui, run: &LessonRun, model: &crate::core::Model, q: 
             RichText::new(render_text(
                 e,
                 model,
-                run.target.as_ref(),
-                run.prev.as_ref(),
+                (run.target.as_ref(), run.prev.as_ref()),
+                &run.lesson.lang,
             ))
             .size(15.0),
         );
@@ -320,7 +368,11 @@ impl NeckloadApp {
         let a = match run.current().question {
             Some(Question::Compare { .. }) => Trend::ALL
                 .into_iter()
-                .find(|tr| tr.label() == t || tr.label().ends_with(t.as_str()))
+                .find(|tr| {
+                    [tr.label(), tr.label_in(&run.lesson.lang)]
+                        .iter()
+                        .any(|l| *l == t || l.ends_with(t.as_str()))
+                })
                 .map(Answer::Trend),
             Some(Question::Choice { ref choices, .. }) => t
                 .parse::<usize>()
@@ -370,7 +422,8 @@ impl NeckloadApp {
             "revealed": run.revealed[k],
             "correct": run.correct(&self.model),
             "model_answer": if run.revealed[k] { show(run.model_answer(&self.model)) } else { serde_json::Value::Null },
-            "text": render_text(&run.current().text, &self.model, self.solution.as_ref().ok(), run.prev.as_ref()),
+            "lang": run.lesson.lang,
+            "text": render_text(&run.current().text, &self.model, (self.solution.as_ref().ok(), run.prev.as_ref()), &run.lesson.lang),
         })
         .to_string()
     }

@@ -31,6 +31,18 @@ impl Trend {
         }
     }
 
+    /// The answer's word in a lesson's language (English where neckload
+    /// has none for it): the buttons of a compare question and the start
+    /// of its explanation.
+    pub fn label_in(self, lang: &str) -> &'static str {
+        match (lang, self) {
+            ("nl", Trend::Higher) => "hoger",
+            ("nl", Trend::Lower) => "lager",
+            ("nl", Trend::Same) => "ongeveer gelijk",
+            _ => self.label(),
+        }
+    }
+
     /// `now` against `before`: the same within [`SAME_WITHIN`].
     pub fn of(now: f64, before: f64) -> Trend {
         if (now - before).abs() <= SAME_WITHIN * before.abs().max(1e-9) {
@@ -170,6 +182,20 @@ impl LessonRun {
 
     pub fn animating(&self) -> bool {
         self.anim.is_some()
+    }
+
+    /// Shows the lesson in `lang` (its file's text in that language; the
+    /// step, the answers and the state kept).
+    ///
+    /// Returns: whether the lesson has that language.
+    pub fn set_language(&mut self, lang: &str) -> bool {
+        match self.lesson.in_language(lang) {
+            Some(l) => {
+                self.lesson = l;
+                true
+            }
+            None => false,
+        }
     }
 
     /// Records the student's answer to this step's question.

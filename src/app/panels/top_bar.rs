@@ -95,10 +95,15 @@ impl NeckloadApp {
     fn lessons_menu(&mut self, ui: &mut egui::Ui) {
         let mut start = None;
         ui.menu_button(egui::RichText::new("Lessons").strong(), |ui| {
+            // Each in the preferred language where its file has it.
+            let lang = self.lang.clone().unwrap_or_default();
             let lessons: Vec<(String, String, String)> = self
                 .lessons()
                 .iter()
-                .map(|l| (l.id.clone(), l.title.clone(), l.goal.clone()))
+                .map(|l| {
+                    let l = l.in_language(&lang).unwrap_or_else(|| l.clone());
+                    (l.id, l.title, l.goal)
+                })
                 .collect();
             if self.shown_view().is_some() {
                 ui.label(
