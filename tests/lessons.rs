@@ -117,7 +117,7 @@ fn a_broken_lesson_names_its_line_and_column() {
         ),
         (
             good.replacen("title.en =", "title.en = = ", 1),
-            "lesson.toml:7:",
+            "lesson.toml:4:",
             "",
         ),
         (

@@ -48,7 +48,9 @@ const wasmBytes = readFileSync(join(dist, wasm));
 const wasmMb = wasmBytes.length / 1e6;
 const gzMb = gzipSync(wasmBytes, { level: 9 }).length / 1e6;
 check(wasmMb < 6.0, "wasm under 6 MB", `${wasmMb.toFixed(2)} MB`);
-check(gzMb < 2.5, "wasm under 2.5 MB gzipped", `${gzMb.toFixed(2)} MB`);
+// The ceiling moved from 2.5 MB for the lessons' second language (stop 34;
+// docs/ci.md §Web build size).
+check(gzMb < 2.55, "wasm under 2.55 MB gzipped", `${gzMb.toFixed(3)} MB`);
 
 const launch = launchChromium;
 

@@ -2,15 +2,12 @@
 //! and coordinates, the solve (kinematics → statics → reactions) written
 //! once, its reports and its sweep.
 
-use super::{
-    CoordinateInfo, ForceNames, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions,
-    SolutionNumbers,
-};
+use super::{CoordinateInfo, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions};
 use crate::core::chain::criterion::ChainCriterion;
 use crate::core::chain::kinematics::ChainKinematics;
 use crate::core::chain::model::ChainModel;
 use crate::core::chain::pose::HeadAngles;
-use crate::core::chain::reactions::{joint_load, joint_reactions, JointReaction};
+use crate::core::chain::reactions::{joint_reactions, JointReaction};
 use crate::core::chain::statics::{
     solve_chain_with, ChainHelmet, ChainLoads, ChainOptions, ChainSolution,
 };
@@ -135,7 +132,10 @@ struct Solved<'m> {
 }
 
 impl ModelSolution for Solved<'_> {
-    fn numbers(&self) -> SolutionNumbers {
+    #[cfg(not(target_arch = "wasm32"))]
+    fn numbers(&self) -> super::SolutionNumbers {
+        use super::SolutionNumbers;
+        use crate::core::chain::reactions::joint_load;
         let joints = csv_joint_names(self.model).len();
         match &self.solved {
             Ok((s, r)) => SolutionNumbers {
@@ -247,12 +247,14 @@ impl NeckModel for Chain {
         }
         Ok(Box::new(s))
     }
-    fn force_names(&self) -> ForceNames {
-        ForceNames {
+    #[cfg(not(target_arch = "wasm32"))]
+    fn force_names(&self) -> super::ForceNames {
+        super::ForceNames {
             muscles: self.model.muscles.iter().map(|m| m.name.clone()).collect(),
             joints: csv_joint_names(&self.model),
         }
     }
+    #[cfg(not(target_arch = "wasm32"))]
     fn solve_keeping<'m>(
         &'m self,
         request: &Request,

@@ -123,6 +123,9 @@ pub struct SolutionNumbers {
 /// A solved posture: what the reports print.
 pub trait ModelSolution {
     /// Its forces as numbers (the JSON's values, without the document).
+    /// Natively only, as the next three: the Python package's and the
+    /// CLI's; the web build leaves them out (docs/ci.md §Web build size).
+    #[cfg(not(target_arch = "wasm32"))]
     fn numbers(&self) -> SolutionNumbers;
     /// The smallest multiple of the muscles' capacities that holds the
     /// posture, whatever the criterion (the JSON's
@@ -130,6 +133,7 @@ pub trait ModelSolution {
     /// as strong hold it when this is at most `s`. None where the model
     /// has no such measure (the chain models: their statics bounds every
     /// activation by 1 itself) or none holds it.
+    #[cfg(not(target_arch = "wasm32"))]
     fn capacity_factor(&self) -> Option<f64> {
         None
     }
@@ -172,6 +176,7 @@ pub trait NeckModel: Send + Sync {
     /// Solves one request, a posture beyond the muscles kept as a solution
     /// that says so (`is_ok` false; its JSON's `status` is not `ok`): only
     /// bad input is the error. The default is `solve`.
+    #[cfg(not(target_arch = "wasm32"))]
     fn solve_keeping<'m>(
         &'m self,
         request: &Request,
@@ -179,6 +184,7 @@ pub trait NeckModel: Send + Sync {
         self.solve(request)
     }
     /// The names of [`ModelSolution::numbers`]'s columns.
+    #[cfg(not(target_arch = "wasm32"))]
     fn force_names(&self) -> ForceNames;
     /// The sweep CSV's header line (no newline).
     fn csv_header(&self) -> String;

@@ -2,14 +2,12 @@
 //! own solve, report and sweep, unchanged, reached through [`NeckModel`].
 
 use super::{
-    CoordinateInfo, ForceNames, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions,
-    SolutionNumbers, SweepTable,
+    CoordinateInfo, ModelSolution, NeckModel, Request, RequestLoads, RequestOptions, SweepTable,
 };
 use crate::core::chain::statics::FibreForce;
-use crate::core::ids::{Angle, MuscleId};
+use crate::core::ids::Angle;
 use crate::core::kinematics::Pose;
 use crate::core::model::Model;
-use crate::core::model::Unknown;
 use crate::core::options::SolveOptions;
 use crate::core::report;
 use crate::core::statics::{Helmet, Loads, Solution};
@@ -73,6 +71,7 @@ fn no_coordinates(request: &Request) -> Result<(), String> {
 }
 
 /// The steps whose reaction has a joint frame (`joint_load`), in order.
+#[cfg(not(target_arch = "wasm32"))]
 fn framed_steps(model: &Model) -> impl Iterator<Item = usize> + '_ {
     (0..model.steps.len()).filter(|&i| model.steps[i].reaction.frame.is_some())
 }
@@ -83,7 +82,9 @@ struct Solved<'m> {
 }
 
 impl ModelSolution for Solved<'_> {
-    fn numbers(&self) -> SolutionNumbers {
+    #[cfg(not(target_arch = "wasm32"))]
+    fn numbers(&self) -> super::SolutionNumbers {
+        use crate::core::{ids::MuscleId, model::Unknown};
         let (model, sol) = (self.model, &self.solution);
         let muscle_force_n = (0..model.muscles.len())
             .map(|i| match sol.solved(model, Unknown::Muscle(MuscleId(i))) {
@@ -103,12 +104,13 @@ impl ModelSolution for Solved<'_> {
                 .iter()
                 .map(|c| c.map_or(f64::NAN, |c| c.capacity_n))
                 .collect();
-        SolutionNumbers {
+        super::SolutionNumbers {
             muscle_force_n,
             muscle_capacity_n,
             joint_load_n,
         }
     }
+    #[cfg(not(target_arch = "wasm32"))]
     fn capacity_factor(&self) -> Option<f64> {
         crate::core::validity::assess(self.model, &self.solution)
             .ok()
@@ -172,9 +174,10 @@ impl NeckModel for Snijders1991 {
             solution,
         }))
     }
-    fn force_names(&self) -> ForceNames {
+    #[cfg(not(target_arch = "wasm32"))]
+    fn force_names(&self) -> super::ForceNames {
         let m = &self.model;
-        ForceNames {
+        super::ForceNames {
             muscles: m.muscles.iter().map(|x| x.name.clone()).collect(),
             joints: framed_steps(m)
                 .map(|i| m.steps[i].reaction.name.clone())
