@@ -268,6 +268,19 @@ def _column(value: Optional[ArrayLike], n: int, name: str) -> Optional[np.ndarra
     return np.ascontiguousarray(a)
 
 
+def _batch_loads(n: int, gx: ArrayLike, gy: ArrayLike, gz: ArrayLike,
+                 head_weight: Optional[ArrayLike], helmet: Optional[ArrayLike],
+                 helmet_com: Optional[Sequence[float]], segment_weights: bool) -> Dict[str, Any]:
+    """A batch's per-row loads, each broadcast to N values (or None)."""
+    return {
+        "gx": _column(gx, n, "gx"), "gy": _column(gy, n, "gy"), "gz": _column(gz, n, "gz"),
+        "head_weight": _column(head_weight, n, "head_weight"),
+        "helmet": _column(helmet, n, "helmet"),
+        "helmet_com": None if helmet_com is None else [float(v) for v in helmet_com],
+        "segment_weights": bool(segment_weights),
+    }
+
+
 class Model:
     """A neck model: the 1991 model (``"snijders1991"``), HYOID 1.2
     (``"hyoid12"``), seed 001's nine-body chain (``"ninebody"``), or a
@@ -378,13 +391,7 @@ class Model:
             if c.ndim == 1:
                 c = c.reshape(1, -1)
         n = len(a) if a is not None else (len(c) if c is not None else 0)
-        loads = {
-            "gx": _column(gx, n, "gx"), "gy": _column(gy, n, "gy"), "gz": _column(gz, n, "gz"),
-            "head_weight": _column(head_weight, n, "head_weight"),
-            "helmet": _column(helmet, n, "helmet"),
-            "helmet_com": None if helmet_com is None else [float(v) for v in helmet_com],
-            "segment_weights": bool(segment_weights),
-        }
+        loads = _batch_loads(n, gx, gy, gz, head_weight, helmet, helmet_com, segment_weights)
         out = self._m._solve_batch(a, c, loads,
                                    _options(criterion, paths, muscle_curve, bounded, passive, fibre_force),
                                    {"threads": threads, "capacity": bool(capacity)})
@@ -446,13 +453,7 @@ class Model:
         ``unit``. The same numbers as ``strength`` row by row."""
         a = np.ascontiguousarray(np.asarray(angles, dtype=np.float64).reshape(-1, 3))
         n = len(a)
-        loads = {
-            "gx": _column(gx, n, "gx"), "gy": _column(gy, n, "gy"), "gz": _column(gz, n, "gz"),
-            "head_weight": _column(head_weight, n, "head_weight"),
-            "helmet": _column(helmet, n, "helmet"),
-            "helmet_com": None if helmet_com is None else [float(v) for v in helmet_com],
-            "segment_weights": bool(segment_weights),
-        }
+        loads = _batch_loads(n, gx, gy, gz, head_weight, helmet, helmet_com, segment_weights)
         out = self._m._strength_batch(
             a, loads, _options(None, paths, muscle_curve, False, False, None),
             {"directions": 0, "stress": int(stress),

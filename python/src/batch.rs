@@ -135,6 +135,24 @@ struct Solved {
     status: Vec<i8>,
 }
 
+/// Runs `f` on rayon's global pool (`threads` none: every core) or on a
+/// pool of `threads` threads.
+///
+/// Returns: what `f` returns, or why the pool could not start.
+pub fn on_threads<T: Send>(
+    threads: Option<usize>,
+    f: impl FnOnce() -> T + Send,
+) -> Result<T, String> {
+    match threads {
+        None => Ok(f()),
+        Some(t) => rayon::ThreadPoolBuilder::new()
+            .num_threads(t.max(1))
+            .build()
+            .map_err(|e| format!("cannot start {t} threads: {e}"))
+            .map(|pool| pool.install(f)),
+    }
+}
+
 /// Solves every row (on `threads` threads; none: every core).
 ///
 /// Returns: the forces, or the first bad row's message ("row I: …").
@@ -150,15 +168,9 @@ fn solve_rows(
             (s.numbers(), s.is_ok(), k)
         })
     };
-    let run = || -> Vec<_> { rows.par_iter().map(solve).collect() };
-    let out = match threads {
-        None => run(),
-        Some(t) => rayon::ThreadPoolBuilder::new()
-            .num_threads(t.max(1))
-            .build()
-            .map_err(|e| format!("cannot start {t} threads: {e}"))?
-            .install(run),
-    };
+    let out = on_threads(threads, || -> Vec<_> {
+        rows.par_iter().map(solve).collect()
+    })?;
     let mut s = Solved {
         muscle_force_n: Vec::new(),
         muscle_capacity_n: Vec::new(),

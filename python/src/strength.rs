@@ -131,14 +131,7 @@ pub fn strength_batch<'py>(
     let n = rows.len();
     let run = || principal_rows(m, &rows, &arg);
     let out = py
-        .detach(|| match threads {
-            None => run(),
-            Some(t) => rayon::ThreadPoolBuilder::new()
-                .num_threads(t.max(1))
-                .build()
-                .map_err(|e| format!("cannot start {t} threads: {e}"))?
-                .install(run),
-        })
+        .detach(|| crate::batch::on_threads(threads, run).and_then(|r| r))
         .map_err(to_py)?;
     let (strength, limited): (Vec<Vec<f64>>, Vec<Vec<i32>>) = out.into_iter().unzip();
     let d = PyDict::new(py);
