@@ -21,8 +21,7 @@ use common::num;
 const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/osim_export");
 
 fn reference() -> Value {
-    let text = std::fs::read_to_string(format!("{DIR}/opensim.json")).expect("the reference");
-    serde_json::from_str(&text).expect("JSON")
+    common::reference_json("osim_export/opensim.json")
 }
 
 fn model() -> Model {
@@ -83,15 +82,8 @@ fn export_osim_writes_the_files_opensim_measured() {
             "neckload-export-{}-{name}.osim",
             std::process::id()
         ));
-        let mut args: Vec<String> = f["args"]
-            .as_array()
-            .expect("args")
-            .iter()
-            .map(|a| a.as_str().expect("an argument").to_string())
-            .collect();
-        args.extend(["export-osim".into(), out.display().to_string()]);
-        let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        let (code, stdout, err) = common::neckload(&args);
+        let path = out.display().to_string();
+        let (code, stdout, err) = common::neckload_with(&f["args"], &["export-osim", &path]);
         assert_eq!(code, 0, "{err}");
         assert!(stdout.contains("14 muscles"), "{stdout}");
         let committed = format!("{DIR}/{}", f["file"].as_str().expect("a file"));

@@ -13,12 +13,7 @@ mod common;
 use common::num;
 
 fn reference() -> Value {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/reference/storage/opensim_read.json"
-    );
-    let text = std::fs::read_to_string(path).expect("the committed reference");
-    serde_json::from_str(&text).expect("JSON")
+    common::reference_json("storage/opensim_read.json")
 }
 
 /// A storage file: whether inDegrees, the labels after `time`, the times
@@ -69,15 +64,8 @@ fn written(r: &Value, name: &str) -> String {
     let dir = std::env::temp_dir().join(format!("neckload-storage-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a temp dir");
     let path = dir.join(name);
-    let mut args: Vec<String> = r["commands"][name]
-        .as_array()
-        .expect("the command")
-        .iter()
-        .map(|a| a.as_str().expect("an argument").to_string())
-        .collect();
-    args.extend(["--csv".into(), path.display().to_string()]);
-    let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    let (code, _, err) = common::neckload(&args);
+    let out = path.display().to_string();
+    let (code, _, err) = common::neckload_with(&r["commands"][name], &["--csv", &out]);
     assert_eq!(code, 0, "{err}");
     std::fs::read_to_string(&path).expect("written")
 }

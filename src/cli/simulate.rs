@@ -103,6 +103,12 @@ pub(super) fn read_pulse_file(p: &std::path::Path) -> Result<Vec<PulseSample>, S
     parse_pulse_csv(&text, &p.display().to_string())
 }
 
+/// `A,B` as two numbers (`--half-sine`, `--restraint`).
+fn two_numbers(s: &str) -> Option<(f64, f64)> {
+    let (a, b) = s.split_once(',')?;
+    Some((a.trim().parse().ok()?, b.trim().parse().ok()?))
+}
+
 impl SimulateCommand {
     /// The samples of `--pulse FILE`, if given.
     fn pulse_samples(&self) -> Result<Option<Vec<PulseSample>>, String> {
@@ -117,9 +123,7 @@ impl SimulateCommand {
         let bad = || {
             format!("--half-sine '{s}': write PEAK_G,DURATION_S, e.g. 3.6,0.1 (a peak within ±30 G, a duration from 1 ms to 1 s)")
         };
-        let (p, d) = s.split_once(',').ok_or_else(bad)?;
-        let peak_g = p.trim().parse().map_err(|_| bad())?;
-        let duration_s = d.trim().parse().map_err(|_| bad())?;
+        let (peak_g, duration_s) = two_numbers(s).ok_or_else(bad)?;
         half_sine_pulse(peak_g, duration_s).map_err(|_| bad())?;
         Ok(Some((peak_g, duration_s)))
     }
@@ -132,10 +136,7 @@ impl SimulateCommand {
         let bad = || {
             format!("--restraint '{text}': write BACKSET_MM,HEIGHT_MM, e.g. 40,50 (the pad 40 mm behind the head, its top 50 mm above the head's centre of mass)")
         };
-        let (b, h) = text.split_once(',').ok_or_else(bad)?;
-        let b = b.trim().parse().map_err(|_| bad())?;
-        let h = h.trim().parse().map_err(|_| bad())?;
-        Ok(Some((b, h)))
+        two_numbers(text).map(Some).ok_or_else(bad)
     }
 
     /// The request the arguments make (checked by the core's

@@ -136,12 +136,28 @@ pub fn wrapped() -> Model {
 /// One of the OpenSim 4.6 reference files of `tests/reference/hyoid/`
 /// (`make_reference.py` beside them writes them), parsed.
 pub fn hyoid_reference(file: &str) -> serde_json::Value {
-    let path = format!(
-        "{}/tests/reference/hyoid/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
+    reference_json(&format!("hyoid/{file}"))
+}
+
+/// A reference file of `tests/reference/` (`DIR/FILE.json`, written by
+/// the script beside it), parsed.
+pub fn reference_json(file: &str) -> serde_json::Value {
+    let path = format!("{}/tests/reference/{file}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The CLI's exit code, stdout and stderr for a reference's recorded
+/// arguments (a JSON array of strings) followed by `more`.
+pub fn neckload_with(recorded: &serde_json::Value, more: &[&str]) -> (i32, String, String) {
+    let mut args: Vec<&str> = recorded
+        .as_array()
+        .expect("the recorded arguments")
+        .iter()
+        .map(|a| a.as_str().expect("an argument"))
+        .collect();
+    args.extend_from_slice(more);
+    neckload(&args)
 }
 
 /// A JSON number.

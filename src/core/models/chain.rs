@@ -136,7 +136,6 @@ impl ModelSolution for Solved<'_> {
     fn numbers(&self) -> super::SolutionNumbers {
         use super::SolutionNumbers;
         use crate::core::chain::reactions::joint_load;
-        let joints = csv_joint_names(self.model).len();
         match &self.solved {
             Ok((s, r)) => SolutionNumbers {
                 muscle_force_n: s.force_n.clone(),
@@ -152,7 +151,7 @@ impl ModelSolution for Solved<'_> {
             Err(_) => SolutionNumbers {
                 muscle_force_n: vec![f64::NAN; self.model.muscles.len()],
                 muscle_capacity_n: vec![f64::NAN; self.model.muscles.len()],
-                joint_load_n: vec![[f64::NAN; 3]; joints],
+                joint_load_n: vec![[f64::NAN; 3]; csv_joint_names(self.model).len()],
             },
         }
     }
